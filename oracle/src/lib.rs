@@ -1,0 +1,57 @@
+//! Exact rational reference ("oracle") for the epsvis predicates.
+//!
+//! This crate implements the numbered definitions 1–13 of
+//! `src/predicates/definitions.md` in exact arithmetic, after Duguet,
+//! *Shadow Computations using Robust Epsilon Visibility*, INRIA RR-5167
+//! (2004), chapter 4 and appendix A.
+//!
+//! Every f64 input is read as the exact dyadic rational it denotes (GMP
+//! rationals through `rug`); ε is converted the same way and distances are
+//! compared squared, so every decision is exact. Non-finite inputs are
+//! rejected with [`OracleError::NonFinite`]. Floats appear only as inputs and
+//! in the report of [`dist_ratio`].
+//!
+//! | Definition | Functions |
+//! |---|---|
+//! | 1–3 exact signs | [`orient3d`], [`orient_dir`], [`proj_dot`] |
+//! | 4 Plücker side | [`side`] |
+//! | 5–6 crossing | [`crosses_triangle`], [`crosses_polygon`] |
+//! | 7–8 ε-tests | [`vertex_hit`], [`edge_hit`], [`point_line_dist2`], [`segment_line_dist2`] |
+//! | 9 face hit | [`face_hit`] |
+//! | 10 edge silhouette | [`edge_silhouette`] |
+//! | 11 coverage | [`covers`] |
+//! | 12 vertex block | [`vertex_block`] |
+//! | 13 multiface | [`multiface`], [`multiface_block`] |
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod coverage;
+mod crossing;
+mod distance;
+mod error;
+mod exact_number;
+mod face_hit;
+mod line;
+mod mesh;
+mod multiface;
+mod orientation;
+mod silhouette;
+
+pub mod cases;
+
+pub use rug::Rational;
+
+pub use coverage::covers;
+pub use crossing::{crosses_polygon, crosses_triangle};
+pub use distance::{
+    dist_ratio, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band,
+};
+pub use error::OracleError;
+pub use exact_number::{P3, Sign};
+pub use face_hit::{FaceHit, face_hit};
+pub use line::{Dir, Line};
+pub use mesh::Mesh;
+pub use multiface::{BlockOrGenerate, multiface, multiface_block, vertex_block};
+pub use orientation::{orient_dir, orient3d, proj_dot, side};
+pub use silhouette::{AdjacentFace, EdgeClass, Viewer, edge_silhouette};

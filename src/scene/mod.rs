@@ -1,0 +1,1 @@
+//! Placeholder: the scene module is being written.

@@ -1,0 +1,118 @@
+//! Shared helpers of the integration tests: conversions between the engine's, the
+//! oracle's and the generators' plain types, and the corpus of counterexamples.
+#![allow(dead_code)]
+
+use epsvis::{Direction, Line};
+use epsvis_generators as generators;
+use epsvis_oracle as oracle;
+use glam::DVec3;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+pub fn v(p: [f64; 3]) -> DVec3 {
+    DVec3::from_array(p)
+}
+
+pub fn line(l: &generators::Line) -> Line {
+    Line::new(v(l.origin), v(l.through))
+}
+
+pub fn oline(l: &generators::Line) -> oracle::Line {
+    oracle::Line { origin: l.origin, through: l.through }
+}
+
+pub fn sign(s: oracle::Sign) -> epsvis::Sign {
+    match s {
+        oracle::Sign::Negative => epsvis::Sign::Negative,
+        oracle::Sign::Zero => epsvis::Sign::Zero,
+        oracle::Sign::Positive => epsvis::Sign::Positive,
+    }
+}
+
+pub fn dir(r: &generators::DirDesc) -> (Direction, oracle::Dir) {
+    match *r {
+        generators::DirDesc::Points(o, t) => (Direction::Points(v(o), v(t)), oracle::Dir::Points(o, t)),
+        generators::DirDesc::Vector(d) => (Direction::Vector(v(d)), oracle::Dir::Vector(d)),
+    }
+}
+
+/// The corpus folder of the repository.
+pub fn corpus_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus")
+}
+
+/// A counterexample: a scene (or a bare configuration written as one), the query line,
+/// ε, the check that failed and what each side answered.
+pub struct Case<'a> {
+    pub check: &'a str,
+    pub family: &'a str,
+    pub eps: f64,
+    pub line: Option<([f64; 3], [f64; 3])>,
+    pub vertices: &'a [[f64; 3]],
+    pub faces: &'a [Vec<u32>],
+    pub engine: String,
+    pub oracle: String,
+}
+
+/// The OBJ text of a case. Coordinates are written with Rust's shortest round-trip
+/// formatting, so they parse back to the same f64 bits.
+pub fn case_obj(case: &Case) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# epsvis counterexample");
+    let _ = writeln!(s, "# check: {}", case.check);
+    let _ = writeln!(s, "# family: {}", case.family);
+    let _ = writeln!(s, "# eps: {:?}", case.eps);
+    if let Some((o, t)) = case.line {
+        let _ = writeln!(s, "# line: {:?} {:?} {:?} {:?} {:?} {:?}", o[0], o[1], o[2], t[0], t[1], t[2]);
+    }
+    let _ = writeln!(s, "# engine: {}", case.engine);
+    let _ = writeln!(s, "# oracle: {}", case.oracle);
+    for p in case.vertices {
+        let _ = writeln!(s, "v {:?} {:?} {:?}", p[0], p[1], p[2]);
+    }
+    for f in case.faces {
+        let idx: Vec<String> = f.iter().map(|i| (i + 1).to_string()).collect();
+        let _ = writeln!(s, "f {}", idx.join(" "));
+    }
+    s
+}
+
+/// Writes a failing case into `corpus/found/` atomically (temporary file, then
+/// rename) and returns its path. The name is a hash of the content, so the same case
+/// is written once.
+pub fn write_case(case: &Case) -> std::io::Result<PathBuf> {
+    let text = case_obj(case);
+    let dir = corpus_dir().join("found");
+    std::fs::create_dir_all(&dir)?;
+    let name = format!("{}-{:016x}.obj", case.check, fnv1a(text.as_bytes()));
+    let path = dir.join(name);
+    let tmp = path.with_extension("obj.tmp");
+    std::fs::write(&tmp, &text)?;
+    std::fs::rename(&tmp, &path)?;
+    Ok(path)
+}
+
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+/// The header fields of a corpus case (`# key: value` lines).
+pub fn header(text: &str) -> Vec<(String, String)> {
+    text.lines()
+        .take_while(|l| l.starts_with('#'))
+        .filter_map(|l| l.trim_start_matches('#').split_once(':'))
+        .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+        .collect()
+}
+
+/// The query line of a case header.
+pub fn header_line(text: &str) -> Option<Line> {
+    let (_, l) = header(text).into_iter().find(|(k, _)| k == "line")?;
+    let x: Vec<f64> = l.split_whitespace().filter_map(|t| t.parse().ok()).collect();
+    (x.len() == 6).then(|| Line::new(DVec3::new(x[0], x[1], x[2]), DVec3::new(x[3], x[4], x[5])))
+}
+
+/// The ε of a case header.
+pub fn header_eps(text: &str) -> Option<f64> {
+    header(text).into_iter().find(|(k, _)| k == "eps").and_then(|(_, e)| e.parse().ok())
+}
