@@ -17,6 +17,13 @@ pub const O3D_ERRBOUND_A: f64 = (7.0 + 56.0 * U) * U;
 /// overflow: such inputs go straight to the exact evaluation.
 const O3D_SAFE_PERMANENT: (f64, f64) = (1e-280, 1e280);
 
+/// The range of non-zero input magnitudes for which Shewchuk's adaptive orient3d is
+/// exact: its expansions hold terms down to about (smallest difference)³ · 2⁻¹⁵⁹, and a
+/// difference of inputs of magnitude at least 2⁻²⁰⁰ is at least 2⁻²⁵², so no term
+/// underflows; 2²⁰⁰ keeps every product far from overflow. Outside, exact dyadic
+/// arithmetic decides.
+const ADAPTIVE_SAFE_MAGNITUDE: (f64, f64) = (6.223_015_277_861_142e-61, 1.606_938_044_258_990_3e60);
+
 /// Which stage decided a sign.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Resolution {
@@ -46,7 +53,7 @@ pub fn orient3d_filtered(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> (Sign, Resol
     if safe && (det > bound || -det > bound) {
         return (Sign::of(-det), Resolution::Filter);
     }
-    if safe {
+    if safe && [a, b, c, d].iter().all(|p| adaptive_safe(*p)) {
         // robust::orient3d is exact (adaptive) when nothing under- or overflows.
         let r = robust::orient3d(coord(a), coord(b), coord(c), coord(d));
         return (Sign::of(-r), Resolution::Exact);
@@ -198,6 +205,11 @@ where
     dot(&cross(&x, &y), &z)
 }
 
+fn adaptive_safe(p: DVec3) -> bool {
+    let ok = |x: f64| x == 0.0 || (ADAPTIVE_SAFE_MAGNITUDE.0..=ADAPTIVE_SAFE_MAGNITUDE.1).contains(&x.abs());
+    ok(p.x) && ok(p.y) && ok(p.z)
+}
+
 fn coord(p: DVec3) -> robust::Coord3D<f64> {
     robust::Coord3D { x: p.x, y: p.y, z: p.z }
 }
@@ -226,6 +238,18 @@ mod tests {
         let (s, res) = orient3d_filtered(a, b, c, d);
         assert_eq!(res, Resolution::Exact);
         assert_eq!(s, orient3d_exact(a, b, c, d));
+    }
+
+    /// corpus/found/orient3d-9994cc20c9afde9b.obj: a subnormal coordinate made the
+    /// adaptive fallback underflow and answer zero.
+    #[test]
+    fn regression_subnormal_coordinate() {
+        let a = v(-0.6494140625, 0.0234375, 0.505859375);
+        let b = v(-0.0263671875, -0.3447265625, 0.1376953125);
+        let c = v(-0.0576171875, -0.4072265625, 0.2041015625);
+        let d = v(-0.1787109375, 0.1298828125, -1.5e-323);
+        assert_eq!(orient3d_filtered(a, b, c, d).0, Sign::Positive);
+        assert_eq!(orient3d_exact(a, b, c, d), Sign::Positive);
     }
 
     #[test]

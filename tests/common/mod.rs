@@ -116,3 +116,32 @@ pub fn header_line(text: &str) -> Option<Line> {
 pub fn header_eps(text: &str) -> Option<f64> {
     header(text).into_iter().find(|(k, _)| k == "eps").and_then(|(_, e)| e.parse().ok())
 }
+
+/// A small deterministic generator (xorshift64*), for test inputs that must not depend
+/// on a strategy's evolution.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    /// Uniform in [-1, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+    pub fn point(&mut self, scale: f64) -> DVec3 {
+        DVec3::new(self.unit(), self.unit(), self.unit()) * scale
+    }
+    /// 10^x for x uniform in [lo, hi].
+    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        10f64.powf(lo + (hi - lo) * (self.unit() * 0.5 + 0.5))
+    }
+}
+
+/// The representable value `n` steps from `x`.
+pub fn ulps(x: f64, n: i64) -> f64 {
+    epsvis_generators::ulps(x, n)
+}

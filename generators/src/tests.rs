@@ -1,0 +1,168 @@
+//! Construction-level checks: the exact offsets are exactly ε multiples.
+
+use crate::cases::{point_case, segment_case};
+use crate::contact::{build_coplanar, build_collinear, coplanar_params, collinear_params};
+use crate::exact::{exact_collinear, exact_on_segment, exact_orient3d, exact_point_line_cmp};
+use crate::frame::plan;
+use crate::lattice::{lattice_point, lattice_vector};
+use crate::lines::{EDGE_KINDS, LineKind, VERTEX_KINDS, line_spec};
+use crate::slivers::{build_sliver, build_t, build_tiny, sliver_params, t_params, tiny_params};
+use crate::types::{Line, P3};
+use crate::ulps::Offset;
+use proptest::prelude::*;
+use std::cmp::Ordering;
+
+/// Factors whose ε multiple is computed exactly.
+fn dyadic(f: f64) -> bool {
+    [0.0, 0.5, 1.0, 2.0].contains(&f)
+}
+
+fn expected(f: f64) -> Ordering {
+    f.partial_cmp(&1.0).unwrap_or(Ordering::Equal)
+}
+
+fn mid(a: P3, b: P3) -> P3 {
+    [0, 1, 2].map(|k| (a[k] + b[k]) / 2.0)
+}
+
+fn line(a: P3, b: P3) -> Line {
+    Line { origin: a, through: b }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(8192))]
+
+    #[test]
+    fn vertex_grazing_is_an_exact_multiple(plan in plan(), p in lattice_point(64), spec in line_spec(&VERTEX_KINDS)) {
+        let c = point_case(&plan, p, &spec);
+        let cmp = exact_point_line_cmp(c.p, &c.line, c.eps);
+        match spec.kind {
+            LineKind::GrazeVertex => prop_assert_eq!(cmp, Some(expected(spec.factor))),
+            LineKind::ThroughVertex => prop_assert_eq!(exact_point_line_cmp(c.p, &c.line, 0.0), Some(Ordering::Equal)),
+            _ => {}
+        }
+    }
+
+    #[test]
+    fn edge_grazing_is_an_exact_multiple(
+        plan in plan(), c in lattice_point(64), k in lattice_vector(4), half in 2i64..=16,
+        perp in any::<bool>(), spec in line_spec(&EDGE_KINDS),
+    ) {
+        let s = segment_case(&plan, c, k, half, perp, &spec);
+        let want = Some(expected(spec.factor));
+        let (da, db) = (exact_point_line_cmp(s.a, &s.line, s.eps), exact_point_line_cmp(s.b, &s.line, s.eps));
+        let dm = exact_point_line_cmp(mid(s.a, s.b), &s.line, s.eps);
+        match spec.kind {
+            LineKind::GrazeEndpoint => {
+                prop_assert_eq!(da, want);
+                if spec.factor <= 1.0 { prop_assert!(db != Some(Ordering::Less)); }
+            }
+            LineKind::GrazeEdge if perp || !dyadic(spec.factor) => prop_assert_eq!(dm, want),
+            LineKind::ParallelEdge if perp || !dyadic(spec.factor) => {
+                prop_assert_eq!(da, want);
+                prop_assert_eq!(db, want);
+            }
+            LineKind::AlongEdge => {
+                prop_assert_eq!(exact_collinear(s.a, s.b, s.line.origin), Some(true));
+                prop_assert_eq!(exact_collinear(s.a, s.b, s.line.through), Some(true));
+            }
+            LineKind::ThroughEdgePoint => prop_assert_eq!(exact_on_segment(s.a, s.b, s.line.through), Some(true)),
+            _ => {}
+        }
+    }
+
+    #[test]
+    fn sliver_height_is_an_exact_multiple(plan in plan(), p in sliver_params()) {
+        let b = build_sliver(&plan, &p);
+        let c = b.scene_case();
+        let v = &c.scene.vertices;
+        let cmp = exact_point_line_cmp(v[2], &line(v[0], v[1]), c.eps);
+        let f = p_factor(&b);
+        if f == 0.0 {
+            prop_assert_eq!(exact_collinear(v[0], v[1], v[2]), Some(true));
+        }
+        prop_assert_eq!(cmp, Some(expected(f)));
+        for q in &v[2..] {
+            prop_assert_eq!(exact_orient3d(v[0], v[1], b_top(&c.scene.vertices), *q), Some(0));
+        }
+    }
+
+    #[test]
+    fn tiny_triangles_have_the_stated_size(plan in plan(), p in tiny_params()) {
+        let b = build_tiny(&plan, &p);
+        let c = b.scene_case();
+        let t = c.scene.face_points(0);
+        let len = |a: P3, b: P3| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+        let diam = len(t[0], t[1]).max(len(t[1], t[2])).max(len(t[2], t[0]));
+        let ratio = diam / c.eps;
+        prop_assert!(crate::ulps::TINY_FACTORS.iter().any(|f| (ratio / f - 1.0).abs() < 0.01), "{}", ratio);
+        for q in &c.scene.vertices[3..] {
+            prop_assert_eq!(exact_orient3d(t[0], t[1], t[2], *q), Some(0));
+        }
+    }
+
+    #[test]
+    fn t_junctions_are_on_or_off_by_the_stated_amount(plan in plan(), p in t_params()) {
+        let b = build_t(&plan, &p);
+        let c = b.scene_case();
+        let v = &c.scene.vertices;
+        let edge = line(v[0], v[1]);
+        match c.family {
+            "t_junction" | "t_junction_folded" => {
+                prop_assert_eq!(exact_on_segment(v[0], v[1], v[3]), Some(true));
+            }
+            "t_junction_eps" | "t_junction_folded_eps" => {
+                let Offset::Eps(f) = t_offset(&b) else { unreachable!() };
+                prop_assert_eq!(exact_point_line_cmp(v[3], &edge, c.eps), Some(expected(f)));
+            }
+            _ => {}
+        }
+        if c.family == "t_junction" || c.family == "t_junction_eps" {
+            for q in &v[3..] {
+                prop_assert_eq!(exact_orient3d(v[0], v[1], v[2], *q), Some(0));
+            }
+        }
+    }
+
+    #[test]
+    fn coplanar_and_collinear_contacts_are_exact(plan in plan(), p in coplanar_params(), q in collinear_params()) {
+        let c = build_coplanar(&plan, &p).scene_case();
+        let v = &c.scene.vertices;
+        for x in &v[3..] {
+            prop_assert_eq!(exact_orient3d(v[0], v[1], v[2], *x), Some(0));
+        }
+        let c = build_collinear(&plan, &q).scene_case();
+        let v = &c.scene.vertices;
+        prop_assert_eq!(exact_collinear(v[0], v[1], v[3]), Some(true));
+        prop_assert_eq!(exact_collinear(v[0], v[1], v[4]), Some(true));
+    }
+}
+
+/// The top neighbour of a sliver strip, or the apex when alone (same plane).
+fn b_top(v: &[P3]) -> P3 {
+    if v.len() > 4 { v[4] } else { v[2] }
+}
+
+/// The height factor of a built sliver (apex offset over ε, in units).
+fn p_factor(b: &crate::draft::Built) -> f64 {
+    let d = &b.draft;
+    let (a, bb, s) = (d.vertices[0], d.vertices[1], d.vertices[2]);
+    let base = crate::lattice::sub(bb, a);
+    let off = crate::lattice::sub(s, a);
+    let n = crate::lattice::cross(base, off).map(|x| x as f64);
+    let area2 = n.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let len = crate::lattice::to_f64(base).iter().map(|x| x * x).sum::<f64>().sqrt();
+    let f = area2 / len / b.plan.eps_units() as f64;
+    *crate::ulps::SLIVER_FACTORS.iter().min_by(|x, y| (*x - f).abs().total_cmp(&(*y - f).abs())).unwrap_or(&0.0)
+}
+
+/// The offset of a built T-junction, recovered from its family and geometry.
+fn t_offset(b: &crate::draft::Built) -> Offset {
+    let d = &b.draft;
+    let (a, bb, t) = (d.vertices[0], d.vertices[1], d.vertices[3]);
+    let n = crate::lattice::cross(crate::lattice::sub(bb, a), crate::lattice::sub(t, a)).map(|x| x as f64);
+    let len = crate::lattice::to_f64(crate::lattice::sub(bb, a)).iter().map(|x| x * x).sum::<f64>().sqrt();
+    let f = n.iter().map(|x| x * x).sum::<f64>().sqrt() / len / b.plan.eps_units() as f64;
+    let nearest = crate::ulps::EPS_FACTORS.iter().min_by(|x, y| (*x - f).abs().total_cmp(&(*y - f).abs()));
+    Offset::Eps(*nearest.unwrap_or(&1.0))
+}

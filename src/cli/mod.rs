@@ -1,0 +1,81 @@
+//! The subcommands of `epsvis`, one module each; [`Command`] lists them and [`run`]
+//! dispatches. A subcommand module exposes an `Args` struct (clap derive) and a
+//! `run(&Args) -> Result<(), CliError>`.
+
+pub mod inspect;
+
+use clap::{Parser, Subcommand};
+use std::io::Write;
+
+/// Robust ε-visibility (Duguet, INRIA RR-5167): scenes, fat-ray predicates, shadows.
+#[derive(Debug, Parser)]
+#[command(name = "epsvis", version, about)]
+pub struct Cli {
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Counts, connectivity, repairs and ε-degeneracies of an OBJ scene.
+    Inspect(inspect::Args),
+}
+
+/// Why a subcommand failed (reported on one line, exit code 2).
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The scene could not be loaded or analysed.
+    #[error("{0}")]
+    Scene(#[from] epsvis::SceneError),
+    /// An option has an unusable value.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// Runs the chosen subcommand.
+pub fn run(cli: &Cli) -> Result<(), CliError> {
+    match &cli.command {
+        Command::Inspect(args) => inspect::run(args),
+    }
+}
+
+/// A clap error on one line: its first paragraph, without the `error: ` prefix.
+pub fn usage_error(e: &clap::Error) -> String {
+    if e.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+        let names: Vec<String> = <Cli as clap::CommandFactory>::command()
+            .get_subcommands()
+            .map(|c| c.get_name().to_owned())
+            .collect();
+        return format!("a subcommand is required: {}", names.join(", "));
+    }
+    let text = e.to_string();
+    let paragraph: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .skip_while(|l| l.is_empty())
+        .take_while(|l| !l.is_empty())
+        .collect();
+    let line = paragraph.join(" ");
+    line.strip_prefix("error: ").unwrap_or(&line).to_owned()
+}
+
+/// Writes the output; a closed pipe (`| head`) is not an error.
+pub fn emit(text: &str) -> Result<(), CliError> {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(CliError::Invalid(format!("cannot write the output: {e}")))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Parses a positive finite number (for ε and other tolerances).
+pub fn positive_number(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
+        Ok(x) => Err(format!("{x} is not a positive finite number")),
+        Err(_) => Err(format!("`{text}` is not a number")),
+    }
+}
