@@ -2,7 +2,7 @@
 //! size of the scene, and the exact symmetry that moves the integer construction to
 //! its f64 position (with translations up to about 1e4 to stress cancellation).
 
-use crate::lattice::{EPS_FRACTION_BITS, I3, PYTHAGOREAN, pythagorean_index, to_f64};
+use crate::lattice::{EPS_FRACTION_BITS, I3, PYTHAGOREAN, pythagorean_index, sub, to_f64};
 use crate::symmetry::{PERMUTATIONS, Symmetry};
 use crate::types::{P3, bbox_diagonal};
 use crate::ulps::{floor_log2, pow2};
@@ -112,29 +112,49 @@ impl Plan {
     }
 }
 
-/// The placed f64 images of integer points, and the ε of the case.
+/// The placed f64 images of integer points, and the ε of the case. Points are first
+/// moved (exactly, in integers) so that their bounding box is centred on the origin;
+/// the placement's translation then decides where the case lies.
 pub(crate) struct Placed {
     pub(crate) sym: Symmetry,
     pub(crate) eps: f64,
+    centre: I3,
 }
 
 impl Placed {
     /// Places `units` with `plan`; ε is `plan.eps_units()` scaled alike.
     pub(crate) fn new(plan: &Plan, units: &[I3]) -> Placed {
-        let sym = plan.symmetry_for(units);
+        let centre = bbox_centre(units);
+        let centred: Vec<I3> = units.iter().map(|&v| sub(v, centre)).collect();
+        let sym = plan.symmetry_for(&centred);
         let eps = sym.scale_eps(plan.eps_units() as f64);
-        Placed { sym, eps }
+        Placed { sym, eps, centre }
     }
 
     /// The image of one integer point.
     pub(crate) fn p(&self, v: I3) -> P3 {
-        self.sym.apply(to_f64(v))
+        self.sym.apply(to_f64(sub(v, self.centre)))
     }
 
     /// The placed scene, face cycles reversed when the placement mirrors space.
     pub(crate) fn scene(&self, d: &crate::draft::Draft) -> crate::types::SceneDesc {
-        self.sym.apply_scene(&d.place(to_f64))
+        self.sym.apply_scene(&d.place(|v| to_f64(sub(v, self.centre))))
     }
+}
+
+/// The integer centre of the bounding box of `points` (rounded down).
+fn bbox_centre(points: &[I3]) -> I3 {
+    let Some(first) = points.first() else {
+        return [0; 3];
+    };
+    let (mut lo, mut hi) = (*first, *first);
+    for p in points {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    [0, 1, 2].map(|k| lo[k] + (hi[k] - lo[k]).div_euclid(2))
 }
 
 fn shift() -> impl Strategy<Value = Shift> {

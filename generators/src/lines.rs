@@ -163,15 +163,20 @@ fn frac_point(a: I3, b: I3, j: i64) -> I3 {
     }
 }
 
-/// A unit-free offset of length `len` orthogonal to `e` and `u` (rounded).
+/// An offset of length `len` (rounded to whole units) orthogonal to `e` and to `u`,
+/// or to `e` and an axis when `u` is parallel to `e`.
 fn rounded_normal(e: I3, u: I3, len: f64) -> I3 {
-    let (e, u) = (to_f64(e), to_f64(u));
-    let n = [e[1] * u[2] - e[2] * u[1], e[2] * u[0] - e[0] * u[2], e[0] * u[1] - e[1] * u[0]];
-    let norm = n.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if norm == 0.0 {
+    let e = to_f64(e);
+    let cross = |u: P3| [e[1] * u[2] - e[2] * u[1], e[2] * u[0] - e[0] * u[2], e[0] * u[1] - e[1] * u[0]];
+    let norm = |n: P3| n.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let candidates = [to_f64(u), [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let best = candidates.iter().map(|&c| cross(c)).max_by(|a, b| norm(*a).total_cmp(&norm(*b)));
+    let n = best.unwrap_or([1.0, 0.0, 0.0]);
+    let l = norm(n);
+    if l == 0.0 {
         return [len.round() as i64, 0, 0];
     }
-    n.map(|x| (x / norm * len).round() as i64)
+    n.map(|x| (x / l * len).round() as i64)
 }
 
 impl LineSpec {
@@ -256,7 +261,7 @@ impl LineSpec {
         let m = Self::edge_mid(t);
         let w = plan.pyth().0;
         if dot128(e, w) == 0 {
-            let u = scale_dir(orthogonal_to(w, self.dir), t.size);
+            let u = scale_dir(transversal(w, self.dir, e), t.size);
             let origin = add(m, self.eps_offset(plan));
             return (origin, add(origin, u), Post::None);
         }
@@ -272,7 +277,7 @@ impl LineSpec {
         let w = plan.pyth().0;
         let off = plan.eps_offset(self.factor);
         let off = if dot128(sub(b, a), w) > 0 { neg(off) } else { off };
-        let u = scale_dir(orthogonal_to(w, self.dir), t.size);
+        let u = scale_dir(transversal(w, self.dir, sub(b, a)), t.size);
         let origin = add(a, off);
         (origin, add(origin, u), Post::None)
     }
@@ -314,6 +319,18 @@ fn lengthened(origin: I3, through: I3, size: f64) -> I3 {
         k += 1;
     }
     add(origin, d)
+}
+
+/// A small vector orthogonal to `w`, built from `k`, and not parallel to `e`.
+fn transversal(w: I3, k: I3, e: I3) -> I3 {
+    let u = orthogonal_to(w, k);
+    let wide = |v: I3| v.map(|x| x as i128);
+    let (u128, e128) = (wide(u), wide(e));
+    let parallel = (0..3).all(|i| {
+        let (j, l) = ((i + 1) % 3, (i + 2) % 3);
+        u128[j] * e128[l] == u128[l] * e128[j]
+    });
+    if parallel { orthogonal_to(w, u) } else { u }
 }
 
 /// `u · v` in i128 (unit coordinates may be near 2^52).

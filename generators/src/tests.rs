@@ -55,7 +55,10 @@ proptest! {
         match spec.kind {
             LineKind::GrazeEndpoint => {
                 prop_assert_eq!(da, want);
-                if spec.factor <= 1.0 { prop_assert!(db != Some(Ordering::Less)); }
+                if dyadic(spec.factor) {
+                    let d = s.eps * spec.factor;
+                    prop_assert!(exact_point_line_cmp(s.b, &s.line, d) != Some(Ordering::Less));
+                }
             }
             LineKind::GrazeEdge if perp || !dyadic(spec.factor) => prop_assert_eq!(dm, want),
             LineKind::ParallelEdge if perp || !dyadic(spec.factor) => {

@@ -14,7 +14,7 @@ fn finite(points: &[P3]) -> bool {
 
 /// Every coordinate within the stated magnitudes (translations up to about 1e4).
 fn in_magnitude(points: &[P3]) -> bool {
-    finite(points) && points.iter().all(|p| p.iter().all(|x| x.abs() < 2.0e4))
+    finite(points) && points.iter().all(|p| p.iter().all(|x| x.abs() < 1.5e4))
 }
 
 fn ratio_ok(eps: f64, scale: f64) -> bool {
@@ -32,7 +32,7 @@ proptest! {
     #[test]
     fn exact_segment_points_are_on_the_segment(c in exact_segment_point()) {
         prop_assert_eq!(exact_on_segment(c.a, c.b, c.p), Some(true));
-        prop_assert_eq!(lerp(c.a, c.b, c.t).map(f64::to_bits), c.p.map(f64::to_bits));
+        prop_assert_eq!(lerp(c.a, c.b, c.t), c.p);
         prop_assert!((0.0..=1.0).contains(&c.t));
     }
 

@@ -145,3 +145,16 @@ impl Rng {
 pub fn ulps(x: f64, n: i64) -> f64 {
     epsvis_generators::ulps(x, n)
 }
+
+/// Whether any vertex or edge of the polygons lies within η·ε of ε from the line
+/// (exactly, by the oracle): there both answers of an ε-test are admissible.
+pub fn ambiguous(polys: &[Vec<[f64; 3]>], line: oracle::Line, eps: f64) -> bool {
+    let near = |d: oracle::Rational| oracle::within_band(&d, eps, epsvis::EPS_TEST_ETA);
+    polys.iter().any(|p| {
+        (0..p.len()).any(|i| {
+            let (a, b) = (p[i], p[(i + 1) % p.len()]);
+            oracle::point_line_dist2(a, line).is_ok_and(near)
+                || oracle::segment_line_dist2(a, b, line).is_ok_and(near)
+        })
+    })
+}

@@ -1,0 +1,151 @@
+//! The composite ε-predicates (definitions 9, 12 and 13: face hit, vertex
+//! block/generate, multiface block/generate) agree with the oracle's independent exact
+//! implementation on generated degenerate cases, except where an elementary distance
+//! lies within η·ε of ε: there both answers are admissible (the η contract), and the
+//! case is counted as such, not judged.
+
+use epsvis::predicates::{BlockOrGenerate, FaceHit, face_hit, face_hit_points, multiface_block, vertex_block};
+use epsvis::{FaceId, FilteredKernel, Scene, VertexId};
+use epsvis_generators as generators;
+use epsvis_oracle as oracle;
+use glam::DVec3;
+use proptest::strategy::{Strategy, ValueTree};
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+
+mod common;
+use common::{Case, ambiguous, v, write_case};
+
+fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
+    let mut r = TestRunner::new_with_rng(Config::default(), rng);
+    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+}
+
+fn same_hit(a: FaceHit, b: oracle::FaceHit) -> bool {
+    format!("{a:?}") == format!("{b:?}")
+}
+
+fn same_block(a: BlockOrGenerate, b: oracle::BlockOrGenerate) -> bool {
+    format!("{a:?}") == format!("{b:?}")
+}
+
+struct Tally {
+    name: &'static str,
+    judged: usize,
+    admissible: usize,
+    failures: Vec<String>,
+}
+
+impl Tally {
+    fn new(name: &'static str) -> Tally {
+        Tally { name, judged: 0, admissible: 0, failures: Vec::new() }
+    }
+    fn finish(self, min: usize) {
+        println!(
+            "{}: {} judged, {} within η·ε of ε (both answers admissible), {} disagreements",
+            self.name,
+            self.judged,
+            self.admissible,
+            self.failures.len()
+        );
+        assert!(self.judged >= min, "{}: only {} judged cases", self.name, self.judged);
+        assert!(self.failures.is_empty(), "{}:\n{}", self.name, self.failures.join("\n"));
+    }
+}
+
+fn save(check: &str, c: &generators::SceneLineCase, engine: String, exact: String) -> String {
+    let case = Case {
+        check,
+        family: c.family,
+        eps: c.eps,
+        line: Some((c.line.origin, c.line.through)),
+        vertices: &c.scene.vertices,
+        faces: &c.scene.faces,
+        engine,
+        oracle: exact,
+    };
+    match write_case(&case) {
+        Ok(p) => format!("{}: {} (engine {} oracle {})", c.family, p.display(), case.engine, case.oracle),
+        Err(e) => format!("{}: could not write the case: {e}", c.family),
+    }
+}
+
+#[test]
+fn face_hit_agrees_with_the_oracle() {
+    let k = FilteredKernel::new();
+    let mut tally = Tally::new("face hit");
+    for c in sample(generators::face_line_case(), 30_000, 11) {
+        let ol = common::oline(&c.line);
+        let Ok(want) = oracle::face_hit(&c.face, ol, c.eps) else { continue };
+        let poly: Vec<DVec3> = c.face.iter().map(|&p| v(p)).collect();
+        let got = face_hit_points(&k, &poly, common::line(&c.line), c.eps);
+        if same_hit(got, want) {
+            tally.judged += 1;
+        } else if ambiguous(std::slice::from_ref(&c.face), ol, c.eps) {
+            tally.admissible += 1;
+        } else {
+            tally.judged += 1;
+            let faces = vec![(0..c.face.len() as u32).collect()];
+            let sc = generators::SceneLineCase {
+                scene: generators::SceneDesc { vertices: c.face.clone(), faces },
+                line: c.line.clone(),
+                eps: c.eps,
+                scale: c.scale,
+                family: c.family,
+            };
+            tally.failures.push(save("face_hit", &sc, format!("{got:?}"), format!("{want:?}")));
+        }
+    }
+    tally.finish(20_000);
+}
+
+/// Every face hit, vertex block/generate and multiface block/generate of one scene case.
+fn check_scene(c: &generators::SceneLineCase, k: &FilteredKernel, tallies: &mut [Tally; 3]) {
+    let verts: Vec<DVec3> = c.scene.vertices.iter().map(|&p| v(p)).collect();
+    let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else { return };
+    let mesh = oracle::Mesh { vertices: c.scene.vertices.clone(), faces: c.scene.faces.clone() };
+    let (line, ol) = (common::line(&c.line), common::oline(&c.line));
+    let polys: Vec<Vec<[f64; 3]>> = (0..c.scene.faces.len()).map(|f| c.scene.face_points(f)).collect();
+    let amb = ambiguous(&polys, ol, c.eps);
+    let judge = |t: &mut Tally, agree: bool, what: &str, got: String, want: String| {
+        if agree {
+            t.judged += 1;
+        } else if amb {
+            t.admissible += 1;
+        } else {
+            t.judged += 1;
+            t.failures.push(save(what, c, got, want));
+        }
+    };
+    for f in 0..scene.face_count() as u32 {
+        let got = face_hit(k, &scene, FaceId(f), line, c.eps);
+        let Ok(want) = oracle::face_hit(&polys[f as usize], ol, c.eps) else { continue };
+        judge(&mut tallies[0], same_hit(got, want), "face_hit", format!("{got:?}"), format!("{want:?}"));
+        if got == FaceHit::Special {
+            let got = multiface_block(k, &scene, FaceId(f), line, c.eps);
+            let Ok(want) = oracle::multiface_block(&mesh, f, ol, c.eps) else { continue };
+            judge(&mut tallies[2], same_block(got, want), "multiface", format!("{got:?}"), format!("{want:?}"));
+        }
+    }
+    for i in 0..scene.vertex_count() as u32 {
+        if !oracle::vertex_hit(c.scene.vertices[i as usize], ol, c.eps).unwrap_or(false) {
+            continue;
+        }
+        let got = vertex_block(k, &scene, VertexId(i), line, c.eps);
+        let Ok(want) = oracle::vertex_block(&mesh, i, ol, c.eps) else { continue };
+        judge(&mut tallies[1], same_block(got, want), "vertex_block", format!("{got:?}"), format!("{want:?}"));
+    }
+}
+
+#[test]
+fn scene_predicates_agree_with_the_oracle() {
+    let k = FilteredKernel::new();
+    let mut tallies = [Tally::new("scene face hits"), Tally::new("vertex block/generate"), Tally::new("multiface block/generate")];
+    for c in sample(generators::scene_line_case(), 6_000, 12) {
+        check_scene(&c, &k, &mut tallies);
+    }
+    let [f, vb, mf] = tallies;
+    f.finish(10_000);
+    vb.finish(1_000);
+    mf.finish(100);
+}
