@@ -4,8 +4,8 @@
 //! lies within η·ε of ε: there both answers are admissible (the η contract), and the
 //! case is counted as such, not judged.
 
-use epsvis::predicates::{BlockOrGenerate, FaceHit, face_hit, face_hit_points, multiface_block, vertex_block};
-use epsvis::{FaceId, FilteredKernel, Scene, VertexId};
+use epsvis::predicates::{FaceHit, face_hit_points};
+use epsvis::{FilteredKernel, Scene};
 use epsvis_generators as generators;
 use epsvis_oracle as oracle;
 use glam::DVec3;
@@ -22,10 +22,6 @@ fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
 }
 
 fn same_hit(a: FaceHit, b: oracle::FaceHit) -> bool {
-    format!("{a:?}") == format!("{b:?}")
-}
-
-fn same_block(a: BlockOrGenerate, b: oracle::BlockOrGenerate) -> bool {
     format!("{a:?}") == format!("{b:?}")
 }
 
@@ -99,53 +95,19 @@ fn face_hit_agrees_with_the_oracle() {
     tally.finish(20_000);
 }
 
-/// Every face hit, vertex block/generate and multiface block/generate of one scene case.
-fn check_scene(c: &generators::SceneLineCase, k: &FilteredKernel, tallies: &mut [Tally; 3]) {
-    let verts: Vec<DVec3> = c.scene.vertices.iter().map(|&p| v(p)).collect();
-    let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else { return };
-    let mesh = oracle::Mesh { vertices: c.scene.vertices.clone(), faces: c.scene.faces.clone() };
-    let (line, ol) = (common::line(&c.line), common::oline(&c.line));
-    let polys: Vec<Vec<[f64; 3]>> = (0..c.scene.faces.len()).map(|f| c.scene.face_points(f)).collect();
-    let amb = ambiguous(&polys, ol, c.eps);
-    let judge = |t: &mut Tally, agree: bool, what: &str, got: String, want: String| {
-        if agree {
-            t.judged += 1;
-        } else if amb {
-            t.admissible += 1;
-        } else {
-            t.judged += 1;
-            t.failures.push(save(what, c, got, want));
-        }
-    };
-    for f in 0..scene.face_count() as u32 {
-        let got = face_hit(k, &scene, FaceId(f), line, c.eps);
-        let Ok(want) = oracle::face_hit(&polys[f as usize], ol, c.eps) else { continue };
-        judge(&mut tallies[0], same_hit(got, want), "face_hit", format!("{got:?}"), format!("{want:?}"));
-        if got == FaceHit::Special {
-            let got = multiface_block(k, &scene, FaceId(f), line, c.eps);
-            let Ok(want) = oracle::multiface_block(&mesh, f, ol, c.eps) else { continue };
-            judge(&mut tallies[2], same_block(got, want), "multiface", format!("{got:?}"), format!("{want:?}"));
-        }
-    }
-    for i in 0..scene.vertex_count() as u32 {
-        if !oracle::vertex_hit(c.scene.vertices[i as usize], ol, c.eps).unwrap_or(false) {
-            continue;
-        }
-        let got = vertex_block(k, &scene, VertexId(i), line, c.eps);
-        let Ok(want) = oracle::vertex_block(&mesh, i, ol, c.eps) else { continue };
-        judge(&mut tallies[1], same_block(got, want), "vertex_block", format!("{got:?}"), format!("{want:?}"));
-    }
-}
-
 #[test]
 fn scene_predicates_agree_with_the_oracle() {
-    let k = FilteredKernel::new();
-    let mut tallies = [Tally::new("scene face hits"), Tally::new("vertex block/generate"), Tally::new("multiface block/generate")];
+    let mut tally = Tally::new("scene predicates (face hit, vertex and multiface block/generate)");
     for c in sample(generators::scene_line_case(), 6_000, 12) {
-        check_scene(&c, &k, &mut tallies);
+        let verts: Vec<DVec3> = c.scene.vertices.iter().map(|&p| v(p)).collect();
+        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else { continue };
+        let mesh = oracle::Mesh { vertices: c.scene.vertices.clone(), faces: c.scene.faces.clone() };
+        let out = common::check_scene_line(&scene, &mesh, common::line(&c.line), c.eps, None);
+        tally.judged += out.judged;
+        tally.admissible += out.admissible;
+        for (what, got, want) in out.failures {
+            tally.failures.push(save(&what.replace(' ', "-"), &c, got, want));
+        }
     }
-    let [f, vb, mf] = tallies;
-    f.finish(10_000);
-    vb.finish(1_000);
-    mf.finish(100);
+    tally.finish(40_000);
 }

@@ -99,7 +99,12 @@ fn orient_dir_and_proj_dot_agree_with_the_oracle() {
             };
             let Ok(want) = want.map(common::sign) else { continue };
             if got != want {
-                let pts = [c.a, c.b, c.c, r.plain().to_array()];
+                // Replayable: a direction of two points is kept as both points.
+                let mut pts = vec![c.a, c.b, c.c];
+                match c.r {
+                    generators::DirDesc::Points(o, t) => pts.extend([o, t]),
+                    generators::DirDesc::Vector(d) => pts.push(d),
+                }
                 failures.push(record(name, c.family, &pts, format!("{got:?}"), format!("{want:?}")));
             }
         }

@@ -8,7 +8,7 @@ use crate::frame::{Placed, Plan, plan};
 use crate::lattice::{I3, lattice_point, lattice_vector, mul, orthogonal_to, shl, sub, add, to_f64};
 use crate::lines::{ALL_KINDS, EDGE_KINDS, LineSpec, Target, VERTEX_KINDS, line_spec};
 use crate::names::{Geometry, family};
-use crate::polyhedra::{FAN_SIDES, SPHERE_BANDS, build_fan, build_polyhedron, fan_params};
+use crate::polyhedra::{FAN_SIDES, POLYHEDRON_KINDS, SPHERE_BANDS, build_fan, build_polyhedron, fan_params};
 use crate::slivers::{build_sliver, build_t, build_tiny, sliver_params, t_params, tiny_params};
 use crate::types::{FaceLineCase, P3, PointLineCase, SceneLineCase, SegmentLineCase, bbox_diagonal};
 use proptest::prelude::*;
@@ -120,7 +120,7 @@ fn scene_case(b: &Built, geometry: Geometry, spec: &LineSpec) -> SceneLineCase {
 /// [`face_line_case`].
 pub fn scene_line_case() -> impl Strategy<Value = SceneLineCase> {
     let spec = || line_spec(&ALL_KINDS);
-    let shapes = (0..5usize, FAN_SIDES, SPHERE_BANDS);
+    let shapes = (0..POLYHEDRON_KINDS, FAN_SIDES, SPHERE_BANDS);
     prop_oneof![
         (plan(), fan_params(), spec()).prop_map(|(plan, p, s)| scene_case(&build_fan(&plan, &p), Geometry::Fan, &s)),
         (plan(), shapes, spec()).prop_map(|(plan, (k, n, bands), s)| {

@@ -18,6 +18,10 @@ const HELPER_MAX: i64 = 8;
 const EDGE_HALF: std::ops::RangeInclusive<i64> = 4..=32;
 /// Range of the sides of the coplanar parallelograms, in plane steps.
 const QUAD_SIDE: std::ops::RangeInclusive<i64> = 2..=8;
+/// Largest |offset| of the second parallelogram along the first's edge, in plane steps.
+const QUAD_SHIFT: i64 = 8;
+/// Largest |slide| of the second box across the contact face, in coarse units.
+const BOX_SLIDE: i64 = 64;
 /// Range of the half-size of the boxes, in coarse units.
 const BOX_HALF: std::ops::RangeInclusive<i64> = 8..=64;
 
@@ -97,7 +101,7 @@ pub(crate) struct CoplanarParams {
 
 pub(crate) fn coplanar_params() -> impl Strategy<Value = CoplanarParams> {
     let s = || QUAD_SIDE;
-    (lattice_plane(), [s(), s(), s(), s()], -8i64..=8, 0..COPLANAR_NAMES.len(), eps_factor(), any::<bool>())
+    (lattice_plane(), [s(), s(), s(), s()], -QUAD_SHIFT..=QUAD_SHIFT, 0..COPLANAR_NAMES.len(), eps_factor(), any::<bool>())
         .prop_map(|(plane, sides, shift, mode, factor, opposite)| CoplanarParams { plane, sides, shift, mode, factor, opposite })
 }
 
@@ -168,7 +172,7 @@ pub(crate) struct BoxParams {
 }
 
 pub(crate) fn box_params() -> impl Strategy<Value = BoxParams> {
-    (BOX_HALF, -64i64..=64, -64i64..=64, any::<bool>(), eps_factor())
+    (BOX_HALF, -BOX_SLIDE..=BOX_SLIDE, -BOX_SLIDE..=BOX_SLIDE, any::<bool>(), eps_factor())
         .prop_map(|(half, dy, dz, gap, factor)| BoxParams { half, dy, dz, gap, factor })
 }
 

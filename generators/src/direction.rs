@@ -13,6 +13,8 @@ use proptest::prelude::*;
 
 /// Largest |coefficient| of the direction in the triangle's edge basis.
 pub const DIR_COEFF: i64 = 4;
+/// Range of the coefficients of the rounded in-plane direction.
+pub const ROUNDED_COEFF: std::ops::Range<f64> = -2.0..2.0;
 /// Largest |component| of the direction and helper vectors of the `proj_dot` cases.
 pub const PROJ_VECTOR: i64 = 8;
 /// Largest |coefficient| of the components along `r` in the `proj_dot` cases.
@@ -83,7 +85,7 @@ pub fn dir_in_plane() -> impl Strategy<Value = DirCase> {
 /// A direction `fl(s (b − a) + t (c − a))` for arbitrary `s`, `t`: in the plane up to
 /// the rounding of one evaluation. Family `"dir_in_plane_rounded"`.
 pub fn dir_in_plane_rounded() -> impl Strategy<Value = DirCase> {
-    (plan(), lattice_plane(), tri_coeffs(), -2.0f64..2.0, -2.0f64..2.0).prop_map(
+    (plan(), lattice_plane(), tri_coeffs(), ROUNDED_COEFF, ROUNDED_COEFF).prop_map(
         |(plan, plane, ij, s, t)| {
             let d = DirDraft { tri: triangle(&plane, ij), r: plane.u, origin: plane.o };
             let (a, b, c, _) = place(&plan, &d, false, 0, 0);

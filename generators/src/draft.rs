@@ -50,10 +50,8 @@ impl Draft {
 
     /// Reverses face `f` (keeping its first vertex first).
     pub(crate) fn flip_face(&mut self, f: usize) {
-        if let Some(face) = self.faces.get_mut(f) {
-            if face.len() > 1 {
-                face[1..].reverse();
-            }
+        if let Some(face) = self.faces.get_mut(f).filter(|face| face.len() > 1) {
+            face[1..].reverse();
         }
     }
 
@@ -106,10 +104,9 @@ impl Built {
         all.extend_from_slice(extra);
         let placed = crate::frame::Placed::new(&self.plan, &all);
         let mut scene = placed.scene(&self.draft);
-        if let Some((v, axis, n)) = self.vertex_ulps {
-            if let Some(p) = scene.vertices.get_mut(v as usize) {
-                p[axis % 3] = crate::ulps::ulps(p[axis % 3], n);
-            }
+        let moved = self.vertex_ulps.and_then(|(v, axis, n)| Some((scene.vertices.get_mut(v as usize)?, axis, n)));
+        if let Some((p, axis, n)) = moved {
+            p[axis % 3] = crate::ulps::ulps(p[axis % 3], n);
         }
         (placed, scene)
     }

@@ -12,8 +12,6 @@ use std::cmp::Ordering;
 const MAX_UNIT_BITS: u32 = 120;
 /// Largest magnitude, in bits, of a coordinate difference fed to the products.
 const MAX_DIFF_BITS: u32 = 60;
-/// Bits of an f64 significand (with the implicit bit).
-const SIGNIFICAND_BITS: i32 = 53;
 
 type I3 = [i128; 3];
 
@@ -35,12 +33,8 @@ fn one_to_units(v: f64, unit: i32) -> Option<i128> {
     if top - unit >= MAX_UNIT_BITS as i32 {
         return None;
     }
-    // v = odd · 2^low with odd < 2^53, so the shift below keeps every bit.
-    let odd_bits = top - low + 1;
-    if odd_bits > SIGNIFICAND_BITS {
-        return None;
-    }
-    let odd = (v.abs() / crate::ulps::pow2(low)) as i128;
+    // v = odd · 2^low with odd < 2^53 and |v| / 2^unit < 2^MAX_UNIT_BITS: no bit is lost.
+    let odd = crate::ulps::odd_part(v)? as i128;
     let magnitude = odd << (low - unit);
     Some(if v < 0.0 { -magnitude } else { magnitude })
 }

@@ -16,6 +16,10 @@ use std::ops::RangeInclusive;
 pub const RATIO_EXPS: RangeInclusive<u32> = 10..=27;
 /// The scene size is about `2^m` for `m` in this range (about 1e-3 to 1e3).
 pub const MAGNITUDE_EXPS: RangeInclusive<i32> = -10..=10;
+/// Largest magnitude, in bits, of a coarse coordinate once shifted to units: lines
+/// reach at most a few scene sizes further and fine offsets are far smaller, so every
+/// unit coordinate stays below 2^53 and converts to f64 exactly.
+const MAX_COARSE_UNIT_BITS: f64 = 49.0;
 /// The centre of far translations (stress cancellation).
 pub const FAR_TRANSLATION: f64 = 10_000.0;
 /// Spread of far translations around [`FAR_TRANSLATION`].
@@ -73,12 +77,14 @@ impl Plan {
     }
 
     /// The shift to apply to the coarse construction `coarse` so that ε/scale is about
-    /// `2^-ratio_exp`.
+    /// `2^-ratio_exp` (less when the coordinates would leave the exact f64 integers).
     pub(crate) fn coarse_shift(&self, coarse: &[I3]) -> u32 {
         let pts: Vec<P3> = coarse.iter().map(|&p| to_f64(p)).collect();
         let diag = bbox_diagonal(&pts).max(1.0);
         let bits = (self.eps_units() as f64).log2() + self.ratio_exp as f64 - diag.log2();
-        bits.floor().max(0.0) as u32
+        let largest = pts.iter().flat_map(|p| p.iter()).fold(1.0f64, |m, x| m.max(x.abs()));
+        let room = (MAX_COARSE_UNIT_BITS - largest.log2()).floor().max(0.0);
+        bits.floor().clamp(0.0, room) as u32
     }
 
     /// The exact symmetry moving the integer points `units` to their final place.

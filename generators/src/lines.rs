@@ -170,8 +170,7 @@ fn rounded_normal(e: I3, u: I3, len: f64) -> I3 {
     let cross = |u: P3| [e[1] * u[2] - e[2] * u[1], e[2] * u[0] - e[0] * u[2], e[0] * u[1] - e[1] * u[0]];
     let norm = |n: P3| n.iter().map(|x| x * x).sum::<f64>().sqrt();
     let candidates = [to_f64(u), [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    let best = candidates.iter().map(|&c| cross(c)).max_by(|a, b| norm(*a).total_cmp(&norm(*b)));
-    let n = best.unwrap_or([1.0, 0.0, 0.0]);
+    let n = candidates.iter().map(|&c| cross(c)).find(|&n| norm(n) > 0.0).unwrap_or([1.0, 0.0, 0.0]);
     let l = norm(n);
     if l == 0.0 {
         return [len.round() as i64, 0, 0];
@@ -363,7 +362,7 @@ impl LineDraft {
 /// A random line: two distinct points with full f64 mantissas, of magnitude about
 /// 1e-3 to 1e3, sometimes translated to about 1e4.
 pub fn random_line() -> impl Strategy<Value = Line> {
-    let c = || -1.0f64..1.0;
+    let c = || crate::segment::UNIT_COORD;
     (crate::frame::plan(), [c(), c(), c()], [c(), c(), c()]).prop_map(|(plan, o, t)| {
         let sym = plan.symmetry_for(&[[0; 3], [1, 1, 1]]);
         let (origin, mut through) = (sym.apply(o), sym.apply(t));

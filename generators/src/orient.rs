@@ -18,6 +18,11 @@ pub const PLANE_BASIS: i64 = 16;
 /// Largest |coefficient| of a point in a plane's basis.
 pub const PLANE_COEFF: i64 = 32;
 
+/// Number of configurations of [`kettner_grids`].
+const KETTNER_CONFIGURATIONS: usize = 3;
+/// Range of the affine coefficients of the rounded fourth point.
+pub const AFFINE_COEFF: std::ops::Range<f64> = -1.0..2.0;
+
 /// An integer lattice plane `o + i u + j v`.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct LatticePlane {
@@ -75,7 +80,7 @@ pub fn nearly_coplanar() -> impl Strategy<Value = OrientCase> {
 /// The classic hard case: `d = a + s (b − a) + t (c − a)` evaluated in f64 for
 /// arbitrary `s`, `t`, so `d` is off the plane by rounding only.
 pub fn rounded_coplanar() -> impl Strategy<Value = OrientCase> {
-    (plan(), lattice_plane(), coeffs(), -1.0f64..2.0, -1.0f64..2.0).prop_map(
+    (plan(), lattice_plane(), coeffs(), AFFINE_COEFF, AFFINE_COEFF).prop_map(
         |(plan, plane, ij, s, t)| {
             let mut case = coplanar_case(&plan, &plane, ij);
             case.d = affine(case.a, case.b, case.c, s, t);
@@ -102,7 +107,7 @@ pub fn collinear_points() -> impl Strategy<Value = OrientCase> {
 /// `z = 0` and `d = (0, 0, 1)`, so the sign is `orient2d(p_ij, q, r)`. Families
 /// `"kettner_a"`, `"kettner_b"`, `"kettner_c"`; shrinks to the grid's base point.
 pub fn kettner_orient() -> impl Strategy<Value = OrientCase> {
-    (0..3usize, 0..GRID_SIDE, 0..GRID_SIDE).prop_map(|(g, i, j)| {
+    (0..KETTNER_CONFIGURATIONS, 0..GRID_SIDE, 0..GRID_SIDE).prop_map(|(g, i, j)| {
         let grids = kettner_grids();
         grids[g % grids.len()].orient_case(i, j)
     })

@@ -10,6 +10,8 @@ use crate::types::SceneDesc;
 use proptest::prelude::*;
 use std::f64::consts::TAU;
 
+/// Number of kinds of closed polyhedra.
+pub(crate) const POLYHEDRON_KINDS: usize = 5;
 /// Half-size of the polyhedra, in coarse units.
 pub const POLY_RADIUS: i64 = 128;
 /// Fewest and most sides of a fan, prism or sphere band.
@@ -114,7 +116,7 @@ pub(crate) fn sphere(n: usize, bands: usize, radius: i64) -> Draft {
 /// The closed polyhedra: tetrahedron, cube, octahedron, prism, sphere.
 pub(crate) fn polyhedron_draft(kind: usize, n: usize, bands: usize) -> Draft {
     let s = POLY_RADIUS;
-    match kind % 5 {
+    match kind % POLYHEDRON_KINDS {
         0 => tetrahedron(s),
         1 => cuboid([-s; 3], [s; 3]),
         2 => octahedron(s),
@@ -147,7 +149,7 @@ pub(crate) fn fan_draft(n: usize, height: i64, open: usize, wave: i64, flipped: 
 /// `n`-gon, latitude–longitude sphere), faces counter-clockwise seen from outside,
 /// placed by an exact symmetry. Shrinks to the tetrahedron.
 pub fn closed_polyhedron() -> impl Strategy<Value = SceneDesc> {
-    (plan(), 0..5usize, FAN_SIDES, SPHERE_BANDS).prop_map(|(plan, kind, n, bands)| {
+    (plan(), 0..POLYHEDRON_KINDS, FAN_SIDES, SPHERE_BANDS).prop_map(|(plan, kind, n, bands)| {
         let d = polyhedron_draft(kind, n, bands);
         Placed::new(&plan, &d.vertices).scene(&d)
     })

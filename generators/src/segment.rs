@@ -13,6 +13,9 @@ pub const SEGMENT_LATTICE: i64 = 512;
 /// The parameter is `j / 2^m` with `m` at most this.
 pub const MAX_T_BITS: u32 = 20;
 
+/// Range of the coordinates of rounded endpoints before placement.
+pub(crate) const UNIT_COORD: std::ops::Range<f64> = -1.0..1.0;
+
 /// `a + t (b − a)` computed in f64.
 pub(crate) fn lerp(a: P3, b: P3, t: f64) -> P3 {
     [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])]
@@ -53,8 +56,8 @@ pub fn exact_segment_point() -> impl Strategy<Value = SegmentPointCase> {
 /// `t` in [0, 1) and endpoints with full mantissas, so `p` is off the segment by the
 /// rounding of that evaluation only.
 pub fn rounded_segment_point() -> impl Strategy<Value = SegmentPointCase> {
-    let coord = -1.0f64..1.0;
-    (plan(), [coord.clone(), coord.clone(), coord.clone()], [coord.clone(), coord.clone(), coord], 0.0f64..1.0)
+    let c = || UNIT_COORD;
+    (plan(), [c(), c(), c()], [c(), c(), c()], 0.0f64..1.0)
         .prop_map(|(plan, a, b, t)| {
             let sym = plan.symmetry_for(&[[0; 3], [1, 1, 1]]);
             let (a, b) = (sym.apply(a), sym.apply(b));

@@ -14,6 +14,9 @@ use proptest::prelude::*;
 const HELPER_MAX: i64 = 2;
 /// Range of the half-length of a sliver base or T-junction edge, in coarse units.
 const EDGE_HALF: std::ops::RangeInclusive<i64> = 8..=32;
+/// Largest |position| of a sliver apex along its base line, in base directions
+/// (clamped to the base for strips, to twice its half-length otherwise).
+const APEX_SPAN: i64 = 64;
 /// Range of the height of the neighbouring faces, in coarse units.
 const NEIGHBOUR_HEIGHT: std::ops::RangeInclusive<i64> = 4..=32;
 /// Fraction bits of ε for tiny triangles, so that their size is resolved finely.
@@ -37,7 +40,7 @@ pub(crate) struct SliverParams {
 }
 
 pub(crate) fn sliver_params() -> impl Strategy<Value = SliverParams> {
-    (lattice_vector(HELPER_MAX), EDGE_HALF, NEIGHBOUR_HEIGHT, -64i64..=64, sliver_factor(), any::<bool>())
+    (lattice_vector(HELPER_MAX), EDGE_HALF, NEIGHBOUR_HEIGHT, -APEX_SPAN..=APEX_SPAN, sliver_factor(), any::<bool>())
         .prop_map(|(k, half, height, x, factor, strip)| SliverParams { k, half, height, x, factor, strip })
 }
 
@@ -51,7 +54,8 @@ pub(crate) fn build_sliver(plan: &Plan, p: &SliverParams) -> Built {
     let l = p.half;
     let x = if p.strip { p.x.clamp(1 - l, l - 1) } else { p.x.clamp(-2 * l, 2 * l) };
     let coarse = [mul(e, -l), mul(e, l), mul(w, -p.height), mul(w, p.height), mul(e, x)];
-    let bits = plan.coarse_shift(&coarse);
+    let used = if p.strip { &coarse[..] } else { &coarse[..2] };
+    let bits = plan.coarse_shift(used);
     let [a, b, c, top, base] = coarse.map(|v| shl(v, bits));
     let s = add(base, plan.eps_offset(p.factor));
     let mut d = Draft::default();

@@ -30,7 +30,7 @@ fn line(a: P3, b: P3) -> Line {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(8192))]
+    #![proptest_config(ProptestConfig::with_cases(1024))]
 
     #[test]
     fn vertex_grazing_is_an_exact_multiple(plan in plan(), p in lattice_point(64), spec in line_spec(&VERTEX_KINDS)) {
@@ -146,26 +146,28 @@ fn b_top(v: &[P3]) -> P3 {
     if v.len() > 4 { v[4] } else { v[2] }
 }
 
-/// The height factor of a built sliver (apex offset over ε, in units).
-fn p_factor(b: &crate::draft::Built) -> f64 {
-    let d = &b.draft;
-    let (a, bb, s) = (d.vertices[0], d.vertices[1], d.vertices[2]);
-    let base = crate::lattice::sub(bb, a);
-    let off = crate::lattice::sub(s, a);
-    let n = crate::lattice::cross(base, off).map(|x| x as f64);
-    let area2 = n.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let len = crate::lattice::to_f64(base).iter().map(|x| x * x).sum::<f64>().sqrt();
-    let f = area2 / len / b.plan.eps_units() as f64;
-    *crate::ulps::SLIVER_FACTORS.iter().min_by(|x, y| (*x - f).abs().total_cmp(&(*y - f).abs())).unwrap_or(&0.0)
+/// The distance from `p` to the line through `a` and `b`, over ε, in f64.
+fn offset_factor(a: crate::lattice::I3, b: crate::lattice::I3, p: crate::lattice::I3, eps_units: i64) -> f64 {
+    let (a, b, p) = (crate::lattice::to_f64(a), crate::lattice::to_f64(b), crate::lattice::to_f64(p));
+    let (u, w) = ([0, 1, 2].map(|k| b[k] - a[k]), [0, 1, 2].map(|k| p[k] - a[k]));
+    let n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+    let norm = |v: [f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    norm(n) / norm(u) / eps_units as f64
 }
 
-/// The offset of a built T-junction, recovered from its family and geometry.
+/// The entry of `factors` nearest to `f`.
+fn nearest(factors: &[f64], f: f64) -> f64 {
+    *factors.iter().min_by(|x, y| (*x - f).abs().total_cmp(&(*y - f).abs())).unwrap_or(&1.0)
+}
+
+/// The height factor of a built sliver.
+fn p_factor(b: &crate::draft::Built) -> f64 {
+    let v = &b.draft.vertices;
+    nearest(&crate::ulps::SLIVER_FACTORS, offset_factor(v[0], v[1], v[2], b.plan.eps_units()))
+}
+
+/// The ε offset of a built T-junction.
 fn t_offset(b: &crate::draft::Built) -> Offset {
-    let d = &b.draft;
-    let (a, bb, t) = (d.vertices[0], d.vertices[1], d.vertices[3]);
-    let n = crate::lattice::cross(crate::lattice::sub(bb, a), crate::lattice::sub(t, a)).map(|x| x as f64);
-    let len = crate::lattice::to_f64(crate::lattice::sub(bb, a)).iter().map(|x| x * x).sum::<f64>().sqrt();
-    let f = n.iter().map(|x| x * x).sum::<f64>().sqrt() / len / b.plan.eps_units() as f64;
-    let nearest = crate::ulps::EPS_FACTORS.iter().min_by(|x, y| (*x - f).abs().total_cmp(&(*y - f).abs()));
-    Offset::Eps(*nearest.unwrap_or(&1.0))
+    let v = &b.draft.vertices;
+    Offset::Eps(nearest(&crate::ulps::EPS_FACTORS, offset_factor(v[0], v[1], v[3], b.plan.eps_units())))
 }

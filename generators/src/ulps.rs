@@ -58,12 +58,13 @@ pub fn ulps(x: f64, n: i64) -> f64 {
 }
 
 /// The number of representable values from `a` up to `b` (negative when `b < a`),
-/// so that `ulps(a, ulp_distance(a, b)) == b`; `None` when either is NaN.
+/// so that `ulps(a, ulp_distance(a, b)) == b` (up to the sign of zero); `None` when
+/// either is NaN or the count does not fit an i64.
 pub fn ulp_distance(a: f64, b: f64) -> Option<i64> {
     if a.is_nan() || b.is_nan() {
         return None;
     }
-    Some(ordered_key(b) - ordered_key(a))
+    ordered_key(b).checked_sub(ordered_key(a))
 }
 
 /// Knuth's TwoSum: the rounded sum and its exact rounding error.
@@ -84,6 +85,19 @@ pub(crate) fn exact_add(a: f64, b: f64) -> Option<f64> {
 pub(crate) fn pow2(e: i32) -> f64 {
     let e = e.clamp(1 - EXPONENT_BIAS, EXPONENT_BIAS);
     f64::from_bits(((e + EXPONENT_BIAS) as u64) << MANTISSA_BITS)
+}
+
+/// The odd integer `m` with `|x| = m · 2^lowest_bit_exp(x)`, for finite non-zero `x`.
+pub(crate) fn odd_part(x: f64) -> Option<u64> {
+    if x == 0.0 || !x.is_finite() {
+        return None;
+    }
+    let bits = x.abs().to_bits();
+    let mut mantissa = bits & ((1 << MANTISSA_BITS) - 1);
+    if bits >> MANTISSA_BITS != 0 {
+        mantissa |= 1 << MANTISSA_BITS;
+    }
+    Some(mantissa >> mantissa.trailing_zeros())
 }
 
 /// `floor(log2 |x|)` for a finite non-zero `x`; `None` otherwise.

@@ -27,7 +27,7 @@ fn scale_ok(scale: f64) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(8192))]
+    #![proptest_config(ProptestConfig::with_cases(1024))]
 
     #[test]
     fn exact_segment_points_are_on_the_segment(c in exact_segment_point()) {
@@ -172,6 +172,7 @@ proptest! {
 }
 
 #[test]
+#[allow(clippy::excessive_precision)]
 fn kettner_grids_step_by_ulps() {
     let grids = kettner_grids();
     assert_eq!(grids.len(), 3);

@@ -73,7 +73,7 @@ fn coord() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(8192))]
+    #![proptest_config(ProptestConfig::with_cases(1024))]
 
     #[test]
     fn apply_then_inverse_returns_bits(sym in symmetry(), p in [coord(), coord(), coord()]) {

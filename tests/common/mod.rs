@@ -158,3 +158,76 @@ pub fn ambiguous(polys: &[Vec<[f64; 3]>], line: oracle::Line, eps: f64) -> bool 
         })
     })
 }
+
+/// The outcome of checking one scene and line against the oracle.
+#[derive(Default)]
+pub struct Outcome {
+    /// Predicate answers compared and judged.
+    pub judged: usize,
+    /// Disagreements where a distance lies within η·ε of ε (admissible).
+    pub admissible: usize,
+    /// Judged disagreements: (what, engine, oracle).
+    pub failures: Vec<(String, String, String)>,
+}
+
+/// Every face hit (definition 9), the multiface block/generate of every special-hit
+/// face (13) and the vertex block/generate of every ε-hit vertex (12), by the
+/// production kernel and by the oracle. `faces` limits the faces looked at (all when
+/// `None`); vertices are those of the faces looked at.
+pub fn check_scene_line(
+    scene: &epsvis::Scene,
+    mesh: &oracle::Mesh,
+    line: Line,
+    eps: f64,
+    faces: Option<&[u32]>,
+) -> Outcome {
+    use epsvis::predicates::{FaceHit, face_hit, multiface_block, vertex_block};
+    use epsvis::{FaceId, VertexId};
+    let k = epsvis::FilteredKernel::new();
+    let ol = oracle::Line::new(line.origin.to_array(), line.through.to_array());
+    let all: Vec<u32> = (0..scene.face_count() as u32).collect();
+    let faces = faces.unwrap_or(&all);
+    let poly = |f: u32| -> Vec<[f64; 3]> { mesh.faces[f as usize].iter().map(|&i| mesh.vertices[i as usize]).collect() };
+    let polys: Vec<Vec<[f64; 3]>> = faces.iter().map(|&f| poly(f)).collect();
+    let amb = ambiguous(&polys, ol, eps);
+    let mut out = Outcome::default();
+    let mut judge = |agree: bool, what: String, got: String, want: String| {
+        if agree {
+            out.judged += 1;
+        } else if amb {
+            out.admissible += 1;
+        } else {
+            out.judged += 1;
+            out.failures.push((what, got, want));
+        }
+    };
+    let mut vertices = std::collections::BTreeSet::new();
+    for &f in faces {
+        vertices.extend(mesh.faces[f as usize].iter().copied());
+        let got = face_hit(&k, scene, FaceId(f), line, eps);
+        let Ok(want) = oracle::face_hit(&poly(f), ol, eps) else { continue };
+        judge(format!("{got:?}") == format!("{want:?}"), format!("face_hit {f}"), format!("{got:?}"), format!("{want:?}"));
+        if got == FaceHit::Special {
+            let got = multiface_block(&k, scene, FaceId(f), line, eps);
+            let Ok(want) = oracle::multiface_block(mesh, f, ol, eps) else { continue };
+            judge(format!("{got:?}") == format!("{want:?}"), format!("multiface {f}"), format!("{got:?}"), format!("{want:?}"));
+        }
+    }
+    for i in vertices {
+        if !oracle::vertex_hit(mesh.vertices[i as usize], ol, eps).unwrap_or(false) {
+            continue;
+        }
+        let got = vertex_block(&k, scene, VertexId(i), line, eps);
+        let Ok(want) = oracle::vertex_block(mesh, i, ol, eps) else { continue };
+        judge(format!("{got:?}") == format!("{want:?}"), format!("vertex_block {i}"), format!("{got:?}"), format!("{want:?}"));
+    }
+    out
+}
+
+/// The oracle's mesh of a scene.
+pub fn mesh_of(scene: &epsvis::Scene) -> oracle::Mesh {
+    oracle::Mesh {
+        vertices: scene.vertices().iter().map(|p| p.to_array()).collect(),
+        faces: scene.face_ids().map(|f| scene.face(f).iter().map(|v| v.0).collect()).collect(),
+    }
+}
