@@ -16,6 +16,7 @@ mod kernel;
 mod lines;
 pub mod predicates;
 mod scene;
+mod stabbing;
 
 pub use kernel::{
     Direction, EPS_TEST_ETA, EPS_TEST_MIN_RELATIVE_EPS, FilterStats, FilteredKernel, Kernel,
@@ -24,6 +25,7 @@ pub use kernel::{
 #[cfg(feature = "harness")]
 pub use kernel::ExactKernel;
 pub use lines::{Line, Plane, PluckerLine};
+pub use stabbing::{Degeneracy, E4_RANK_TOLERANCE_FACTOR, EslKind, Generator, Stabbing, dee, e4, vee};
 pub use scene::{
     Category, Components, DegeneracyReport, EdgeId, FaceId, LayerMemory, LayersBuilt, LoadOptions, LoadReport,
     ObjErrorKind, Repair, RepairKind, Scene, SceneError, SceneObject, TJunction, VertexId, CONVEXITY_TOLERANCE,

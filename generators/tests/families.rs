@@ -46,10 +46,8 @@ proptest! {
     fn orientation_families(c in orient_case()) {
         prop_assert!(finite(&[c.a, c.b, c.c, c.d]));
         let sign = exact_orient3d(c.a, c.b, c.c, c.d);
-        match c.family {
-            "exact_coplanar" | "collinear" => prop_assert_eq!(sign, Some(0)),
-            "collinear_check" => {}
-            _ => {}
+        if c.family == "exact_coplanar" || c.family == "collinear" {
+            prop_assert_eq!(sign, Some(0));
         }
         if c.family == "collinear" {
             prop_assert_eq!(exact_collinear(c.a, c.b, c.c), Some(true));

@@ -1,0 +1,61 @@
+//! The vocabulary of extremal stabbing lines.
+
+use crate::lines::Line;
+use crate::scene::{EdgeId, VertexId};
+
+/// A scene element (or the light) that an extremal stabbing line is tangent to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+pub enum Generator {
+    /// The point light, or the vertex of an area light.
+    Light,
+    /// A vertex of the scene.
+    Vertex(VertexId),
+    /// An edge of the scene.
+    Edge(EdgeId),
+}
+
+/// The catalogue type of an extremal stabbing line (§3.2, fig. 3.2), with the light's
+/// forms: `S` for a point light, `D` for a directional light.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+pub enum EslKind {
+    /// Through two vertices.
+    VV,
+    /// Through a vertex and two edges.
+    VEE,
+    /// Through four edges.
+    E4,
+    /// From a point light through a vertex.
+    SV,
+    /// From a point light through two edges.
+    SEE,
+    /// Along a directional light's direction through a vertex.
+    DV,
+    /// Along a directional light's direction through two edges.
+    DEE,
+}
+
+/// Why a generator set defines no isolated line: a one-parameter family (or more) of
+/// lines meets all its generators, so it bounds a swath, not an event.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+pub enum Degeneracy {
+    /// The vertex lies on an edge's supporting line, or two vertices coincide.
+    PointOnLine,
+    /// The vertex and both edges are coplanar (VEE), or the direction lies in both
+    /// planes (DEE).
+    Coplanar,
+    /// The 4×6 Plücker system has rank below 4: the kernel has dimension above 2
+    /// (edges through a common point, coplanar, concurrent pairs, …).
+    KernelAbove2,
+    /// The reality quadric vanishes on the whole kernel pencil: the four lines lie on
+    /// a common regulus.
+    Regulus,
+}
+
+/// The outcome of an ESL construction.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Stabbing {
+    /// Zero, one or two isolated lines, each meeting every generator within ε.
+    Lines(Vec<Line>),
+    /// The generators define a family of lines, not an event.
+    Degenerate(Degeneracy),
+}
