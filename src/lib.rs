@@ -27,7 +27,7 @@ pub use kernel::ExactKernel;
 pub use lines::{Line, Plane, PluckerLine};
 pub use stabbing::{Degeneracy, E4_RANK_TOLERANCE_FACTOR, EslKind, Generator, Stabbing, dee, e4, vee};
 pub use scene::{
-    Category, Components, DegeneracyReport, EdgeId, FaceId, LayerMemory, LayersBuilt, LoadOptions, LoadReport,
+    Category, Components, DegeneracyReport, EdgeId, Element, FaceId, LayerMemory, LayersBuilt, LoadOptions, LoadReport,
     ObjErrorKind, Repair, RepairKind, Scene, SceneError, SceneObject, TJunction, VertexId, CONVEXITY_TOLERANCE,
     DEFAULT_EPS_FRACTION, DEGENERATE_REL_TOLERANCE, MAX_ABS_COORDINATE, NONPLANAR_REL_TOLERANCE, SAMPLE_LIMIT,
 };

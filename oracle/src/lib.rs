@@ -53,5 +53,5 @@ pub use face_hit::{FaceHit, face_hit};
 pub use line::{Dir, Line};
 pub use mesh::Mesh;
 pub use multiface::{BlockOrGenerate, multiface, multiface_block, vertex_block};
-pub use orientation::{orient_dir, orient3d, proj_dot, side};
+pub use orientation::{orient_dir, orient_dirs, orient3d, proj_dot, proj_dot_dirs, side};
 pub use silhouette::{AdjacentFace, EdgeClass, Viewer, edge_silhouette};

@@ -33,6 +33,22 @@ pub fn proj_dot(a: P3, b: P3, c: P3, r: Dir) -> Result<Sign, OracleError> {
     Ok(Sign::of(&(lhs - rhs)))
 }
 
+/// Definition 2 for directions given independently: `sign det[x; y; r]`, the
+/// orientation of the pair `(x, y)` seen along `r`.
+pub fn orient_dirs(x: Dir, y: Dir, r: Dir) -> Result<Sign, OracleError> {
+    let (x, y, r) = (exact_dir(x)?, exact_dir(y)?, exact_dir(r)?);
+    Ok(Sign::of(&det3(&x, &y, &r)))
+}
+
+/// Definition 3 for directions given independently: the sign of
+/// `(x·y)(r·r) − (x·r)(y·r)`.
+pub fn proj_dot_dirs(x: Dir, y: Dir, r: Dir) -> Result<Sign, OracleError> {
+    let (x, y, r) = (exact_dir(x)?, exact_dir(y)?, exact_dir(r)?);
+    let lhs = Rational::from(&dot(&x, &y) * &dot(&r, &r));
+    let rhs = Rational::from(&dot(&x, &r) * &dot(&y, &r));
+    Ok(Sign::of(&(lhs - rhs)))
+}
+
 /// Definition 4 (appendix A): the sign of the Plücker side operator
 /// `u1·v2 + u2·v1` of `l1 = (p, q)` and `l2 = (r, s)`, with `u = q − p`,
 /// `v = p × q`. Both lines must be non-degenerate.

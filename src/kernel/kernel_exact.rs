@@ -47,6 +47,12 @@ impl Kernel for ExactKernel {
     fn orient3d(&self, a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
         sign(oracle::orient3d(p3(a), p3(b), p3(c), p3(d)))
     }
+    fn orient_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign {
+        sign(oracle::orient_dirs(dir(x), dir(y), dir(r)))
+    }
+    fn proj_dot_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign {
+        sign(oracle::proj_dot_dirs(dir(x), dir(y), dir(r)))
+    }
     fn orient_dir(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
         sign(oracle::orient_dir(p3(a), p3(b), p3(c), dir(r)))
     }

@@ -5,7 +5,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::epsilon_f64::{edge_hit_f64, vertex_hit_f64};
 use super::signs::{
-    Resolution, collinear_filtered, orient_dir_filtered, orient3d_filtered, proj_dot_filtered,
+    Resolution, collinear_filtered, orient_dirs_filtered, orient3d_filtered, proj_dot_dirs_filtered,
 };
 use super::{Direction, Kernel, Sign};
 use crate::lines::Line;
@@ -92,11 +92,11 @@ impl Kernel for FilteredKernel {
     fn orient3d(&self, a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
         self.count(PredicateFamily::Orient3d, orient3d_filtered(a, b, c, d))
     }
-    fn orient_dir(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
-        self.count(PredicateFamily::OrientDir, orient_dir_filtered(a, b, c, r))
+    fn orient_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign {
+        self.count(PredicateFamily::OrientDir, orient_dirs_filtered(x, y, r))
     }
-    fn proj_dot(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
-        self.count(PredicateFamily::ProjDot, proj_dot_filtered(a, b, c, r))
+    fn proj_dot_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign {
+        self.count(PredicateFamily::ProjDot, proj_dot_dirs_filtered(x, y, r))
     }
     fn collinear(&self, a: DVec3, b: DVec3, c: DVec3) -> bool {
         self.count(PredicateFamily::Collinear, collinear_filtered(a, b, c))

@@ -3,7 +3,7 @@
 use glam::DVec3;
 
 use super::epsilon_f64::{edge_hit_f64, vertex_hit_f64};
-use super::signs::{collinear_plain, orient3d_plain, orient_dir_plain, proj_dot_plain};
+use super::signs::{collinear_plain, orient_dirs_plain, orient3d_plain, proj_dot_dirs_plain};
 use super::{Direction, Kernel, Sign};
 use crate::lines::Line;
 
@@ -20,11 +20,11 @@ impl Kernel for PlainKernel {
     fn orient3d(&self, a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
         orient3d_plain(a, b, c, d)
     }
-    fn orient_dir(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
-        orient_dir_plain(a, b, c, r)
+    fn orient_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign {
+        orient_dirs_plain(x, y, r)
     }
-    fn proj_dot(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
-        proj_dot_plain(a, b, c, r)
+    fn proj_dot_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign {
+        proj_dot_dirs_plain(x, y, r)
     }
     fn collinear(&self, a: DVec3, b: DVec3, c: DVec3) -> bool {
         collinear_plain(a, b, c)

@@ -118,16 +118,27 @@ pub trait Kernel: Sync {
     fn name(&self) -> &'static str;
     /// Definition 1: `sign det[b − a; c − a; d − a]`.
     fn orient3d(&self, a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign;
-    /// Definition 2: `sign det[b − a; c − a; r]`.
-    fn orient_dir(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign;
-    /// Definition 3: the sign of the projected dot product of `b − a` and `c − a`.
-    fn proj_dot(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign;
+    /// Definition 2 for three directions: `sign det[x; y; r]`.
+    fn orient_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign;
+    /// Definition 3 for three directions: the sign of the dot product of `x` and `y`
+    /// projected on the plane orthogonal to `r`.
+    fn proj_dot_dirs(&self, x: Direction, y: Direction, r: Direction) -> Sign;
     /// Whether `(b − a) × (c − a) = 0`.
     fn collinear(&self, a: DVec3, b: DVec3, c: DVec3) -> bool;
     /// Definition 7: `dist(p, ℓ) ≤ ε`.
     fn vertex_hit(&self, p: DVec3, line: Line, eps: f64) -> bool;
     /// Definition 8: `dist([a, b], ℓ) ≤ ε`.
     fn edge_hit(&self, a: DVec3, b: DVec3, line: Line, eps: f64) -> bool;
+
+    /// Definition 2: `sign det[b − a; c − a; r]`.
+    fn orient_dir(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
+        self.orient_dirs(Direction::Points(a, b), Direction::Points(a, c), r)
+    }
+
+    /// Definition 3: the sign of the projected dot product of `b − a` and `c − a`.
+    fn proj_dot(&self, a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
+        self.proj_dot_dirs(Direction::Points(a, b), Direction::Points(a, c), r)
+    }
 
     /// Definition 4: the sign of the Plücker side operator, which equals
     /// `orient3d(p, q, r, s)` for lines through `(p, q)` and `(r, s)`.

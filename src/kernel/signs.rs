@@ -75,39 +75,40 @@ pub fn orient3d_exact(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
     det3(diff(&b, &a), diff(&c, &a), diff(&d, &a)).sign()
 }
 
-/// Definition 2: `sign det[b − a; c − a; r]`, filtered, exact fallback.
+/// Definition 2 for three directions: `sign det[x; y; r]`, filtered, exact fallback.
+/// `orient_dir(a, b, c, r)` is `x = b − a`, `y = c − a`.
 #[must_use]
-pub fn orient_dir_filtered(a: DVec3, b: DVec3, c: DVec3, r: Direction) -> (Sign, Resolution) {
-    let x = orient_dir_expr(a, b, c, r, Bounded::exact);
-    if let Some(s) = x.certain_sign() {
+pub fn orient_dirs_filtered(x: Direction, y: Direction, r: Direction) -> (Sign, Resolution) {
+    let v = orient_dirs_expr(x, y, r, Bounded::exact);
+    if let Some(s) = v.certain_sign() {
         return (s, Resolution::Filter);
     }
-    (orient_dir_expr(a, b, c, r, Dyadic::from_f64).sign(), Resolution::Exact)
+    (orient_dirs_expr(x, y, r, Dyadic::from_f64).sign(), Resolution::Exact)
 }
 
 /// Definition 2 in plain f64.
 #[inline]
 #[must_use]
-pub fn orient_dir_plain(a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
-    Sign::of((b - a).cross(c - a).dot(r.plain()))
+pub fn orient_dirs_plain(x: Direction, y: Direction, r: Direction) -> Sign {
+    Sign::of(x.plain().cross(y.plain()).dot(r.plain()))
 }
 
-/// Definition 3: the sign of the dot product of `b − a` and `c − a` projected on the
-/// plane orthogonal to `r`, filtered, exact fallback.
+/// Definition 3 for three directions: the sign of the dot product of `x` and `y`
+/// projected on the plane orthogonal to `r`, filtered, exact fallback.
 #[must_use]
-pub fn proj_dot_filtered(a: DVec3, b: DVec3, c: DVec3, r: Direction) -> (Sign, Resolution) {
-    let x = proj_dot_expr(a, b, c, r, Bounded::exact);
-    if let Some(s) = x.certain_sign() {
+pub fn proj_dot_dirs_filtered(x: Direction, y: Direction, r: Direction) -> (Sign, Resolution) {
+    let v = proj_dot_dirs_expr(x, y, r, Bounded::exact);
+    if let Some(s) = v.certain_sign() {
         return (s, Resolution::Filter);
     }
-    (proj_dot_expr(a, b, c, r, Dyadic::from_f64).sign(), Resolution::Exact)
+    (proj_dot_dirs_expr(x, y, r, Dyadic::from_f64).sign(), Resolution::Exact)
 }
 
 /// Definition 3 in plain f64.
 #[inline]
 #[must_use]
-pub fn proj_dot_plain(a: DVec3, b: DVec3, c: DVec3, r: Direction) -> Sign {
-    let (x, y, r) = (b - a, c - a, r.plain());
+pub fn proj_dot_dirs_plain(x: Direction, y: Direction, r: Direction) -> Sign {
+    let (x, y, r) = (x.plain(), y.plain(), r.plain());
     Sign::of(x.dot(y) * r.dot(r) - x.dot(r) * y.dot(r))
 }
 
@@ -135,22 +136,20 @@ pub fn collinear_plain(a: DVec3, b: DVec3, c: DVec3) -> bool {
 
 // ---- generic expressions, written once for the filter and the exact kernel ----
 
-fn orient_dir_expr<T, F>(a: DVec3, b: DVec3, c: DVec3, r: Direction, lift: F) -> T
+fn orient_dirs_expr<T, F>(x: Direction, y: Direction, r: Direction, lift: F) -> T
 where
     T: Clone + Add<Output = T> + Sub<Output = T> + Mul<Output = T>,
     F: Fn(f64) -> T + Copy,
 {
-    let [a, b, c] = [a, b, c].map(|p| lift3(p, lift));
-    det3(diff(&b, &a), diff(&c, &a), direction(r, lift))
+    det3(direction(x, lift), direction(y, lift), direction(r, lift))
 }
 
-fn proj_dot_expr<T, F>(a: DVec3, b: DVec3, c: DVec3, r: Direction, lift: F) -> T
+fn proj_dot_dirs_expr<T, F>(x: Direction, y: Direction, r: Direction, lift: F) -> T
 where
     T: Clone + Add<Output = T> + Sub<Output = T> + Mul<Output = T>,
     F: Fn(f64) -> T + Copy,
 {
-    let [a, b, c] = [a, b, c].map(|p| lift3(p, lift));
-    let (x, y, r) = (diff(&b, &a), diff(&c, &a), direction(r, lift));
+    let (x, y, r) = (direction(x, lift), direction(y, lift), direction(r, lift));
     dot(&x, &y) * dot(&r, &r) - dot(&x, &r) * dot(&y, &r)
 }
 
@@ -217,6 +216,14 @@ fn coord(p: DVec3) -> robust::Coord3D<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn orient_dir_filtered(a: DVec3, b: DVec3, c: DVec3, r: Direction) -> (Sign, Resolution) {
+        orient_dirs_filtered(Direction::Points(a, b), Direction::Points(a, c), r)
+    }
+
+    fn proj_dot_filtered(a: DVec3, b: DVec3, c: DVec3, r: Direction) -> (Sign, Resolution) {
+        proj_dot_dirs_filtered(Direction::Points(a, b), Direction::Points(a, c), r)
+    }
 
     fn v(x: f64, y: f64, z: f64) -> DVec3 {
         DVec3::new(x, y, z)

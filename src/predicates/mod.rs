@@ -9,7 +9,7 @@ mod multiface;
 mod silhouette;
 mod vertex_block;
 
-pub use coverage::covers;
+pub use coverage::{Sector, covers, sectors_cover};
 pub use face_hit::{FaceHit, face_hit, face_hit_points};
 pub use multiface::{multiface, multiface_block};
 pub use silhouette::{EdgeClass, Viewer, edge_class, edge_silhouette, third_point};

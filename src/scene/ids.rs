@@ -43,3 +43,24 @@ typed_id!(
     EdgeId,
     "e"
 );
+
+/// Any element of the scene a fat ray can meet: a vertex, an edge or a face (§5.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub enum Element {
+    /// A vertex.
+    Vertex(VertexId),
+    /// An edge.
+    Edge(EdgeId),
+    /// A face.
+    Face(FaceId),
+}
+
+impl fmt::Display for Element {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Element::Vertex(v) => v.fmt(f),
+            Element::Edge(e) => e.fmt(f),
+            Element::Face(x) => x.fmt(f),
+        }
+    }
+}

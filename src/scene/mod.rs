@@ -21,7 +21,7 @@ mod validate;
 pub use connectivity::{Components, LayerMemory};
 pub use degeneracy::{Category, DegeneracyReport, SAMPLE_LIMIT, TJunction};
 pub use error::{ObjErrorKind, SceneError};
-pub use ids::{EdgeId, FaceId, VertexId};
+pub use ids::{EdgeId, Element, FaceId, VertexId};
 pub use obj::{LoadOptions, LoadReport};
 pub use repair::{
     CONVEXITY_TOLERANCE, DEGENERATE_REL_TOLERANCE, NONPLANAR_REL_TOLERANCE, Repair, RepairKind,
