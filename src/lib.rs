@@ -15,9 +15,11 @@
 mod kernel;
 mod lines;
 pub mod predicates;
+mod casting;
 mod scene;
 mod stabbing;
 
+pub use casting::{Blocker, BlockerFan, BruteHits, CastMode, EslCast, Hit, HitSource, Slice, cast_esl, hit_of};
 pub use kernel::{
     Direction, EPS_TEST_ETA, EPS_TEST_MIN_RELATIVE_EPS, FilterStats, FilteredKernel, Kernel,
     PlainKernel, PredicateFamily, Resolution, Sign,

@@ -22,6 +22,17 @@
 //! | 11 coverage | [`covers`] |
 //! | 12 vertex block | [`vertex_block`] |
 //! | 13 multiface | [`multiface`], [`multiface_block`] |
+//!
+//! Extremal stabbing lines (§3.2), exact over `Q` or `Q(√Δ)` ([`QSqrt`]):
+//!
+//! | Candidates | Functions |
+//! |---|---|
+//! | exact lines | [`ExactLine`], [`QRatio`], [`inflated_eps2`] |
+//! | VV, VEE | [`vv`], [`vee`] |
+//! | E4 | [`e4`], [`transversals4`] |
+//! | point light SV, SEE | [`sv`], [`see`] |
+//! | directional DV, DEE | [`dv`], [`dee`] |
+//! | brute force on a mesh | [`enumerate_candidates`], [`mesh_edges`] |
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -29,13 +40,18 @@
 mod coverage;
 mod crossing;
 mod distance;
+mod e4;
+mod enumerate;
 mod error;
+mod esl;
 mod exact_number;
 mod face_hit;
 mod line;
 mod mesh;
 mod multiface;
 mod orientation;
+mod plucker;
+mod qsqrt;
 mod silhouette;
 
 pub mod cases;
@@ -47,7 +63,13 @@ pub use crossing::{crosses_polygon, crosses_triangle};
 pub use distance::{
     dist_ratio, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band,
 };
+pub use e4::{Transversals, e4, transversals4};
+pub use enumerate::{
+    Candidate, DegenerateSet, Enumeration, EslKind, Generator, LightKind, enumerate_candidates,
+    mesh_edges,
+};
 pub use error::OracleError;
+pub use esl::{Degeneracy, Esl, EslCandidate, Segment, dee, dv, see, sv, vee, vv};
 pub use exact_number::{P3, Sign};
 pub use face_hit::{FaceHit, face_hit};
 pub use line::{Dir, Line};

@@ -11,6 +11,6 @@ mod vertex_block;
 
 pub use coverage::{Sector, covers, sectors_cover};
 pub use face_hit::{FaceHit, face_hit, face_hit_points};
-pub use multiface::{multiface, multiface_block};
-pub use silhouette::{EdgeClass, Viewer, edge_class, edge_silhouette, third_point};
-pub use vertex_block::{BlockOrGenerate, vertex_block};
+pub use multiface::{multiface, multiface_block, multiface_sectors};
+pub use silhouette::{EdgeClass, Viewer, edge_class, edge_silhouette, edge_third_points, side_of, third_point};
+pub use vertex_block::{BlockOrGenerate, vertex_block, vertex_sectors};

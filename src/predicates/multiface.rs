@@ -1,10 +1,9 @@
 //! The multiface (§4.3, figs. 4.11–4.14; definition 13): the connected group of faces
 //! a special hit must be judged with.
 
-use glam::DVec3;
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::coverage::covers;
+use super::coverage::{Sector, sectors_cover};
 use super::face_hit::face_hit;
 use super::silhouette::{Viewer, edge_silhouette};
 use super::vertex_block::BlockOrGenerate;
@@ -57,6 +56,27 @@ fn boundary<K: Kernel + ?Sized>(k: &K, scene: &Scene, mf: &[FaceId], viewer: Vie
         .collect()
 }
 
+/// The virtual sectors of a multiface (fig. 4.13): from the projected line to each
+/// boundary edge that is not ε-hit, with the multiface's faces.
+#[must_use]
+pub fn multiface_sectors<K: Kernel + ?Sized>(
+    k: &K,
+    scene: &Scene,
+    f: FaceId,
+    line: Line,
+    eps: f64,
+) -> (Vec<Sector>, Vec<FaceId>) {
+    let r = Direction::of_line(line);
+    let mf = multiface(k, scene, f, line, eps);
+    let sectors = boundary(k, scene, &mf, Viewer::Dir(r))
+        .into_iter()
+        .map(|e| scene.edge_vertices(e).map(|v| scene.vertex(v)))
+        .filter(|&[a, b]| !k.edge_hit(a, b, line, eps))
+        .filter_map(|[a, b]| Sector::of_wedge(k, line.origin, a, b, r))
+        .collect();
+    (sectors, mf)
+}
+
 /// The multiface block/generate predicate (figs. 4.13–4.14): the virtual faces from
 /// the projected line to each boundary edge that is not ε-hit must cover the angle
 /// around the line.
@@ -68,15 +88,8 @@ pub fn multiface_block<K: Kernel + ?Sized>(
     line: Line,
     eps: f64,
 ) -> BlockOrGenerate {
-    let r = Direction::of_line(line);
-    let mf = multiface(k, scene, f, line, eps);
-    let wedges: Vec<(DVec3, DVec3)> = boundary(k, scene, &mf, Viewer::Dir(r))
-        .into_iter()
-        .map(|e| scene.edge_vertices(e).map(|v| scene.vertex(v)))
-        .filter(|&[a, b]| !k.edge_hit(a, b, line, eps))
-        .map(|[a, b]| (a, b))
-        .collect();
-    if covers(k, line.origin, &wedges, r) {
+    let (sectors, _) = multiface_sectors(k, scene, f, line, eps);
+    if sectors_cover(k, &sectors, Direction::of_line(line)) {
         BlockOrGenerate::Block
     } else {
         BlockOrGenerate::Generate

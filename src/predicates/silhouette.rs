@@ -104,12 +104,13 @@ pub fn edge_class<K: Kernel + ?Sized>(
     )
 }
 
-/// Fig. 4.9 for an edge of the scene (endpoints in increasing vertex id).
+/// The third points (definition 10) of the faces around an edge of the scene, in the
+/// order of [`Scene::edge_faces`], for the edge's endpoints in increasing vertex id.
 #[must_use]
-pub fn edge_silhouette<K: Kernel + ?Sized>(k: &K, scene: &Scene, e: EdgeId, viewer: Viewer) -> EdgeClass {
+pub fn edge_third_points<K: Kernel + ?Sized>(k: &K, scene: &Scene, e: EdgeId) -> Vec<Option<DVec3>> {
     let [va, vb] = scene.edge_vertices(e);
     let (a, b) = (scene.vertex(va), scene.vertex(vb));
-    let thirds: Vec<Option<DVec3>> = scene
+    scene
         .edge_faces(e)
         .iter()
         .map(|&f| {
@@ -121,6 +122,12 @@ pub fn edge_silhouette<K: Kernel + ?Sized>(k: &K, scene: &Scene, e: EdgeId, view
             let start = if ids[(ia + 1) % n] == vb { ia + 2 } else { ia + 1 };
             third_point(k, a, b, &pts, start % n)
         })
-        .collect();
-    edge_class(k, a, b, &thirds, viewer)
+        .collect()
+}
+
+/// Fig. 4.9 for an edge of the scene (endpoints in increasing vertex id).
+#[must_use]
+pub fn edge_silhouette<K: Kernel + ?Sized>(k: &K, scene: &Scene, e: EdgeId, viewer: Viewer) -> EdgeClass {
+    let [a, b] = scene.edge_points(e);
+    edge_class(k, a, b, &edge_third_points(k, scene, e), viewer)
 }

@@ -1,0 +1,188 @@
+//! The ESL casting walk (§5.1, fig. 5.1).
+
+use std::ops::ControlFlow;
+
+use super::cast_fan::{BlockerFan, Slice};
+use super::cast_hits::{Hit, HitSource};
+use crate::kernel::{Direction, Kernel, Sign};
+use crate::lines::Line;
+use crate::predicates::{
+    EdgeClass, FaceHit, Sector, Viewer, edge_silhouette, edge_third_points, face_hit, multiface_sectors,
+    sectors_cover, side_of, vertex_sectors,
+};
+use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
+use crate::stabbing::Generator;
+use glam::DVec3;
+
+/// How much of the method to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CastMode {
+    /// The full ε method: multiface for special hits, BlockerFan for partial blockers.
+    Epsilon,
+    /// The naive baseline: special hits are ignored (no multiface) and partial
+    /// blockers never combine (no BlockerFan). Run it with ε = 0 and plain signs.
+    Naive,
+}
+
+/// What stopped the ray (§5.1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Blocker {
+    /// The element that blocked, or that closed the BlockerFan.
+    pub element: Element,
+    /// The elements whose slices closed the fan (the element alone when it blocks by
+    /// itself; the multiface's faces for a blocking multiface). §5.1: only ε-accurate.
+    pub closing: Vec<Element>,
+    /// The line parameter of the blocking contact ([`Hit::t`]).
+    pub t: f64,
+    /// The receiver point, `origin + t (through − origin)`.
+    pub point: DVec3,
+}
+
+/// The result of casting an ESL candidate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EslCast {
+    /// Whether every native generator was met before the first blocker.
+    pub valid: bool,
+    /// The generators met, in order along the ray.
+    pub generators: Vec<Generator>,
+    /// The first blocker, if the ray does not escape.
+    pub blocker: Option<Blocker>,
+}
+
+/// Casts the fat ray `line` (from `line.origin` towards `line.through`) and decides
+/// whether the candidate with the `natives` generators is valid (fig. 5.1). A native
+/// edge also counts as met when the ray meets it at one of its endpoints (the vertex
+/// stands for the edge there, as in the face-hit rule of fig. 4.6).
+pub fn cast_esl<K, H>(k: &K, scene: &Scene, hits: &H, line: Line, natives: &[Generator], eps: f64, mode: CastMode) -> EslCast
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let mut walk = Walk { k, scene, line, eps, mode, r: Direction::of_line(line), fan: BlockerFan::new(), met: Vec::new(), blocker: None };
+    hits.for_each_hit(line, eps, &mut |h| walk.visit(h));
+    let valid = natives.iter().all(|g| walk.is_met(*g));
+    EslCast { valid, generators: walk.met, blocker: walk.blocker }
+}
+
+struct Walk<'a, K: Kernel + ?Sized> {
+    k: &'a K,
+    scene: &'a Scene,
+    line: Line,
+    eps: f64,
+    mode: CastMode,
+    r: Direction,
+    fan: BlockerFan,
+    met: Vec<Generator>,
+    blocker: Option<Blocker>,
+}
+
+/// What one element does to the ray.
+enum Effect {
+    /// Nothing (a face hit only through a vertex or an edge, an edge at a hit vertex).
+    Pass,
+    /// A generator, with its partial-blocker sectors.
+    Generates(Option<Generator>, Vec<Sector>, Vec<Element>),
+    /// A blocker by itself.
+    Blocks(Vec<Element>),
+}
+
+impl<K: Kernel + ?Sized> Walk<'_, K> {
+    fn visit(&mut self, h: Hit) -> ControlFlow<()> {
+        let t = h.t;
+        match self.effect(h.element) {
+            Effect::Pass => ControlFlow::Continue(()),
+            Effect::Blocks(closing) => self.stop(h.element, closing, t),
+            Effect::Generates(g, sectors, members) => {
+                self.met.extend(g);
+                if self.mode == CastMode::Naive || sectors.is_empty() {
+                    return ControlFlow::Continue(());
+                }
+                let slice = Slice { lo: h.lo, hi: h.hi, sectors, members };
+                match self.fan.add(self.k, self.r, slice) {
+                    Some(closing) => self.stop(h.element, closing, t),
+                    None => ControlFlow::Continue(()),
+                }
+            }
+        }
+    }
+
+    fn stop(&mut self, element: Element, closing: Vec<Element>, t: f64) -> ControlFlow<()> {
+        let point = self.line.origin + t * self.line.dir();
+        self.blocker = Some(Blocker { element, closing, t, point });
+        ControlFlow::Break(())
+    }
+
+    fn effect(&self, e: Element) -> Effect {
+        match e {
+            Element::Vertex(v) => self.vertex_effect(v),
+            Element::Edge(id) => self.edge_effect(id),
+            Element::Face(f) => self.face_effect(f),
+        }
+    }
+
+    fn vertex_effect(&self, v: VertexId) -> Effect {
+        let sectors = vertex_sectors(self.k, self.scene, v, self.line, self.eps);
+        if sectors_cover(self.k, &sectors, self.r) {
+            Effect::Blocks(vec![Element::Vertex(v)])
+        } else {
+            Effect::Generates(Some(Generator::Vertex(v)), sectors, vec![Element::Vertex(v)])
+        }
+    }
+
+    fn edge_effect(&self, e: EdgeId) -> Effect {
+        let [a, b] = self.scene.edge_points(e);
+        if self.k.vertex_hit(a, self.line, self.eps) || self.k.vertex_hit(b, self.line, self.eps) {
+            return Effect::Pass; // the hit vertex stands for the edge (fig. 4.6)
+        }
+        if edge_silhouette(self.k, self.scene, e, Viewer::Dir(self.r)) == EdgeClass::Block {
+            return Effect::Blocks(vec![Element::Edge(e)]);
+        }
+        Effect::Generates(Some(Generator::Edge(e)), self.edge_sectors(e, a, b), vec![Element::Edge(e)])
+    }
+
+    /// The half-pie on the side of each adjacent face (fig. 5.3): from `b − a`
+    /// counter-clockwise to `a − b` when the face lies counter-clockwise of the edge.
+    fn edge_sectors(&self, e: EdgeId, a: DVec3, b: DVec3) -> Vec<Sector> {
+        let (ab, ba) = (Direction::Points(a, b), Direction::Points(b, a));
+        edge_third_points(self.k, self.scene, e)
+            .into_iter()
+            .flatten()
+            .filter_map(|c| match side_of(self.k, a, b, c, Viewer::Dir(self.r)) {
+                Sign::Positive => Some(Sector { from: ab, to: ba }),
+                Sign::Negative => Some(Sector { from: ba, to: ab }),
+                Sign::Zero => None,
+            })
+            .collect()
+    }
+
+    fn face_effect(&self, f: FaceId) -> Effect {
+        match face_hit(self.k, self.scene, f, self.line, self.eps) {
+            FaceHit::Full => Effect::Blocks(vec![Element::Face(f)]),
+            FaceHit::Special if self.mode == CastMode::Epsilon => {
+                let (sectors, mf) = multiface_sectors(self.k, self.scene, f, self.line, self.eps);
+                let members: Vec<Element> = mf.into_iter().map(Element::Face).collect();
+                if sectors_cover(self.k, &sectors, self.r) {
+                    Effect::Blocks(members)
+                } else {
+                    Effect::Generates(None, sectors, members)
+                }
+            }
+            _ => Effect::Pass,
+        }
+    }
+
+    /// Whether a native generator was met: the light is the source; an edge is also
+    /// met through one of its endpoints.
+    fn is_met(&self, g: Generator) -> bool {
+        match g {
+            Generator::Light => true,
+            Generator::Vertex(_) => self.met.contains(&g),
+            Generator::Edge(e) => {
+                self.met.contains(&g) || {
+                    let [a, b] = self.scene.edge_vertices(e);
+                    self.met.contains(&Generator::Vertex(a)) || self.met.contains(&Generator::Vertex(b))
+                }
+            }
+        }
+    }
+}

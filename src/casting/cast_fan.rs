@@ -1,0 +1,62 @@
+//! The BlockerFan (§5.1, figs. 5.2–5.5): partial blockers gathered along the ray until
+//! their slices close the pie.
+
+use crate::kernel::{Direction, Kernel};
+use crate::predicates::{Sector, sectors_cover};
+use crate::scene::Element;
+
+/// A partial blocker: the angular sectors of the ε-cylinder it covers (seen along the
+/// ray), over a depth interval of the ray. Vertices and edges give thin slices (depth
+/// 2ε) with wide sectors; special-hit faces give thick intervals (their extent along
+/// the ray, widened by ε) with the sectors of their unhit edges.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slice {
+    /// Start of the depth interval.
+    pub lo: f64,
+    /// End of the depth interval.
+    pub hi: f64,
+    /// The sectors covered.
+    pub sectors: Vec<Sector>,
+    /// The elements whose contributions make up the slice.
+    pub members: Vec<Element>,
+}
+
+/// The progressive BlockerFan: a pool of slices with pairwise disjoint depth intervals.
+/// A new slice merges with every slice it overlaps in depth; when a merged slice's
+/// sectors cover the whole pie, the ray is blocked by the element that closed it.
+#[derive(Clone, Debug, Default)]
+pub struct BlockerFan {
+    pool: Vec<Slice>,
+}
+
+impl BlockerFan {
+    /// An empty fan.
+    #[must_use]
+    pub fn new() -> BlockerFan {
+        BlockerFan::default()
+    }
+
+    /// Adds a slice; elements arrive in increasing order of `lo`, so slices ending
+    /// before it can merge with nothing later and are dropped (fig. 5.5, steps 2–3).
+    /// Returns the elements of the closed slice when the pie is full.
+    pub fn add<K: Kernel + ?Sized>(&mut self, k: &K, r: Direction, mut slice: Slice) -> Option<Vec<Element>> {
+        self.pool.retain(|s| s.hi >= slice.lo);
+        loop {
+            let Some(i) = self.pool.iter().position(|s| s.lo <= slice.hi && s.hi >= slice.lo) else {
+                break;
+            };
+            let s = self.pool.swap_remove(i);
+            slice.lo = slice.lo.min(s.lo);
+            slice.hi = slice.hi.max(s.hi);
+            slice.sectors.extend(s.sectors);
+            let mut members = s.members;
+            members.append(&mut slice.members);
+            slice.members = members;
+        }
+        if sectors_cover(k, &slice.sectors, r) {
+            return Some(slice.members);
+        }
+        self.pool.push(slice);
+        None
+    }
+}

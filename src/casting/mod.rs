@@ -1,0 +1,10 @@
+//! ESL casting (§5.1): walking a fat ray from its source, classifying every element it
+//! meets as generator or blocker, and gathering partial blockers in the BlockerFan.
+
+mod cast_esl;
+mod cast_fan;
+mod cast_hits;
+
+pub use cast_esl::{Blocker, CastMode, EslCast, cast_esl};
+pub use cast_fan::{BlockerFan, Slice};
+pub use cast_hits::{BruteHits, Hit, HitSource, hit_of};
