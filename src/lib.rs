@@ -27,7 +27,9 @@ pub use kernel::{
 #[cfg(feature = "harness")]
 pub use kernel::ExactKernel;
 pub use lines::{Line, Plane, PluckerLine};
-pub use stabbing::{Degeneracy, E4_RANK_TOLERANCE_FACTOR, EslKind, Generator, Stabbing, dee, e4, vee};
+pub use stabbing::{
+    Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,
+};
 pub use scene::{
     Category, Components, DegeneracyReport, EdgeId, Element, FaceId, LayerMemory, LayersBuilt, LoadOptions, LoadReport,
     ObjErrorKind, Repair, RepairKind, Scene, SceneError, SceneObject, TJunction, VertexId, CONVEXITY_TOLERANCE,

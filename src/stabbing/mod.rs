@@ -7,9 +7,11 @@
 //! still passes within ε of every generator.
 
 mod esl_e4;
+mod esl_light;
 mod esl_types;
 mod esl_vee;
 
 pub use esl_e4::{E4_RANK_TOLERANCE_FACTOR, e4};
+pub use esl_light::{Esl, Light, light_esls};
 pub use esl_types::{Degeneracy, EslKind, Generator, Stabbing};
 pub use esl_vee::{dee, vee};

@@ -1,0 +1,106 @@
+//! The ESLs with a generator on a point or directional light (§3.4, §6.3), enumerated
+//! by brute force over the scene's vertices and edge pairs and validated by casting
+//! (§5.1). This is the reference enumeration for small scenes; the shadow pipeline
+//! restricts it to silhouette elements (fig. 6.4).
+
+use glam::DVec3;
+
+use super::esl_types::{EslKind, Generator, Stabbing};
+use super::esl_vee::{dee, vee};
+use crate::casting::{CastMode, EslCast, HitSource, cast_esl};
+use crate::kernel::Kernel;
+use crate::lines::Line;
+use crate::scene::{EdgeId, Scene, VertexId};
+
+/// A light that a skeleton is computed for.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub enum Light {
+    /// A point light at this position.
+    Point(DVec3),
+    /// A directional light: parallel rays travelling along this direction.
+    Directional(DVec3),
+}
+
+/// A validated extremal stabbing line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Esl {
+    /// Its catalogue type.
+    pub kind: EslKind,
+    /// Its native generators, sorted.
+    pub generators: Vec<Generator>,
+    /// Which root, when one generator set gives two lines (0 otherwise).
+    pub root: u8,
+    /// The line, from the light's side.
+    pub line: Line,
+    /// What casting it found.
+    pub cast: EslCast,
+}
+
+/// The source of the rays of a directional light: the line through `p` with
+/// direction `d` starts this far before `p`, in scene diagonals, outside the scene.
+const DIRECTIONAL_SOURCE_DIAGONALS: f64 = 2.0;
+
+/// The candidate line from the light through a point `p` on it.
+fn ray_through(scene: &Scene, light: Light, p: DVec3) -> Line {
+    match light {
+        Light::Point(l) => Line::new(l, p),
+        Light::Directional(d) => {
+            let back = d.normalize_or_zero() * DIRECTIONAL_SOURCE_DIAGONALS * scene.diagonal().max(1.0);
+            Line::new(p - back, p)
+        }
+    }
+}
+
+/// Every SV (DV) and SEE (DEE) candidate of the scene, cast, keeping the valid ones,
+/// in a deterministic order (vertices, then edge pairs by id).
+pub fn light_esls<K, H>(k: &K, scene: &Scene, hits: &H, light: Light, eps: f64) -> Vec<Esl>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let (kv, kee) = match light {
+        Light::Point(_) => (EslKind::SV, EslKind::SEE),
+        Light::Directional(_) => (EslKind::DV, EslKind::DEE),
+    };
+    let mut out = Vec::new();
+    for v in (0..scene.vertex_count() as u32).map(VertexId) {
+        let line = ray_through(scene, light, scene.vertex(v));
+        if line.is_valid() {
+            push_if_valid(k, scene, hits, &mut out, (kv, vec![Generator::Vertex(v)], 0, line), eps);
+        }
+    }
+    let m = scene.edge_count() as u32;
+    for i in 0..m {
+        for j in i + 1..m {
+            let (e1, e2) = (scene.edge_points(EdgeId(i)), scene.edge_points(EdgeId(j)));
+            let lines = match light {
+                Light::Point(l) => vee(k, l, e1, e2, eps),
+                Light::Directional(d) => dee(k, d, e1, e2, eps),
+            };
+            let Stabbing::Lines(lines) = lines else { continue };
+            for (root, line) in lines.into_iter().enumerate() {
+                let line = ray_through(scene, light, line.through);
+                let gens = vec![Generator::Edge(EdgeId(i)), Generator::Edge(EdgeId(j))];
+                push_if_valid(k, scene, hits, &mut out, (kee, gens, root as u8, line), eps);
+            }
+        }
+    }
+    out
+}
+
+fn push_if_valid<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    out: &mut Vec<Esl>,
+    (kind, generators, root, line): (EslKind, Vec<Generator>, u8, Line),
+    eps: f64,
+) where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let cast = cast_esl(k, scene, hits, line, &generators, eps, CastMode::Epsilon);
+    if cast.valid {
+        out.push(Esl { kind, generators, root, line, cast });
+    }
+}
