@@ -76,4 +76,6 @@ pub use line::{Dir, Line};
 pub use mesh::Mesh;
 pub use multiface::{BlockOrGenerate, multiface, multiface_block, vertex_block};
 pub use orientation::{orient_dir, orient_dirs, orient3d, proj_dot, proj_dot_dirs, side};
+pub use plucker::{EdgeMeet, ExactLine, QRatio, inflated_eps2};
+pub use qsqrt::QSqrt;
 pub use silhouette::{AdjacentFace, EdgeClass, Viewer, edge_silhouette};

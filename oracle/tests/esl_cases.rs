@@ -100,37 +100,44 @@ fn e4_zero_discriminant_gives_one_rational_line() {
     assert!(!esl.through_endpoint());
 }
 
+/// The x of a line's point at z = 1/2 (from its f64 points); y must be ≈ 0.
+fn x_at_half(l: &epsvis_oracle::ExactLine) -> f64 {
+    let (p, q) = l.to_f64_points();
+    let t = (0.5 - p[2]) / (q[2] - p[2]);
+    let at = [0, 1, 2].map(|i| p[i] + t * (q[i] - p[i]));
+    assert!(at[1].abs() < 1e-12, "{at:?}");
+    at[0]
+}
+
 #[test]
 fn e4_irrational_pair_in_q_sqrt_5() {
     // y = 0, z = 1/2 cuts the hyperboloid at x = ±√5/2.
     let edges = with_fourth([[-2.0, 0.0, 0.5], [2.0, 0.0, 0.5]]);
     let c = e4(edges).expect("finite");
     check_e4(edges, &c);
-    assert_eq!(c.lines().len(), 2);
-    let mut xs: Vec<f64> = c
-        .lines()
-        .iter()
-        .map(|e| {
-            let d = e.line.radicand().expect("irrational");
-            assert_eq!(epsvis_oracle::Rational::from(d / 5u32).is_integer(), true, "Δ ∈ 5·Q²: {d}");
-            let (p, q) = e.line.to_f64_points();
-            let t = (0.5 - p[2]) / (q[2] - p[2]);
-            let at = [0, 1, 2].map(|i| p[i] + t * (q[i] - p[i]));
-            assert!(at[1].abs() < 1e-12, "{at:?}");
-            at[0]
-        })
-        .collect();
-    xs.sort_by(f64::total_cmp);
     let h = 5f64.sqrt() / 2.0;
+    let mut xs: Vec<f64> = c.lines().iter().map(|e| x_at_half(&e.line)).collect();
+    xs.sort_by(f64::total_cmp);
     assert!((xs[0] + h).abs() < 1e-12 && (xs[1] - h).abs() < 1e-12, "{xs:?}");
-    // A shorter fourth segment keeps only the +√5/2 conjugate, and an
-    // exact point of it at distance² 0 from both but ≤ the bound only for one.
+    for e in c.lines() {
+        let d = e.line.radicand().expect("irrational");
+        let r = Rational::from(d / 5u32);
+        assert!(r.numer().is_perfect_square() && r.denom().is_perfect_square(), "Δ ∈ 5·Q²: {d}");
+        // Exact distance to the f64 rounding of its crossing point: tiny, not 0.
+        let near = [x_at_half(&e.line).signum() * h, 0.0, 0.5];
+        let d2 = e.line.point_dist2(near).expect("finite");
+        assert!(d2.cmp_rational(&Rational::new()).is_gt());
+        assert!(d2.is_at_most(&Rational::from((1, 1u64 << 60))));
+        assert!(d2.within(1e-9, 0.0).expect("finite"));
+        let far = [-near[0], 0.0, 0.5];
+        assert!(!e.line.point_dist2(far).expect("finite").within(0.5, 0.0).expect("finite"));
+    }
+    // A fourth segment on x ≥ 0 keeps only the +√5/2 conjugate.
     let half = with_fourth([[0.0, 0.0, 0.5], [2.0, 0.0, 0.5]]);
     let c = e4(half).expect("finite");
     check_e4(half, &c);
     let [esl] = c.lines() else { panic!("one line expected") };
-    let (p, _) = esl.line.to_f64_points();
-    assert!(p[0] > 0.0 || esl.line.to_f64_points().1[0] > 0.0);
+    assert!((x_at_half(&esl.line) - h).abs() < 1e-12);
     assert_eq!(lines_of(transversals4(half).expect("finite")).len(), 2);
 }
 
@@ -166,8 +173,12 @@ fn e4_with_two_parallel_edges() {
     assert_eq!(esl.meets, [Interior; 4]);
     assert_eq!(esl.line.contains([-5.0, 0.0, 0.0]), Ok(true));
     assert_eq!(esl.line.contains([7.0, 1.0, 0.0]), Ok(true));
-    let parallel = t.iter().find(|l| l.contains([0.0, 2.0 / 3.0, 1.0 / 3.0]) == Ok(true));
-    assert!(parallel.is_some(), "the line (t, 2/3, 1/3)");
+    // The other one is (t, 2/3, 1/3): direction x, missing E1 and E2.
+    let parallel = t.iter().find(|l| l.u()[1].is_zero() && l.u()[2].is_zero()).expect("∥ x");
+    let (p, _) = parallel.to_f64_points();
+    assert!((p[1] - 2.0 / 3.0).abs() < 1e-15 && (p[2] - 1.0 / 3.0).abs() < 1e-15);
+    assert_eq!(parallel.meets_segment(edges[0][0], edges[0][1]), Ok(None));
+    assert_eq!(parallel.side_segment(edges[0][0], edges[0][1]), Ok(Sign::Zero));
 }
 
 #[test]

@@ -112,9 +112,8 @@ pub(crate) fn ray_capsule_unit(origin: DVec3, u: DVec3, a: DVec3, b: DVec3, radi
         CylinderHit::Cross { enter, exit, enter_part, exit_part } => {
             let mut span = ParamSpan { enter, exit };
             for part in [enter_part, exit_part] {
-                if let CylinderPart::End(end) = part
-                    && let Some(s) = ball(end)
-                {
+                let CylinderPart::End(end) = part else { continue };
+                if let Some(s) = ball(end) {
                     span = ParamSpan { enter: span.enter.min(s.enter), exit: span.exit.max(s.exit) };
                 }
             }

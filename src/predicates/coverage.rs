@@ -78,6 +78,9 @@ pub fn sectors_cover<K: Kernel + ?Sized>(k: &K, sectors: &[Sector], r: Direction
 /// The half of the circle, counter-clockwise from `reference`, that `x` lies in:
 /// 0 for angles in `[0, π)`, 1 for `[π, 2π)`.
 fn half<K: Kernel + ?Sized>(k: &K, reference: Direction, x: Direction, r: Direction) -> u8 {
+    if x == reference {
+        return 0;
+    }
     match k.orient_dirs(reference, x, r) {
         Sign::Positive => 0,
         Sign::Negative => 1,
@@ -87,6 +90,11 @@ fn half<K: Kernel + ?Sized>(k: &K, reference: Direction, x: Direction, r: Direct
 
 /// The counter-clockwise angular order of projected directions, from `reference`.
 fn angular_cmp<K: Kernel + ?Sized>(k: &K, reference: Direction, x: Direction, y: Direction, r: Direction) -> Ordering {
+    if x == y {
+        // The same two points: exactly the same direction, no predicate needed (wedges
+        // of adjacent faces share their boundary directions).
+        return Ordering::Equal;
+    }
     let (hx, hy) = (half(k, reference, x, r), half(k, reference, y, r));
     hx.cmp(&hy).then_with(|| match k.orient_dirs(x, y, r) {
         Sign::Positive => Ordering::Less,

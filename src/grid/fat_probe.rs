@@ -1,0 +1,265 @@
+//! The plain-f64 ε-tests of a fat ray against one element, and the keys that order the
+//! hits along the ray (report §7.1: "a ray is cast in the structure and returns the
+//! elements it successively hit"; §7 "Basic Geometric Algorithms").
+//!
+//! The ray is the segment `{O + t u : 0 ≤ t ≤ t_max}` of a half-line; an element is hit
+//! when its distance to that segment is at most ε. The key of a hit is
+//!
+//! * a vertex or an edge: the ray parameter of the closest approach;
+//! * a face: the first parameter at which the ray enters the ε-neighbourhood of the face
+//!   (the ε-slab over the polygon, the ε-cylinders of its edges and the ε-balls of its
+//!   vertices; computed with the plane, [`ray_capsule`](super::ray_cylinder::ray_capsule)
+//!   and [`ray_sphere`](super::ray_sphere::ray_sphere) code).
+//!
+//! In every case the point `O + key·u` lies within ε of the element, hence inside its
+//! ε-inflated box: the property the grid's ordered release relies on.
+
+use super::homogeneous::unit_scale;
+use super::ray_cylinder::ray_capsule_unit;
+use glam::DVec3;
+
+/// A half-line `origin + t dir`, `0 ≤ t ≤ t_max` (`t_max` may be `+∞`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HalfLine {
+    /// Its source.
+    pub origin: DVec3,
+    /// Its direction (any non-zero length; parameters are in units of it).
+    pub dir: DVec3,
+    /// The last parameter, `≥ 0`.
+    pub t_max: f64,
+}
+
+impl HalfLine {
+    /// The half-line from `origin` along `dir` up to `t_max`.
+    #[must_use]
+    pub fn new(origin: DVec3, dir: DVec3, t_max: f64) -> HalfLine {
+        HalfLine { origin, dir, t_max }
+    }
+
+    /// The segment from `a` to `b` (`t ∈ [0, 1]`).
+    #[must_use]
+    pub fn segment(a: DVec3, b: DVec3) -> HalfLine {
+        HalfLine { origin: a, dir: b - a, t_max: 1.0 }
+    }
+
+    /// The point at parameter `t`.
+    #[inline]
+    #[must_use]
+    pub fn at(&self, t: f64) -> DVec3 {
+        self.origin + self.dir * t
+    }
+}
+
+/// `t` as a key: positive values as they are, anything else (including `-0.0`) as `+0.0`,
+/// so that keys compare by their bit patterns.
+#[inline]
+#[must_use]
+pub(crate) fn key(t: f64) -> f64 {
+    if t > 0.0 { t } else { 0.0 }
+}
+
+/// The closest approach of the ray (clamped to `[0, t_max]`) to `p`: `(t, dist²)`.
+#[inline]
+#[must_use]
+pub fn point_closest(ray: &HalfLine, p: DVec3) -> (f64, f64) {
+    let (o, u) = (ray.origin, ray.dir);
+    let op = p - o;
+    let w = u.dot(u);
+    let t = (op.dot(u) / w).clamp(0.0, ray.t_max);
+    let t = key(t);
+    let d = if t > 0.0 && t < ray.t_max { op.cross(u).length_squared() / w } else { (o + u * t - p).length_squared() };
+    (t, d)
+}
+
+/// The key of a vertex `p`: its closest approach, when within `eps`.
+#[inline]
+#[must_use]
+pub fn point_key(ray: &HalfLine, p: DVec3, eps: f64) -> Option<f64> {
+    let (t, d2) = point_closest(ray, p);
+    (d2 <= eps * eps).then_some(t)
+}
+
+/// The closest approach of the ray (clamped to `[0, t_max]`, finite) to the segment
+/// `[a, b]`: `(t, s, dist²)` with `s ∈ [0, 1]` the parameter on the segment (Ericson's
+/// clamped closest points of two segments; for parallel segments one of the closest
+/// pairs).
+#[must_use]
+pub fn segment_closest(ray: &HalfLine, a: DVec3, b: DVec3) -> (f64, f64, f64) {
+    let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
+    let e = b - a;
+    let w0 = o - a;
+    let (aa, bb, cc) = (u.dot(u), u.dot(e), e.dot(e));
+    let (d, f) = (u.dot(w0), e.dot(w0));
+    let denom = u.cross(e).length_squared();
+    let mut t = if denom > 0.0 { ((bb * f - cc * d) / denom).clamp(0.0, tm) } else { 0.0 };
+    let mut s = (bb * t + f) / cc;
+    if s < 0.0 {
+        s = 0.0;
+        t = (-d / aa).clamp(0.0, tm);
+    } else if s > 1.0 {
+        s = 1.0;
+        t = ((bb - d) / aa).clamp(0.0, tm);
+    }
+    let t = key(t);
+    (t, s, (o + u * t - (a + e * s)).length_squared())
+}
+
+/// The key of an edge `[a, b]`: its closest approach, when within `eps`.
+#[inline]
+#[must_use]
+pub fn segment_key(ray: &HalfLine, a: DVec3, b: DVec3, eps: f64) -> Option<f64> {
+    let (t, _, d2) = segment_closest(ray, a, b);
+    (d2 <= eps * eps).then_some(t)
+}
+
+/// The key of a convex polygon (unit `normal` following the vertex order, or zero for a
+/// degenerate polygon, then only its sides count): the first parameter in `[0, t_max]`
+/// at which the ray is within `eps` of the polygon, when there is one.
+///
+/// The ε-neighbourhood is the union of the prism `{|h| ≤ ε, projection inside}` (`h` the
+/// height over the plane of `points[0]`), and of the capsules of the sides; the prism is
+/// clipped by the side planes (Cyrus–Beck). Every point within ε of the polygon lies in
+/// the ε-slab, so when the slab's entry is already inside the prism it is the key and no
+/// capsule is computed.
+#[must_use]
+pub fn polygon_key(ray: &HalfLine, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
+    let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
+    let mut span = (f64::INFINITY, f64::NEG_INFINITY);
+    if normal != DVec3::ZERO {
+        let Some((t0, t1)) = slab(o, u, points[0], normal, eps) else { return None };
+        if t1 < 0.0 || t0 > tm {
+            return None;
+        }
+        if let Some((p0, p1, raised)) = prism_clip(o, u, points, normal, t0, t1) {
+            if !raised && p1 >= 0.0 {
+                return Some(key(p0));
+            }
+            span = (p0, p1);
+        }
+    }
+    let scale = unit_scale(u);
+    let su = u * scale;
+    for (i, &a) in points.iter().enumerate() {
+        let b = points[(i + 1) % points.len()];
+        if let Some(s) = ray_capsule_unit(o, su, a, b, eps) {
+            span = (span.0.min(s.enter.value() * scale), span.1.max(s.exit.value() * scale));
+        }
+    }
+    (span.0 <= span.1 && span.1 >= 0.0 && span.0 <= tm).then(|| key(span.0))
+}
+
+/// The parameters for which the line is within `eps` of the plane through `p0` with unit
+/// normal `n`: `None` when never, `(-∞, +∞)` when always.
+#[inline]
+fn slab(o: DVec3, u: DVec3, p0: DVec3, n: DVec3, eps: f64) -> Option<(f64, f64)> {
+    let h0 = n.dot(o - p0);
+    let hu = n.dot(u);
+    if hu == 0.0 {
+        return (h0.abs() <= eps).then_some((f64::NEG_INFINITY, f64::INFINITY));
+    }
+    let (a, b) = ((-eps - h0) / hu, (eps - h0) / hu);
+    Some(if a <= b { (a, b) } else { (b, a) })
+}
+
+/// Clips `[t0, t1]` by the planes through the sides orthogonal to the polygon (inward
+/// normals `n × side`): the clipped interval and whether its start moved.
+#[inline]
+fn prism_clip(o: DVec3, u: DVec3, points: &[DVec3], n: DVec3, t0: f64, t1: f64) -> Option<(f64, f64, bool)> {
+    let (mut p0, mut p1, mut raised) = (t0, t1, false);
+    for (i, &a) in points.iter().enumerate() {
+        let m = n.cross(points[(i + 1) % points.len()] - a);
+        let alpha = m.dot(o - a);
+        let beta = m.dot(u);
+        if beta == 0.0 {
+            if alpha < 0.0 {
+                return None;
+            }
+        } else {
+            let t = -alpha / beta;
+            if beta > 0.0 {
+                if t > p0 {
+                    p0 = t;
+                    raised = true;
+                }
+            } else if t < p1 {
+                p1 = t;
+            }
+        }
+    }
+    (p0 <= p1).then_some((p0, p1, raised))
+}
+
+/// The closest approach of the ray (clamped to `[0, t_max]`, finite) to a convex
+/// polygon: `(t, dist²)`, the first such parameter when the ray crosses or lies on the
+/// polygon.
+#[must_use]
+pub fn polygon_closest(ray: &HalfLine, points: &[DVec3], normal: DVec3) -> (f64, f64) {
+    let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
+    if normal != DVec3::ZERO {
+        let h0 = normal.dot(o - points[0]);
+        let hu = normal.dot(u);
+        let crossing = if hu != 0.0 {
+            Some((-h0 / hu, -h0 / hu))
+        } else {
+            (h0 == 0.0).then_some((0.0, tm))
+        };
+        if let Some((c0, c1)) = crossing.filter(|&(c0, c1)| c1 >= 0.0 && c0 <= tm) {
+            if let Some((p0, _, _)) = prism_clip(o, u, points, normal, c0.max(0.0), c1.min(tm)) {
+                return (key(p0), 0.0);
+            }
+        }
+    }
+    let mut best = (f64::INFINITY, f64::INFINITY);
+    let mut consider = |t: f64, d2: f64| {
+        if d2 < best.1 || (d2 == best.1 && t < best.0) {
+            best = (t, d2);
+        }
+    };
+    for (i, &a) in points.iter().enumerate() {
+        let (t, _, d2) = segment_closest(ray, a, points[(i + 1) % points.len()]);
+        consider(t, d2);
+    }
+    if normal != DVec3::ZERO {
+        for t in [0.0, tm] {
+            let p = ray.at(t);
+            let h = normal.dot(p - points[0]);
+            if prism_clip(p, DVec3::ZERO, points, normal, 0.0, 0.0).is_some() {
+                consider(t, h * h);
+            }
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64, z: f64) -> DVec3 {
+        DVec3::new(x, y, z)
+    }
+
+    #[test]
+    fn keys_of_simple_configurations() {
+        let ray = HalfLine::new(v(0., 0., 10.), v(0., 0., -1.), 20.0);
+        let eps = 0.1;
+        assert_eq!(point_key(&ray, v(0.05, 0., 3.), eps), Some(7.0));
+        assert_eq!(point_key(&ray, v(0.2, 0., 3.), eps), None);
+        // Behind the source: closest approach is the source itself.
+        assert_eq!(point_key(&ray, v(0.0, 0.05, 10.05), eps), Some(0.0));
+        assert_eq!(segment_key(&ray, v(-1., 0.05, 2.), v(1., 0.05, 2.), eps), Some(8.0));
+        // A square crossing the ray at z = 1, orthogonal: the key is the slab entry.
+        let sq = [v(-1., -1., 1.), v(1., -1., 1.), v(1., 1., 1.), v(-1., 1., 1.)];
+        let k = polygon_key(&ray, &sq, v(0., 0., 1.), eps).unwrap();
+        assert!((k - 8.9).abs() < 1e-12, "{k}");
+        assert_eq!(polygon_closest(&ray, &sq, v(0., 0., 1.)), (9.0, 0.0));
+        // The same square moved aside: the ray passes 0.05 from its side x = 1 edge.
+        let side = sq.map(|p| p + v(-1.05, 0., 0.));
+        let k = polygon_key(&ray, &side, v(0., 0., 1.), eps).unwrap();
+        let expect = 9.0 - (eps * eps - 0.05 * 0.05).sqrt();
+        assert!((k - expect).abs() < 1e-12, "{k} vs {expect}");
+        let (t, d2) = polygon_closest(&ray, &side, v(0., 0., 1.));
+        assert!((t - 9.0).abs() < 1e-12 && (d2 - 0.0025).abs() < 1e-15);
+        assert_eq!(polygon_key(&ray, &sq.map(|p| p + v(-2.2, 0., 0.)), v(0., 0., 1.), eps), None);
+    }
+}
