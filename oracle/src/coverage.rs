@@ -9,7 +9,7 @@ use std::cmp::Ordering;
 use rug::Rational;
 
 use crate::error::OracleError;
-use crate::exact_number::{P3, V3, cross, dot, point, sub};
+use crate::exact_number::{P3, Sign, V3, cross, det3, dot, point, sub};
 use crate::line::{Dir, exact_dir};
 
 /// Definition 11: do the wedges `(p_i, n_i)` around `center` cover every
@@ -40,6 +40,14 @@ struct P2 {
 impl P2 {
     fn cross(&self, o: &P2) -> Rational {
         Rational::from(&self.x * &o.y) - Rational::from(&self.y * &o.x)
+    }
+
+    fn dot(&self, o: &P2) -> Rational {
+        Rational::from(&self.x * &o.x) + Rational::from(&self.y * &o.y)
+    }
+
+    fn is_zero(&self) -> bool {
+        self.x.is_zero() && self.y.is_zero()
     }
 
     fn plus(&self, o: &P2) -> P2 {
@@ -107,33 +115,82 @@ impl Frame {
     }
 }
 
-/// An open sector `(start, end)` turning counter-clockwise, of angle in `(0, π)`.
+/// An open angular sector of the plane orthogonal to a direction `r`: the
+/// directions met turning counter-clockwise (seen along `r`) from the
+/// projection of `from` to that of `to`, both excluded. Any opening in
+/// `(0, 2π)` is allowed, e.g. the half-turn of an edge (definition 15); a
+/// sector whose bounds project to zero or to one same direction is empty.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct DirSector {
+    pub(crate) from: V3,
+    pub(crate) to: V3,
+}
+
+impl DirSector {
+    /// The sector of the wedge `(c, p, n)` of definition 11 along `r`, or
+    /// `None` when `orient_dir(c, p, n, r) = 0`.
+    pub(crate) fn of_wedge(c: &V3, p: &V3, n: &V3, r: &V3) -> Option<Self> {
+        let (u, w) = (sub(p, c), sub(n, c));
+        match Sign::of(&det3(&u, &w, r)) {
+            Sign::Positive => Some(Self { from: u, to: w }),
+            Sign::Negative => Some(Self { from: w, to: u }),
+            Sign::Zero => None,
+        }
+    }
+
+    /// The half-turn counter-clockwise from `u` to `−u`.
+    pub(crate) fn half_turn(u: V3) -> Self {
+        let to = [
+            Rational::from(-&u[0]),
+            Rational::from(-&u[1]),
+            Rational::from(-&u[2]),
+        ];
+        Self { from: u, to }
+    }
+}
+
+/// An open sector of the exact 2D frame turning counter-clockwise from
+/// `start` to `end` (distinct non-zero directions), of angle in `(0, 2π)`.
 struct Sector {
     start: P2,
     end: P2,
 }
 
 impl Sector {
-    /// The sector of a wedge, or `None` for a wedge of zero orientation.
-    fn new(p: P2, n: P2) -> Option<Self> {
-        match p.cross(&n).cmp0() {
-            Ordering::Greater => Some(Self { start: p, end: n }),
-            Ordering::Less => Some(Self { start: n, end: p }),
-            Ordering::Equal => None,
-        }
+    /// The sector from `start` to `end`, or `None` when it is empty.
+    fn new(start: P2, end: P2) -> Option<Self> {
+        let same = start.cross(&end).is_zero() && start.dot(&end).is_positive();
+        (!start.is_zero() && !end.is_zero() && !same).then_some(Self { start, end })
     }
 
     fn contains(&self, m: &P2) -> bool {
-        self.start.cross(m).is_positive() && m.cross(&self.end).is_positive()
+        match self.start.cross(&self.end).cmp0() {
+            Ordering::Greater => self.start.cross(m).is_positive() && m.cross(&self.end).is_positive(),
+            // Reflex: the complement of the closed convex arc from `end` to `start`.
+            Ordering::Less => {
+                !(self.end.cross(m).cmp0().is_ge() && m.cross(&self.start).cmp0().is_ge())
+            }
+            Ordering::Equal => self.start.cross(m).is_positive(),
+        }
     }
 }
 
 /// Exact definition 11.
 pub(crate) fn covers_exact(c: &V3, wedges: &[(&V3, &V3)], r: &V3) -> bool {
-    let frame = Frame::new(r);
-    let sectors: Vec<Sector> = wedges
+    let sectors: Vec<DirSector> = wedges
         .iter()
-        .filter_map(|(p, n)| Sector::new(frame.project(&sub(p, c)), frame.project(&sub(n, c))))
+        .filter_map(|(p, n)| DirSector::of_wedge(c, p, n, r))
+        .collect();
+    sectors_cover(&sectors, r)
+}
+
+/// Definition 11 for sectors between arbitrary directions: do they cover
+/// every direction of the plane orthogonal to `r ≠ 0` except finitely many?
+pub(crate) fn sectors_cover(sectors: &[DirSector], r: &V3) -> bool {
+    let frame = Frame::new(r);
+    let sectors: Vec<Sector> = sectors
+        .iter()
+        .filter_map(|s| Sector::new(frame.project(&s.from), frame.project(&s.to)))
         .collect();
     let mut dirs: Vec<P2> = sectors
         .iter()
@@ -163,7 +220,6 @@ fn inside_arc(u: &P2, v: &P2) -> P2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact_number::Sign;
     use crate::orientation::orient_dir_exact;
 
     #[test]

@@ -13,7 +13,7 @@
 //! degenerate); `a = 0` gives a root at infinity (`X2` itself). Real members
 //! with `u = 0` are lines at infinity and are discarded.
 
-use rug::Rational;
+use rug::{Integer, Rational};
 
 use crate::error::OracleError;
 use crate::esl::{Degeneracy, Esl, EslCandidate, ExactSegment, Segment, exact_segment, midpoint};
@@ -93,7 +93,7 @@ pub(crate) fn transversals_exact(edges: &[ExactSegment; 4]) -> Transversals {
         return Transversals::Degenerate(Degeneracy::ZeroLengthEdge);
     }
     let rows: Vec<V6> = edges.iter().map(side_row).collect();
-    let [x1, x2] = match kernel2(rows) {
+    let [x1, x2] = match kernel2(&rows) {
         Ok(basis) => basis,
         Err(dim) => return Transversals::Degenerate(Degeneracy::KernelDimension(dim)),
     };
@@ -118,50 +118,78 @@ fn side_row(e: &ExactSegment) -> V6 {
     [v0, v1, v2, u0, u1, u2]
 }
 
-/// Reduces `m` in place to reduced row echelon form; returns the pivot
-/// columns.
-fn rref(m: &mut [V6]) -> Vec<usize> {
+/// An integer vector of the Plücker space.
+type I6 = [Integer; 6];
+
+/// `x` scaled by a positive rational to coprime integers (zero stays zero).
+fn integral(x: &V6) -> I6 {
+    let mut l = Integer::from(1);
+    x.iter().for_each(|c| l.lcm_mut(c.denom()));
+    let mut out: I6 = x.clone().map(|c| {
+        let (n, d) = c.into_numer_denom();
+        n * Integer::from(&l / &d)
+    });
+    let mut g = Integer::new();
+    out.iter().for_each(|c| g.gcd_mut(c));
+    if g > 1 {
+        out.iter_mut().for_each(|c| c.div_exact_mut(&g));
+    }
+    out
+}
+
+/// Fraction-free (Bareiss) forward elimination with row pivoting: `m`
+/// becomes an integer echelon form with the same row space; returns the
+/// pivot columns (their number is the rank).
+fn bareiss(m: &mut [I6]) -> Vec<usize> {
     let mut pivots = Vec::new();
+    let mut prev = Integer::from(1);
     for col in 0..6 {
         let r = pivots.len();
+        if r == m.len() {
+            break;
+        }
         let Some(p) = (r..m.len()).find(|&i| !m[i][col].is_zero()) else {
             continue;
         };
         m.swap(r, p);
-        let inv = m[r][col].clone().recip();
-        m[r].iter_mut().for_each(|x| *x *= &inv);
-        let pivot_row = m[r].clone();
-        for (i, row) in m.iter_mut().enumerate() {
-            if i != r && !row[col].is_zero() {
-                let f = row[col].clone();
-                row.iter_mut()
-                    .zip(&pivot_row)
-                    .for_each(|(x, p)| *x -= Rational::from(&f * p));
+        let (top, rest) = m.split_at_mut(r + 1);
+        let pivot_row = &top[r];
+        for row in rest.iter_mut() {
+            for j in col + 1..6 {
+                let x = Integer::from(&pivot_row[col] * &row[j]) - Integer::from(&row[col] * &pivot_row[j]);
+                row[j] = x.div_exact(&prev);
             }
+            row[col] = Integer::new();
         }
+        prev = pivot_row[col].clone();
         pivots.push(col);
-        if pivots.len() == m.len() {
-            break;
-        }
     }
     pivots
 }
 
-/// A basis of the kernel when it has dimension exactly 2 (rank 4), else the
-/// kernel dimension.
-fn kernel2(mut rows: Vec<V6>) -> Result<[V6; 2], u8> {
-    let pivots = rref(&mut rows);
+/// A basis of the kernel when it has dimension exactly 2 (rank 4), as
+/// coprime integer vectors, else the kernel dimension.
+fn kernel2(rows: &[V6]) -> Result<[V6; 2], u8> {
+    let mut m: Vec<I6> = rows.iter().map(integral).collect();
+    let pivots = bareiss(&mut m);
     if pivots.len() != 4 {
         return Err(6 - pivots.len() as u8);
     }
     let free: Vec<usize> = (0..6).filter(|c| !pivots.contains(c)).collect();
     let basis = |f: usize| -> V6 {
+        // Back substitution on the echelon form, with x_f = 1, other free 0.
         let mut x: V6 = Default::default();
         x[f] = Rational::from(1);
-        for (row, &p) in rows.iter().zip(&pivots) {
-            x[p] = Rational::from(-&row[f]);
+        for (row, &p) in m.iter().zip(&pivots).rev() {
+            let mut s = Rational::new();
+            for j in p + 1..6 {
+                if !row[j].is_zero() && !x[j].is_zero() {
+                    s += Rational::from(&x[j] * &row[j]);
+                }
+            }
+            x[p] = -s / &row[p];
         }
-        x
+        integral(&x).map(Rational::from)
     };
     Ok([basis(free[0]), basis(free[1])])
 }
@@ -327,10 +355,64 @@ mod tests {
     #[test]
     fn rank_of_dependent_rows() {
         let rows = vec![[1, 2, 3, 4, 5, 6].map(r), [2, 4, 6, 8, 10, 12].map(r), [0, 0, 1, 0, 0, 0].map(r)];
-        assert_eq!(kernel2(rows).err(), Some(4));
+        assert_eq!(kernel2(&rows).err(), Some(4));
         let id: Vec<V6> = (0..4).map(|i| [0, 1, 2, 3, 4, 5].map(|j| r(i64::from(i == j)))).collect();
-        let [k1, k2] = kernel2(id).expect("rank 4");
+        let [k1, k2] = kernel2(&id).expect("rank 4");
         assert_eq!(k1, [0, 0, 0, 0, 1, 0].map(r));
         assert_eq!(k2, [0, 0, 0, 0, 0, 1].map(r));
+        // A full-rank system with fractions: the basis is integral and in the kernel.
+        let h = |n: i64, d: i64| Rational::from((n, d));
+        let rows: Vec<V6> = vec![
+            [h(1, 2), h(3, 1), h(0, 1), h(-5, 4), h(7, 1), h(1, 8)],
+            [h(0, 1), h(0, 1), h(2, 3), h(1, 1), h(-1, 1), h(0, 1)],
+            [h(0, 1), h(0, 1), h(0, 1), h(0, 1), h(3, 7), h(9, 1)],
+            [h(4, 1), h(6, 1), h(0, 1), h(1, 1), h(1, 1), h(1, 1)],
+        ];
+        let basis = kernel2(&rows).expect("rank 4");
+        for k in &basis {
+            assert!(k.iter().all(|c| c.is_integer()));
+            for row in &rows {
+                let dot = row.iter().zip(k).fold(Rational::new(), |s, (a, b)| s + Rational::from(a * b));
+                assert_eq!(dot, 0);
+            }
+        }
+        assert_eq!(kernel2(&rows[..3]).err(), Some(3));
+    }
+}
+#[cfg(test)]
+mod zz_bench {
+    use super::*;
+    use crate::exact_number::point;
+    #[test]
+    #[ignore]
+    fn bench() {
+        let p = (1.0 + 5f64.sqrt()) / 2.0;
+        let mut v: Vec<[f64;3]> = Vec::new();
+        for (a, b) in [(-1.0, p), (1.0, p), (-1.0, -p), (1.0, -p)] { v.push([a, b, 0.0]); v.push([0.0, a, b]); v.push([b, 0.0, a]); }
+        let mut segs = Vec::new();
+        for i in 0..12 { for j in i+1..12 { let d: f64 = (0..3).map(|k| (v[i][k]-v[j][k]).powi(2)).sum(); if (d - 4.0).abs() < 1e-9 { segs.push([point(v[i]).unwrap(), point(v[j]).unwrap()]); } } }
+        assert_eq!(segs.len(), 30);
+        let n = segs.len();
+        let mut sets = Vec::new();
+        for i in 0..n { for j in i+1..n { for k in j+1..n { for l in k+1..n { sets.push([i,j,k,l].map(|e| segs[e].clone())); }}}}
+        let t = std::time::Instant::now();
+        let rows: Vec<Vec<V6>> = sets.iter().map(|s| s.iter().map(side_row).collect()).collect();
+        println!("rows {:?}", t.elapsed());
+        let t = std::time::Instant::now();
+        let ks: Vec<_> = rows.iter().map(|r| kernel2(r)).collect();
+        println!("kernel {:?}", t.elapsed());
+        let t = std::time::Instant::now();
+        let mut nroots = 0; let mut irr = 0;
+        let pens: Vec<_> = ks.iter().filter_map(|k| k.as_ref().ok()).map(|[a,b]| real_members(a,b)).collect();
+        println!("pencil {:?}", t.elapsed());
+        let t = std::time::Instant::now();
+        let anchors = [midpoint(&segs[0]), midpoint(&segs[1])];
+        let mut lines = Vec::new();
+        for p in &pens { if let Pencil::Roots(r) = p { for x in r { nroots += 1; if x.beta.is_some() { irr += 1; } if let Some(l) = root_line(x, &anchors) { lines.push(l); } } } }
+        println!("lines {:?} {nroots} {irr}", t.elapsed());
+        let t = std::time::Instant::now();
+        let mut m = 0;
+        for l in &lines { for s in &segs[..4] { if l.meet_exact(&s[0], &s[1]).is_some() { m += 1; } } }
+        println!("meets {:?} {m}", t.elapsed());
     }
 }

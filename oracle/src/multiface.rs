@@ -102,15 +102,15 @@ pub fn multiface_block(
 }
 
 /// One query line at one ε on one mesh, with memoised edge classes.
-struct Query<'m> {
-    em: ExactMesh<'m>,
-    line: ExactLine,
-    eps2: Rational,
+pub(crate) struct Query<'m> {
+    pub(crate) em: ExactMesh<'m>,
+    pub(crate) line: ExactLine,
+    pub(crate) eps2: Rational,
     classes: BTreeMap<(u32, u32), EdgeClass>,
 }
 
 impl<'m> Query<'m> {
-    fn new(mesh: &'m Mesh, l: Line, eps: f64) -> Result<Self, OracleError> {
+    pub(crate) fn new(mesh: &'m Mesh, l: Line, eps: f64) -> Result<Self, OracleError> {
         Ok(Self {
             em: ExactMesh::new(mesh)?,
             line: ExactLine::new(l)?,
@@ -121,7 +121,7 @@ impl<'m> Query<'m> {
 
     /// Definition 10 along the line direction for the mesh edge `(a, b)`,
     /// `a ≤ b`, with every face of the mesh that contains it.
-    fn edge_class(&mut self, a: u32, b: u32) -> EdgeClass {
+    pub(crate) fn edge_class(&mut self, a: u32, b: u32) -> EdgeClass {
         if let Some(&c) = self.classes.get(&(a, b)) {
             return c;
         }
@@ -168,7 +168,7 @@ impl<'m> Query<'m> {
     }
 
     /// The construction of fig. 4.12, smallest candidate id first.
-    fn multiface(&mut self, f: u32) -> BTreeSet<u32> {
+    pub(crate) fn multiface(&mut self, f: u32) -> BTreeSet<u32> {
         let mut mf = BTreeSet::from([f]);
         let mut done = BTreeSet::from([f]);
         let mut candidates = self.star(f);
@@ -184,7 +184,7 @@ impl<'m> Query<'m> {
     }
 
     /// The boundary edges `(a, b)`, `a ≤ b`, of a multiface.
-    fn boundary(&mut self, mf: &BTreeSet<u32>) -> BTreeSet<(u32, u32)> {
+    pub(crate) fn boundary(&mut self, mf: &BTreeSet<u32>) -> BTreeSet<(u32, u32)> {
         let mesh = self.em.mesh;
         let mut count: BTreeMap<(u32, u32), usize> = BTreeMap::new();
         for &g in mf {

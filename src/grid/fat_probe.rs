@@ -117,35 +117,59 @@ pub fn segment_key(ray: &HalfLine, a: DVec3, b: DVec3, eps: f64) -> Option<f64> 
 /// at which the ray is within `eps` of the polygon, when there is one.
 ///
 /// The ε-neighbourhood is the union of the prism `{|h| ≤ ε, projection inside}` (`h` the
-/// height over the plane of `points[0]`), and of the capsules of the sides; the prism is
-/// clipped by the side planes (Cyrus–Beck). Every point within ε of the polygon lies in
-/// the ε-slab, so when the slab's entry is already inside the prism it is the key and no
-/// capsule is computed.
+/// height over the plane of `points[0]`) and of the capsules of the sides. It lies in the
+/// ε-slab and in every side's half-space pushed out by ε: clipping the ray by those
+/// (Cyrus–Beck) rejects most misses at once. When the slab's entry is already inside the
+/// prism it is the key; otherwise the capsules of the sides that the clipped ray comes
+/// within ε of (in the plane) decide.
 #[must_use]
 pub fn polygon_key(ray: &HalfLine, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
     let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
     let mut span = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut reach = (f64::NEG_INFINITY, f64::INFINITY);
     if normal != DVec3::ZERO {
-        let Some((t0, t1)) = slab(o, u, points[0], normal, eps) else { return None };
+        let (t0, t1) = slab(o, u, points[0], normal, eps)?;
         if t1 < 0.0 || t0 > tm {
             return None;
         }
-        if let Some((p0, p1, raised)) = prism_clip(o, u, points, normal, t0, t1) {
+        let clip = prism_clip(o, u, points, normal, t0, t1, eps)?;
+        if clip.outer.1 < 0.0 || clip.outer.0 > tm {
+            return None;
+        }
+        if let Some((p0, p1, raised)) = clip.inner {
             if !raised && p1 >= 0.0 {
                 return Some(key(p0));
             }
             span = (p0, p1);
         }
+        reach = (clip.outer.0.max(0.0), clip.outer.1.min(tm));
     }
     let scale = unit_scale(u);
     let su = u * scale;
     for (i, &a) in points.iter().enumerate() {
         let b = points[(i + 1) % points.len()];
+        if normal != DVec3::ZERO && side_out_of_reach(o, u, a, b, normal, reach, eps) {
+            continue;
+        }
         if let Some(s) = ray_capsule_unit(o, su, a, b, eps) {
             span = (span.0.min(s.enter.value() * scale), span.1.max(s.exit.value() * scale));
         }
     }
     (span.0 <= span.1 && span.1 >= 0.0 && span.0 <= tm).then(|| key(span.0))
+}
+
+/// Whether the ray, over `reach` (the part of `[0, t_max]` that can be within ε), stays at least `eps` inside the line of
+/// the side `[a, b]` in the plane, so that the side's capsule cannot be met there.
+#[inline]
+fn side_out_of_reach(o: DVec3, u: DVec3, a: DVec3, b: DVec3, n: DVec3, reach: (f64, f64), eps: f64) -> bool {
+    let e = b - a;
+    let m = n.cross(e);
+    let (alpha, beta) = (m.dot(o - a), m.dot(u));
+    let margin = eps * e.length();
+    if beta == 0.0 {
+        return alpha > margin;
+    }
+    reach.0.is_finite() && reach.1.is_finite() && alpha + beta * reach.0 > margin && alpha + beta * reach.1 > margin
 }
 
 /// The parameters for which the line is within `eps` of the plane through `p0` with unit
@@ -161,32 +185,57 @@ fn slab(o: DVec3, u: DVec3, p0: DVec3, n: DVec3, eps: f64) -> Option<(f64, f64)>
     Some(if a <= b { (a, b) } else { (b, a) })
 }
 
+/// The clip of a slab interval by the side planes of a polygon.
+struct PrismClip {
+    /// By the side planes themselves: `(start, end, whether the start moved)`, or `None`.
+    inner: Option<(f64, f64, bool)>,
+    /// By the side planes pushed out by ε (non-empty).
+    outer: (f64, f64),
+}
+
 /// Clips `[t0, t1]` by the planes through the sides orthogonal to the polygon (inward
-/// normals `n × side`): the clipped interval and whether its start moved.
+/// normals `n × side`), and by the same planes pushed out by `eps`; `None` when the
+/// latter is empty (no point of the interval is within `eps` of the polygon).
 #[inline]
-fn prism_clip(o: DVec3, u: DVec3, points: &[DVec3], n: DVec3, t0: f64, t1: f64) -> Option<(f64, f64, bool)> {
-    let (mut p0, mut p1, mut raised) = (t0, t1, false);
+fn prism_clip(o: DVec3, u: DVec3, points: &[DVec3], n: DVec3, t0: f64, t1: f64, eps: f64) -> Option<PrismClip> {
+    let (mut p0, mut p1, mut raised, mut inner_empty) = (t0, t1, false, false);
+    let (mut q0, mut q1) = (t0, t1);
     for (i, &a) in points.iter().enumerate() {
-        let m = n.cross(points[(i + 1) % points.len()] - a);
+        let e = points[(i + 1) % points.len()] - a;
+        let m = n.cross(e);
         let alpha = m.dot(o - a);
         let beta = m.dot(u);
+        let slack = eps * e.length();
         if beta == 0.0 {
-            if alpha < 0.0 {
+            inner_empty |= alpha < 0.0;
+            if alpha < -slack {
                 return None;
             }
-        } else {
-            let t = -alpha / beta;
-            if beta > 0.0 {
-                if t > p0 {
-                    p0 = t;
-                    raised = true;
-                }
-            } else if t < p1 {
-                p1 = t;
+            continue;
+        }
+        let (t, t_out) = (-alpha / beta, -(alpha + slack) / beta);
+        if beta > 0.0 {
+            if t > p0 {
+                p0 = t;
+                raised = true;
             }
+            q0 = q0.max(t_out);
+        } else {
+            p1 = p1.min(t);
+            q1 = q1.min(t_out);
         }
     }
-    (p0 <= p1).then_some((p0, p1, raised))
+    if q0 > q1 {
+        return None;
+    }
+    let inner = (!inner_empty && p0 <= p1).then_some((p0, p1, raised));
+    Some(PrismClip { inner, outer: (q0, q1) })
+}
+
+/// Whether `p` projects inside the polygon (on the inner side of every side plane).
+#[inline]
+fn projects_inside(p: DVec3, points: &[DVec3], n: DVec3) -> bool {
+    points.iter().enumerate().all(|(i, &a)| n.cross(points[(i + 1) % points.len()] - a).dot(p - a) >= 0.0)
 }
 
 /// The closest approach of the ray (clamped to `[0, t_max]`, finite) to a convex
@@ -204,7 +253,8 @@ pub fn polygon_closest(ray: &HalfLine, points: &[DVec3], normal: DVec3) -> (f64,
             (h0 == 0.0).then_some((0.0, tm))
         };
         if let Some((c0, c1)) = crossing.filter(|&(c0, c1)| c1 >= 0.0 && c0 <= tm) {
-            if let Some((p0, _, _)) = prism_clip(o, u, points, normal, c0.max(0.0), c1.min(tm)) {
+            let clip = prism_clip(o, u, points, normal, c0.max(0.0), c1.min(tm), 0.0);
+            if let Some((p0, _, _)) = clip.and_then(|c| c.inner) {
                 return (key(p0), 0.0);
             }
         }
@@ -223,7 +273,7 @@ pub fn polygon_closest(ray: &HalfLine, points: &[DVec3], normal: DVec3) -> (f64,
         for t in [0.0, tm] {
             let p = ray.at(t);
             let h = normal.dot(p - points[0]);
-            if prism_clip(p, DVec3::ZERO, points, normal, 0.0, 0.0).is_some() {
+            if projects_inside(p, points, normal) {
                 consider(t, h * h);
             }
         }

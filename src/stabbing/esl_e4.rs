@@ -155,9 +155,14 @@ fn real_lines(x1: Row, x2: Row) -> Result<Vec<Row>, Degeneracy> {
     })
 }
 
-/// A normalised Plücker line back in scene coordinates, as the two points of it
-/// nearest the first and the last segment (so that the line's defining points lie
-/// among its generators). `None` for a line at infinity (zero direction).
+/// Below this spread of the generators along the line (in normalised units) the
+/// line's two defining points are taken one unit apart instead.
+const MIN_POINT_SPREAD: f64 = 0.5;
+
+/// A normalised Plücker line back in scene coordinates, as two points of it spanning
+/// its generators: those nearest the first and the last of the edges' midpoints along
+/// it (so that rounding the points moves the line least where it matters), at least
+/// [`MIN_POINT_SPREAD`] apart. `None` for a line at infinity (zero direction).
 fn to_line(x: Row, centre: DVec3, size: f64, edges: &[[DVec3; 2]; 4]) -> Option<Line> {
     let (u, v) = uv(x);
     let uu = u.length_squared();
@@ -166,12 +171,11 @@ fn to_line(x: Row, centre: DVec3, size: f64, edges: &[[DVec3; 2]; 4]) -> Option<
     }
     let omega = u.cross(v) / uu;
     let dir = u / uu.sqrt();
-    let near = |e: &[DVec3; 2]| {
-        let m = (0.5 * (e[0] + e[1]) - centre) / size;
-        centre + size * (omega + (m - omega).dot(dir) * dir)
-    };
-    let (p, q) = (near(&edges[0]), near(&edges[3]));
-    let line = if p == q { Line::new(p, p + size * dir) } else { Line::new(p, q) };
+    let ts = edges.iter().map(|e| ((0.5 * (e[0] + e[1]) - centre) / size - omega).dot(dir));
+    let (lo, hi) = ts.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| (a.min(t), b.max(t)));
+    let hi = hi.max(lo + MIN_POINT_SPREAD);
+    let at = |t: f64| centre + size * (omega + t * dir);
+    let line = Line::new(at(lo), at(hi));
     line.is_valid().then_some(line)
 }
 

@@ -1,0 +1,136 @@
+//! How many cells (report §7.1, "Simple Grid"): the number of significant bits `k` of the
+//! grid, and their distribution over the axes.
+//!
+//! The report classifies the input by its number `n` of elements — TINY (`n < 1000`),
+//! MEDIUM (`1000 ≤ n ≤ 10⁶`; printed "SMALL" in the formula list), BIG (`n > 10⁶`) — and
+//! takes
+//!
+//! * TINY: `k = 2.17 ln n`,
+//! * MEDIUM: `k = 2.17 (ln n + ln ln n)`,
+//! * BIG: `k = 2.17 (ln n + √(ln n))`,
+//!
+//! truncated to an integer. The cells per axis are powers of two whose exponents add up
+//! to `k`; the bits are handed out one at a time to the axis whose current cell extent is
+//! the largest, halving it ("in order to have cubic-shaped cells").
+//!
+//! Measured on the bunny (69451 faces) the rule gives `k = 29`: a 2⁹×2¹⁰×2¹⁰ grid whose
+//! cells are ~20 times smaller than a triangle, so that a triangle occupies ~240 cells and
+//! a ray crosses ~700 (see `epsvis bench cast`); past ~2·10⁵ elements it exceeds the
+//! report's own limit of 32 bits (4G cells). [`GridSizing::TargetPerCell`] instead picks
+//! the finest grid whose occupied cells still hold a target number of element references
+//! on average, and is the default.
+
+use glam::DVec3;
+
+/// The cap on the total number of bits of a grid: the report's "we do not allow grids of
+/// more than 4G cells, so the number of the cell is a 32 bits number". Codes are `u64`,
+/// so the cap is about memory (cells per element grow like `2^(2k/3)`), not encoding.
+pub const MAX_GRID_BITS: u32 = 32;
+
+/// The cap on the bits of one axis (three of them fit a `u64` code).
+pub const MAX_AXIS_BITS: u32 = 21;
+
+/// The report's empirical factor, 2.17.
+pub const REPORT_FACTOR: f64 = 2.17;
+
+/// The upper bound of TINY inputs (exclusive).
+pub const TINY_LIMIT: usize = 1000;
+
+/// The upper bound of MEDIUM inputs (inclusive).
+pub const MEDIUM_LIMIT: usize = 1_000_000;
+
+/// The default target of [`GridSizing::TargetPerCell`]: mean element references (all
+/// vertices, edges and faces) per occupied cell. Chosen by measuring light-to-vertex and
+/// random fat rays on the bunny over targets 2–48 (`epsvis bench cast --target T`): the
+/// throughput is flat within ~10% between 6 and 16 and falls off on both sides.
+pub const DEFAULT_TARGET_PER_CELL: f64 = 10.0;
+
+/// How the number of cells of a grid is chosen (report §7.1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GridSizing {
+    /// The report's rule, exactly as printed, capped at [`MAX_GRID_BITS`].
+    Report,
+    /// The largest `k ≤ MAX_GRID_BITS` whose mean number of element references per
+    /// occupied cell (estimated from the element boxes) is still at least this target.
+    TargetPerCell(f64),
+    /// A given total number of bits (capped at [`MAX_GRID_BITS`]).
+    Bits(u32),
+}
+
+impl Default for GridSizing {
+    /// [`GridSizing::TargetPerCell`] with [`DEFAULT_TARGET_PER_CELL`]: faster than the
+    /// report's rule on every scene measured.
+    fn default() -> Self {
+        GridSizing::TargetPerCell(DEFAULT_TARGET_PER_CELL)
+    }
+}
+
+/// The report's three size classes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SizeClass {
+    /// `n < 1000`.
+    Tiny,
+    /// `1000 ≤ n ≤ 10⁶`.
+    Medium,
+    /// `n > 10⁶`.
+    Big,
+}
+
+/// The report's rule for `n` elements: the class, the real `k` as printed, and the
+/// truncated, capped number of bits. `n ≤ 1` gives 0 bits.
+#[must_use]
+pub fn report_bits(n: usize) -> (SizeClass, f64, u32) {
+    let class = if n < TINY_LIMIT {
+        SizeClass::Tiny
+    } else if n <= MEDIUM_LIMIT {
+        SizeClass::Medium
+    } else {
+        SizeClass::Big
+    };
+    if n <= 1 {
+        return (class, 0.0, 0);
+    }
+    let l = (n as f64).ln();
+    let k = REPORT_FACTOR
+        * match class {
+            SizeClass::Tiny => l,
+            SizeClass::Medium => l + l.ln(),
+            SizeClass::Big => l + l.sqrt(),
+        };
+    (class, k, (k.max(0.0) as u32).min(MAX_GRID_BITS))
+}
+
+/// Distributes `k` bits over the axes of a box of extents `extent` (report §7.1): one at
+/// a time to the axis with the largest current cell extent (ties to the lowest axis),
+/// whose extent is then halved; an axis at [`MAX_AXIS_BITS`] takes no more.
+#[must_use]
+pub fn distribute_bits(k: u32, extent: DVec3) -> [u32; 3] {
+    let mut bits = [0u32; 3];
+    let mut l = extent.to_array();
+    for _ in 0..k.min(3 * MAX_AXIS_BITS) {
+        let mut axis = None;
+        for a in 0..3 {
+            if bits[a] < MAX_AXIS_BITS && axis.is_none_or(|b: usize| l[a] > l[b]) {
+                axis = Some(a);
+            }
+        }
+        let a = axis.expect("some axis has bits left");
+        bits[a] += 1;
+        l[a] *= 0.5;
+    }
+    bits
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bits_go_to_the_longest_cell_extent() {
+        assert_eq!(distribute_bits(3, DVec3::new(1.0, 1.0, 1.0)), [1, 1, 1]);
+        assert_eq!(distribute_bits(3, DVec3::new(4.0, 1.0, 1.0)), [3, 0, 0]);
+        assert_eq!(distribute_bits(4, DVec3::new(4.0, 2.0, 1.0)), [2, 1, 1]);
+        assert_eq!(distribute_bits(5, DVec3::new(1.0, 0.0, 0.0)), [5, 0, 0]);
+        assert_eq!(distribute_bits(70, DVec3::new(1.0, 0.0, 0.0)), [21, 21, 21]);
+    }
+}
