@@ -79,11 +79,35 @@ pub fn orient3d_exact(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
 /// `orient_dir(a, b, c, r)` is `x = b − a`, `y = c − a`.
 #[must_use]
 pub fn orient_dirs_filtered(x: Direction, y: Direction, r: Direction) -> (Sign, Resolution) {
+    if let Some(s) = orient_dirs_as_orient3d(x, y, r) {
+        return s;
+    }
     let v = orient_dirs_expr(x, y, r, Bounded::exact);
     if let Some(s) = v.certain_sign() {
         return (s, Resolution::Filter);
     }
     (orient_dirs_expr(x, y, r, Dyadic::from_f64).sign(), Resolution::Exact)
+}
+
+/// `det[b − a; c − a; t − o]` is `orient3d(a, b, c, t)` when `o = a`, and
+/// `−orient3d(a, b, c, o)` when `t = a` (a ray from or towards the wedge's apex, as
+/// for every ray from a point light to a vertex): Shewchuk's adaptive predicate then
+/// decides, much faster than the general exact evaluation.
+fn orient_dirs_as_orient3d(x: Direction, y: Direction, r: Direction) -> Option<(Sign, Resolution)> {
+    let (Direction::Points(a, b), Direction::Points(a2, c), Direction::Points(o, t)) = (x, y, r) else {
+        return None;
+    };
+    if a != a2 {
+        return None;
+    }
+    if o == a {
+        Some(orient3d_filtered(a, b, c, t))
+    } else if t == a {
+        let (s, res) = orient3d_filtered(a, b, c, o);
+        Some((s.flip(), res))
+    } else {
+        None
+    }
 }
 
 /// Definition 2 in plain f64.
