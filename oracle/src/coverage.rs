@@ -165,7 +165,9 @@ impl Sector {
 
     fn contains(&self, m: &P2) -> bool {
         match self.start.cross(&self.end).cmp0() {
-            Ordering::Greater => self.start.cross(m).is_positive() && m.cross(&self.end).is_positive(),
+            Ordering::Greater => {
+                self.start.cross(m).is_positive() && m.cross(&self.end).is_positive()
+            }
             // Reflex: the complement of the closed convex arc from `end` to `start`.
             Ordering::Less => {
                 !(self.end.cross(m).cmp0().is_ge() && m.cross(&self.start).cmp0().is_ge())
@@ -248,6 +250,30 @@ mod tests {
                     assert_eq!(s2, orient_dir_exact(&o, &a, &b, &r));
                 }
             }
+        }
+    }
+
+    #[test]
+    fn sectors_of_any_opening() {
+        let sector = |from: V3, to: V3| DirSector { from, to };
+        // The second pass is the first turned by π about the x axis.
+        for up in [1.0, -1.0] {
+            let v = |x: f64, y: f64| point([x, up * y, 0.0]).expect("finite");
+            let r = point([0.0, 0.0, up]).expect("finite");
+            let half = |x: f64, y: f64| DirSector::half_turn(v(x, y));
+            assert!(sectors_cover(&[half(1.0, 0.0), half(-1.0, 0.0)], &r));
+            assert!(!sectors_cover(&[half(1.0, 0.0), half(1.0, 0.0)], &r));
+            // Three quarters, then the missing quarter or only half of it.
+            let reflex = sector(v(1.0, 0.0), v(0.0, -1.0));
+            let quarter = sector(v(0.0, -1.0), v(1.0, 0.0));
+            let eighth = sector(v(1.0, -1.0), v(1.0, 0.0));
+            assert!(sectors_cover(&[reflex.clone(), quarter.clone()], &r));
+            assert!(!sectors_cover(&[reflex.clone(), eighth], &r));
+            assert!(!sectors_cover(&[reflex, half(0.0, 1.0)], &r));
+            // Empty sectors: one direction twice, or a bound along r.
+            let full = sector(v(1.0, 0.0), v(2.0, 0.0));
+            let along = sector(point([0.0, 0.0, 3.0]).expect("finite"), v(1.0, 0.0));
+            assert!(!sectors_cover(&[full, along, quarter], &r));
         }
     }
 

@@ -2,11 +2,11 @@
 //! without occlusion: every VV, VEE and E4 generator set, or with a light
 //! every SV/SEE (point) or DV/DEE (directional) set.
 
+use crate::e4::{E4Edge, e4_exact};
 use crate::error::OracleError;
 use crate::esl::{
     Degeneracy, Esl, EslCandidate, ExactSegment, dee_exact, dv_exact, vee_exact, vv_exact,
 };
-use crate::e4::e4_exact;
 use crate::exact_number::{P3, V3, point};
 use crate::line::{Dir, exact_dir};
 use crate::mesh::{ExactMesh, Mesh, cycle_edges};
@@ -98,12 +98,18 @@ impl Enumeration {
         match c {
             EslCandidate::Lines(lines) => self.candidates.extend(lines.into_iter().map(|esl| {
                 let generators = generators.clone();
-                Candidate { kind, generators, esl }
+                Candidate {
+                    kind,
+                    generators,
+                    esl,
+                }
             })),
             EslCandidate::None => {}
-            EslCandidate::Degenerate(reason) => {
-                self.degenerate.push(DegenerateSet { kind, generators, reason })
-            }
+            EslCandidate::Degenerate(reason) => self.degenerate.push(DegenerateSet {
+                kind,
+                generators,
+                reason,
+            }),
         }
     }
 }
@@ -124,7 +130,7 @@ pub fn mesh_edges(mesh: &Mesh) -> Result<Vec<(u32, u32)>, OracleError> {
 /// pairs `e1 < e2`, E4 over 4-subsets of edges (ids of [`mesh_edges`]). With
 /// a point light: SV over vertices and SEE over edge pairs; with a
 /// directional light DV and DEE. Degenerate sets are skipped but listed.
-/// Cost: `O(E⁴)` exact 4×6 eliminations (about a second for 30 edges).
+/// Cost: `O(E⁴)` exact 4×6 eliminations (1–2 s in release for 30 edges).
 pub fn enumerate_candidates(
     mesh: &Mesh,
     light: Option<LightKind>,
@@ -135,7 +141,10 @@ pub fn enumerate_candidates(
         .iter()
         .map(|&(a, b)| [em.point(a).clone(), em.point(b).clone()])
         .collect();
-    let scene = Scene { points: &em.points, edges: &edges };
+    let scene = Scene {
+        points: &em.points,
+        edges: &edges,
+    };
     let mut out = Enumeration::default();
     match light {
         None => {
@@ -167,7 +176,11 @@ impl Scene<'_> {
         for i in 0..n {
             for j in i + 1..n {
                 let c = vv_exact(&self.points[i as usize], &self.points[j as usize]);
-                out.push(EslKind::VV, vec![Generator::Vertex(i), Generator::Vertex(j)], c);
+                out.push(
+                    EslKind::VV,
+                    vec![Generator::Vertex(i), Generator::Vertex(j)],
+                    c,
+                );
             }
         }
     }
@@ -183,14 +196,15 @@ impl Scene<'_> {
     }
 
     fn e4(&self, out: &mut Enumeration) {
-        let n = self.edges.len();
+        let rows: Vec<E4Edge> = self.edges.iter().cloned().map(E4Edge::new).collect();
+        let n = rows.len();
         for i in 0..n {
             for j in i + 1..n {
                 for k in j + 1..n {
                     for l in k + 1..n {
-                        let set = [i, j, k, l].map(|e| self.edges[e].clone());
+                        let set = [i, j, k, l].map(|e| &rows[e]);
                         let g = [i, j, k, l].map(|e| Generator::Edge(e as u32)).to_vec();
-                        out.push(EslKind::E4, g, e4_exact(&set));
+                        out.push(EslKind::E4, g, e4_exact(set));
                     }
                 }
             }
@@ -199,7 +213,11 @@ impl Scene<'_> {
 
     fn point_light(&self, l: &V3, out: &mut Enumeration) {
         for (v, p) in (0u32..).zip(self.points) {
-            out.push(EslKind::SV, vec![Generator::Light, Generator::Vertex(v)], vv_exact(l, p));
+            out.push(
+                EslKind::SV,
+                vec![Generator::Light, Generator::Vertex(v)],
+                vv_exact(l, p),
+            );
         }
         for (i, j) in self.edge_pairs() {
             let c = vee_exact(l, &self.edges[i as usize], &self.edges[j as usize]);
@@ -210,7 +228,11 @@ impl Scene<'_> {
 
     fn directional(&self, d: &V3, out: &mut Enumeration) {
         for (v, p) in (0u32..).zip(self.points) {
-            out.push(EslKind::DV, vec![Generator::Light, Generator::Vertex(v)], dv_exact(d, p));
+            out.push(
+                EslKind::DV,
+                vec![Generator::Light, Generator::Vertex(v)],
+                dv_exact(d, p),
+            );
         }
         for (i, j) in self.edge_pairs() {
             let c = dee_exact(d, &self.edges[i as usize], &self.edges[j as usize]);

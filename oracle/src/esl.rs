@@ -75,7 +75,11 @@ impl EslCandidate {
 
     /// `Lines` when `lines` is not empty, else `None`.
     pub(crate) fn from_lines(lines: Vec<Esl>) -> Self {
-        if lines.is_empty() { Self::None } else { Self::Lines(lines) }
+        if lines.is_empty() {
+            Self::None
+        } else {
+            Self::Lines(lines)
+        }
     }
 }
 
@@ -91,7 +95,11 @@ pub fn vv(p: P3, q: P3) -> Result<EslCandidate, OracleError> {
 /// sides of `π2` or on it (and likewise `e2` with `π1`); a line parallel to an
 /// edge leaves both its endpoints strictly on one side, so it misses it.
 pub fn vee(v: P3, e1: Segment, e2: Segment) -> Result<EslCandidate, OracleError> {
-    Ok(vee_exact(&point(v)?, &exact_segment(e1)?, &exact_segment(e2)?))
+    Ok(vee_exact(
+        &point(v)?,
+        &exact_segment(e1)?,
+        &exact_segment(e2)?,
+    ))
 }
 
 /// SV: the line from the point light `light` through vertex `v` (a VV).
@@ -136,7 +144,10 @@ pub(crate) fn vv_exact(p: &V3, q: &V3) -> EslCandidate {
         return EslCandidate::Degenerate(Degeneracy::CoincidentPoints);
     }
     let line = ExactLine::from_point_dir(p, &u, [p.clone(), q.clone()]);
-    EslCandidate::Lines(vec![Esl { line, meets: Vec::new() }])
+    EslCandidate::Lines(vec![Esl {
+        line,
+        meets: Vec::new(),
+    }])
 }
 
 /// Exact VEE.
@@ -162,14 +173,20 @@ pub(crate) fn vee_exact(v: &V3, e1: &ExactSegment, e2: &ExactSegment) -> EslCand
     let line = ExactLine::from_point_dir(v, &u, [v.clone(), midpoint(e2)]);
     debug_assert_eq!(line.meet_exact(&e1[0], &e1[1]), Some(m1));
     debug_assert_eq!(line.meet_exact(&e2[0], &e2[1]), Some(m2));
-    EslCandidate::Lines(vec![Esl { line, meets: vec![m1, m2] }])
+    EslCandidate::Lines(vec![Esl {
+        line,
+        meets: vec![m1, m2],
+    }])
 }
 
 /// Exact DV.
 pub(crate) fn dv_exact(d: &V3, v: &V3) -> EslCandidate {
     let ahead: V3 = [0, 1, 2].map(|i| rug::Rational::from(&v[i] + &d[i]));
     let line = ExactLine::from_point_dir(v, d, [v.clone(), ahead]);
-    EslCandidate::Lines(vec![Esl { line, meets: Vec::new() }])
+    EslCandidate::Lines(vec![Esl {
+        line,
+        meets: Vec::new(),
+    }])
 }
 
 /// Exact DEE (see [`dee`]).
@@ -192,7 +209,8 @@ pub(crate) fn dee_exact(d: &V3, e1: &ExactSegment, e2: &ExactSegment) -> EslCand
             EslCandidate::None
         };
     }
-    let mut v: V3 = [0, 1, 2].map(|i| rug::Rational::from(&h2 * &m1[i]) - rug::Rational::from(&h1 * &m2[i]));
+    let mut v: V3 =
+        [0, 1, 2].map(|i| rug::Rational::from(&h2 * &m1[i]) - rug::Rational::from(&h1 * &m2[i]));
     if dot(&u, d).is_negative() {
         u = u.map(|c| -c);
         v = v.map(|c| -c);
@@ -204,7 +222,10 @@ pub(crate) fn dee_exact(d: &V3, e1: &ExactSegment, e2: &ExactSegment) -> EslCand
         return EslCandidate::None;
     };
     let line = ExactLine::from_rational(&u, &v, [midpoint(e1), midpoint(e2)]);
-    EslCandidate::Lines(vec![Esl { line, meets: vec![k1, k2] }])
+    EslCandidate::Lines(vec![Esl {
+        line,
+        meets: vec![k1, k2],
+    }])
 }
 
 /// How an edge of one plane meets the other plane (hence the line of the two

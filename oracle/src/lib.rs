@@ -37,6 +37,9 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod cast_depth;
+mod cast_fan;
+mod cast_walk;
 mod coverage;
 mod crossing;
 mod distance;
@@ -58,6 +61,7 @@ pub mod cases;
 
 pub use rug::Rational;
 
+pub use cast_walk::{Elem, ExactBlocker, ExactCast, Gen, cast, segment_blocked};
 pub use coverage::covers;
 pub use crossing::{crosses_polygon, crosses_triangle};
 pub use distance::{

@@ -10,7 +10,7 @@ use std::cmp::Ordering;
 use rug::Rational;
 
 use crate::error::OracleError;
-use crate::exact_number::{P3, Sign, V3, cross, eps_squared, is_zero, point, q, sub};
+use crate::exact_number::{P3, Sign, V3, cross, dot, eps_squared, is_zero, point, q, sub};
 use crate::qsqrt::QSqrt;
 
 /// An exact 3-vector over `Q(√Δ)`.
@@ -49,6 +49,8 @@ pub struct ExactLine {
     u: QV3,
     v: QV3,
     anchors: [V3; 2],
+    /// `(u, v)` as rationals when every coordinate is rational (fast path).
+    rational: Option<[V3; 2]>,
 }
 
 /// An exact squared distance `num / den`, `den > 0`, over `Q(√Δ)`.
@@ -206,11 +208,23 @@ impl ExactLine {
     pub(crate) fn from_coords(u: QV3, v: QV3, anchors: [V3; 2]) -> Self {
         debug_assert!(!qv_is_zero(&u), "line at infinity");
         debug_assert!(qdot(&u, &v).is_zero(), "imaginary line");
-        Self { u, v, anchors }
+        let rational = u.iter().chain(&v).all(QSqrt::is_rational).then(|| {
+            let a = |w: &QV3| w.clone().map(|c| c.a().clone());
+            [a(&u), a(&v)]
+        });
+        Self {
+            u,
+            v,
+            anchors,
+            rational,
+        }
     }
 
     /// Exact side operator with the line `(lu, lv)`.
     pub(crate) fn side_exact(&self, lu: &V3, lv: &V3) -> Sign {
+        if let Some([u, v]) = &self.rational {
+            return Sign::of(&(dot(u, lv) + dot(lu, v)));
+        }
         (&qdot_r(&self.u, lv) + &qdot_r(&self.v, lu)).sign()
     }
 
@@ -220,18 +234,34 @@ impl ExactLine {
         [0, 1, 2].map(|i| &mxu[i] - &self.v[i])
     }
 
-    /// The on-edge test of fig. 3.4: `v_a · v_b ≤ 0`, after checking that the
-    /// line and `[a, b]` are coplanar (side zero).
+    /// The on-edge test of fig. 3.4 after checking that the line and
+    /// `[a, b]` are coplanar (side zero).
     pub(crate) fn meet_exact(&self, a: &V3, b: &V3) -> Option<EdgeMeet> {
         if self.side_exact(&sub(b, a), &cross(a, b)) != Sign::Zero {
             return None;
         }
-        let (va, vb) = (self.v_at(a), self.v_at(b));
-        match (qv_is_zero(&va), qv_is_zero(&vb)) {
+        self.meet_coplanar(a, b)
+    }
+
+    /// The on-edge test of fig. 3.4, `v_a · v_b ≤ 0`, for a segment known to
+    /// be coplanar with the line (a parallel one gives `v_a = v_b`).
+    pub(crate) fn meet_coplanar(&self, a: &V3, b: &V3) -> Option<EdgeMeet> {
+        let (za, zb, dot_sign) = match &self.rational {
+            Some([u, v]) => {
+                let va = sub(&cross(a, u), v);
+                let vb = sub(&cross(b, u), v);
+                (is_zero(&va), is_zero(&vb), Sign::of(&dot(&va, &vb)))
+            }
+            None => {
+                let (va, vb) = (self.v_at(a), self.v_at(b));
+                (qv_is_zero(&va), qv_is_zero(&vb), qdot(&va, &vb).sign())
+            }
+        };
+        match (za, zb) {
             (true, true) => Some(EdgeMeet::Contains),
             (true, false) => Some(EdgeMeet::AtA),
             (false, true) => Some(EdgeMeet::AtB),
-            (false, false) => (qdot(&va, &vb).sign() == Sign::Negative).then_some(EdgeMeet::Interior),
+            (false, false) => (dot_sign == Sign::Negative).then_some(EdgeMeet::Interior),
         }
     }
 
@@ -343,24 +373,43 @@ mod tests {
         assert_eq!(l.contains([0.0, 1.0, -7.0]), Ok(false));
         let d = l.point_dist2([3.0, 4.0, 1.0]).expect("finite");
         assert_eq!(d.to_rational(), Some(Rational::from(25)));
-        let d = l.segment_dist2([1.0, 2.0, 5.0], [3.0, 2.0, -5.0]).expect("finite");
+        let d = l
+            .segment_dist2([1.0, 2.0, 5.0], [3.0, 2.0, -5.0])
+            .expect("finite");
         assert_eq!(d.to_rational(), Some(Rational::from(5)));
-        let d = l.segment_dist2([-1.0, 2.0, 5.0], [1.0, 2.0, 5.0]).expect("finite");
+        let d = l
+            .segment_dist2([-1.0, 2.0, 5.0], [1.0, 2.0, 5.0])
+            .expect("finite");
         assert_eq!(d.to_rational(), Some(Rational::from(4)));
         assert!(d.within(2.0, 0.0).expect("finite"));
         assert!(!d.within(1.5, 0.3).expect("finite")); // 1.95² < 4
         assert!(d.within(1.5, 0.5).expect("finite"));
-        assert_eq!(l.meets_segment([-1.0, 0.0, 3.0], [1.0, 0.0, 3.0]), Ok(Some(EdgeMeet::Interior)));
-        assert_eq!(l.meets_segment([0.0, 0.0, 3.0], [1.0, 0.0, 3.0]), Ok(Some(EdgeMeet::AtA)));
+        assert_eq!(
+            l.meets_segment([-1.0, 0.0, 3.0], [1.0, 0.0, 3.0]),
+            Ok(Some(EdgeMeet::Interior))
+        );
+        assert_eq!(
+            l.meets_segment([0.0, 0.0, 3.0], [1.0, 0.0, 3.0]),
+            Ok(Some(EdgeMeet::AtA))
+        );
         assert_eq!(l.meets_segment([1.0, 0.0, 3.0], [2.0, 0.0, 3.0]), Ok(None));
-        assert_eq!(l.meets_segment([0.0, 0.0, 3.0], [0.0, 0.0, 4.0]), Ok(Some(EdgeMeet::Contains)));
+        assert_eq!(
+            l.meets_segment([0.0, 0.0, 3.0], [0.0, 0.0, 4.0]),
+            Ok(Some(EdgeMeet::Contains))
+        );
         assert_eq!(l.meets_segment([1.0, 0.0, 3.0], [1.0, 0.0, 4.0]), Ok(None)); // parallel
         assert_eq!(l.meets_segment([-1.0, 1.0, 3.0], [1.0, 1.0, 3.0]), Ok(None)); // skew
         let (a, b) = ([-1.0, 1.0, 3.0], [1.0, 1.0, 3.0]);
-        let want = crate::side(crate::Line::new([0.0; 3], [0.0, 0.0, 2.0]), crate::Line::new(a, b));
+        let want = crate::side(
+            crate::Line::new([0.0; 3], [0.0, 0.0, 2.0]),
+            crate::Line::new(a, b),
+        );
         assert_eq!(l.side_segment(a, b), want);
         assert_ne!(want, Ok(Sign::Zero));
-        assert_eq!(ExactLine::through([1.0; 3], [1.0; 3]).err(), Some(OracleError::DegenerateLine));
+        assert_eq!(
+            ExactLine::through([1.0; 3], [1.0; 3]).err(),
+            Some(OracleError::DegenerateLine)
+        );
         let (p, q) = l.to_f64_points();
         assert_eq!((p, q), ([0.0; 3], [0.0, 0.0, 2.0]));
     }
@@ -375,18 +424,34 @@ mod tests {
         // Segment [(0,1,1), (0,2,1)] crosses y = √2 at x = 0: distance 0, interior.
         let (a, b) = ([0.0, 1.0, 1.0], [0.0, 2.0, 1.0]);
         assert_eq!(l.meets_segment(a, b), Ok(Some(EdgeMeet::Interior)));
-        assert!(l.segment_dist2(a, b).expect("finite").is_at_most(&Rational::new()));
+        assert!(
+            l.segment_dist2(a, b)
+                .expect("finite")
+                .is_at_most(&Rational::new())
+        );
         // [(0,0,1),(0,1,1)] stops at y = 1: distance² (√2 − 1)² = 3 − 2√2 ≈ 0.1716.
-        let d = l.segment_dist2([0.0, 0.0, 1.0], [0.0, 1.0, 1.0]).expect("finite");
-        assert_eq!(d.cmp_rational(&Rational::from((1715, 10000))), Ordering::Greater);
-        assert_eq!(d.cmp_rational(&Rational::from((1716, 10000))), Ordering::Less);
+        let d = l
+            .segment_dist2([0.0, 0.0, 1.0], [0.0, 1.0, 1.0])
+            .expect("finite");
+        assert_eq!(
+            d.cmp_rational(&Rational::from((1715, 10000))),
+            Ordering::Greater
+        );
+        assert_eq!(
+            d.cmp_rational(&Rational::from((1716, 10000))),
+            Ordering::Less
+        );
         assert_eq!(l.meets_segment([0.0, 0.0, 1.0], [0.0, 1.0, 1.0]), Ok(None));
         // A segment parallel to the line, at distance 1 below it.
-        let d = l.segment_dist2([0.0, 0.0, 0.0], [5.0, 0.0, 0.0]).expect("finite");
+        let d = l
+            .segment_dist2([0.0, 0.0, 0.0], [5.0, 0.0, 0.0])
+            .expect("finite");
         assert!((d.to_f64() - 3.0).abs() < 1e-15);
         // Oblique segment whose closest point is interior: from (0,0,0) to (0,4,2):
         // points (0, 2s, s); dist² to (t, √2, 1) = (2s − √2)² + (s − 1)², min at s = (2√2+1)/5.
-        let d = l.segment_dist2([0.0, 0.0, 0.0], [0.0, 4.0, 2.0]).expect("finite");
+        let d = l
+            .segment_dist2([0.0, 0.0, 0.0], [0.0, 4.0, 2.0])
+            .expect("finite");
         let s = (2.0 * 2f64.sqrt() + 1.0) / 5.0;
         let want = (2.0 * s - 2f64.sqrt()).powi(2) + (s - 1.0).powi(2);
         assert!((d.to_f64() - want).abs() < 1e-15);

@@ -171,16 +171,6 @@ impl QSqrt {
     }
 }
 
-/// The exact square root of `x ≥ 0` when it is rational.
-pub(crate) fn rational_sqrt(x: &Rational) -> Option<Rational> {
-    if x.is_negative() || !x.numer().is_perfect_square() || !x.denom().is_perfect_square() {
-        return None;
-    }
-    let n = x.numer().clone().sqrt();
-    let m = x.denom().clone().sqrt();
-    Some(Rational::from((n, m)))
-}
-
 /// `√x` for `x ≥ 0` to about 64 significant bits, as a rational.
 fn sqrt_approx(x: &Rational) -> Rational {
     // √(n/m) = √(n m) / m, evaluated as ⌊√(n m 4^k)⌋ / (m 2^k).
@@ -321,12 +311,21 @@ mod tests {
     #[test]
     fn rational_and_fractional_radicands() {
         // (1/2)√(1/4) = 1/4 exactly.
-        let x = QSqrt::new(Rational::from((-1, 4)), Rational::from((1, 2)), Rational::from((1, 4)))
-            .expect("d >= 0");
+        let x = QSqrt::new(
+            Rational::from((-1, 4)),
+            Rational::from((1, 2)),
+            Rational::from((1, 4)),
+        )
+        .expect("d >= 0");
         assert_eq!(x.sign(), Sign::Zero);
-        assert_eq!(rational_sqrt(&Rational::from((9, 49))), Some(Rational::from((3, 7))));
-        assert_eq!(rational_sqrt(&Rational::from((2, 9))), None);
-        assert_eq!(rational_sqrt(&Rational::from(-4)), None);
+        let y = QSqrt::new(
+            Rational::from((1, 3)),
+            Rational::from((-1, 2)),
+            Rational::from((4, 9)),
+        )
+        .expect("d >= 0"); // 1/3 − (1/2)(2/3) = 0
+        assert_eq!(y.sign(), Sign::Zero);
+        assert_eq!(y.to_f64(), 0.0);
     }
 
     #[test]
@@ -339,7 +338,10 @@ mod tests {
         assert_eq!(&x * &y, qs(2, -7, 3));
         assert_eq!(-&x, qs(-1, -2, 3));
         assert_eq!(x.norm(), Rational::from(-11));
-        assert_eq!((&x * &x.conjugate()).to_rational(), Some(Rational::from(-11)));
+        assert_eq!(
+            (&x * &x.conjugate()).to_rational(),
+            Some(Rational::from(-11))
+        );
         let q = x.checked_div(&y).expect("non-zero norm");
         assert_eq!(&q * &y, x);
         assert!(qs(2, 1, 4).checked_div(&qs(2, -1, 4)).is_none()); // norm 0, d square
@@ -362,7 +364,7 @@ mod tests {
         )
         .expect("d >= 0");
         let f = x.to_f64();
-        assert!((f - 5.000_000_000_000_000_1e-9).abs() < 1e-22, "{f}");
+        assert!((f / 5e-9 - 1.0).abs() < 1e-15, "{f}");
         assert!((qs(1, 1, 2).to_f64() - (1.0 + 2f64.sqrt())).abs() < 1e-15);
         assert_eq!(qs(-3, 1, 9).to_f64(), 0.0);
     }

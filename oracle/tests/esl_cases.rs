@@ -33,12 +33,18 @@ fn degeneracy(c: EslCandidate) -> Degeneracy {
 fn check_e4(edges: [Segment; 4], c: &EslCandidate) {
     for esl in c.lines() {
         let l = &esl.line;
-        let uv = (0..3).fold(QSqrt::rational(Rational::new()), |s, i| &s + &(&l.u()[i] * &l.v()[i]));
+        let uv = (0..3).fold(QSqrt::rational(Rational::new()), |s, i| {
+            &s + &(&l.u()[i] * &l.v()[i])
+        });
         assert_eq!(uv.sign(), Sign::Zero, "imaginary line");
         for (e, m) in edges.iter().zip(&esl.meets) {
             assert_eq!(l.side_segment(e[0], e[1]), Ok(Sign::Zero));
             assert_eq!(l.meets_segment(e[0], e[1]), Ok(Some(*m)));
-            assert!(l.segment_dist2(e[0], e[1]).expect("finite").is_at_most(&Rational::new()));
+            assert!(
+                l.segment_dist2(e[0], e[1])
+                    .expect("finite")
+                    .is_at_most(&Rational::new())
+            );
         }
     }
 }
@@ -71,10 +77,20 @@ fn e4_with_two_known_rational_transversals() {
     check_e4(edges, &c);
     let lines = c.lines();
     assert_eq!(lines.len(), 2);
-    assert!(lines.iter().all(|e| e.line.is_rational() && e.meets == [Interior; 4]));
+    assert!(
+        lines
+            .iter()
+            .all(|e| e.line.is_rational() && e.meets == [Interior; 4])
+    );
     let on = |e: &epsvis_oracle::Esl, p: P3| e.line.contains(p).expect("finite");
-    let x_axis = lines.iter().filter(|e| on(e, [0.0; 3]) && on(e, [5.0, 0.0, 0.0])).count();
-    let upper = lines.iter().filter(|e| on(e, [0.0, 0.0, 1.0]) && on(e, [0.0, -3.0, 1.0])).count();
+    let x_axis = lines
+        .iter()
+        .filter(|e| on(e, [0.0; 3]) && on(e, [5.0, 0.0, 0.0]))
+        .count();
+    let upper = lines
+        .iter()
+        .filter(|e| on(e, [0.0, 0.0, 1.0]) && on(e, [0.0, -3.0, 1.0]))
+        .count();
     assert_eq!((x_axis, upper), (1, 1));
 }
 
@@ -93,7 +109,9 @@ fn e4_zero_discriminant_gives_one_rational_line() {
     let edges = with_fourth(seg([2.0, 1.0, 2.0], [4.0, 2.0, 5.0], 2.0));
     let c = e4(edges).expect("finite");
     check_e4(edges, &c);
-    let [esl] = c.lines() else { panic!("one line expected: {c:?}") };
+    let [esl] = c.lines() else {
+        panic!("one line expected: {c:?}")
+    };
     assert!(esl.line.is_rational());
     assert_eq!(esl.line.contains([0.0, 1.0, 0.0]), Ok(true));
     assert_eq!(esl.line.contains([2.0, 1.0, 2.0]), Ok(true));
@@ -118,11 +136,17 @@ fn e4_irrational_pair_in_q_sqrt_5() {
     let h = 5f64.sqrt() / 2.0;
     let mut xs: Vec<f64> = c.lines().iter().map(|e| x_at_half(&e.line)).collect();
     xs.sort_by(f64::total_cmp);
-    assert!((xs[0] + h).abs() < 1e-12 && (xs[1] - h).abs() < 1e-12, "{xs:?}");
+    assert!(
+        (xs[0] + h).abs() < 1e-12 && (xs[1] - h).abs() < 1e-12,
+        "{xs:?}"
+    );
     for e in c.lines() {
         let d = e.line.radicand().expect("irrational");
         let r = Rational::from(d / 5u32);
-        assert!(r.numer().is_perfect_square() && r.denom().is_perfect_square(), "Δ ∈ 5·Q²: {d}");
+        assert!(
+            r.numer().is_perfect_square() && r.denom().is_perfect_square(),
+            "Δ ∈ 5·Q²: {d}"
+        );
         // Exact distance to the f64 rounding of its crossing point: tiny, not 0.
         let near = [x_at_half(&e.line).signum() * h, 0.0, 0.5];
         let d2 = e.line.point_dist2(near).expect("finite");
@@ -130,13 +154,21 @@ fn e4_irrational_pair_in_q_sqrt_5() {
         assert!(d2.is_at_most(&Rational::from((1, 1u64 << 60))));
         assert!(d2.within(1e-9, 0.0).expect("finite"));
         let far = [-near[0], 0.0, 0.5];
-        assert!(!e.line.point_dist2(far).expect("finite").within(0.5, 0.0).expect("finite"));
+        assert!(
+            !e.line
+                .point_dist2(far)
+                .expect("finite")
+                .within(0.5, 0.0)
+                .expect("finite")
+        );
     }
     // A fourth segment on x ≥ 0 keeps only the +√5/2 conjugate.
     let half = with_fourth([[0.0, 0.0, 0.5], [2.0, 0.0, 0.5]]);
     let c = e4(half).expect("finite");
     check_e4(half, &c);
-    let [esl] = c.lines() else { panic!("one line expected") };
+    let [esl] = c.lines() else {
+        panic!("one line expected")
+    };
     assert!((x_at_half(&esl.line) - h).abs() < 1e-12);
     assert_eq!(lines_of(transversals4(half).expect("finite")).len(), 2);
 }
@@ -151,7 +183,10 @@ fn e4_transversals_parallel_to_edges_miss_them() {
     assert!(t.iter().all(|l| l.is_rational()));
     assert!(matches!(e4(edges), Ok(EslCandidate::None)));
     for l in &t {
-        let misses = edges.iter().filter(|e| l.meets_segment(e[0], e[1]) == Ok(None)).count();
+        let misses = edges
+            .iter()
+            .filter(|e| l.meets_segment(e[0], e[1]) == Ok(None))
+            .count();
         assert_eq!(misses, 1);
     }
 }
@@ -169,16 +204,24 @@ fn e4_with_two_parallel_edges() {
     assert_eq!(t.len(), 2);
     let c = e4(edges).expect("finite");
     check_e4(edges, &c);
-    let [esl] = c.lines() else { panic!("one line expected") };
+    let [esl] = c.lines() else {
+        panic!("one line expected")
+    };
     assert_eq!(esl.meets, [Interior; 4]);
     assert_eq!(esl.line.contains([-5.0, 0.0, 0.0]), Ok(true));
     assert_eq!(esl.line.contains([7.0, 1.0, 0.0]), Ok(true));
     // The other one is (t, 2/3, 1/3): direction x, missing E1 and E2.
-    let parallel = t.iter().find(|l| l.u()[1].is_zero() && l.u()[2].is_zero()).expect("∥ x");
+    let parallel = t
+        .iter()
+        .find(|l| l.u()[1].is_zero() && l.u()[2].is_zero())
+        .expect("∥ x");
     let (p, _) = parallel.to_f64_points();
     assert!((p[1] - 2.0 / 3.0).abs() < 1e-15 && (p[2] - 1.0 / 3.0).abs() < 1e-15);
     assert_eq!(parallel.meets_segment(edges[0][0], edges[0][1]), Ok(None));
-    assert_eq!(parallel.side_segment(edges[0][0], edges[0][1]), Ok(Sign::Zero));
+    assert_eq!(
+        parallel.side_segment(edges[0][0], edges[0][1]),
+        Ok(Sign::Zero)
+    );
 }
 
 #[test]
@@ -192,7 +235,9 @@ fn e4_discards_the_line_at_infinity() {
         seg([0.0, 2.0, 3.0], [1.0, -1.0, 0.0], 10.0),
     ];
     let t = lines_of(transversals4(edges).expect("finite"));
-    let [l] = t.as_slice() else { panic!("one finite line expected: {t:?}") };
+    let [l] = t.as_slice() else {
+        panic!("one finite line expected: {t:?}")
+    };
     assert_eq!(l.contains([-1.0, 0.0, 0.0]), Ok(true));
     assert_eq!(l.contains([2.0, 0.0, 3.0]), Ok(true));
     let c = e4(edges).expect("finite");
@@ -202,19 +247,33 @@ fn e4_discards_the_line_at_infinity() {
 
 #[test]
 fn e4_degenerate_configurations() {
-    let star = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]];
+    let star = [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 1.0],
+    ];
     let through_origin = star.map(|d| seg([0.0; 3], d, 1.0));
-    assert_eq!(degeneracy(e4(through_origin).expect("finite")), Degeneracy::KernelDimension(3));
+    assert_eq!(
+        degeneracy(e4(through_origin).expect("finite")),
+        Degeneracy::KernelDimension(3)
+    );
     let coplanar = [
         seg([0.0; 3], [1.0, 0.0, 0.0], 1.0),
         seg([0.0, 1.0, 0.0], [1.0, 2.0, 0.0], 1.0),
         seg([3.0, 0.0, 0.0], [-1.0, 5.0, 0.0], 1.0),
         seg([0.0, -2.0, 0.0], [7.0, 1.0, 0.0], 1.0),
     ];
-    assert_eq!(degeneracy(e4(coplanar).expect("finite")), Degeneracy::KernelDimension(3));
+    assert_eq!(
+        degeneracy(e4(coplanar).expect("finite")),
+        Degeneracy::KernelDimension(3)
+    );
     // A fourth line of the same ruling (θ = 270°): infinitely many transversals.
     let regulus = with_fourth(seg([0.0, -1.0, 0.0], [1.0, 0.0, 1.0], 10.0));
-    assert_eq!(degeneracy(e4(regulus).expect("finite")), Degeneracy::KernelDimension(3));
+    assert_eq!(
+        degeneracy(e4(regulus).expect("finite")),
+        Degeneracy::KernelDimension(3)
+    );
     // Three sides of a triangle and an edge piercing its plane: the kernel
     // is the pencil through the piercing point, all real (q ≡ 0).
     let triangle = [
@@ -223,12 +282,26 @@ fn e4_degenerate_configurations() {
         [[0.0, 4.0, 0.0], [0.0, 0.0, 0.0]],
         [[1.0, 1.0, -1.0], [1.0, 1.0, 1.0]],
     ];
-    assert_eq!(degeneracy(e4(triangle).expect("finite")), Degeneracy::LineFamily);
+    assert_eq!(
+        degeneracy(e4(triangle).expect("finite")),
+        Degeneracy::LineFamily
+    );
     let doubled = [triangle[0], triangle[0], triangle[1], triangle[3]];
-    assert_eq!(degeneracy(e4(doubled).expect("finite")), Degeneracy::KernelDimension(3));
+    assert_eq!(
+        degeneracy(e4(doubled).expect("finite")),
+        Degeneracy::KernelDimension(3)
+    );
     let point = [triangle[0], triangle[1], triangle[2], [[1.0; 3], [1.0; 3]]];
-    assert_eq!(degeneracy(e4(point).expect("finite")), Degeneracy::ZeroLengthEdge);
-    let nan = [triangle[0], triangle[1], triangle[2], [[f64::NAN; 3], [1.0; 3]]];
+    assert_eq!(
+        degeneracy(e4(point).expect("finite")),
+        Degeneracy::ZeroLengthEdge
+    );
+    let nan = [
+        triangle[0],
+        triangle[1],
+        triangle[2],
+        [[f64::NAN; 3], [1.0; 3]],
+    ];
     assert!(e4(nan).is_err());
 }
 
@@ -242,18 +315,33 @@ fn e4_through_endpoints_is_flagged() {
     check_e4(edges, &c);
     assert_eq!(c.lines().len(), 2);
     assert!(c.lines().iter().all(|e| e.through_endpoint()));
-    let d02 = c.lines().iter().find(|e| e.line.contains(p[0]) == Ok(true)).expect("02");
+    let d02 = c
+        .lines()
+        .iter()
+        .find(|e| e.line.contains(p[0]) == Ok(true))
+        .expect("02");
     assert_eq!(d02.meets, [AtA, AtB, AtA, AtB]);
 }
 
 #[test]
 fn vv_and_point_light_forms() {
-    let [e] = vv([0.0; 3], [1.0, 2.0, 3.0]).expect("finite").lines().to_vec().try_into().expect("one");
+    let [e] = vv([0.0; 3], [1.0, 2.0, 3.0])
+        .expect("finite")
+        .lines()
+        .to_vec()
+        .try_into()
+        .expect("one");
     assert_eq!(e.line.contains([2.0, 4.0, 6.0]), Ok(true));
     assert!(e.meets.is_empty() && !e.through_endpoint());
     assert_eq!(e.line.to_f64_points(), ([0.0; 3], [1.0, 2.0, 3.0]));
-    assert_eq!(degeneracy(vv([1.0; 3], [1.0; 3]).expect("finite")), Degeneracy::CoincidentPoints);
-    assert_eq!(degeneracy(sv([1.0; 3], [1.0; 3]).expect("finite")), Degeneracy::CoincidentPoints);
+    assert_eq!(
+        degeneracy(vv([1.0; 3], [1.0; 3]).expect("finite")),
+        Degeneracy::CoincidentPoints
+    );
+    assert_eq!(
+        degeneracy(sv([1.0; 3], [1.0; 3]).expect("finite")),
+        Degeneracy::CoincidentPoints
+    );
     assert!(vv([f64::INFINITY, 0.0, 0.0], [1.0; 3]).is_err());
 }
 
@@ -285,27 +373,48 @@ fn vee_through_an_endpoint_is_flagged() {
     assert_eq!(e.meets, [Interior, AtA]);
     assert!(e.through_endpoint());
     let e1 = [[3.0, 1.0, 1.0], [1.0, 1.0, 1.0]];
-    assert_eq!(vee([0.0; 3], e1, e2).expect("finite").lines()[0].meets, [AtB, AtA]);
+    assert_eq!(
+        vee([0.0; 3], e1, e2).expect("finite").lines()[0].meets,
+        [AtB, AtA]
+    );
 }
 
 #[test]
 fn vee_degenerate_and_parallel() {
-    let coplanar = vee([0.0; 3], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [[2.0, 0.0, 0.0], [0.0, 3.0, 0.0]]);
+    let coplanar = vee(
+        [0.0; 3],
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        [[2.0, 0.0, 0.0], [0.0, 3.0, 0.0]],
+    );
     assert_eq!(degeneracy(coplanar.expect("finite")), Degeneracy::Coplanar);
     let on_line = vee([4.0, 1.0, 1.0], E1, E2);
-    assert_eq!(degeneracy(on_line.expect("finite")), Degeneracy::PointOnEdgeLine);
+    assert_eq!(
+        degeneracy(on_line.expect("finite")),
+        Degeneracy::PointOnEdgeLine
+    );
     let zero = vee([0.0; 3], [[1.0; 3], [1.0; 3]], E2);
-    assert_eq!(degeneracy(zero.expect("finite")), Degeneracy::ZeroLengthEdge);
+    assert_eq!(
+        degeneracy(zero.expect("finite")),
+        Degeneracy::ZeroLengthEdge
+    );
     // E2 parallel to the apparent line (1,1,1): it meets E2's line only at
     // infinity, so no VEE although the planes are transverse.
     let parallel = [[0.0, 1.0, 0.0], [1.0, 2.0, 1.0]];
-    assert!(matches!(vee([0.0; 3], E1, parallel), Ok(EslCandidate::None)));
+    assert!(matches!(
+        vee([0.0; 3], E1, parallel),
+        Ok(EslCandidate::None)
+    ));
 }
 
 #[test]
 fn directional_forms() {
     let up = Dir::Vector([0.0, 0.0, 2.0]);
-    let [e] = dv(up, [1.0, 2.0, 3.0]).expect("finite").lines().to_vec().try_into().expect("one");
+    let [e] = dv(up, [1.0, 2.0, 3.0])
+        .expect("finite")
+        .lines()
+        .to_vec()
+        .try_into()
+        .expect("one");
     assert_eq!(e.line.contains([1.0, 2.0, -9.0]), Ok(true));
     let e1 = [[-1.0, 0.0, 5.0], [1.0, 0.0, 7.0]];
     let e2 = [[0.0, -1.0, 0.0], [0.0, 1.0, 3.0]];
@@ -317,9 +426,17 @@ fn directional_forms() {
     assert_eq!(down.lines()[0].line.u()[2].sign(), Sign::Negative);
     let along = dee(up, [[0.0; 3], [0.0, 0.0, 1.0]], e2).expect("finite");
     assert_eq!(degeneracy(along), Degeneracy::EdgeAlongDirection);
-    let same_proj = dee(up, [[0.0; 3], [1.0, 0.0, 0.0]], [[2.0, 0.0, 4.0], [3.0, 0.0, 1.0]]);
+    let same_proj = dee(
+        up,
+        [[0.0; 3], [1.0, 0.0, 0.0]],
+        [[2.0, 0.0, 4.0], [3.0, 0.0, 1.0]],
+    );
     assert_eq!(degeneracy(same_proj.expect("finite")), Degeneracy::Coplanar);
-    let apart = dee(up, [[0.0; 3], [1.0, 0.0, 0.0]], [[2.0, 1.0, 4.0], [3.0, 1.0, 1.0]]);
+    let apart = dee(
+        up,
+        [[0.0; 3], [1.0, 0.0, 0.0]],
+        [[2.0, 1.0, 4.0], [3.0, 1.0, 1.0]],
+    );
     assert!(matches!(apart, Ok(EslCandidate::None)));
     let short = dee(up, [[0.5, 0.0, 5.0], [1.0, 0.0, 7.0]], e2).expect("finite");
     assert!(matches!(short, EslCandidate::None));

@@ -21,7 +21,10 @@ fn tetrahedron() -> Mesh {
 fn tetrahedron_edges_are_sorted_pairs() {
     let e = mesh_edges(&tetrahedron()).expect("valid");
     assert_eq!(e, vec![(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]);
-    let bad = Mesh { vertices: vec![[0.0; 3]], faces: vec![vec![0, 1, 2]] };
+    let bad = Mesh {
+        vertices: vec![[0.0; 3]],
+        faces: vec![vec![0, 1, 2]],
+    };
     assert!(mesh_edges(&bad).is_err());
 }
 
@@ -45,11 +48,22 @@ fn tetrahedron_counts_without_light() {
         assert!(c.esl.line.is_rational());
     }
     // Order: kinds, then lexicographic generator sets.
-    assert_eq!(en.candidates[0].generators, [Generator::Vertex(0), Generator::Vertex(1)]);
+    assert_eq!(
+        en.candidates[0].generators,
+        [Generator::Vertex(0), Generator::Vertex(1)]
+    );
     let vee0 = &en.candidates[6];
-    assert_eq!(vee0.generators, [Generator::Vertex(0), Generator::Edge(3), Generator::Edge(4)]);
+    assert_eq!(
+        vee0.generators,
+        [Generator::Vertex(0), Generator::Edge(3), Generator::Edge(4)]
+    );
     assert_eq!(vee0.esl.meets, [EdgeMeet::AtA, EdgeMeet::AtA]); // line 01 through vertex 1
-    let e4s: Vec<_> = en.candidates.iter().filter(|c| c.kind == E4).map(|c| &c.generators).collect();
+    let e4s: Vec<_> = en
+        .candidates
+        .iter()
+        .filter(|c| c.kind == E4)
+        .map(|c| &c.generators)
+        .collect();
     assert_eq!(*e4s[0], [0, 1, 4, 5].map(Generator::Edge)); // 01, 02, 13, 23
 }
 
@@ -59,7 +73,10 @@ fn enumeration_is_deterministic() {
     let b = enumerate_candidates(&tetrahedron(), None).expect("valid");
     assert_eq!(a.candidates.len(), b.candidates.len());
     for (x, y) in a.candidates.iter().zip(&b.candidates) {
-        assert_eq!((x.kind, &x.generators, &x.esl.meets), (y.kind, &y.generators, &y.esl.meets));
+        assert_eq!(
+            (x.kind, &x.generators, &x.esl.meets),
+            (y.kind, &y.generators, &y.esl.meets)
+        );
         assert_eq!(x.esl.line.to_f64_points(), y.esl.line.to_f64_points());
     }
     assert_eq!(a.degenerate, b.degenerate);
@@ -72,7 +89,10 @@ fn tetrahedron_with_a_point_light() {
     let en = enumerate_candidates(&m, Some(LightKind::Point(light))).expect("valid");
     // SV: 4; SEE: 12 adjacent pairs through their shared vertex, the 3
     // opposite pairs are not met by a line from the light.
-    assert_eq!((en.count(SV), en.count(SEE), en.degenerate.len()), (4, 12, 0));
+    assert_eq!(
+        (en.count(SV), en.count(SEE), en.degenerate.len()),
+        (4, 12, 0)
+    );
     assert_eq!(en.count(VV) + en.count(VEE) + en.count(E4), 0);
     let edges = mesh_edges(&m).expect("valid");
     for c in &en.candidates {
@@ -93,13 +113,23 @@ fn tetrahedron_with_a_point_light() {
 fn tetrahedron_with_a_directional_light() {
     let d = Dir::Vector([1.0, 1.0, 1.0]);
     let en = enumerate_candidates(&tetrahedron(), Some(LightKind::Directional(d))).expect("valid");
-    assert_eq!((en.count(DV), en.count(DEE), en.degenerate.len()), (4, 12, 0));
+    assert_eq!(
+        (en.count(DV), en.count(DEE), en.degenerate.len()),
+        (4, 12, 0)
+    );
     for c in &en.candidates {
         assert!(c.esl.line.u().iter().all(|x| x.sign() == Sign::Positive));
     }
     let along = Dir::Vector([1.0, 0.0, 0.0]); // edge 01 is along it
-    let en = enumerate_candidates(&tetrahedron(), Some(LightKind::Directional(along))).expect("valid");
-    assert_eq!(en.degenerate.iter().filter(|d| d.reason == Degeneracy::EdgeAlongDirection).count(), 5);
+    let en =
+        enumerate_candidates(&tetrahedron(), Some(LightKind::Directional(along))).expect("valid");
+    assert_eq!(
+        en.degenerate
+            .iter()
+            .filter(|d| d.reason == Degeneracy::EdgeAlongDirection)
+            .count(),
+        5
+    );
 }
 
 /// A 30-edge icosahedron (f64 coordinates taken as exact).
@@ -116,11 +146,31 @@ fn icosahedron() -> Mesh {
         vertices.push([b, 0.0, a]);
     }
     let faces = [
-        [0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4],
-        [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8],
-        [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1],
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
     ];
-    Mesh { vertices, faces: faces.iter().map(|f| f.to_vec()).collect() }
+    Mesh {
+        vertices,
+        faces: faces.iter().map(|f| f.to_vec()).collect(),
+    }
 }
 
 #[test]
@@ -151,7 +201,10 @@ fn icosahedron_enumeration_is_fast_and_exact() {
         "icosahedron: {} candidates ({} E4, {} irrational), {} degenerate, {secs:.2} s",
         en.candidates.len(),
         en.count(E4),
-        en.candidates.iter().filter(|c| !c.esl.line.is_rational()).count(),
+        en.candidates
+            .iter()
+            .filter(|c| !c.esl.line.is_rational())
+            .count(),
         en.degenerate.len()
     );
 }

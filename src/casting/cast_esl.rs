@@ -94,7 +94,7 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
             Effect::Blocks(closing) => self.stop(h.element, closing, t),
             Effect::Generates(g, sectors, members) => {
                 self.met.extend(g);
-                if self.mode == CastMode::Naive || sectors.is_empty() {
+                if self.mode == CastMode::Naive {
                     return ControlFlow::Continue(());
                 }
                 let slice = Slice { lo: h.lo, hi: h.hi, sectors, members };

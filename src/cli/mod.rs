@@ -2,6 +2,7 @@
 //! dispatches. A subcommand module exposes an `Args` struct (clap derive) and a
 //! `run(&Args) -> Result<(), CliError>`.
 
+pub mod bench;
 pub mod inspect;
 
 use clap::{Parser, Subcommand};
@@ -21,6 +22,8 @@ pub struct Cli {
 pub enum Command {
     /// Counts, connectivity, repairs and ε-degeneracies of an OBJ scene.
     Inspect(inspect::Args),
+    /// Benchmarks: `bench cast` measures fat-ray casting (grid, BVH, brute force).
+    Bench(bench::Args),
 }
 
 /// Why a subcommand failed (reported on one line, exit code 2).
@@ -38,6 +41,7 @@ pub enum CliError {
 pub fn run(cli: &Cli) -> Result<(), CliError> {
     match &cli.command {
         Command::Inspect(args) => inspect::run(args),
+        Command::Bench(args) => bench::run(args),
     }
 }
 

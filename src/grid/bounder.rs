@@ -64,7 +64,7 @@ pub trait FatElements: Bounder {
 
 /// One element within ε of a cast ray (report §7.1: the elements "it successively hit").
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Hit<E> {
+pub struct RayHit<E> {
     /// The element.
     pub element: E,
     /// Its index in the bounder.

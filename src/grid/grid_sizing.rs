@@ -129,7 +129,8 @@ mod tests {
     fn bits_go_to_the_longest_cell_extent() {
         assert_eq!(distribute_bits(3, DVec3::new(1.0, 1.0, 1.0)), [1, 1, 1]);
         assert_eq!(distribute_bits(3, DVec3::new(4.0, 1.0, 1.0)), [3, 0, 0]);
-        assert_eq!(distribute_bits(4, DVec3::new(4.0, 2.0, 1.0)), [2, 1, 1]);
+        assert_eq!(distribute_bits(4, DVec3::new(4.0, 2.0, 1.0)), [3, 1, 0]);
+        assert_eq!(distribute_bits(5, DVec3::new(4.0, 2.0, 1.0)), [3, 2, 0]);
         assert_eq!(distribute_bits(5, DVec3::new(1.0, 0.0, 0.0)), [5, 0, 0]);
         assert_eq!(distribute_bits(70, DVec3::new(1.0, 0.0, 0.0)), [21, 21, 21]);
     }

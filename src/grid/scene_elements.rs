@@ -4,7 +4,7 @@
 use super::bounder::{Bounder, FatElements};
 use super::box_overlap::{boxes_overlap, points_bbox, polygon_overlaps_box, segment_overlaps_box};
 use super::fat_probe::{HalfLine, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key};
-use crate::scene::{EdgeId, FaceId, Scene, VertexId};
+use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
 use glam::DVec3;
 
 /// The relative part of the inflation slack: element boxes are inflated by
@@ -21,17 +21,6 @@ pub const INFLATION_SCENE_REL: f64 = 1.0 / (1u64 << 40) as f64;
 
 /// The largest face arity kept on the stack by the ε-tests (larger faces use the heap).
 const STACK_FACE: usize = 8;
-
-/// A vertex, an edge or a face of a [`Scene`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Element {
-    /// A vertex.
-    Vertex(VertexId),
-    /// An undirected edge (layer 2 of the scene).
-    Edge(EdgeId),
-    /// A face.
-    Face(FaceId),
-}
 
 /// All vertices, edges and faces of a scene as fat-ray elements (report §7.1).
 ///

@@ -1,0 +1,299 @@
+//! `epsvis bench cast SCENE.obj [--eps E] [--rays N] [--seed S]`: the fat-ray
+//! acceleration structure of report §7.1 measured on a scene — the grid under both
+//! sizings, the BVH baseline and brute force, on light-to-vertex rays (early exit at the
+//! first blocker) and on random lines (every hit), single-threaded.
+
+use super::{CliError, emit, positive_number};
+use epsvis::{
+    BatchOutcome, BruteCaster, BvhBaseline, BvhCaster, BvhScratch, CastScratch, CellIndexKind, FatCaster, Grid,
+    GridCaster, GridOptions, GridSizing, GridStats, HalfLine, LoadOptions, Scene, SceneElements, cast_all_hits,
+    cast_light_to_vertices, light_above, light_to_vertex_rays, random_lines, stand_in_blocker,
+};
+use std::fmt::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// The default ε of the benchmark, as a fraction of the scene's diagonal.
+pub const BENCH_EPS_FRACTION: f64 = 1e-4;
+
+/// A timed batch is repeated until it has run this long (seconds).
+const MIN_BENCH_SECONDS: f64 = 0.3;
+
+/// Brute force is timed on as many rays as this many element probes allow.
+const BRUTE_PROBE_BUDGET: usize = 20_000_000;
+
+/// The options of `bench`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// What to measure.
+    #[command(subcommand)]
+    pub what: What,
+}
+
+/// The benchmarks.
+#[derive(Debug, clap::Subcommand)]
+pub enum What {
+    /// Fat-ray casting: grid (both sizings), BVH and brute force.
+    Cast(CastArgs),
+}
+
+/// The options of `bench cast`.
+#[derive(Debug, clap::Args)]
+pub struct CastArgs {
+    /// The scene (Wavefront OBJ).
+    pub scene: PathBuf,
+    /// ε, in scene units [default: 1e-4 × the bounding-box diagonal].
+    #[arg(long, value_name = "E", value_parser = positive_number, allow_negative_numbers = true)]
+    pub eps: Option<f64>,
+    /// The number of random lines.
+    #[arg(long, value_name = "N", default_value_t = 100_000)]
+    pub rays: usize,
+    /// The seed of the random lines.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// The target of the default sizing (mean references per occupied cell).
+    #[arg(long, value_name = "T", value_parser = positive_number)]
+    pub target: Option<f64>,
+    /// The cell index of the hollow array: auto, rank, hash or sorted.
+    #[arg(long, value_name = "I", default_value = "auto", value_parser = parse_index)]
+    pub index: CellIndexKind,
+}
+
+fn parse_index(s: &str) -> Result<CellIndexKind, String> {
+    match s {
+        "auto" => Ok(CellIndexKind::Auto),
+        "rank" => Ok(CellIndexKind::RankBitmap),
+        "hash" => Ok(CellIndexKind::Hash),
+        "sorted" => Ok(CellIndexKind::Sorted),
+        _ => Err(format!("`{s}` is not one of auto, rank, hash, sorted")),
+    }
+}
+
+/// Runs `bench`.
+pub fn run(args: &Args) -> Result<(), CliError> {
+    match &args.what {
+        What::Cast(a) => run_cast(a),
+    }
+}
+
+/// One timed method on one ray set.
+struct Timing {
+    rays: usize,
+    seconds: f64,
+    outcome: BatchOutcome,
+}
+
+impl Timing {
+    fn rate(&self) -> f64 {
+        self.rays as f64 / self.seconds
+    }
+}
+
+/// Repeats `batch` until [`MIN_BENCH_SECONDS`] have passed.
+fn time_batch(rays: usize, mut batch: impl FnMut() -> BatchOutcome) -> Timing {
+    let start = Instant::now();
+    let mut done = 0;
+    let mut outcome;
+    loop {
+        outcome = batch();
+        done += rays;
+        if start.elapsed().as_secs_f64() >= MIN_BENCH_SECONDS {
+            break;
+        }
+    }
+    Timing { rays: done, seconds: start.elapsed().as_secs_f64(), outcome }
+}
+
+fn run_cast(args: &CastArgs) -> Result<(), CliError> {
+    let (scene, _) = Scene::load_obj(&args.scene, &LoadOptions::default())?;
+    let eps = args.eps.unwrap_or(BENCH_EPS_FRACTION * scene.diagonal());
+    let elements = SceneElements::new(&scene, eps);
+    let mut out = String::new();
+    header(&mut out, args, &scene, &elements);
+    let index = args.index;
+    let target = GridSizing::TargetPerCell(args.target.unwrap_or(epsvis::DEFAULT_TARGET_PER_CELL));
+    let grid = Grid::build_with(&elements, &GridOptions { sizing: target, index });
+    grid_line(&mut out, "grid (default)", grid.stats());
+    let report = Grid::build_with(&elements, &GridOptions { sizing: GridSizing::Report, index });
+    grid_line(&mut out, "grid (report)", report.stats());
+    let bvh = BvhBaseline::build(&elements);
+    let _ = writeln!(
+        out,
+        "bvh: {} nodes, build {:.3} s, memory {:.1} MB",
+        bvh.node_count(),
+        bvh.build_seconds(),
+        bvh.memory_bytes() as f64 / 1e6
+    );
+    let light = light_above(&scene);
+    let sets = [
+        ("light-to-vertex", light_to_vertex_rays(&scene, light), true),
+        ("random", { let (lo, hi) = scene.bbox(); random_lines(lo, hi, args.rays, args.seed) }, false),
+    ];
+    let _ = writeln!(
+        out,
+        "light-to-vertex: light at ({:.6}, {:.6}, {:.6}); stand-in blocker: a face hit within ε whose closest \
+         approach is more than ε before the target vertex (the ESL casting's classification plugs into \
+         cast_light_to_vertices as a closure)",
+        light.x, light.y, light.z
+    );
+    let mut summary = String::new();
+    for (name, rays, early) in &sets {
+        measure_set(&mut out, &mut summary, name, rays, *early, &elements, [&grid, &report], &bvh);
+    }
+    out.push_str(&summary);
+    emit(&out)
+}
+
+fn header(out: &mut String, args: &CastArgs, scene: &Scene, elements: &SceneElements) {
+    let _ = writeln!(
+        out,
+        "scene {}: {} vertices, {} edges, {} faces ({} elements)",
+        args.scene.display(),
+        scene.vertex_count(),
+        scene.edge_count(),
+        scene.face_count(),
+        epsvis::Bounder::count(elements)
+    );
+    let source = if args.eps.is_some() { "--eps" } else { "1e-4 × diagonal" };
+    let _ = writeln!(out, "eps {:e} ({source}); single-threaded", elements.eps());
+}
+
+fn grid_line(out: &mut String, name: &str, s: &GridStats) {
+    let _ = writeln!(
+        out,
+        "{name}: {:?}, k = {} (report rule {:.2} for n = {} faces, {:?}), bits {}x{}x{}, {} cells, {} occupied, \
+         {} references, {:.2} per occupied cell, {:.1} cells per face, {:.2} per edge, {:.2} per vertex, \
+         index {:?}, build {:.3} s, memory {:.1} MB",
+        s.sizing,
+        s.total_bits,
+        s.report_k,
+        s.sizing_count,
+        s.size_class,
+        s.bits[0],
+        s.bits[1],
+        s.bits[2],
+        s.cells,
+        s.occupied_cells,
+        s.references,
+        s.refs_per_occupied_cell(),
+        s.cells_per_element(2),
+        s.cells_per_element(1),
+        s.cells_per_element(0),
+        s.index,
+        s.build_seconds,
+        s.memory_bytes as f64 / 1e6
+    );
+}
+
+/// One batch of a caster over a ray set.
+fn batch<'s, C: FatCaster<SceneElements<'s>>>(
+    caster: &mut C,
+    elements: &SceneElements<'s>,
+    rays: &[HalfLine],
+    early: bool,
+) -> BatchOutcome {
+    if early {
+        cast_light_to_vertices(caster, elements, rays, |ray, hit| stand_in_blocker(elements, ray, hit))
+    } else {
+        cast_all_hits(caster, elements, rays)
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn measure_set(
+    out: &mut String,
+    summary: &mut String,
+    name: &str,
+    rays: &[HalfLine],
+    early: bool,
+    elements: &SceneElements,
+    grids: [&Grid; 2],
+    bvh: &BvhBaseline,
+) {
+    let mut rows = Vec::new();
+    for (label, grid) in [("grid", grids[0]), ("grid[report]", grids[1])] {
+        let mut caster = GridCaster { grid, scratch: CastScratch::new() };
+        let t = time_batch(rays.len(), || batch(&mut caster, elements, rays, early));
+        let s = caster.scratch.stats;
+        let per = |x: u64| x as f64 / s.rays as f64;
+        let _ = writeln!(
+            out,
+            "{label} {name}: {:.0} rays/s ({} rays, {:.3} s); per ray {:.1} cells, {:.1} occupied, {:.1} references, \
+             {:.1} probes, {:.2} hits, {:.2} reported; {} blocked",
+            t.rate(),
+            t.rays,
+            t.seconds,
+            per(s.cells),
+            per(s.occupied),
+            per(s.references),
+            per(s.probes),
+            per(s.hits),
+            per(s.reported),
+            t.outcome.blocked
+        );
+        rows.push(t);
+    }
+    let mut caster = BvhCaster { bvh, scratch: BvhScratch::default() };
+    let t = time_batch(rays.len(), || batch(&mut caster, elements, rays, early));
+    let s = caster.scratch.stats;
+    let _ = writeln!(
+        out,
+        "bvh {name}: {:.0} rays/s ({} rays, {:.3} s); per ray {:.1} nodes, {:.1} probes; {} blocked",
+        t.rate(),
+        t.rays,
+        t.seconds,
+        s.nodes as f64 / s.rays as f64,
+        s.probes as f64 / s.rays as f64,
+        t.outcome.blocked
+    );
+    rows.push(t);
+    let count = epsvis::Bounder::count(elements).max(1);
+    let sample = (BRUTE_PROBE_BUDGET / count).clamp(1, rays.len());
+    let sampled: Vec<HalfLine> = rays.iter().step_by(rays.len().div_ceil(sample).max(1)).copied().collect();
+    let brute = time_batch(sampled.len(), || batch(&mut BruteCaster, elements, &sampled, early));
+    let note = if sampled.len() < rays.len() { format!(", sampled {} of {} rays", sampled.len(), rays.len()) } else { String::new() };
+    let _ = writeln!(
+        out,
+        "brute {name}: {:.0} rays/s ({} rays, {:.3} s{note})",
+        brute.rate(),
+        brute.rays,
+        brute.seconds
+    );
+    agreement(out, name, &sampled, early, elements, grids, bvh, brute.outcome);
+    let _ = writeln!(
+        summary,
+        "ratios {name}: grid/bvh {:.2}, grid/brute {:.0}, grid/grid[report] {:.2}",
+        rows[0].rate() / rows[2].rate(),
+        rows[0].rate() / brute.rate(),
+        rows[0].rate() / rows[1].rate()
+    );
+}
+
+/// Checks that the grids and the BVH give brute force's outcome on the sampled rays.
+#[allow(clippy::too_many_arguments)]
+fn agreement(
+    out: &mut String,
+    name: &str,
+    sampled: &[HalfLine],
+    early: bool,
+    elements: &SceneElements,
+    grids: [&Grid; 2],
+    bvh: &BvhBaseline,
+    brute: BatchOutcome,
+) {
+    let mut same = true;
+    for grid in grids {
+        let mut c = GridCaster { grid, scratch: CastScratch::new() };
+        same &= batch(&mut c, elements, sampled, early) == brute;
+    }
+    let mut c = BvhCaster { bvh, scratch: BvhScratch::default() };
+    same &= batch(&mut c, elements, sampled, early) == brute;
+    let verdict = if same { "agree" } else { "DISAGREE" };
+    let _ = writeln!(
+        out,
+        "check {name}: grid, grid[report] and bvh {verdict} with brute on the {} sampled rays ({} hits, {} blocked)",
+        sampled.len(),
+        brute.hits,
+        brute.blocked
+    );
+}

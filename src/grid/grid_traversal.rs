@@ -1,0 +1,249 @@
+//! The fat-ray traversal of the grid (report §7.1, "Simple Grid": "for the traversal
+//! algorithm, we used the algorithm defined by [AW87] … going from one cell to another is
+//! simply an increment or decrement of the cell's quantized coordinate").
+//!
+//! The cells hold the ε-inflated elements, so a *thin* ray walked by the Amanatides–Woo
+//! 3D-DDA meets the cells of every element within ε of it. The hits are reported in
+//! increasing key order ([`FatElements::probe`]) and lazily: found candidates wait in a
+//! min-heap, and one is released only once the walk has entered a cell whose entry
+//! parameter exceeds its key (plus a margin). By then every element with a smaller key
+//! has been found: such an element's inflated region contains the ray point at its key,
+//! whose cell has already been visited. A visitor can thus stop at the first blocker
+//! without the rest of the ray being walked.
+
+use super::bounder::{CastEnd, FatElements, RayHit};
+use super::box_overlap::ray_box_span;
+use super::fat_probe::HalfLine;
+use super::grid_build::Grid;
+use glam::DVec3;
+use std::cell::RefCell;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+use std::ops::ControlFlow;
+
+/// The release margin, relative to the scale of the coordinates, divided by `|dir|` to
+/// become a parameter: a candidate is released once the walk has entered a cell whose
+/// entry exceeds its key by this much (2⁻³⁰ ≈ 9.3e-10, thousands of times the rounding of
+/// the cell boundaries and far below the inflation slack of the elements).
+pub const RELEASE_MARGIN_REL: f64 = 1.0 / (1u64 << 30) as f64;
+
+/// Counters of the casts done with one scratch (report §7.1 measurements).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CastStats {
+    /// Casts.
+    pub rays: u64,
+    /// Cells entered by the walk (empty or not).
+    pub cells: u64,
+    /// Occupied cells entered.
+    pub occupied: u64,
+    /// Element references read in those cells.
+    pub references: u64,
+    /// Distinct elements probed (the precise ε-test).
+    pub probes: u64,
+    /// Probes that hit.
+    pub hits: u64,
+    /// Hits handed to the visitor.
+    pub reported: u64,
+}
+
+/// Per-thread working memory of a cast: the dedupe stamps, the heap and the counters.
+#[derive(Debug, Default)]
+pub struct CastScratch {
+    stamps: Vec<u32>,
+    stamp: u32,
+    heap: BinaryHeap<Reverse<(u64, u32)>>,
+    /// The counters, accumulated over the casts.
+    pub stats: CastStats,
+}
+
+impl CastScratch {
+    /// Empty scratch (sized on first use).
+    #[must_use]
+    pub fn new() -> CastScratch {
+        CastScratch::default()
+    }
+
+    /// Starts a cast over `count` elements: a fresh stamp, an empty heap.
+    fn begin(&mut self, count: usize) {
+        if self.stamps.len() != count {
+            self.stamps = vec![0; count];
+            self.stamp = 0;
+        }
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.stamps.fill(0);
+            self.stamp = 1;
+        }
+        self.heap.clear();
+        self.stats.rays += 1;
+    }
+}
+
+thread_local! {
+    static SCRATCH: RefCell<CastScratch> = RefCell::new(CastScratch::new());
+}
+
+/// The part `[t0, t1]` of the ray within the box, intersected with `[0, t_max]`.
+#[inline]
+#[must_use]
+pub fn clip_to_box(ray: &HalfLine, lo: DVec3, hi: DVec3) -> Option<(f64, f64)> {
+    let (t0, t1) = ray_box_span(ray.origin, ray.dir, lo, hi)?;
+    let (t0, t1) = (t0.max(0.0), t1.min(ray.t_max));
+    (t0 <= t1).then_some((t0, t1))
+}
+
+/// The state of the 3D-DDA.
+struct Walk {
+    q: [i64; 3],
+    step: [i64; 3],
+    t_next: [f64; 3],
+    code: u64,
+}
+
+impl Grid {
+    /// Casts the half-line `origin + t dir`, `0 ≤ t ≤ t_max` (`t_max` may be `+∞`)
+    /// against `elements` (those the grid was built from), calling `visit` with every
+    /// element within ε of it in increasing `(t, index)` until it breaks. Uses a
+    /// per-thread scratch (or a fresh one when called from inside a visitor).
+    pub fn cast<E, F>(&self, elements: &E, origin: DVec3, dir: DVec3, t_max: f64, visit: F) -> CastEnd
+    where
+        E: FatElements + ?Sized,
+        F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
+    {
+        let ray = HalfLine::new(origin, dir, t_max);
+        SCRATCH.with(|s| match s.try_borrow_mut() {
+            Ok(mut scratch) => self.cast_with(&mut scratch, elements, &ray, visit),
+            Err(_) => self.cast_with(&mut CastScratch::new(), elements, &ray, visit),
+        })
+    }
+
+    /// [`Grid::cast`] with an explicit scratch (and its counters).
+    pub fn cast_with<E, F>(&self, scratch: &mut CastScratch, elements: &E, ray: &HalfLine, mut visit: F) -> CastEnd
+    where
+        E: FatElements + ?Sized,
+        F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
+    {
+        debug_assert_eq!(elements.count(), self.count, "cast against the elements the grid was built from");
+        scratch.begin(self.count);
+        let Some((t0, t1)) = clip_to_box(ray, self.bounds.0, self.bounds.1) else {
+            return CastEnd::Exhausted;
+        };
+        let probe_ray = HalfLine { t_max: t1, ..*ray };
+        let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
+        let mut walk = self.start(ray, t0);
+        let mut t_cell = t0;
+        loop {
+            if release(scratch, elements, t_cell - margin, &mut visit).is_break() {
+                return CastEnd::Stopped;
+            }
+            self.gather(scratch, elements, walk.code, &probe_ray);
+            let Some(t) = self.advance(&mut walk, ray, t1) else { break };
+            t_cell = t;
+        }
+        match release(scratch, elements, f64::INFINITY, &mut visit) {
+            ControlFlow::Break(()) => CastEnd::Stopped,
+            ControlFlow::Continue(()) => CastEnd::Exhausted,
+        }
+    }
+
+    /// The walk's first cell (containing the ray point at `t0`) and crossing parameters.
+    fn start(&self, ray: &HalfLine, t0: f64) -> Walk {
+        let p = ray.at(t0);
+        let f = (p - self.lo) * self.inv_cell;
+        let q = [0, 1, 2].map(|a| (f[a].floor() as i64).clamp(0, self.dims[a] - 1));
+        let step = [0, 1, 2].map(|a| {
+            let u = ray.dir[a];
+            if u > 0.0 {
+                1
+            } else if u < 0.0 {
+                -1
+            } else {
+                0
+            }
+        });
+        let mut walk = Walk { q, step, t_next: [f64::INFINITY; 3], code: 0 };
+        walk.code = (0..3).map(|a| q[a] as u64 * self.strides[a]).sum();
+        for a in 0..3 {
+            walk.t_next[a] = self.crossing(&walk, ray, a);
+        }
+        walk
+    }
+
+    /// The parameter at which the ray leaves the current cell across axis `a`.
+    #[inline]
+    fn crossing(&self, walk: &Walk, ray: &HalfLine, a: usize) -> f64 {
+        let boundary = match walk.step[a] {
+            0 => return f64::INFINITY,
+            1 => walk.q[a] + 1,
+            _ => walk.q[a],
+        };
+        (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) / ray.dir[a]
+    }
+
+    /// Steps into the next cell; its entry parameter, or `None` past `t1` or the grid.
+    #[inline]
+    fn advance(&self, walk: &mut Walk, ray: &HalfLine, t1: f64) -> Option<f64> {
+        let a = if walk.t_next[0] <= walk.t_next[1] {
+            if walk.t_next[0] <= walk.t_next[2] { 0 } else { 2 }
+        } else if walk.t_next[1] <= walk.t_next[2] {
+            1
+        } else {
+            2
+        };
+        let t = walk.t_next[a];
+        if t > t1 {
+            return None;
+        }
+        let q = walk.q[a] + walk.step[a];
+        if q < 0 || q >= self.dims[a] {
+            return None;
+        }
+        walk.q[a] = q;
+        walk.code = if walk.step[a] > 0 { walk.code + self.strides[a] } else { walk.code - self.strides[a] };
+        walk.t_next[a] = self.crossing(walk, ray, a);
+        Some(t)
+    }
+
+    /// Probes the not yet seen elements of a cell, queueing the hits.
+    #[inline]
+    fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, code: u64, ray: &HalfLine) {
+        scratch.stats.cells += 1;
+        let list = self.cells.cell(code);
+        if list.is_empty() {
+            return;
+        }
+        scratch.stats.occupied += 1;
+        scratch.stats.references += list.len() as u64;
+        for &e in list {
+            let seen = &mut scratch.stamps[e as usize];
+            if *seen == scratch.stamp {
+                continue;
+            }
+            *seen = scratch.stamp;
+            scratch.stats.probes += 1;
+            if let Some(t) = elements.probe(e as usize, ray) {
+                scratch.stats.hits += 1;
+                scratch.heap.push(Reverse((t.to_bits(), e)));
+            }
+        }
+    }
+}
+
+/// Hands the queued hits with a key below `limit` to the visitor, in order.
+#[inline]
+fn release<E, F>(scratch: &mut CastScratch, elements: &E, limit: f64, visit: &mut F) -> ControlFlow<()>
+where
+    E: FatElements + ?Sized,
+    F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
+{
+    while let Some(&Reverse((bits, e))) = scratch.heap.peek() {
+        let t = f64::from_bits(bits);
+        if t >= limit {
+            break;
+        }
+        scratch.heap.pop();
+        scratch.stats.reported += 1;
+        visit(RayHit { element: elements.element(e as usize), index: e, t })?;
+    }
+    ControlFlow::Continue(())
+}
