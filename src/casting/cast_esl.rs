@@ -93,15 +93,16 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
             Effect::Pass => ControlFlow::Continue(()),
             Effect::Blocks(closing) => self.stop(h.element, closing, t),
             Effect::Generates(g, sectors, members) => {
+                if self.mode == CastMode::Epsilon {
+                    let slice = Slice { lo: h.lo, hi: h.hi, sectors, members };
+                    if let Some(closing) = self.fan.add(self.k, self.r, slice) {
+                        // The element that closes the fan is the blocker, not a
+                        // generator met before it (definition 17).
+                        return self.stop(h.element, closing, t);
+                    }
+                }
                 self.met.extend(g);
-                if self.mode == CastMode::Naive {
-                    return ControlFlow::Continue(());
-                }
-                let slice = Slice { lo: h.lo, hi: h.hi, sectors, members };
-                match self.fan.add(self.k, self.r, slice) {
-                    Some(closing) => self.stop(h.element, closing, t),
-                    None => ControlFlow::Continue(()),
-                }
+                ControlFlow::Continue(())
             }
         }
     }

@@ -81,7 +81,10 @@ pub fn hit_of<K: Kernel + ?Sized>(k: &K, scene: &Scene, line: Line, eps: f64, e:
 /// vertex, with the Newell normal).
 fn crossing(scene: &Scene, f: FaceId, line: Line) -> Option<f64> {
     let pts: Vec<DVec3> = scene.face_points(f).collect();
-    let n = (0..pts.len()).fold(DVec3::ZERO, |n, i| n + pts[i].cross(pts[(i + 1) % pts.len()]));
+    // The Newell normal from coordinates relative to the first vertex: the absolute
+    // coordinates may be far larger than the face.
+    let rel = |i: usize| pts[i % pts.len()] - pts[0];
+    let n = (0..pts.len()).fold(DVec3::ZERO, |n, i| n + rel(i).cross(rel(i + 1)));
     let den = n.dot(line.dir());
     (den != 0.0).then(|| n.dot(pts[0] - line.origin) / den)
 }
@@ -98,7 +101,9 @@ fn edge_param(line: Line, [a, b]: [DVec3; 2]) -> f64 {
         return param(line, a).min(param(line, b));
     }
     let s = ((line.origin - a).cross(r).dot(m) / mm).clamp(0.0, 1.0);
-    param(line, a + s * w)
+    // (a − o + s w)·r / (r·r), without forming the point: its coordinates may be
+    // much larger than the distances involved.
+    ((a - line.origin) + s * w).dot(r) / r.length_squared()
 }
 
 /// Brute force over every element of the scene: the reference for the grid, and the

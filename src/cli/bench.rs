@@ -57,6 +57,9 @@ pub struct CastArgs {
     /// The cell index of the hollow array: auto, rank, hash or sorted.
     #[arg(long, value_name = "I", default_value = "auto", value_parser = parse_index)]
     pub index: CellIndexKind,
+    /// Skip the grid sized by the report's rule (its build takes seconds on large scenes).
+    #[arg(long)]
+    pub no_report: bool,
 }
 
 fn parse_index(s: &str) -> Result<CellIndexKind, String> {
@@ -114,8 +117,12 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     let target = GridSizing::TargetPerCell(args.target.unwrap_or(epsvis::DEFAULT_TARGET_PER_CELL));
     let grid = Grid::build_with(&elements, &GridOptions { sizing: target, index });
     grid_line(&mut out, "grid (default)", grid.stats());
-    let report = Grid::build_with(&elements, &GridOptions { sizing: GridSizing::Report, index });
-    grid_line(&mut out, "grid (report)", report.stats());
+    let report = (!args.no_report).then(|| Grid::build_with(&elements, &GridOptions { sizing: GridSizing::Report, index }));
+    if let Some(r) = &report {
+        grid_line(&mut out, "grid (report)", r.stats());
+    }
+    let mut grids = vec![("grid", &grid)];
+    grids.extend(report.as_ref().map(|r| ("grid[report]", r)));
     let bvh = BvhBaseline::build(&elements);
     let _ = writeln!(
         out,
@@ -138,7 +145,7 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     );
     let mut summary = String::new();
     for (name, rays, early) in &sets {
-        measure_set(&mut out, &mut summary, name, rays, *early, &elements, [&grid, &report], &bvh);
+        measure_set(&mut out, &mut summary, name, rays, *early, &elements, &grids, &bvh);
     }
     out.push_str(&summary);
     emit(&out)
@@ -207,11 +214,11 @@ fn measure_set(
     rays: &[HalfLine],
     early: bool,
     elements: &SceneElements,
-    grids: [&Grid; 2],
+    grids: &[(&str, &Grid)],
     bvh: &BvhBaseline,
 ) {
     let mut rows = Vec::new();
-    for (label, grid) in [("grid", grids[0]), ("grid[report]", grids[1])] {
+    for &(label, grid) in grids {
         let mut caster = GridCaster { grid, scratch: CastScratch::new() };
         let t = time_batch(rays.len(), || batch(&mut caster, elements, rays, early));
         let s = caster.scratch.stats;
@@ -260,13 +267,16 @@ fn measure_set(
         brute.seconds
     );
     agreement(out, name, &sampled, early, elements, grids, bvh, brute.outcome);
-    let _ = writeln!(
-        summary,
-        "ratios {name}: grid/bvh {:.2}, grid/brute {:.0}, grid/grid[report] {:.2}",
-        rows[0].rate() / rows[2].rate(),
-        rows[0].rate() / brute.rate(),
-        rows[0].rate() / rows[1].rate()
+    let bvh_rate = rows[rows.len() - 1].rate();
+    let mut line = format!(
+        "ratios {name}: grid/bvh {:.2}, grid/brute {:.0}",
+        rows[0].rate() / bvh_rate,
+        rows[0].rate() / brute.rate()
     );
+    if rows.len() == 3 {
+        line += &format!(", grid/grid[report] {:.2}", rows[0].rate() / rows[1].rate());
+    }
+    let _ = writeln!(summary, "{line}");
 }
 
 /// Checks that the grids and the BVH give brute force's outcome on the sampled rays.
@@ -277,12 +287,12 @@ fn agreement(
     sampled: &[HalfLine],
     early: bool,
     elements: &SceneElements,
-    grids: [&Grid; 2],
+    grids: &[(&str, &Grid)],
     bvh: &BvhBaseline,
     brute: BatchOutcome,
 ) {
     let mut same = true;
-    for grid in grids {
+    for &(_, grid) in grids {
         let mut c = GridCaster { grid, scratch: CastScratch::new() };
         same &= batch(&mut c, elements, sampled, early) == brute;
     }
@@ -291,7 +301,7 @@ fn agreement(
     let verdict = if same { "agree" } else { "DISAGREE" };
     let _ = writeln!(
         out,
-        "check {name}: grid, grid[report] and bvh {verdict} with brute on the {} sampled rays ({} hits, {} blocked)",
+        "check {name}: the grids and the bvh {verdict} with brute on the {} sampled rays ({} hits, {} blocked)",
         sampled.len(),
         brute.hits,
         brute.blocked
