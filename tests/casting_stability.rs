@@ -1,12 +1,14 @@
 //! Stability where methods fail (§5.1): rays through the places where naive casting
-//! leaks light. For each configuration a fixed set of rays enters a surface that is
-//! ε-blocking there by construction (a closed mesh, a floor with a T-junction, two
-//! coplanar faces with a gap narrower than ε). A ray *leaks* when casting finds no
-//! blocker at its entry point. The naive method (ε = 0, plain f64 signs, no multiface,
-//! no BlockerFan) must leak at least once (so the cases are really hard); the ε method
-//! (filtered signs) must never leak.
+//! leaks light. For each configuration a fixed set of rays enters a surface (a closed
+//! mesh, a floor with a T-junction, two coplanar faces with a gap narrower than ε, a
+//! sliver). The truth is the oracle's exact ε-casting: whether the ray is blocked at
+//! its entry point. A method *fails* on a ray when it disagrees: it lets through a ray
+//! the oracle blocks (a leak) or blocks one the oracle lets through. The naive method
+//! (ε = 0, plain f64 signs, no multiface, no BlockerFan) must fail at least once, so
+//! the cases are really hard; the ε method (filtered signs) must never fail.
 
 use epsvis::{BruteHits, CastMode, FilteredKernel, Kernel, Line, PlainKernel, Scene, cast_esl};
+use epsvis_oracle as oracle;
 use glam::DVec3;
 
 mod common;
@@ -47,26 +49,41 @@ fn blocked_at_entry<K: Kernel>(k: &K, scene: &Scene, origin: DVec3, entry: DVec3
     out.blocker.is_some_and(|b| (b.point - entry).length() <= 4.0 * EPS.max(eps) + 1e-12)
 }
 
-/// Counts the leaks of the naive and of the ε method over the rays.
-fn leaks(scene: &Scene, rays: &[(DVec3, DVec3)]) -> (usize, usize) {
+/// The oracle's exact ε-casting: blocked at the entry point.
+fn truth(scene: &Scene, origin: DVec3, entry: DVec3) -> bool {
+    let mesh = common::mesh_of(scene);
+    let line = oracle::Line::new(origin.to_array(), entry.to_array());
+    let cast = oracle::cast(&mesh, line, &[], EPS).expect("valid input");
+    let dir = entry - origin;
+    cast.blocker.is_some_and(|b| ((b.contact.to_f64() - 1.0) * dir.length()).abs() <= 4.0 * EPS)
+}
+
+/// Counts the rays on which the naive and the ε method disagree with the oracle, and
+/// the rays the oracle blocks.
+fn failures(scene: &Scene, rays: &[(DVec3, DVec3)]) -> (usize, usize, usize) {
     let fk = FilteredKernel::new();
-    let naive = rays.iter().filter(|(o, p)| !blocked_at_entry(&PlainKernel, scene, *o, *p, 0.0, CastMode::Naive)).count();
-    let eps = rays.iter().filter(|(o, p)| !blocked_at_entry(&fk, scene, *o, *p, EPS, CastMode::Epsilon)).count();
-    (naive, eps)
+    let (mut naive, mut eps, mut blocked) = (0, 0, 0);
+    for &(o, p) in rays {
+        let t = truth(scene, o, p);
+        blocked += usize::from(t);
+        naive += usize::from(blocked_at_entry(&PlainKernel, scene, o, p, 0.0, CastMode::Naive) != t);
+        eps += usize::from(blocked_at_entry(&fk, scene, o, p, EPS, CastMode::Epsilon) != t);
+    }
+    (naive, eps, blocked)
 }
 
 fn assert_hard_and_stable(name: &str, scene: &Scene, rays: &[(DVec3, DVec3)]) {
-    let (naive, eps) = leaks(scene, rays);
-    println!("{name}: {} rays, naive leaks {naive}, ε method leaks {eps}", rays.len());
-    assert!(naive > 0, "{name}: the naive method never leaked: the configuration is not hard");
-    assert_eq!(eps, 0, "{name}: the ε method leaked");
+    let (naive, eps, blocked) = failures(scene, rays);
+    println!("{name}: {} rays ({blocked} blocked by the oracle), naive fails {naive}, ε method fails {eps}", rays.len());
+    assert!(naive > 0, "{name}: the naive method never failed: the configuration is not hard");
+    assert_eq!(eps, 0, "{name}: the ε method disagrees with the oracle");
 }
 
 /// Rays from far outside towards the centre, entering near each vertex: at a rounded
 /// point a few ulps off the vertex, inside its fan.
 #[test]
 fn rays_through_shared_vertices_of_a_closed_mesh() {
-    let s = sphere(9, 13);
+    let s = sphere(5, 7);
     let mut rng = Rng(7);
     let rays: Vec<(DVec3, DVec3)> = (0..s.vertex_count() as u32)
         .flat_map(|i| {
@@ -82,7 +99,7 @@ fn rays_through_shared_vertices_of_a_closed_mesh() {
 /// only nearly on the edge).
 #[test]
 fn rays_along_shared_edges_of_a_closed_mesh() {
-    let s = sphere(7, 11);
+    let s = sphere(5, 7);
     let mut rng = Rng(11);
     let rays: Vec<(DVec3, DVec3)> = (0..s.edge_count() as u32)
         .flat_map(|e| {

@@ -50,6 +50,58 @@ impl HalfLine {
     }
 }
 
+/// A half-line prepared for many probes: its reciprocal direction, `|dir|²`, and the
+/// direction scaled to unit size by a power of two for the homogeneous ray–sphere and
+/// ray–cylinder code. `t_max` must be finite (a cast clips it to the elements' box).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProbeRay {
+    /// The half-line.
+    pub line: HalfLine,
+    /// `1 / dir`, component-wise (infinite for zero components).
+    pub inv_dir: DVec3,
+    /// `|dir|²`.
+    pub dir_len2: f64,
+    unit: DVec3,
+    scale: f64,
+}
+
+impl ProbeRay {
+    /// Prepares `line`.
+    #[must_use]
+    pub fn new(line: HalfLine) -> ProbeRay {
+        let scale = unit_scale(line.dir);
+        ProbeRay { line, inv_dir: DVec3::ONE / line.dir, dir_len2: line.dir.length_squared(), unit: line.dir * scale, scale }
+    }
+
+    /// Whether the segment `[0, t_max]` meets the closed box `[lo, hi]`.
+    #[inline]
+    #[must_use]
+    pub fn meets_box(&self, lo: DVec3, hi: DVec3) -> bool {
+        let (o, u) = (self.line.origin, self.line.dir);
+        let (mut t0, mut t1) = (0.0f64, self.line.t_max);
+        for a in 0..3 {
+            if u[a] == 0.0 {
+                if o[a] < lo[a] || o[a] > hi[a] {
+                    return false;
+                }
+                continue;
+            }
+            let (x, y) = ((lo[a] - o[a]) * self.inv_dir[a], (hi[a] - o[a]) * self.inv_dir[a]);
+            t0 = t0.max(x.min(y));
+            t1 = t1.min(x.max(y));
+        }
+        t0 <= t1
+    }
+}
+
+impl std::ops::Deref for ProbeRay {
+    type Target = HalfLine;
+
+    fn deref(&self) -> &HalfLine {
+        &self.line
+    }
+}
+
 /// `t` as a key: positive values as they are, anything else (including `-0.0`) as `+0.0`,
 /// so that keys compare by their bit patterns.
 #[inline]
@@ -71,10 +123,15 @@ pub fn point_closest(ray: &HalfLine, p: DVec3) -> (f64, f64) {
     (t, d)
 }
 
-/// The key of a vertex `p`: its closest approach, when within `eps`.
+/// The key of a vertex `p`: its closest approach, when within `eps`. A point farther
+/// than `eps` from the whole line is rejected first, without a division.
 #[inline]
 #[must_use]
-pub fn point_key(ray: &HalfLine, p: DVec3, eps: f64) -> Option<f64> {
+pub fn point_key(ray: &ProbeRay, p: DVec3, eps: f64) -> Option<f64> {
+    let c = (p - ray.origin).cross(ray.dir);
+    if c.length_squared() > eps * eps * ray.dir_len2 {
+        return None;
+    }
     let (t, d2) = point_closest(ray, p);
     (d2 <= eps * eps).then_some(t)
 }
@@ -104,10 +161,17 @@ pub fn segment_closest(ray: &HalfLine, a: DVec3, b: DVec3) -> (f64, f64, f64) {
     (t, s, (o + u * t - (a + e * s)).length_squared())
 }
 
-/// The key of an edge `[a, b]`: its closest approach, when within `eps`.
+/// The key of an edge `[a, b]`: its closest approach, when within `eps`. A segment
+/// whose line is farther than `eps` from the ray's line is rejected first, without a
+/// division: `((o − a)·n)² > ε² |n|²` with `n = dir × (b − a)`.
 #[inline]
 #[must_use]
-pub fn segment_key(ray: &HalfLine, a: DVec3, b: DVec3, eps: f64) -> Option<f64> {
+pub fn segment_key(ray: &ProbeRay, a: DVec3, b: DVec3, eps: f64) -> Option<f64> {
+    let n = ray.dir.cross(b - a);
+    let s = (ray.origin - a).dot(n);
+    if s * s > eps * eps * n.length_squared() {
+        return None;
+    }
     let (t, _, d2) = segment_closest(ray, a, b);
     (d2 <= eps * eps).then_some(t)
 }
@@ -121,9 +185,13 @@ pub fn segment_key(ray: &HalfLine, a: DVec3, b: DVec3, eps: f64) -> Option<f64> 
 /// ε-slab and in every side's half-space pushed out by ε: clipping the ray by those
 /// (Cyrus–Beck) rejects most misses at once. When the slab's entry is already inside the
 /// prism it is the key; otherwise the capsules of the sides that the clipped ray comes
-/// within ε of (in the plane) decide.
+/// within ε of (in the plane) decide. The polygon's box grown by `eps` is tested first.
 #[must_use]
-pub fn polygon_key(ray: &HalfLine, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
+pub fn polygon_key(ray: &ProbeRay, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
+    let (lo, hi) = super::box_overlap::points_bbox(points);
+    if !ray.meets_box(lo - DVec3::splat(eps), hi + DVec3::splat(eps)) {
+        return None;
+    }
     let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
     let mut span = (f64::INFINITY, f64::NEG_INFINITY);
     let mut reach = (f64::NEG_INFINITY, f64::INFINITY);
@@ -144,8 +212,7 @@ pub fn polygon_key(ray: &HalfLine, points: &[DVec3], normal: DVec3, eps: f64) ->
         }
         reach = (clip.outer.0.max(0.0), clip.outer.1.min(tm));
     }
-    let scale = unit_scale(u);
-    let su = u * scale;
+    let (scale, su) = (ray.scale, ray.unit);
     for (i, &a) in points.iter().enumerate() {
         let b = points[(i + 1) % points.len()];
         if normal != DVec3::ZERO && side_out_of_reach(o, u, a, b, normal, reach, eps) {
@@ -291,7 +358,7 @@ mod tests {
 
     #[test]
     fn keys_of_simple_configurations() {
-        let ray = HalfLine::new(v(0., 0., 10.), v(0., 0., -1.), 20.0);
+        let ray = ProbeRay::new(HalfLine::new(v(0., 0., 10.), v(0., 0., -1.), 20.0));
         let eps = 0.1;
         assert_eq!(point_key(&ray, v(0.05, 0., 3.), eps), Some(7.0));
         assert_eq!(point_key(&ray, v(0.2, 0., 3.), eps), None);
