@@ -25,7 +25,7 @@ pub use grid::{
     bounder::{Bounder, CastEnd, FatElements, RayHit},
     box_overlap::{polygon_overlaps_box, ray_box_span, segment_overlaps_box},
     cast_brute::{brute_hits, cast_brute},
-    fat_probe::{HalfLine, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key},
+    fat_probe::{HalfLine, ProbeRay, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key},
     grid_build::{CELL_RANGE_SLACK, Grid, GridOptions, GridStats, TARGET_SIZING_MAX_REFS_PER_ELEMENT},
     grid_bvh::{BvhBaseline, BvhScratch, BvhStats},
     grid_sizing::{

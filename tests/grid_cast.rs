@@ -6,7 +6,7 @@
 
 use epsvis::{
     Bounder, BvhBaseline, BvhScratch, CastEnd, CastScratch, Element, FatElements, Grid, GridOptions, GridSizing,
-    HalfLine, RayHit, Scene, SceneElements, SplitMix64, brute_hits, cast_brute, polygon_key, random_lines,
+    HalfLine, ProbeRay, RayHit, Scene, SceneElements, SplitMix64, brute_hits, cast_brute, polygon_key, random_lines,
     CellIndexKind,
 };
 use glam::DVec3;
@@ -262,7 +262,7 @@ fn face_keys_are_the_first_point_within_eps() {
         let target = rng.in_box(-DVec3::ONE * 0.7, DVec3::ONE * 0.7);
         let ray = HalfLine::new(o, target - o, 2.0);
         let dist = |t: f64| point_triangle_distance(ray.at(t), &tri);
-        let key = polygon_key(&ray, &tri, n, eps);
+        let key = polygon_key(&ProbeRay::new(ray), &tri, n, eps);
         let samples = 20_000;
         let first = (0..=samples).map(|i| 2.0 * f64::from(i) / f64::from(samples)).find(|&t| dist(t) <= eps);
         let step = 2.0 / f64::from(samples);

@@ -4,7 +4,7 @@
 //! independent of the kind of geometry. [`FatElements`] adds what a fat-ray cast needs:
 //! the precise ε-test of one element against a ray and the key that orders the hits.
 
-use super::fat_probe::HalfLine;
+use super::fat_probe::ProbeRay;
 use glam::DVec3;
 
 /// The elements of an acceleration structure, seen through their boxes (report §7.1).
@@ -56,10 +56,10 @@ pub trait FatElements: Bounder {
     fn element(&self, i: usize) -> Self::Element;
 
     /// Whether element `i` is within ε of the ray segment `[0, ray.t_max]` (`t_max`
-    /// finite), and if so its key: a parameter `t ∈ [0, t_max]` such that `ray.at(t)` is
+    /// finite, the cast's clip), and if so its key: a parameter `t ∈ [0, t_max]` such that `ray.at(t)` is
     /// within ε of the element (hence inside its inflated box). The hits of a cast are
     /// reported in increasing `(key, i)`.
-    fn probe(&self, i: usize, ray: &HalfLine) -> Option<f64>;
+    fn probe(&self, i: usize, ray: &ProbeRay) -> Option<f64>;
 }
 
 /// One element within ε of a cast ray (report §7.1: the elements "it successively hit").

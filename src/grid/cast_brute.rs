@@ -3,7 +3,7 @@
 //! sorted by `(key, index)` — the order the grid and the BVH must reproduce.
 
 use super::bounder::{CastEnd, FatElements, RayHit};
-use super::fat_probe::HalfLine;
+use super::fat_probe::{HalfLine, ProbeRay};
 use super::grid_traversal::clip_to_box;
 use glam::DVec3;
 use std::ops::ControlFlow;
@@ -28,7 +28,7 @@ where
 pub fn brute_hits<E: FatElements + ?Sized>(elements: &E, ray: &HalfLine) -> Vec<RayHit<E::Element>> {
     let (lo, hi) = elements.bounds();
     let Some((_, t1)) = clip_to_box(ray, lo, hi) else { return Vec::new() };
-    let probe_ray = HalfLine { t_max: t1, ..*ray };
+    let probe_ray = ProbeRay::new(HalfLine { t_max: t1, ..*ray });
     let mut keys: Vec<(u64, u32)> = (0..elements.count())
         .filter_map(|i| elements.probe(i, &probe_ray).map(|t| (t.to_bits(), i as u32)))
         .collect();

@@ -77,12 +77,19 @@ impl ProbeRay {
     #[inline]
     #[must_use]
     pub fn meets_box(&self, lo: DVec3, hi: DVec3) -> bool {
+        self.box_entry(lo, hi).is_some()
+    }
+
+    /// The first parameter of `[0, t_max]` in the closed box `[lo, hi]`, if any.
+    #[inline]
+    #[must_use]
+    pub fn box_entry(&self, lo: DVec3, hi: DVec3) -> Option<f64> {
         let (o, u) = (self.line.origin, self.line.dir);
         let (mut t0, mut t1) = (0.0f64, self.line.t_max);
         for a in 0..3 {
             if u[a] == 0.0 {
                 if o[a] < lo[a] || o[a] > hi[a] {
-                    return false;
+                    return None;
                 }
                 continue;
             }
@@ -90,7 +97,7 @@ impl ProbeRay {
             t0 = t0.max(x.min(y));
             t1 = t1.min(x.max(y));
         }
-        t0 <= t1
+        (t0 <= t1).then_some(t0)
     }
 }
 

@@ -8,7 +8,7 @@
 //! since an element's box, and so every ancestor's, contains the ray point at its key.
 
 use super::bounder::{Bounder, CastEnd, FatElements, RayHit};
-use super::fat_probe::{HalfLine, key};
+use super::fat_probe::{HalfLine, ProbeRay, key};
 use super::grid_traversal::{RELEASE_MARGIN_REL, clip_to_box};
 use bvh::aabb::{Aabb, Bounded};
 use bvh::bounding_hierarchy::BHShape;
@@ -130,7 +130,7 @@ impl BvhBaseline {
         if self.bvh.nodes.is_empty() {
             return CastEnd::Exhausted;
         }
-        let probe_ray = HalfLine { t_max: t1, ..*ray };
+        let probe_ray = ProbeRay::new(HalfLine { t_max: t1, ..*ray });
         let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
         scratch.nodes.push(Reverse((key(t0).to_bits(), 0)));
         while let Some(&Reverse((bits, node))) = scratch.nodes.peek() {
@@ -148,7 +148,7 @@ impl BvhBaseline {
 
     /// Probes a leaf's element or queues an inner node's children that the ray enters.
     #[inline]
-    fn expand<E: FatElements + ?Sized>(&self, scratch: &mut BvhScratch, elements: &E, node: usize, ray: &HalfLine) {
+    fn expand<E: FatElements + ?Sized>(&self, scratch: &mut BvhScratch, elements: &E, node: usize, ray: &ProbeRay) {
         scratch.stats.nodes += 1;
         match &self.bvh.nodes[node] {
             BvhNode::Leaf { shape_index, .. } => {
@@ -161,7 +161,7 @@ impl BvhBaseline {
                 for (child, aabb) in [(*child_l_index, child_l_aabb), (*child_r_index, child_r_aabb)] {
                     let lo = DVec3::new(aabb.min[0], aabb.min[1], aabb.min[2]);
                     let hi = DVec3::new(aabb.max[0], aabb.max[1], aabb.max[2]);
-                    if let Some((t, _)) = clip_to_box(ray, lo, hi) {
+                    if let Some(t) = ray.box_entry(lo, hi) {
                         scratch.nodes.push(Reverse((key(t).to_bits(), child as u32)));
                     }
                 }

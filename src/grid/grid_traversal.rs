@@ -13,7 +13,7 @@
 
 use super::bounder::{CastEnd, FatElements, RayHit};
 use super::box_overlap::ray_box_span;
-use super::fat_probe::HalfLine;
+use super::fat_probe::{HalfLine, ProbeRay};
 use super::grid_build::Grid;
 use glam::DVec3;
 use std::cell::RefCell;
@@ -97,6 +97,7 @@ struct Walk {
     q: [i64; 3],
     step: [i64; 3],
     t_next: [f64; 3],
+    inv_dir: [f64; 3],
     code: u64,
 }
 
@@ -128,7 +129,7 @@ impl Grid {
         let Some((t0, t1)) = clip_to_box(ray, self.bounds.0, self.bounds.1) else {
             return CastEnd::Exhausted;
         };
-        let probe_ray = HalfLine { t_max: t1, ..*ray };
+        let probe_ray = ProbeRay::new(HalfLine { t_max: t1, ..*ray });
         let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
         let mut walk = self.start(ray, t0);
         let mut t_cell = t0;
@@ -161,7 +162,8 @@ impl Grid {
                 0
             }
         });
-        let mut walk = Walk { q, step, t_next: [f64::INFINITY; 3], code: 0 };
+        let inv_dir = [0, 1, 2].map(|a| 1.0 / ray.dir[a]);
+        let mut walk = Walk { q, step, t_next: [f64::INFINITY; 3], inv_dir, code: 0 };
         walk.code = (0..3).map(|a| q[a] as u64 * self.strides[a]).sum();
         for a in 0..3 {
             walk.t_next[a] = self.crossing(&walk, ray, a);
@@ -177,7 +179,7 @@ impl Grid {
             1 => walk.q[a] + 1,
             _ => walk.q[a],
         };
-        (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) / ray.dir[a]
+        (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) * walk.inv_dir[a]
     }
 
     /// Steps into the next cell; its entry parameter, or `None` past `t1` or the grid.
@@ -206,7 +208,7 @@ impl Grid {
 
     /// Probes the not yet seen elements of a cell, queueing the hits.
     #[inline]
-    fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, code: u64, ray: &HalfLine) {
+    fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, code: u64, ray: &ProbeRay) {
         scratch.stats.cells += 1;
         let list = self.cells.cell(code);
         if list.is_empty() {

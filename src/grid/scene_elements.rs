@@ -3,8 +3,8 @@
 
 use super::bounder::{Bounder, FatElements};
 use super::box_overlap::{boxes_overlap, points_bbox, polygon_overlaps_box, segment_overlaps_box};
-use super::fat_probe::{HalfLine, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key};
-use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
+use super::fat_probe::{HalfLine, ProbeRay, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key};
+use crate::scene::{Element, FaceId, Scene, VertexId};
 use glam::DVec3;
 
 /// The relative part of the inflation slack: element boxes are inflated by
@@ -19,22 +19,35 @@ pub const INFLATION_EPS_REL: f64 = 1.0 / (1u64 << 20) as f64;
 /// of the coordinates.
 pub const INFLATION_SCENE_REL: f64 = 1.0 / (1u64 << 40) as f64;
 
-/// The largest face arity kept on the stack by the ε-tests (larger faces use the heap).
-const STACK_FACE: usize = 8;
+/// Bits per axis of the Morton code that orders the elements in memory.
+const ORDER_BITS: u32 = 10;
+
+/// Where an element's points are: `len` points from `start` in the point table; a
+/// vertex has 1, an edge 2, a face its `n ≥ 3` corners followed by its unit normal.
+#[derive(Clone, Copy, Debug)]
+struct Record {
+    start: u32,
+    len: u32,
+}
 
 /// All vertices, edges and faces of a scene as fat-ray elements (report §7.1).
 ///
-/// Index space: vertices `0..V`, then edges `V..V+E`, then faces `V+E..V+E+F`. Every
-/// element's box is inflated by `ρ = ε (1 + INFLATION_EPS_REL) + INFLATION_SCENE_REL ·
-/// scale` (faces additionally by twice the largest deviation of a face from the plane of
-/// its first vertex), and the box tests are separating-axis tests against the box grown
-/// by that radius, so that a thin ray meets the cells or nodes of every element within ε.
+/// **Index space.** One `u32` per element; the indices are ordered along a Morton curve
+/// of the elements' box centres (ties by vertex, edge, face and id), so that the
+/// elements of a cell, and their geometry, sit together in memory.
+/// [`SceneElements::element_of`] and [`SceneElements::index_of`] convert.
 ///
-/// The sizing rule counts the **faces** only ([`Bounder::sizing_count`]): vertices and
-/// edges lie inside the boxes of their faces and add references, not occupied space;
-/// this is the count of the report's bunny figure (69k polygons).
+/// **Inflation.** Every element's box is inflated by `ρ = ε (1 + INFLATION_EPS_REL) +
+/// INFLATION_SCENE_REL · scale` (faces additionally by twice the largest deviation of a
+/// face from the plane of its first vertex), and the box tests are separating-axis tests
+/// against the box grown by that radius, so that a thin ray meets the cells or nodes of
+/// every element within ε.
 ///
-/// The ε-tests ([`FatElements::probe`]) are the plain-f64 ones of
+/// **Sizing.** The sizing rule counts the **faces** only ([`Bounder::sizing_count`]):
+/// vertices and edges lie inside the boxes of their faces and add references, not
+/// occupied space; this is the count of the report's bunny figure (69k polygons).
+///
+/// **ε-tests.** [`FatElements::probe`] uses the plain-f64 tests of
 /// [`fat_probe`](super::fat_probe); the engine's own kernel tests can replace them.
 #[derive(Debug)]
 pub struct SceneElements<'s> {
@@ -42,10 +55,10 @@ pub struct SceneElements<'s> {
     eps: f64,
     rho: f64,
     rho_face: f64,
-    nv: u32,
-    ne: u32,
-    edges: Vec<[u32; 2]>,
-    normals: Vec<DVec3>,
+    order: Vec<Element>,
+    inverse: [Vec<u32>; 3],
+    records: Vec<Record>,
+    points: Vec<DVec3>,
     bounds: (DVec3, DVec3),
 }
 
@@ -58,21 +71,32 @@ impl<'s> SceneElements<'s> {
         let (lo, hi) = scene.bbox();
         let scale = lo.abs().max(hi.abs()).max_element().max(scene.diagonal());
         let rho = eps * (1.0 + INFLATION_EPS_REL) + INFLATION_SCENE_REL * scale;
-        let edges = scene.edge_ids().map(|e| scene.edge_vertices(e).map(|v| v.0)).collect();
         let (normals, deviation) = face_planes(scene);
-        let nv = scene.vertex_count() as u32;
-        let ne = scene.edge_count() as u32;
-        let mut elements = SceneElements {
-            scene,
-            eps,
-            rho,
-            rho_face: rho + 2.0 * deviation,
-            nv,
-            ne,
-            edges,
-            normals,
-            bounds: (lo, hi),
-        };
+        let order = spatial_order(scene);
+        let mut inverse = [vec![0; scene.vertex_count()], vec![0; scene.edge_count()], vec![0; scene.face_count()]];
+        let mut records = Vec::with_capacity(order.len());
+        let mut points = Vec::new();
+        for (i, &e) in order.iter().enumerate() {
+            let start = points.len() as u32;
+            match e {
+                Element::Vertex(v) => {
+                    inverse[0][v.index()] = i as u32;
+                    points.push(scene.vertex(v));
+                }
+                Element::Edge(x) => {
+                    inverse[1][x.index()] = i as u32;
+                    points.extend(scene.edge_points(x));
+                }
+                Element::Face(f) => {
+                    inverse[2][f.index()] = i as u32;
+                    points.extend(scene.face_points(f));
+                    points.push(normals[f.index()]);
+                }
+            }
+            records.push(Record { start, len: points.len() as u32 - start });
+        }
+        let mut elements =
+            SceneElements { scene, eps, rho, rho_face: rho + 2.0 * deviation, order, inverse, records, points, bounds: (lo, hi) };
         elements.bounds = elements.union_of_boxes();
         elements
     }
@@ -98,30 +122,24 @@ impl<'s> SceneElements<'s> {
     /// The element of index `i`.
     #[must_use]
     pub fn element_of(&self, i: usize) -> Element {
-        let i = i as u32;
-        if i < self.nv {
-            Element::Vertex(VertexId(i))
-        } else if i < self.nv + self.ne {
-            Element::Edge(EdgeId(i - self.nv))
-        } else {
-            Element::Face(FaceId(i - self.nv - self.ne))
-        }
+        self.order[i]
     }
 
     /// The index of an element.
     #[must_use]
     pub fn index_of(&self, e: Element) -> u32 {
         match e {
-            Element::Vertex(v) => v.0,
-            Element::Edge(x) => self.nv + x.0,
-            Element::Face(f) => self.nv + self.ne + f.0,
+            Element::Vertex(v) => self.inverse[0][v.index()],
+            Element::Edge(x) => self.inverse[1][x.index()],
+            Element::Face(f) => self.inverse[2][f.index()],
         }
     }
 
     /// The unit normal of face `f` (zero for a face without area).
     #[must_use]
     pub fn face_normal(&self, f: FaceId) -> DVec3 {
-        self.normals[f.index()]
+        let r = self.records[self.inverse[2][f.index()] as usize];
+        self.points[(r.start + r.len - 1) as usize]
     }
 
     /// The closest approach of the ray (`t_max` finite) to an element: `(t, dist²)`.
@@ -129,39 +147,25 @@ impl<'s> SceneElements<'s> {
     /// smallest distance (the crossing, when the ray crosses the face), at or after the key.
     #[must_use]
     pub fn closest_approach(&self, e: Element, ray: &HalfLine) -> (f64, f64) {
-        match e {
-            Element::Vertex(v) => point_closest(ray, self.scene.vertex(v)),
-            Element::Edge(x) => {
-                let [a, b] = self.edge_points(x);
+        match self.geometry(self.index_of(e) as usize) {
+            Geometry::Point(p) => point_closest(ray, p),
+            Geometry::Segment(a, b) => {
                 let (t, _, d2) = segment_closest(ray, a, b);
                 (t, d2)
             }
-            Element::Face(f) => self.with_face_points(f, |pts| polygon_closest(ray, pts, self.normals[f.index()])),
+            Geometry::Polygon(pts, n) => polygon_closest(ray, pts, n),
         }
     }
 
-    /// The endpoints of an edge.
+    /// The geometry of element `i`.
     #[inline]
-    fn edge_points(&self, e: EdgeId) -> [DVec3; 2] {
-        let v = self.scene.vertices();
-        let [a, b] = self.edges[e.index()];
-        [v[a as usize], v[b as usize]]
-    }
-
-    /// Calls `f` with the points of face `face`, gathered on the stack when small.
-    #[inline]
-    fn with_face_points<R>(&self, face: FaceId, f: impl FnOnce(&[DVec3]) -> R) -> R {
-        let ids = self.scene.face(face);
-        let v = self.scene.vertices();
-        if ids.len() <= STACK_FACE {
-            let mut buf = [DVec3::ZERO; STACK_FACE];
-            for (slot, id) in buf.iter_mut().zip(ids) {
-                *slot = v[id.index()];
-            }
-            f(&buf[..ids.len()])
-        } else {
-            let pts: Vec<DVec3> = ids.iter().map(|id| v[id.index()]).collect();
-            f(&pts)
+    fn geometry(&self, i: usize) -> Geometry<'_> {
+        let r = self.records[i];
+        let p = &self.points[r.start as usize..(r.start + r.len) as usize];
+        match p.len() {
+            1 => Geometry::Point(p[0]),
+            2 => Geometry::Segment(p[0], p[1]),
+            n => Geometry::Polygon(&p[..n - 1], p[n - 1]),
         }
     }
 
@@ -172,6 +176,41 @@ impl<'s> SceneElements<'s> {
             (lo.min(a), hi.max(b))
         })
     }
+}
+
+/// The points of an element.
+enum Geometry<'a> {
+    Point(DVec3),
+    Segment(DVec3, DVec3),
+    /// Corners and unit normal.
+    Polygon(&'a [DVec3], DVec3),
+}
+
+/// All elements, ordered by the Morton code of their box centre over the scene's box
+/// ([`ORDER_BITS`] per axis), ties by kind and id.
+fn spatial_order(scene: &Scene) -> Vec<Element> {
+    let (lo, hi) = scene.bbox();
+    let cells = f64::from(1u32 << ORDER_BITS);
+    let inv = DVec3::splat(cells) / (hi - lo).max(DVec3::splat(f64::MIN_POSITIVE));
+    let morton = |c: DVec3| {
+        let q = ((c - lo) * inv).to_array().map(|x| (x.max(0.0) as u64).min((1 << ORDER_BITS) - 1));
+        (0..ORDER_BITS).fold(0u64, |m, b| {
+            m | (((q[0] >> b) & 1) << (3 * b)) | (((q[1] >> b) & 1) << (3 * b + 1)) | (((q[2] >> b) & 1) << (3 * b + 2))
+        })
+    };
+    let centre = |pts: &[DVec3]| {
+        let (a, b) = points_bbox(pts);
+        0.5 * (a + b)
+    };
+    let mut keyed: Vec<(u64, Element)> = Vec::with_capacity(scene.vertex_count() + scene.edge_count() + scene.face_count());
+    keyed.extend((0..scene.vertex_count() as u32).map(|v| (morton(scene.vertex(VertexId(v))), Element::Vertex(VertexId(v)))));
+    keyed.extend(scene.edge_ids().map(|e| (morton(centre(&scene.edge_points(e))), Element::Edge(e))));
+    keyed.extend(scene.face_ids().map(|f| {
+        let pts: Vec<DVec3> = scene.face_points(f).collect();
+        (morton(centre(&pts)), Element::Face(f))
+    }));
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, e)| e).collect()
 }
 
 /// The unit Newell normal of every face, and the largest distance of a face vertex to the
@@ -199,47 +238,41 @@ fn face_planes(scene: &Scene) -> (Vec<DVec3>, f64) {
 
 impl Bounder for SceneElements<'_> {
     fn count(&self) -> usize {
-        (self.nv + self.ne) as usize + self.normals.len()
+        self.records.len()
     }
 
     fn bbox(&self, i: usize) -> (DVec3, DVec3) {
         let grow = |(lo, hi): (DVec3, DVec3), r: f64| (lo - DVec3::splat(r), hi + DVec3::splat(r));
-        match self.element_of(i) {
-            Element::Vertex(v) => grow((self.scene.vertex(v), self.scene.vertex(v)), self.rho),
-            Element::Edge(e) => {
-                let [a, b] = self.edge_points(e);
-                grow((a.min(b), a.max(b)), self.rho)
-            }
-            Element::Face(f) => grow(self.with_face_points(f, points_bbox), self.rho_face),
+        match self.geometry(i) {
+            Geometry::Point(p) => grow((p, p), self.rho),
+            Geometry::Segment(a, b) => grow((a.min(b), a.max(b)), self.rho),
+            Geometry::Polygon(pts, _) => grow(points_bbox(pts), self.rho_face),
         }
     }
 
     fn intersects_box(&self, i: usize, lo: DVec3, hi: DVec3) -> bool {
-        match self.element_of(i) {
-            Element::Vertex(v) => {
-                let p = self.scene.vertex(v);
+        match self.geometry(i) {
+            Geometry::Point(p) => {
                 let r = DVec3::splat(self.rho);
                 boxes_overlap(p - r, p + r, lo, hi)
             }
-            Element::Edge(e) => {
-                let [a, b] = self.edge_points(e);
+            Geometry::Segment(a, b) => {
                 let r = DVec3::splat(self.rho);
                 segment_overlaps_box(a, b, lo - r, hi + r)
             }
-            Element::Face(f) => {
+            Geometry::Polygon(pts, n) => {
                 let r = DVec3::splat(self.rho_face);
-                let n = self.normals[f.index()];
-                self.with_face_points(f, |pts| polygon_overlaps_box(pts, n, lo - r, hi + r))
+                polygon_overlaps_box(pts, n, lo - r, hi + r)
             }
         }
     }
 
     fn sizing_count(&self) -> usize {
-        self.normals.len()
+        self.inverse[2].len()
     }
 
     fn class(&self, i: usize) -> usize {
-        match self.element_of(i) {
+        match self.order[i] {
             Element::Vertex(_) => 0,
             Element::Edge(_) => 1,
             Element::Face(_) => 2,
@@ -256,21 +289,15 @@ impl FatElements for SceneElements<'_> {
 
     #[inline]
     fn element(&self, i: usize) -> Element {
-        self.element_of(i)
+        self.order[i]
     }
 
     #[inline]
-    fn probe(&self, i: usize, ray: &HalfLine) -> Option<f64> {
-        match self.element_of(i) {
-            Element::Vertex(v) => point_key(ray, self.scene.vertex(v), self.eps),
-            Element::Edge(e) => {
-                let [a, b] = self.edge_points(e);
-                segment_key(ray, a, b, self.eps)
-            }
-            Element::Face(f) => {
-                let n = self.normals[f.index()];
-                self.with_face_points(f, |pts| polygon_key(ray, pts, n, self.eps))
-            }
+    fn probe(&self, i: usize, ray: &ProbeRay) -> Option<f64> {
+        match self.geometry(i) {
+            Geometry::Point(p) => point_key(ray, p, self.eps),
+            Geometry::Segment(a, b) => segment_key(ray, a, b, self.eps),
+            Geometry::Polygon(pts, n) => polygon_key(ray, pts, n, self.eps),
         }
     }
 }
