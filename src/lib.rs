@@ -20,7 +20,9 @@ mod casting;
 mod scene;
 mod stabbing;
 
-pub use casting::{Blocker, BlockerFan, BruteHits, CastMode, EslCast, Hit, HitSource, Slice, cast_esl, hit_of};
+pub use casting::{
+    Blocker, BlockerFan, BruteHits, CastMode, EslCast, GridHits, Hit, HitSource, Slice, cast_esl, hit_of,
+};
 pub use grid::{
     bounder::{Bounder, CastEnd, FatElements, RayHit},
     box_overlap::{polygon_overlaps_box, ray_box_span, segment_overlaps_box},

@@ -16,8 +16,11 @@ use std::time::Instant;
 /// The default ε of the benchmark, as a fraction of the scene's diagonal.
 pub const BENCH_EPS_FRACTION: f64 = 1e-4;
 
-/// A timed batch is repeated until it has run this long (seconds).
-const MIN_BENCH_SECONDS: f64 = 0.3;
+/// A timed batch is repeated until it has run this long (seconds)...
+const MIN_BENCH_SECONDS: f64 = 0.5;
+
+/// ... and at least this many times.
+const MIN_BATCHES: usize = 3;
 
 /// Brute force is timed on as many rays as this many element probes allow.
 const BRUTE_PROBE_BUDGET: usize = 20_000_000;
@@ -79,10 +82,12 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     }
 }
 
-/// One timed method on one ray set.
+/// One timed method on one ray set: the best of several batches (the machine may be
+/// shared; the fastest batch is the least disturbed one).
 struct Timing {
     rays: usize,
     seconds: f64,
+    batches: usize,
     outcome: BatchOutcome,
 }
 
@@ -92,19 +97,23 @@ impl Timing {
     }
 }
 
-/// Repeats `batch` until [`MIN_BENCH_SECONDS`] have passed.
+/// Repeats `batch` (of `rays` rays) until [`MIN_BENCH_SECONDS`] have passed and at least
+/// [`MIN_BATCHES`] ran; keeps the fastest.
 fn time_batch(rays: usize, mut batch: impl FnMut() -> BatchOutcome) -> Timing {
     let start = Instant::now();
-    let mut done = 0;
+    let mut best = f64::INFINITY;
+    let mut batches = 0;
     let mut outcome;
     loop {
+        let t = Instant::now();
         outcome = batch();
-        done += rays;
-        if start.elapsed().as_secs_f64() >= MIN_BENCH_SECONDS {
+        best = best.min(t.elapsed().as_secs_f64());
+        batches += 1;
+        if batches >= MIN_BATCHES && start.elapsed().as_secs_f64() >= MIN_BENCH_SECONDS {
             break;
         }
     }
-    Timing { rays: done, seconds: start.elapsed().as_secs_f64(), outcome }
+    Timing { rays, seconds: best, batches, outcome }
 }
 
 fn run_cast(args: &CastArgs) -> Result<(), CliError> {
@@ -162,7 +171,7 @@ fn header(out: &mut String, args: &CastArgs, scene: &Scene, elements: &SceneElem
         epsvis::Bounder::count(elements)
     );
     let source = if args.eps.is_some() { "--eps" } else { "1e-4 × diagonal" };
-    let _ = writeln!(out, "eps {:e} ({source}); single-threaded", elements.eps());
+    let _ = writeln!(out, "eps {:e} ({source}); single-threaded; each rate is the best of several batches", elements.eps());
 }
 
 fn grid_line(out: &mut String, name: &str, s: &GridStats) {
@@ -225,11 +234,12 @@ fn measure_set(
         let per = |x: u64| x as f64 / s.rays as f64;
         let _ = writeln!(
             out,
-            "{label} {name}: {:.0} rays/s ({} rays, {:.3} s); per ray {:.1} cells, {:.1} occupied, {:.1} references, \
+            "{label} {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} cells, {:.1} occupied, {:.1} references, \
              {:.1} probes, {:.2} hits, {:.2} reported; {} blocked",
             t.rate(),
             t.rays,
             t.seconds,
+            t.batches,
             per(s.cells),
             per(s.occupied),
             per(s.references),
@@ -245,10 +255,11 @@ fn measure_set(
     let s = caster.scratch.stats;
     let _ = writeln!(
         out,
-        "bvh {name}: {:.0} rays/s ({} rays, {:.3} s); per ray {:.1} nodes, {:.1} probes; {} blocked",
+        "bvh {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} nodes, {:.1} probes; {} blocked",
         t.rate(),
         t.rays,
         t.seconds,
+        t.batches,
         s.nodes as f64 / s.rays as f64,
         s.probes as f64 / s.rays as f64,
         t.outcome.blocked
@@ -261,10 +272,11 @@ fn measure_set(
     let note = if sampled.len() < rays.len() { format!(", sampled {} of {} rays", sampled.len(), rays.len()) } else { String::new() };
     let _ = writeln!(
         out,
-        "brute {name}: {:.0} rays/s ({} rays, {:.3} s{note})",
+        "brute {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}{note})",
         brute.rate(),
         brute.rays,
-        brute.seconds
+        brute.seconds,
+        brute.batches
     );
     agreement(out, name, &sampled, early, elements, grids, bvh, brute.outcome);
     let bvh_rate = rows[rows.len() - 1].rate();

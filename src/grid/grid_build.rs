@@ -91,6 +91,12 @@ pub struct Grid {
     pub(crate) dims: [i64; 3],
     pub(crate) strides: [u64; 3],
     pub(crate) cells: SparseCells,
+    /// One bit per 4×4×4 brick of cells (fewer along an axis of fewer than 4 cells):
+    /// whether it holds an occupied cell, so that the walk skips empty space without
+    /// reading the hollow array.
+    pub(crate) bricks: Vec<u64>,
+    pub(crate) brick_shift: [u32; 3],
+    pub(crate) brick_strides: [u64; 3],
     /// The scale of the coordinates (for the release margin).
     pub(crate) scale: f64,
     pub(crate) count: usize,
@@ -146,11 +152,15 @@ impl Grid {
             count_by_class,
             references_by_class,
             index: cells.index_kind(),
-            memory_bytes: cells.memory() + std::mem::size_of::<Grid>(),
+            memory_bytes: cells.memory() + std::mem::size_of::<Grid>() + brick_bytes(bits),
             build_seconds: 0.0,
         };
         let scale = bounds.0.abs().max(bounds.1.abs()).max_element().max(extent.max_element());
+        let (bricks, brick_shift, brick_strides) = brick_bitmap(&pairs, &layout, bits);
         let mut grid = Grid {
+            bricks,
+            brick_shift,
+            brick_strides,
             bounds,
             lo,
             cell: layout.cell,
@@ -279,6 +289,31 @@ fn insert_all<B: Bounder + ?Sized>(elements: &B, boxes: &[(DVec3, DVec3)], layou
     }
     pairs.sort_unstable();
     pairs
+}
+
+/// Bits of brick coordinates dropped per axis: 2 (bricks of 4 cells) or fewer.
+fn brick_shifts(bits: [u32; 3]) -> [u32; 3] {
+    bits.map(|b| b.min(2))
+}
+
+/// Bytes of the brick bitmap.
+fn brick_bytes(bits: [u32; 3]) -> usize {
+    let s = brick_shifts(bits);
+    (1usize << (0..3).map(|a| bits[a] - s[a]).sum::<u32>()).div_ceil(64) * 8
+}
+
+/// The brick bitmap of the occupied cells, its shifts and strides.
+fn brick_bitmap(pairs: &[(u64, u32)], layout: &Layout, bits: [u32; 3]) -> (Vec<u64>, [u32; 3], [u64; 3]) {
+    let shift = brick_shifts(bits);
+    let bb = [0, 1, 2].map(|a| bits[a] - shift[a]);
+    let strides = [1, 1u64 << bb[0], 1u64 << (bb[0] + bb[1])];
+    let mut bricks = vec![0u64; brick_bytes(bits) / 8];
+    for &(code, _) in pairs {
+        let q = [0, 1, 2].map(|a| (code / layout.strides[a]) & ((1u64 << bits[a]) - 1));
+        let b: u64 = (0..3).map(|a| (q[a] >> shift[a]) * strides[a]).sum();
+        bricks[(b >> 6) as usize] |= 1u64 << (b & 63);
+    }
+    (bricks, shift, strides)
 }
 
 /// [`GridSizing::TargetPerCell`]: the largest `k` whose mean references per occupied

@@ -92,12 +92,15 @@ pub fn clip_to_box(ray: &HalfLine, lo: DVec3, hi: DVec3) -> Option<(f64, f64)> {
     (t0 <= t1).then_some((t0, t1))
 }
 
-/// The state of the 3D-DDA.
+/// The state of the 3D-DDA: the cell, its code, and per axis the step, the number of
+/// boundaries crossed and the parameters of the first crossing and between crossings.
 struct Walk {
     q: [i64; 3],
     step: [i64; 3],
+    crossed: [f64; 3],
+    t_first: [f64; 3],
+    t_delta: [f64; 3],
     t_next: [f64; 3],
-    inv_dir: [f64; 3],
     code: u64,
 }
 
@@ -133,66 +136,76 @@ impl Grid {
         let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
         let mut walk = self.start(ray, t0);
         let mut t_cell = t0;
+        let mut cells = 0u64;
         loop {
-            if release(scratch, elements, t_cell - margin, &mut visit).is_break() {
+            cells += 1;
+            if !scratch.heap.is_empty() && release(scratch, elements, t_cell - margin, &mut visit).is_break() {
+                scratch.stats.cells += cells;
                 return CastEnd::Stopped;
             }
-            self.gather(scratch, elements, walk.code, &probe_ray);
-            let Some(t) = self.advance(&mut walk, ray, t1) else { break };
+            if self.brick_occupied(&walk.q) {
+                self.gather(scratch, elements, walk.code, &probe_ray);
+            }
+            let Some(t) = self.advance(&mut walk, t1) else { break };
             t_cell = t;
         }
+        scratch.stats.cells += cells;
         match release(scratch, elements, f64::INFINITY, &mut visit) {
             ControlFlow::Break(()) => CastEnd::Stopped,
             ControlFlow::Continue(()) => CastEnd::Exhausted,
         }
     }
 
-    /// The walk's first cell (containing the ray point at `t0`) and crossing parameters.
+    /// The walk's first cell (containing the ray point at `t0`) and crossing parameters:
+    /// the `n`-th boundary crossed along axis `a` is at `t_first[a] + n · t_delta[a]`,
+    /// the parameter of the plane `lo + (q ± …) · cell` (no accumulated rounding).
     fn start(&self, ray: &HalfLine, t0: f64) -> Walk {
         let p = ray.at(t0);
         let f = (p - self.lo) * self.inv_cell;
         let q = [0, 1, 2].map(|a| (f[a].floor() as i64).clamp(0, self.dims[a] - 1));
-        let step = [0, 1, 2].map(|a| {
-            let u = ray.dir[a];
-            if u > 0.0 {
-                1
-            } else if u < 0.0 {
-                -1
-            } else {
-                0
-            }
-        });
-        let inv_dir = [0, 1, 2].map(|a| 1.0 / ray.dir[a]);
-        let mut walk = Walk { q, step, t_next: [f64::INFINITY; 3], inv_dir, code: 0 };
-        walk.code = (0..3).map(|a| q[a] as u64 * self.strides[a]).sum();
+        let mut walk = Walk {
+            q,
+            step: [0; 3],
+            crossed: [0.0; 3],
+            t_first: [f64::INFINITY; 3],
+            t_delta: [0.0; 3],
+            t_next: [f64::INFINITY; 3],
+            code: (0..3).map(|a| q[a] as u64 * self.strides[a]).sum(),
+        };
         for a in 0..3 {
-            walk.t_next[a] = self.crossing(&walk, ray, a);
+            let u = ray.dir[a];
+            if u == 0.0 {
+                continue;
+            }
+            let inv = 1.0 / u;
+            let (step, boundary) = if u > 0.0 { (1, q[a] + 1) } else { (-1, q[a]) };
+            walk.step[a] = step;
+            walk.t_first[a] = (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) * inv;
+            walk.t_delta[a] = self.cell[a] * inv.abs();
+            walk.t_next[a] = walk.t_first[a];
         }
         walk
     }
 
-    /// The parameter at which the ray leaves the current cell across axis `a`.
+    /// Whether the 4×4×4 brick of cell `q` holds an occupied cell.
     #[inline]
-    fn crossing(&self, walk: &Walk, ray: &HalfLine, a: usize) -> f64 {
-        let boundary = match walk.step[a] {
-            0 => return f64::INFINITY,
-            1 => walk.q[a] + 1,
-            _ => walk.q[a],
-        };
-        (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) * walk.inv_dir[a]
+    fn brick_occupied(&self, q: &[i64; 3]) -> bool {
+        let b = (0..3).map(|a| ((q[a] as u64) >> self.brick_shift[a]) * self.brick_strides[a]).sum::<u64>();
+        self.bricks[(b >> 6) as usize] & (1u64 << (b & 63)) != 0
     }
 
     /// Steps into the next cell; its entry parameter, or `None` past `t1` or the grid.
     #[inline]
-    fn advance(&self, walk: &mut Walk, ray: &HalfLine, t1: f64) -> Option<f64> {
-        let a = if walk.t_next[0] <= walk.t_next[1] {
-            if walk.t_next[0] <= walk.t_next[2] { 0 } else { 2 }
-        } else if walk.t_next[1] <= walk.t_next[2] {
+    fn advance(&self, walk: &mut Walk, t1: f64) -> Option<f64> {
+        let tn = walk.t_next;
+        let a = if tn[0] <= tn[1] {
+            if tn[0] <= tn[2] { 0 } else { 2 }
+        } else if tn[1] <= tn[2] {
             1
         } else {
             2
         };
-        let t = walk.t_next[a];
+        let t = tn[a];
         if t > t1 {
             return None;
         }
@@ -202,14 +215,14 @@ impl Grid {
         }
         walk.q[a] = q;
         walk.code = if walk.step[a] > 0 { walk.code + self.strides[a] } else { walk.code - self.strides[a] };
-        walk.t_next[a] = self.crossing(walk, ray, a);
+        walk.crossed[a] += 1.0;
+        walk.t_next[a] = walk.t_first[a] + walk.crossed[a] * walk.t_delta[a];
         Some(t)
     }
 
     /// Probes the not yet seen elements of a cell, queueing the hits.
     #[inline]
     fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, code: u64, ray: &ProbeRay) {
-        scratch.stats.cells += 1;
         let list = self.cells.cell(code);
         if list.is_empty() {
             return;
