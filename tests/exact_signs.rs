@@ -4,7 +4,7 @@
 //!
 //! Each family runs [`CASES`] generated cases (fixed seed; `EPSVIS_EXACT_CASES`
 //! overrides) and reports how many the f64 filter could not decide and handed to the
-//! exact fallback; at least a tenth must be such cases, or the inputs are too easy to
+//! exact fallback for some sign; at least a tenth must be such cases, or the inputs are too easy to
 //! say anything. A disagreement is written to `corpus/found/` with its exact bits.
 
 use epsvis::predicates::{Viewer, covers, edge_class, third_point};
@@ -36,24 +36,42 @@ fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
 }
 
-/// Reports a family's counts and asserts the contract.
-fn conclude(family: &str, n: usize, k: &FilteredKernel, counted: &[PredicateFamily], failures: &[String]) {
-    let (mut filtered, mut exact) = (0, 0);
-    for f in counted {
-        let s = k.stats(*f);
-        filtered += s.filtered;
-        exact += s.exact;
+/// How many signs of every family the kernel has handed to the exact fallback.
+fn exact_total(k: &FilteredKernel) -> u64 {
+    k.all_stats().iter().map(|(_, s)| s.exact).sum()
+}
+
+/// Counts the cases in which the filter could not decide some sign.
+#[derive(Default)]
+struct Fallbacks {
+    before: u64,
+    cases: usize,
+}
+
+impl Fallbacks {
+    fn start(&mut self, k: &FilteredKernel) {
+        self.before = exact_total(k);
     }
-    let share = exact as f64 / (filtered + exact).max(1) as f64;
+    fn end(&mut self, k: &FilteredKernel) {
+        self.cases += usize::from(exact_total(k) > self.before);
+    }
+}
+
+/// Reports a family's counts and asserts the contract: no disagreement, and at least
+/// a tenth of the cases needing the exact fallback for some sign.
+fn conclude(family: &str, n: usize, k: &FilteredKernel, fb: &Fallbacks, failures: &[String]) {
+    let (signs, exact): (u64, u64) =
+        k.all_stats().iter().fold((0, 0), |(a, b), (_, s)| (a + s.filtered + s.exact, b + s.exact));
+    let share = fb.cases as f64 / n.max(1) as f64;
     println!(
-        "{family}: {n} cases, {} disagreements; {exact} of {} signs went to the exact fallback ({:.1}%)",
+        "{family}: {n} cases, {} disagreements; {} cases ({:.1}%) needed the exact fallback ({exact} of {signs} signs)",
         failures.len(),
-        filtered + exact,
+        fb.cases,
         100.0 * share
     );
     assert!(n >= cases(), "{family}: only {n} cases generated");
     assert!(failures.is_empty(), "{family}: disagreements with the oracle:\n{}", failures.join("\n"));
-    assert!(share >= 0.1, "{family}: only {:.1}% of the signs needed the exact fallback", 100.0 * share);
+    assert!(share >= 0.1, "{family}: only {:.1}% of the cases needed the exact fallback", 100.0 * share);
 }
 
 fn record(check: &str, family: &str, vertices: &[[f64; 3]], engine: String, exact: String) -> String {
@@ -68,9 +86,11 @@ fn record(check: &str, family: &str, vertices: &[[f64; 3]], engine: String, exac
 fn orient3d_and_side_agree_with_the_oracle() {
     let k = FilteredKernel::new();
     let all = sample(generators::orient_case(), cases(), 1);
-    let mut failures = Vec::new();
+    let (mut failures, mut fb) = (Vec::new(), Fallbacks::default());
     for c in &all {
+        fb.start(&k);
         let got = k.orient3d(v(c.a), v(c.b), v(c.c), v(c.d));
+        fb.end(&k);
         let want = common::sign(oracle::orient3d(c.a, c.b, c.c, c.d).unwrap());
         // The side operator of the lines (a, b) and (c, d) from the oracle's Plücker
         // definition: equal to orient3d by definition 4.
@@ -81,7 +101,7 @@ fn orient3d_and_side_agree_with_the_oracle() {
             failures.push(record("orient3d", c.family, &[c.a, c.b, c.c, c.d], format!("{got:?}"), format!("{want:?} side {side:?}")));
         }
     }
-    conclude("orient3d", all.len(), &k, &[PredicateFamily::Orient3d], &failures);
+    conclude("orient3d", all.len(), &k, &fb, &failures);
 }
 
 #[test]
@@ -89,14 +109,16 @@ fn orient_dir_and_proj_dot_agree_with_the_oracle() {
     let all = sample(generators::dir_case(), cases(), 2);
     for (name, fam) in [("orient_dir", PredicateFamily::OrientDir), ("proj_dot", PredicateFamily::ProjDot)] {
         let k = FilteredKernel::new();
-        let mut failures = Vec::new();
+        let (mut failures, mut fb) = (Vec::new(), Fallbacks::default());
         for c in &all {
             let (r, or) = common::dir(&c.r);
+            fb.start(&k);
             let (got, want) = if fam == PredicateFamily::OrientDir {
                 (k.orient_dir(v(c.a), v(c.b), v(c.c), r), oracle::orient_dir(c.a, c.b, c.c, or))
             } else {
                 (k.proj_dot(v(c.a), v(c.b), v(c.c), r), oracle::proj_dot(c.a, c.b, c.c, or))
             };
+            fb.end(&k);
             let Ok(want) = want.map(common::sign) else { continue };
             if got != want {
                 // Replayable: a direction of two points is kept as both points.
@@ -108,7 +130,7 @@ fn orient_dir_and_proj_dot_agree_with_the_oracle() {
                 failures.push(record(name, c.family, &pts, format!("{got:?}"), format!("{want:?}")));
             }
         }
-        conclude(name, all.len(), &k, &[fam], &failures);
+        conclude(name, all.len(), &k, &fb, &failures);
     }
 }
 
@@ -153,7 +175,7 @@ fn edge_silhouette_agrees_with_the_oracle() {
     let k = FilteredKernel::new();
     let mut scenes = sample(generators::vertex_fan(), 3000, 3);
     scenes.extend(sample(generators::closed_polyhedron(), 1000, 5));
-    let (mut n, mut pick, mut failures) = (0, 0u64, Vec::new());
+    let (mut n, mut pick, mut failures, mut fb) = (0, 0u64, Vec::new(), Fallbacks::default());
     'outer: for s in &scenes {
         for (ia, ib, faces) in edges(s) {
             let (a, b) = (v(s.vertices[ia as usize]), v(s.vertices[ib as usize]));
@@ -176,7 +198,9 @@ fn edge_silhouette_agrees_with_the_oracle() {
             for _ in 0..4 {
                 pick = pick.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
                 let viewer = viewers(a, b, &candidates, pick >> 33);
+                fb.start(&k);
                 let got = edge_class(&k, a, b, &thirds, viewer);
+                fb.end(&k);
                 let want = oracle::edge_silhouette(a.to_array(), b.to_array(), &adjacent, oracle_viewer(viewer));
                 let Ok(want) = want else { continue };
                 if format!("{got:?}") != format!("{want:?}") {
@@ -190,14 +214,14 @@ fn edge_silhouette_agrees_with_the_oracle() {
             }
         }
     }
-    conclude("edge silhouette", n, &k, &[PredicateFamily::OrientDir, PredicateFamily::Orient3d], &failures);
+    conclude("edge silhouette", n, &k, &fb, &failures);
 }
 
 #[test]
 fn angular_coverage_agrees_with_the_oracle() {
     let k = FilteredKernel::new();
     let fans = sample(generators::vertex_fan(), 5000, 4);
-    let (mut n, mut failures) = (0, Vec::new());
+    let (mut n, mut failures, mut fb) = (0, Vec::new(), Fallbacks::default());
     'outer: for (si, s) in fans.iter().enumerate() {
         // The fan's apex is the vertex shared by every face.
         let Some(apex) = (0..s.vertices.len() as u32).find(|&i| s.faces.iter().all(|f| f.contains(&i))) else {
@@ -230,7 +254,9 @@ fn angular_coverage_agrees_with_the_oracle() {
                 Direction::Vector(d) => oracle::Dir::Vector(d.to_array()),
             };
             let Ok(want) = oracle::covers(c.to_array(), &ow, od) else { continue };
+            fb.start(&k);
             let got = covers(&k, c, &wedges, r);
+            fb.end(&k);
             if got != want {
                 let pts: Vec<[f64; 3]> = s.vertices.clone();
                 failures.push(record("coverage", "fan", &pts, format!("{got}"), format!("{want}")));
@@ -241,5 +267,5 @@ fn angular_coverage_agrees_with_the_oracle() {
             }
         }
     }
-    conclude("coverage", n, &k, &[PredicateFamily::OrientDir, PredicateFamily::ProjDot], &failures);
+    conclude("coverage", n, &k, &fb, &failures);
 }

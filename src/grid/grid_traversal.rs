@@ -46,14 +46,37 @@ pub struct CastStats {
     pub reported: u64,
 }
 
-/// Per-thread working memory of a cast: the dedupe stamps, the heap and the counters.
-#[derive(Debug, Default)]
+/// The slots of the per-cast set of seen elements (a power of two); a cast that sees
+/// more than half as many elements switches to the per-element stamps.
+const SEEN_SLOTS: usize = 256;
+
+/// Per-thread working memory of a cast: the dedupe set (a small open-addressing table,
+/// L1-resident, backed by per-element stamps for the rare long casts), the heap and the
+/// counters.
+#[derive(Debug)]
 pub struct CastScratch {
+    seen: [u64; SEEN_SLOTS],
+    seen_count: usize,
+    generation: u32,
     stamps: Vec<u32>,
     stamp: u32,
     heap: BinaryHeap<Reverse<(u64, u32)>>,
     /// The counters, accumulated over the casts.
     pub stats: CastStats,
+}
+
+impl Default for CastScratch {
+    fn default() -> Self {
+        CastScratch {
+            seen: [0; SEEN_SLOTS],
+            seen_count: 0,
+            generation: 0,
+            stamps: Vec::new(),
+            stamp: 0,
+            heap: BinaryHeap::new(),
+            stats: CastStats::default(),
+        }
+    }
 }
 
 impl CastScratch {
@@ -63,19 +86,69 @@ impl CastScratch {
         CastScratch::default()
     }
 
-    /// Starts a cast over `count` elements: a fresh stamp, an empty heap.
+    /// Starts a cast over `count` elements: a fresh generation, an empty heap.
     fn begin(&mut self, count: usize) {
         if self.stamps.len() != count {
             self.stamps = vec![0; count];
             self.stamp = 0;
         }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.seen = [0; SEEN_SLOTS];
+            self.generation = 1;
+        }
+        self.seen_count = 0;
+        self.heap.clear();
+        self.stats.rays += 1;
+    }
+
+    /// Marks element `e` seen; whether it was new.
+    #[inline]
+    fn first_sight(&mut self, e: u32) -> bool {
+        if self.seen_count > SEEN_SLOTS / 2 {
+            return self.first_stamp(e);
+        }
+        let tag = (u64::from(self.generation) << 32) | u64::from(e);
+        let mut h = (u64::from(e).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 56) as usize & (SEEN_SLOTS - 1);
+        loop {
+            let slot = self.seen[h];
+            if slot == tag {
+                return false;
+            }
+            if (slot >> 32) as u32 != self.generation {
+                self.seen[h] = tag;
+                self.seen_count += 1;
+                if self.seen_count > SEEN_SLOTS / 2 {
+                    self.spill();
+                }
+                return true;
+            }
+            h = (h + 1) & (SEEN_SLOTS - 1);
+        }
+    }
+
+    /// Moves the table to the stamps.
+    #[cold]
+    fn spill(&mut self) {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.stamps.fill(0);
             self.stamp = 1;
         }
-        self.heap.clear();
-        self.stats.rays += 1;
+        for slot in self.seen {
+            if (slot >> 32) as u32 == self.generation {
+                self.stamps[(slot & 0xffff_ffff) as usize] = self.stamp;
+            }
+        }
+    }
+
+    /// The stamp test, once the table has spilled.
+    #[inline]
+    fn first_stamp(&mut self, e: u32) -> bool {
+        let s = &mut self.stamps[e as usize];
+        let new = *s != self.stamp;
+        *s = self.stamp;
+        new
     }
 }
 
@@ -230,11 +303,9 @@ impl Grid {
         scratch.stats.occupied += 1;
         scratch.stats.references += list.len() as u64;
         for &e in list {
-            let seen = &mut scratch.stamps[e as usize];
-            if *seen == scratch.stamp {
+            if !scratch.first_sight(e) {
                 continue;
             }
-            *seen = scratch.stamp;
             scratch.stats.probes += 1;
             if let Some(t) = elements.probe(e as usize, ray) {
                 scratch.stats.hits += 1;

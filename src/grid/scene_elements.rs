@@ -22,19 +22,12 @@ pub const INFLATION_SCENE_REL: f64 = 1.0 / (1u64 << 40) as f64;
 /// Bits per axis of the Morton code that orders the elements in memory.
 const ORDER_BITS: u32 = 10;
 
-/// Where an element's points are: `len` points from `start` in the point table; a
-/// vertex has 1, an edge 2, a face its `n ≥ 3` corners followed by its unit normal.
-#[derive(Clone, Copy, Debug)]
-struct Record {
-    start: u32,
-    len: u32,
-}
 
 /// All vertices, edges and faces of a scene as fat-ray elements (report §7.1).
 ///
-/// **Index space.** One `u32` per element; the indices are ordered along a Morton curve
-/// of the elements' box centres (ties by vertex, edge, face and id), so that the
-/// elements of a cell, and their geometry, sit together in memory.
+/// **Index space.** One `u32` per element: the vertices, then the edges, then the faces,
+/// each kind ordered along a Morton curve of the elements' box centres (ties by id), so
+/// that the elements of a cell, and their geometry, sit together in memory.
 /// [`SceneElements::element_of`] and [`SceneElements::index_of`] convert.
 ///
 /// **Inflation.** Every element's box is inflated by `ρ = ε (1 + INFLATION_EPS_REL) +
@@ -57,8 +50,14 @@ pub struct SceneElements<'s> {
     rho_face: f64,
     order: Vec<Element>,
     inverse: [Vec<u32>; 3],
-    records: Vec<Record>,
-    points: Vec<DVec3>,
+    /// The first edge and the first face index.
+    first_edge: u32,
+    first_face: u32,
+    vertices: Vec<DVec3>,
+    edges: Vec<[DVec3; 2]>,
+    /// Per face (in index order): the start of its corners, then its normal, in `face_points`.
+    face_starts: Vec<u32>,
+    face_points: Vec<DVec3>,
     bounds: (DVec3, DVec3),
 }
 
@@ -74,29 +73,44 @@ impl<'s> SceneElements<'s> {
         let (normals, deviation) = face_planes(scene);
         let order = spatial_order(scene);
         let mut inverse = [vec![0; scene.vertex_count()], vec![0; scene.edge_count()], vec![0; scene.face_count()]];
-        let mut records = Vec::with_capacity(order.len());
-        let mut points = Vec::new();
+        let (mut vertices, mut edges) = (Vec::new(), Vec::new());
+        let (mut face_starts, mut face_points) = (Vec::new(), Vec::new());
         for (i, &e) in order.iter().enumerate() {
-            let start = points.len() as u32;
             match e {
                 Element::Vertex(v) => {
                     inverse[0][v.index()] = i as u32;
-                    points.push(scene.vertex(v));
+                    vertices.push(scene.vertex(v));
                 }
                 Element::Edge(x) => {
                     inverse[1][x.index()] = i as u32;
-                    points.extend(scene.edge_points(x));
+                    edges.push(scene.edge_points(x));
                 }
                 Element::Face(f) => {
                     inverse[2][f.index()] = i as u32;
-                    points.extend(scene.face_points(f));
-                    points.push(normals[f.index()]);
+                    face_starts.push(face_points.len() as u32);
+                    face_points.extend(scene.face_points(f));
+                    face_points.push(normals[f.index()]);
                 }
             }
-            records.push(Record { start, len: points.len() as u32 - start });
         }
-        let mut elements =
-            SceneElements { scene, eps, rho, rho_face: rho + 2.0 * deviation, order, inverse, records, points, bounds: (lo, hi) };
+        face_starts.push(face_points.len() as u32);
+        let first_edge = vertices.len() as u32;
+        let first_face = first_edge + edges.len() as u32;
+        let mut elements = SceneElements {
+            scene,
+            eps,
+            rho,
+            rho_face: rho + 2.0 * deviation,
+            order,
+            inverse,
+            first_edge,
+            first_face,
+            vertices,
+            edges,
+            face_starts,
+            face_points,
+            bounds: (lo, hi),
+        };
         elements.bounds = elements.union_of_boxes();
         elements
     }
@@ -138,8 +152,10 @@ impl<'s> SceneElements<'s> {
     /// The unit normal of face `f` (zero for a face without area).
     #[must_use]
     pub fn face_normal(&self, f: FaceId) -> DVec3 {
-        let r = self.records[self.inverse[2][f.index()] as usize];
-        self.points[(r.start + r.len - 1) as usize]
+        match self.geometry(self.inverse[2][f.index()] as usize) {
+            Geometry::Polygon(_, n) => n,
+            _ => unreachable!("a face index holds a polygon"),
+        }
     }
 
     /// The closest approach of the ray (`t_max` finite) to an element: `(t, dist²)`.
@@ -160,12 +176,16 @@ impl<'s> SceneElements<'s> {
     /// The geometry of element `i`.
     #[inline]
     fn geometry(&self, i: usize) -> Geometry<'_> {
-        let r = self.records[i];
-        let p = &self.points[r.start as usize..(r.start + r.len) as usize];
-        match p.len() {
-            1 => Geometry::Point(p[0]),
-            2 => Geometry::Segment(p[0], p[1]),
-            n => Geometry::Polygon(&p[..n - 1], p[n - 1]),
+        let i = i as u32;
+        if i < self.first_edge {
+            Geometry::Point(self.vertices[i as usize])
+        } else if i < self.first_face {
+            let [a, b] = self.edges[(i - self.first_edge) as usize];
+            Geometry::Segment(a, b)
+        } else {
+            let f = (i - self.first_face) as usize;
+            let (s, e) = (self.face_starts[f] as usize, self.face_starts[f + 1] as usize);
+            Geometry::Polygon(&self.face_points[s..e - 1], self.face_points[e - 1])
         }
     }
 
@@ -186,8 +206,8 @@ enum Geometry<'a> {
     Polygon(&'a [DVec3], DVec3),
 }
 
-/// All elements, ordered by the Morton code of their box centre over the scene's box
-/// ([`ORDER_BITS`] per axis), ties by kind and id.
+/// All elements: vertices, edges, faces, each ordered by the Morton code of their box
+/// centre over the scene's box ([`ORDER_BITS`] per axis), ties by id.
 fn spatial_order(scene: &Scene) -> Vec<Element> {
     let (lo, hi) = scene.bbox();
     let cells = f64::from(1u32 << ORDER_BITS);
@@ -202,15 +222,15 @@ fn spatial_order(scene: &Scene) -> Vec<Element> {
         let (a, b) = points_bbox(pts);
         0.5 * (a + b)
     };
-    let mut keyed: Vec<(u64, Element)> = Vec::with_capacity(scene.vertex_count() + scene.edge_count() + scene.face_count());
-    keyed.extend((0..scene.vertex_count() as u32).map(|v| (morton(scene.vertex(VertexId(v))), Element::Vertex(VertexId(v)))));
-    keyed.extend(scene.edge_ids().map(|e| (morton(centre(&scene.edge_points(e))), Element::Edge(e))));
+    let mut keyed: Vec<(u8, u64, Element)> = Vec::with_capacity(scene.vertex_count() + scene.edge_count() + scene.face_count());
+    keyed.extend((0..scene.vertex_count() as u32).map(|v| (0, morton(scene.vertex(VertexId(v))), Element::Vertex(VertexId(v)))));
+    keyed.extend(scene.edge_ids().map(|e| (1, morton(centre(&scene.edge_points(e))), Element::Edge(e))));
     keyed.extend(scene.face_ids().map(|f| {
         let pts: Vec<DVec3> = scene.face_points(f).collect();
-        (morton(centre(&pts)), Element::Face(f))
+        (2, morton(centre(&pts)), Element::Face(f))
     }));
     keyed.sort_unstable();
-    keyed.into_iter().map(|(_, e)| e).collect()
+    keyed.into_iter().map(|(_, _, e)| e).collect()
 }
 
 /// The unit Newell normal of every face, and the largest distance of a face vertex to the
@@ -238,7 +258,7 @@ fn face_planes(scene: &Scene) -> (Vec<DVec3>, f64) {
 
 impl Bounder for SceneElements<'_> {
     fn count(&self) -> usize {
-        self.records.len()
+        self.order.len()
     }
 
     fn bbox(&self, i: usize) -> (DVec3, DVec3) {
@@ -272,11 +292,7 @@ impl Bounder for SceneElements<'_> {
     }
 
     fn class(&self, i: usize) -> usize {
-        match self.order[i] {
-            Element::Vertex(_) => 0,
-            Element::Edge(_) => 1,
-            Element::Face(_) => 2,
-        }
+        usize::from(i as u32 >= self.first_edge) + usize::from(i as u32 >= self.first_face)
     }
 
     fn bounds(&self) -> (DVec3, DVec3) {
