@@ -12,7 +12,9 @@ mod common;
 fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
     let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+    (0..n)
+        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
+        .collect()
 }
 
 #[test]
@@ -21,10 +23,15 @@ fn grid_casts_equal_brute_force_casts_on_degenerate_scenes() {
     let mut n = 0;
     for c in sample(generators::scene_line_case(), 1500, 71) {
         let verts = c.scene.vertices.iter().map(|&p| DVec3::from(p)).collect();
-        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else { continue };
+        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else {
+            continue;
+        };
         let line = common::line(&c.line);
         let grid = GridHits::new(&scene, &k, c.eps);
-        let brute = BruteHits { scene: &scene, kernel: &k };
+        let brute = BruteHits {
+            scene: &scene,
+            kernel: &k,
+        };
         for mode in [CastMode::Epsilon, CastMode::Naive] {
             let a = cast_esl(&k, &scene, &grid, line, &[], c.eps, mode);
             let b = cast_esl(&k, &scene, &brute, line, &[], c.eps, mode);
@@ -42,7 +49,10 @@ fn grid_casts_equal_brute_force_casts_on_the_bunny() {
     let k = FilteredKernel::new();
     let eps = 1e-4 * scene.diagonal();
     let grid = GridHits::new(&scene, &k, eps);
-    let brute = BruteHits { scene: &scene, kernel: &k };
+    let brute = BruteHits {
+        scene: &scene,
+        kernel: &k,
+    };
     let (lo, hi) = scene.bbox();
     let light = 0.5 * (lo + hi) + DVec3::new(0.0, 1.0, 0.0) * scene.diagonal();
     let mut blocked = 0;
@@ -55,4 +65,3 @@ fn grid_casts_equal_brute_force_casts_on_the_bunny() {
     }
     assert!(blocked > 10, "only {blocked} blocked rays");
 }
-

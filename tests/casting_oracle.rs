@@ -15,7 +15,9 @@ mod common;
 fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
     let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+    (0..n)
+        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
+        .collect()
 }
 
 fn elem(scene: &Scene, e: Element) -> oracle::Elem {
@@ -55,7 +57,9 @@ fn depth_tie(
     got: &epsvis::EslCast,
     exact: &oracle::ExactCast,
 ) -> bool {
-    let (Some(b), Some(x)) = (&got.blocker, &exact.blocker) else { return false };
+    let (Some(b), Some(x)) = (&got.blocker, &exact.blocker) else {
+        return false;
+    };
     // The oracle reports λlo before the pad; the engine's `lo` includes it.
     let pad = eps / line.dir().length();
     let lo = |e: Element| epsvis::hit_of(k, scene, line, eps, e).map(|h| h.lo + pad);
@@ -71,8 +75,13 @@ fn depth_tie(
             Generator::Light => None,
         })
         .collect();
-    let engine_only = engine_elems.iter().filter(|e| !exact.generators.iter().any(|g| same(scene, **e, *g)));
-    let exact_only = exact.generators.iter().filter(|g| !engine_elems.iter().any(|e| same(scene, *e, **g)));
+    let engine_only = engine_elems
+        .iter()
+        .filter(|e| !exact.generators.iter().any(|g| same(scene, **e, *g)));
+    let exact_only = exact
+        .generators
+        .iter()
+        .filter(|g| !engine_elems.iter().any(|e| same(scene, *e, **g)));
     by_elem(x.element).is_some_and(near)
         && engine_only.clone().all(|e| lo(*e).is_some_and(near))
         && exact_only.clone().all(|g| by_elem(gen_elem(*g)).is_some_and(near))
@@ -95,11 +104,29 @@ fn casting_agrees_with_the_oracle() {
     let (mut judged, mut admissible, mut ties, mut blocked, mut failures) = (0, 0, 0, 0, Vec::new());
     for c in sample(generators::scene_line_case(), 4000, 41) {
         let verts = c.scene.vertices.iter().map(|&p| DVec3::from(p)).collect();
-        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else { continue };
-        let mesh = oracle::Mesh { vertices: c.scene.vertices.clone(), faces: c.scene.faces.clone() };
+        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else {
+            continue;
+        };
+        let mesh = oracle::Mesh {
+            vertices: c.scene.vertices.clone(),
+            faces: c.scene.faces.clone(),
+        };
         let line = common::line(&c.line);
-        let Ok(exact) = oracle::cast(&mesh, common::oline(&c.line), &[], c.eps) else { continue };
-        let got = cast_esl(&k, &scene, &BruteHits { scene: &scene, kernel: &k }, line, &[], c.eps, CastMode::Epsilon);
+        let Ok(exact) = oracle::cast(&mesh, common::oline(&c.line), &[], c.eps) else {
+            continue;
+        };
+        let got = cast_esl(
+            &k,
+            &scene,
+            &BruteHits {
+                scene: &scene,
+                kernel: &k,
+            },
+            line,
+            &[],
+            c.eps,
+            CastMode::Epsilon,
+        );
         // Generators as sets: elements at the same depth may be met in either order.
         let mut gens: Vec<oracle::Gen> = got.generators.iter().filter_map(|g| gen_of(&scene, *g)).collect();
         gens.sort();
@@ -132,6 +159,10 @@ fn casting_agrees_with_the_oracle() {
         failures.len()
     );
     assert!(judged > 3000);
-    assert!(failures.is_empty(), "{}\n{}", failures.len(), failures[..failures.len().min(8)].join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{}\n{}",
+        failures.len(),
+        failures[..failures.len().min(8)].join("\n")
+    );
 }
-

@@ -46,7 +46,8 @@ fn sphere(bands: u32, sectors: u32) -> Scene {
 fn blocked_at_entry<K: Kernel>(k: &K, scene: &Scene, origin: DVec3, entry: DVec3, eps: f64, mode: CastMode) -> bool {
     let line = Line::new(origin, entry);
     let out = cast_esl(k, scene, &BruteHits { scene, kernel: k }, line, &[], eps, mode);
-    out.blocker.is_some_and(|b| (b.point - entry).length() <= 4.0 * EPS.max(eps) + 1e-12)
+    out.blocker
+        .is_some_and(|b| (b.point - entry).length() <= 4.0 * EPS.max(eps) + 1e-12)
 }
 
 /// The oracle's exact ε-casting: blocked at the entry point.
@@ -55,7 +56,8 @@ fn truth(scene: &Scene, origin: DVec3, entry: DVec3) -> bool {
     let line = oracle::Line::new(origin.to_array(), entry.to_array());
     let cast = oracle::cast(&mesh, line, &[], EPS).expect("valid input");
     let dir = entry - origin;
-    cast.blocker.is_some_and(|b| ((b.contact.to_f64() - 1.0) * dir.length()).abs() <= 4.0 * EPS)
+    cast.blocker
+        .is_some_and(|b| ((b.contact.to_f64() - 1.0) * dir.length()).abs() <= 4.0 * EPS)
 }
 
 /// Counts the rays on which the naive and the ε method disagree with the oracle, and
@@ -74,8 +76,14 @@ fn failures(scene: &Scene, rays: &[(DVec3, DVec3)]) -> (usize, usize, usize) {
 
 fn assert_hard_and_stable(name: &str, scene: &Scene, rays: &[(DVec3, DVec3)]) {
     let (naive, eps, blocked) = failures(scene, rays);
-    println!("{name}: {} rays ({blocked} blocked by the oracle), naive fails {naive}, ε method fails {eps}", rays.len());
-    assert!(naive > 0, "{name}: the naive method never failed: the configuration is not hard");
+    println!(
+        "{name}: {} rays ({blocked} blocked by the oracle), naive fails {naive}, ε method fails {eps}",
+        rays.len()
+    );
+    assert!(
+        naive > 0,
+        "{name}: the naive method never failed: the configuration is not hard"
+    );
     assert_eq!(eps, 0, "{name}: the ε method disagrees with the oracle");
 }
 
@@ -200,4 +208,3 @@ fn rays_grazing_a_sliver() {
         .collect();
     assert_hard_and_stable("sliver", &s, &rays);
 }
-

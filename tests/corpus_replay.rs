@@ -52,7 +52,11 @@ fn raw_faces(text: &str) -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
                     vs.push([x[0], x[1], x[2]]);
                 }
             }
-            Some("f") => fs.push(it.filter_map(|t| t.split('/').next()?.parse::<u32>().ok()).map(|i| i - 1).collect()),
+            Some("f") => fs.push(
+                it.filter_map(|t| t.split('/').next()?.parse::<u32>().ok())
+                    .map(|i| i - 1)
+                    .collect(),
+            ),
             _ => {}
         }
     }
@@ -64,7 +68,10 @@ fn replay_sign(check: &str, pts: &[[f64; 3]]) -> Result<(), String> {
     let k = FilteredKernel::new();
     let p: Vec<DVec3> = pts.iter().map(|&q| DVec3::from(q)).collect();
     let (got, want) = match (check, p.len()) {
-        ("orient3d", 4) => (k.orient3d(p[0], p[1], p[2], p[3]), oracle::orient3d(pts[0], pts[1], pts[2], pts[3])),
+        ("orient3d", 4) => (
+            k.orient3d(p[0], p[1], p[2], p[3]),
+            oracle::orient3d(pts[0], pts[1], pts[2], pts[3]),
+        ),
         ("orient_dir" | "proj_dot", 4 | 5) => {
             let (r, or) = if p.len() == 5 {
                 (Direction::Points(p[3], p[4]), oracle::Dir::Points(pts[3], pts[4]))
@@ -72,22 +79,35 @@ fn replay_sign(check: &str, pts: &[[f64; 3]]) -> Result<(), String> {
                 (Direction::Vector(p[3]), oracle::Dir::Vector(pts[3]))
             };
             if check == "orient_dir" {
-                (k.orient_dir(p[0], p[1], p[2], r), oracle::orient_dir(pts[0], pts[1], pts[2], or))
+                (
+                    k.orient_dir(p[0], p[1], p[2], r),
+                    oracle::orient_dir(pts[0], pts[1], pts[2], or),
+                )
             } else {
-                (k.proj_dot(p[0], p[1], p[2], r), oracle::proj_dot(pts[0], pts[1], pts[2], or))
+                (
+                    k.proj_dot(p[0], p[1], p[2], r),
+                    oracle::proj_dot(pts[0], pts[1], pts[2], or),
+                )
             }
         }
         _ => return Err(format!("{check} with {} points cannot be replayed", p.len())),
     };
     let want = want.map(common::sign).map_err(|e| e.to_string())?;
-    (got == want).then_some(()).ok_or(format!("{check}: engine {got:?}, oracle {want:?}"))
+    (got == want)
+        .then_some(())
+        .ok_or(format!("{check}: engine {got:?}, oracle {want:?}"))
 }
 
 fn failures_of(out: common::Outcome) -> Result<usize, String> {
     if out.failures.is_empty() {
         Ok(out.judged)
     } else {
-        Err(out.failures.iter().map(|(w, g, o)| format!("{w}: engine {g}, oracle {o}")).collect::<Vec<_>>().join("; "))
+        Err(out
+            .failures
+            .iter()
+            .map(|(w, g, o)| format!("{w}: engine {g}, oracle {o}"))
+            .collect::<Vec<_>>()
+            .join("; "))
     }
 }
 
@@ -107,7 +127,13 @@ fn patch(scene: &Scene, faces: &[u32]) -> Option<(Scene, oracle::Mesh)> {
         fs.push(cycle.collect::<Vec<u32>>());
     }
     let local = Scene::from_faces(verts.iter().map(|&p| DVec3::from(p)).collect(), fs.clone()).ok()?;
-    Some((local, oracle::Mesh { vertices: verts, faces: fs }))
+    Some((
+        local,
+        oracle::Mesh {
+            vertices: verts,
+            faces: fs,
+        },
+    ))
 }
 
 /// Lines through sampled vertices (from a point outside the scene) and along sampled
@@ -122,8 +148,16 @@ fn sweep(scene: &Scene) -> Result<usize, String> {
         for i in (0..n).step_by(step) {
             let vid = VertexId(i as u32);
             let p = scene.vertex(vid);
-            let Some((local, mesh)) = patch(scene, &around(scene, vid)) else { continue };
-            judged += failures_of(common::check_scene_line(&local, &mesh, Line::new(outside, p), eps, None))?;
+            let Some((local, mesh)) = patch(scene, &around(scene, vid)) else {
+                continue;
+            };
+            judged += failures_of(common::check_scene_line(
+                &local,
+                &mesh,
+                Line::new(outside, p),
+                eps,
+                None,
+            ))?;
             if let Some(&w) = scene.vertex_neighbors(vid).first() {
                 let edge_line = Line::new(p, scene.vertex(w));
                 judged += failures_of(common::check_scene_line(&local, &mesh, edge_line, eps, None))?;
@@ -161,7 +195,10 @@ fn replay(path: &Path) -> Result<usize, String> {
         (Some(line), Some(eps)) => {
             let verts = vs.iter().map(|&p| DVec3::from(p)).collect();
             let raw = Scene::from_faces(verts, fs.clone()).map_err(|e| e.to_string())?;
-            let mesh = oracle::Mesh { vertices: vs, faces: fs };
+            let mesh = oracle::Mesh {
+                vertices: vs,
+                faces: fs,
+            };
             failures_of(common::check_scene_line(&raw, &mesh, line, eps, None))
         }
         _ => sweep(&scene),
@@ -177,12 +214,18 @@ fn corpus_replays() {
     let known = known_failures();
     let mut problems = Vec::new();
     for path in &files {
-        let rel = path.strip_prefix(&root).unwrap_or(path).to_string_lossy().replace('\\', "/");
+        let rel = path
+            .strip_prefix(&root)
+            .unwrap_or(path)
+            .to_string_lossy()
+            .replace('\\', "/");
         let result = replay(path);
         match (&result, known.get(&rel)) {
             (Ok(n), None) => println!("pass  {rel} ({n} answers compared)"),
             (Err(e), Some(reason)) => println!("known {rel}: {e} [listed: {reason}]"),
-            (Ok(_), Some(reason)) => problems.push(format!("{rel} passes but is listed as a known failure ({reason}): take it off")),
+            (Ok(_), Some(reason)) => problems.push(format!(
+                "{rel} passes but is listed as a known failure ({reason}): take it off"
+            )),
             (Err(e), None) => problems.push(format!("{rel} fails: {e}")),
         }
     }

@@ -18,7 +18,9 @@ use common::{Case, ambiguous, v, write_case};
 fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
     let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+    (0..n)
+        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
+        .collect()
 }
 
 fn same_hit(a: FaceHit, b: oracle::FaceHit) -> bool {
@@ -34,7 +36,12 @@ struct Tally {
 
 impl Tally {
     fn new(name: &'static str) -> Tally {
-        Tally { name, judged: 0, admissible: 0, failures: Vec::new() }
+        Tally {
+            name,
+            judged: 0,
+            admissible: 0,
+            failures: Vec::new(),
+        }
     }
     fn finish(self, min: usize) {
         println!(
@@ -61,7 +68,13 @@ fn save(check: &str, c: &generators::SceneLineCase, engine: String, exact: Strin
         oracle: exact,
     };
     match write_case(&case) {
-        Ok(p) => format!("{}: {} (engine {} oracle {})", c.family, p.display(), case.engine, case.oracle),
+        Ok(p) => format!(
+            "{}: {} (engine {} oracle {})",
+            c.family,
+            p.display(),
+            case.engine,
+            case.oracle
+        ),
         Err(e) => format!("{}: could not write the case: {e}", c.family),
     }
 }
@@ -72,7 +85,9 @@ fn face_hit_agrees_with_the_oracle() {
     let mut tally = Tally::new("face hit");
     for c in sample(generators::face_line_case(), 30_000, 11) {
         let ol = common::oline(&c.line);
-        let Ok(want) = oracle::face_hit(&c.face, ol, c.eps) else { continue };
+        let Ok(want) = oracle::face_hit(&c.face, ol, c.eps) else {
+            continue;
+        };
         let poly: Vec<DVec3> = c.face.iter().map(|&p| v(p)).collect();
         let got = face_hit_points(&k, &poly, common::line(&c.line), c.eps);
         if same_hit(got, want) {
@@ -83,13 +98,18 @@ fn face_hit_agrees_with_the_oracle() {
             tally.judged += 1;
             let faces = vec![(0..c.face.len() as u32).collect()];
             let sc = generators::SceneLineCase {
-                scene: generators::SceneDesc { vertices: c.face.clone(), faces },
+                scene: generators::SceneDesc {
+                    vertices: c.face.clone(),
+                    faces,
+                },
                 line: c.line.clone(),
                 eps: c.eps,
                 scale: c.scale,
                 family: c.family,
             };
-            tally.failures.push(save("face_hit", &sc, format!("{got:?}"), format!("{want:?}")));
+            tally
+                .failures
+                .push(save("face_hit", &sc, format!("{got:?}"), format!("{want:?}")));
         }
     }
     tally.finish(20_000);
@@ -100,8 +120,13 @@ fn scene_predicates_agree_with_the_oracle() {
     let mut tally = Tally::new("scene predicates (face hit, vertex and multiface block/generate)");
     for c in sample(generators::scene_line_case(), 6_000, 12) {
         let verts: Vec<DVec3> = c.scene.vertices.iter().map(|&p| v(p)).collect();
-        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else { continue };
-        let mesh = oracle::Mesh { vertices: c.scene.vertices.clone(), faces: c.scene.faces.clone() };
+        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else {
+            continue;
+        };
+        let mesh = oracle::Mesh {
+            vertices: c.scene.vertices.clone(),
+            faces: c.scene.faces.clone(),
+        };
         let out = common::check_scene_line(&scene, &mesh, common::line(&c.line), c.eps, None);
         tally.judged += out.judged;
         tally.admissible += out.admissible;

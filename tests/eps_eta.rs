@@ -51,7 +51,11 @@ impl Tally {
             "{family}: {} tests, {} disagreements with the exact test, measured η = {:.3e} (bound {EPS_TEST_ETA:e}), {} disagreements below ε/L = {EPS_TEST_MIN_RELATIVE_EPS:e} not judged",
             self.cases, self.disagreements, self.eta, self.below_range
         );
-        assert!(self.violations.is_empty(), "{family}: η bound violated:\n{}", self.violations.join("\n"));
+        assert!(
+            self.violations.is_empty(),
+            "{family}: η bound violated:\n{}",
+            self.violations.join("\n")
+        );
         assert!(self.cases >= 100_000, "{family}: only {} cases", self.cases);
     }
 }
@@ -80,7 +84,12 @@ fn spread(eps: f64) -> impl Iterator<Item = f64> {
 /// Cases at exactly ε (oracle::cases), in 216 general directions, several scales and
 /// translations, and the f64 neighbours of ε.
 fn exact_eps_cases(kind: &str) -> Vec<oracle::cases::EpsCase> {
-    let offsets = [[0.0, 0.0, 0.0], [1024.0, -512.0, 256.0], [0.5, 0.25, -0.125], [-3.0, 7.0, 11.0]];
+    let offsets = [
+        [0.0, 0.0, 0.0],
+        [1024.0, -512.0, 256.0],
+        [0.5, 0.25, -0.125],
+        [-3.0, 7.0, 11.0],
+    ];
     let mut out = Vec::new();
     for quad in 0..oracle::cases::DIRECTION_COUNT {
         for k in [2, 10, 20, 30] {
@@ -162,7 +171,13 @@ fn edge_hit_eta() {
         let scale = scale_of(&[line.origin, line.through, a, b]);
         let d = oracle::dist_ratio(&d2, 1.0);
         for eps in neighbours(d).chain(spread(d)) {
-            tally.record(k.edge_hit(a, b, line, eps), &d2, eps, scale, &format!("{line:?} {a:?} {b:?}"));
+            tally.record(
+                k.edge_hit(a, b, line, eps),
+                &d2,
+                eps,
+                scale,
+                &format!("{line:?} {a:?} {b:?}"),
+            );
         }
     }
     tally.report("edge_hit");

@@ -16,7 +16,9 @@ use common::Rng;
 fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
     let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+    (0..n)
+        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
+        .collect()
 }
 
 /// Lights for a scene: generic positions above it, one in the plane of a face, one on
@@ -30,7 +32,7 @@ fn lights(scene: &Scene, rng: &mut Rng) -> Vec<Light> {
     vec![
         Light::Point(c + DVec3::new(0.1 * rng.unit(), 0.1 * rng.unit(), 1.0) * 2.0 * d),
         Light::Point(f[0] + (f[1] - f[0]) * 3.0 + (f[2] - f[0]) * 2.0), // in face 0's plane (rounded)
-        Light::Point(a + (b - a) * 4.0),                              // on edge 0's line (rounded)
+        Light::Point(a + (b - a) * 4.0),                                // on edge 0's line (rounded)
         Light::Directional(DVec3::new(0.3 * rng.unit(), 0.2, -1.0)),
     ]
 }
@@ -65,12 +67,17 @@ fn every_light_esl_is_within_eps_of_its_generators() {
     let (mut esls, mut checked, mut bad) = (0, 0, Vec::new());
     for (desc, eps) in &scenes {
         let verts = desc.vertices.iter().map(|&p| DVec3::from(p)).collect();
-        let Ok(scene) = Scene::from_faces(verts, desc.faces.clone()) else { continue };
+        let Ok(scene) = Scene::from_faces(verts, desc.faces.clone()) else {
+            continue;
+        };
         if scene.edge_count() > 40 {
             continue; // the brute-force SEE enumeration is quadratic in edges
         }
         for light in lights(&scene, &mut rng) {
-            let hits = BruteHits { scene: &scene, kernel: &k };
+            let hits = BruteHits {
+                scene: &scene,
+                kernel: &k,
+            };
             for esl in light_esls(&k, &scene, &hits, light, *eps) {
                 esls += 1;
                 for &g in &esl.generators {
@@ -82,7 +89,10 @@ fn every_light_esl_is_within_eps_of_its_generators() {
             }
         }
     }
-    println!("{esls} valid light ESLs, {checked} generator distances certified exactly, {} failures", bad.len());
+    println!(
+        "{esls} valid light ESLs, {checked} generator distances certified exactly, {} failures",
+        bad.len()
+    );
     assert!(esls > 1000, "only {esls} ESLs");
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }

@@ -28,7 +28,9 @@ use common::Rng;
 fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
     let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+    (0..n)
+        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
+        .collect()
 }
 
 /// An event's key: kind name and generator ids (vertex ids, or edges as vertex pairs).
@@ -81,7 +83,11 @@ fn exact_events(mesh: &oracle::Mesh, light: DVec3, eps: f64) -> BTreeMap<Key, Li
     let edges = oracle::mesh_edges(mesh).unwrap_or_default();
     for c in &en.candidates {
         let (p, q) = c.esl.line.to_f64_points();
-        let far = if (DVec3::from(p) - light).length() > (DVec3::from(q) - light).length() { p } else { q };
+        let far = if (DVec3::from(p) - light).length() > (DVec3::from(q) - light).length() {
+            p
+        } else {
+            q
+        };
         let line = Line::new(light, DVec3::from(far));
         let mut ids = Vec::new();
         let mut nat = Vec::new();
@@ -121,7 +127,11 @@ fn anchors(scene: &Scene, key: &Key, line: Line) -> Vec<DVec3> {
             }
             let w = scene.vertex(epsvis::VertexId(b)) - pa;
             let m = w.cross(r);
-            let s = if m.length_squared() > 0.0 { (line.origin - pa).cross(r).dot(m) / m.length_squared() } else { 0.0 };
+            let s = if m.length_squared() > 0.0 {
+                (line.origin - pa).cross(r).dot(m) / m.length_squared()
+            } else {
+                0.0
+            };
             pa + s.clamp(0.0, 1.0) * w
         })
         .collect()
@@ -134,7 +144,9 @@ fn anchors(scene: &Scene, key: &Key, line: Line) -> Vec<DVec3> {
 fn merged(scene: &Scene, key: &Key, line: Line, others: &BTreeMap<Key, Line>, eps: f64) -> bool {
     let (one, two) = (bound(eps, 1.0), bound(eps, 2.0));
     let endpoints = key.1.iter().filter(|(_, b)| *b != u32::MAX).flat_map(|&(a, b)| [a, b]);
-    let near_endpoint = endpoints.clone().any(|v| near(scene.vertex(epsvis::VertexId(v)), line, &one));
+    let near_endpoint = endpoints
+        .clone()
+        .any(|v| near(scene.vertex(epsvis::VertexId(v)), line, &one));
     let touch = anchors(scene, key, line);
     (key.0 == "SEE" && near_endpoint) || others.values().any(|&o| touch.iter().all(|&p| near(p, o, &two)))
 }
@@ -148,10 +160,16 @@ fn engine_line_invalid_too(scene: &Scene, mesh: &oracle::Mesh, key: &Key, light:
     let k = FilteredKernel::new();
     let edge = |&(a, b): &(u32, u32)| scene.edge_between(epsvis::VertexId(a), epsvis::VertexId(b));
     let (line, nat) = match (key.0.as_str(), key.1.as_slice()) {
-        ("SV", [(v, _)]) => (Line::new(light, scene.vertex(epsvis::VertexId(*v))), vec![oracle::Gen::Vertex(*v)]),
+        ("SV", [(v, _)]) => (
+            Line::new(light, scene.vertex(epsvis::VertexId(*v))),
+            vec![oracle::Gen::Vertex(*v)],
+        ),
         ("SEE", [e1, e2]) => {
-            let (Some(i), Some(j)) = (edge(e1), edge(e2)) else { return false };
-            let epsvis::Stabbing::Lines(ls) = epsvis::vee(&k, light, scene.edge_points(i), scene.edge_points(j), eps) else {
+            let (Some(i), Some(j)) = (edge(e1), edge(e2)) else {
+                return false;
+            };
+            let epsvis::Stabbing::Lines(ls) = epsvis::vee(&k, light, scene.edge_points(i), scene.edge_points(j), eps)
+            else {
                 return true; // degenerate for the engine's exact tests
             };
             let Some(&l) = ls.first() else { return true };
@@ -178,14 +196,22 @@ struct Tally {
 fn check(t: &mut Tally, desc: &generators::SceneDesc, light: DVec3, eps: f64) {
     let k = FilteredKernel::new();
     let verts = desc.vertices.iter().map(|&p| DVec3::from(p)).collect();
-    let Ok(scene) = Scene::from_faces(verts, desc.faces.clone()) else { return };
+    let Ok(scene) = Scene::from_faces(verts, desc.faces.clone()) else {
+        return;
+    };
     if scene.edge_count() > 24 {
         return;
     }
     t.scenes += 1;
-    let mesh = oracle::Mesh { vertices: desc.vertices.clone(), faces: desc.faces.clone() };
+    let mesh = oracle::Mesh {
+        vertices: desc.vertices.clone(),
+        faces: desc.faces.clone(),
+    };
     let polys: Vec<Vec<[f64; 3]>> = (0..desc.faces.len()).map(|f| desc.face_points(f)).collect();
-    let hits = BruteHits { scene: &scene, kernel: &k };
+    let hits = BruteHits {
+        scene: &scene,
+        kernel: &k,
+    };
     let mut engine = BTreeMap::new();
     let mut tied = Vec::new();
     for esl in light_esls(&k, &scene, &hits, Light::Point(light), eps) {
@@ -211,7 +237,9 @@ fn check(t: &mut Tally, desc: &generators::SceneDesc, light: DVec3, eps: f64) {
             } else if common::ambiguous(&polys, ol, eps) {
                 t.admissible += 1;
             } else {
-                t.unmatched.push(format!("{side} only: {key:?} {line:?} eps {eps:?} light {light:?}\n  scene {desc:?}"));
+                t.unmatched.push(format!(
+                    "{side} only: {key:?} {line:?} eps {eps:?} light {light:?}\n  scene {desc:?}"
+                ));
             }
         }
     }
@@ -219,9 +247,18 @@ fn check(t: &mut Tally, desc: &generators::SceneDesc, light: DVec3, eps: f64) {
 
 /// The oracle's exact casting of the engine's own line; false when it is admissible
 /// only (a tie, or a distance within η·ε of ε).
-fn certify(t: &mut Tally, scene: &Scene, mesh: &oracle::Mesh, polys: &[Vec<[f64; 3]>], esl: &epsvis::Esl, eps: f64) -> bool {
+fn certify(
+    t: &mut Tally,
+    scene: &Scene,
+    mesh: &oracle::Mesh,
+    polys: &[Vec<[f64; 3]>],
+    esl: &epsvis::Esl,
+    eps: f64,
+) -> bool {
     let ol = oracle::Line::new(esl.line.origin.to_array(), esl.line.through.to_array());
-    let Ok(x) = oracle::cast(mesh, ol, &natives(scene, &esl.generators), eps) else { return true };
+    let Ok(x) = oracle::cast(mesh, ol, &natives(scene, &esl.generators), eps) else {
+        return true;
+    };
     let same_blocking = x.blocker.is_some() == esl.cast.blocker.is_some();
     if x.valid && same_blocking {
         t.certified += 1;
@@ -253,15 +290,20 @@ fn depth_tie(scene: &Scene, esl: &epsvis::Esl, x: &oracle::ExactCast, eps: f64) 
     let last = last.to_f64();
     let pad = eps / esl.line.dir().length();
     let reached = natives(scene, &esl.cast.generators);
-    esl.cast.generators.iter().zip(reached).filter(|(_, g)| !x.generators.contains(g)).all(|(g, _)| {
-        let e = match *g {
-            Generator::Vertex(v) => epsvis::Element::Vertex(v),
-            Generator::Edge(e) => epsvis::Element::Edge(e),
-            Generator::Light => return true,
-        };
-        epsvis::hit_of(&k, scene, esl.line, eps, e)
-            .is_some_and(|h| (h.lo + pad - last).abs() <= DEPTH_TIE * last.abs().max(1.0))
-    })
+    esl.cast
+        .generators
+        .iter()
+        .zip(reached)
+        .filter(|(_, g)| !x.generators.contains(g))
+        .all(|(g, _)| {
+            let e = match *g {
+                Generator::Vertex(v) => epsvis::Element::Vertex(v),
+                Generator::Edge(e) => epsvis::Element::Edge(e),
+                Generator::Light => return true,
+            };
+            epsvis::hit_of(&k, scene, esl.line, eps, e)
+                .is_some_and(|h| (h.lo + pad - last).abs() <= DEPTH_TIE * last.abs().max(1.0))
+        })
 }
 
 fn scenes() -> Vec<(generators::SceneDesc, f64)> {
@@ -291,7 +333,10 @@ fn point_light_esls_match_the_oracle_both_ways() {
         check(&mut t, &desc, light, eps);
         // A light on the line of an edge: SEE and SV events at grazing incidence.
         let e = &desc.faces[0];
-        let (a, b) = (DVec3::from(desc.vertices[e[0] as usize]), DVec3::from(desc.vertices[e[1] as usize]));
+        let (a, b) = (
+            DVec3::from(desc.vertices[e[0] as usize]),
+            DVec3::from(desc.vertices[e[1] as usize]),
+        );
         check(&mut t, &desc, a + (b - a) * 3.0, eps);
     }
     println!(
@@ -310,4 +355,3 @@ fn point_light_esls_match_the_oracle_both_ways() {
     assert!(t.uncertified.is_empty(), "uncertified:\n{}", show(&t.uncertified));
     assert!(t.unmatched.is_empty(), "unmatched:\n{}", show(&t.unmatched));
 }
-

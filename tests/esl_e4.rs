@@ -33,13 +33,18 @@ fn cube_edges(rng: &mut Rng) -> [[DVec3; 2]; 4] {
 }
 
 fn within(exact: &oracle::ExactLine, p: DVec3, eps: f64) -> bool {
-    exact.point_dist2(p.to_array()).and_then(|d| d.within(eps, EPS_TEST_ETA)).unwrap_or(false)
+    exact
+        .point_dist2(p.to_array())
+        .and_then(|d| d.within(eps, EPS_TEST_ETA))
+        .unwrap_or(false)
 }
 
 fn certified(l: Line, edges: &[[DVec3; 2]; 4], eps: f64) -> bool {
     let ol = oracle::Line::new(l.origin.to_array(), l.through.to_array());
     let bound = oracle::Rational::from_f64(eps * (1.0 + EPS_TEST_ETA)).unwrap().square();
-    edges.iter().all(|e| oracle::segment_line_dist2(e[0].to_array(), e[1].to_array(), ol).is_ok_and(|d| d <= bound))
+    edges
+        .iter()
+        .all(|e| oracle::segment_line_dist2(e[0].to_array(), e[1].to_array(), ol).is_ok_and(|d| d <= bound))
 }
 
 #[derive(Default, Debug)]
@@ -88,14 +93,17 @@ fn compare(t: &mut Tally, edges: [[DVec3; 2]; 4], eps: f64) {
         } else if lines.iter().any(|l| exact.iter().any(|y| matches(l, y))) {
             t.merged += 1; // another exact line within ε stands for it
         } else if !lines.is_empty() || exact.len() < 2 {
-            t.unexplained.push(format!("exact line without engine line: {edges:?} eps {eps:?}"));
+            t.unexplained
+                .push(format!("exact line without engine line: {edges:?} eps {eps:?}"));
         } else {
-            t.unexplained.push(format!("engine found none of {}: {edges:?}", exact.len()));
+            t.unexplained
+                .push(format!("engine found none of {}: {edges:?}", exact.len()));
         }
     }
     for l in &lines {
         if !exact.iter().any(|x| matches(l, x)) {
-            t.unexplained.push(format!("engine line {l:?} without exact line: {edges:?} eps {eps:?}"));
+            t.unexplained
+                .push(format!("engine line {l:?} without exact line: {edges:?} eps {eps:?}"));
         }
     }
 }
@@ -117,5 +125,10 @@ fn e4_matches_the_exact_transversals() {
     assert_eq!(t.degenerate_on_one_side, 0, "degeneracy decided differently");
     assert_eq!(t.uncertified, 0, "engine lines not within ε(1 + η) of their edges");
     assert!(t.matched > 1000, "too few matched lines: {}", t.matched);
-    assert!(t.unexplained.is_empty(), "{} unexplained:\n{}", t.unexplained.len(), t.unexplained[..t.unexplained.len().min(10)].join("\n"));
+    assert!(
+        t.unexplained.is_empty(),
+        "{} unexplained:\n{}",
+        t.unexplained.len(),
+        t.unexplained[..t.unexplained.len().min(10)].join("\n")
+    );
 }

@@ -22,7 +22,10 @@ use common::{Case, v, write_case};
 const CASES: usize = 100_000;
 
 fn cases() -> usize {
-    std::env::var("EPSVIS_EXACT_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(CASES)
+    std::env::var("EPSVIS_EXACT_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(CASES)
 }
 
 fn runner(seed: u8) -> TestRunner {
@@ -33,7 +36,9 @@ fn runner(seed: u8) -> TestRunner {
 /// `n` values of a strategy, deterministically.
 fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     let mut r = runner(seed);
-    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+    (0..n)
+        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
+        .collect()
 }
 
 /// How many signs of every family the kernel has handed to the exact fallback.
@@ -60,8 +65,10 @@ impl Fallbacks {
 /// Reports a family's counts and asserts the contract: no disagreement, and at least
 /// a tenth of the cases needing the exact fallback for some sign.
 fn conclude(family: &str, n: usize, k: &FilteredKernel, fb: &Fallbacks, failures: &[String]) {
-    let (signs, exact): (u64, u64) =
-        k.all_stats().iter().fold((0, 0), |(a, b), (_, s)| (a + s.filtered + s.exact, b + s.exact));
+    let (signs, exact): (u64, u64) = k
+        .all_stats()
+        .iter()
+        .fold((0, 0), |(a, b), (_, s)| (a + s.filtered + s.exact, b + s.exact));
     let share = fb.cases as f64 / n.max(1) as f64;
     println!(
         "{family}: {n} cases, {} disagreements; {} cases ({:.1}%) needed the exact fallback ({exact} of {signs} signs)",
@@ -70,14 +77,36 @@ fn conclude(family: &str, n: usize, k: &FilteredKernel, fb: &Fallbacks, failures
         100.0 * share
     );
     assert!(n >= cases(), "{family}: only {n} cases generated");
-    assert!(failures.is_empty(), "{family}: disagreements with the oracle:\n{}", failures.join("\n"));
-    assert!(share >= 0.1, "{family}: only {:.1}% of the cases needed the exact fallback", 100.0 * share);
+    assert!(
+        failures.is_empty(),
+        "{family}: disagreements with the oracle:\n{}",
+        failures.join("\n")
+    );
+    assert!(
+        share >= 0.1,
+        "{family}: only {:.1}% of the cases needed the exact fallback",
+        100.0 * share
+    );
 }
 
 fn record(check: &str, family: &str, vertices: &[[f64; 3]], engine: String, exact: String) -> String {
-    let case = Case { check, family, eps: 0.0, line: None, vertices, faces: &[], engine, oracle: exact };
+    let case = Case {
+        check,
+        family,
+        eps: 0.0,
+        line: None,
+        vertices,
+        faces: &[],
+        engine,
+        oracle: exact,
+    };
     match write_case(&case) {
-        Ok(p) => format!("{family}: {} (engine {} oracle {})", p.display(), case.engine, case.oracle),
+        Ok(p) => format!(
+            "{family}: {} (engine {} oracle {})",
+            p.display(),
+            case.engine,
+            case.oracle
+        ),
         Err(e) => format!("{family}: could not write the case: {e}"),
     }
 }
@@ -98,7 +127,13 @@ fn orient3d_and_side_agree_with_the_oracle() {
         let side = oracle::side(oracle::Line::new(c.a, c.b), oracle::Line::new(c.c, c.d));
         let side = side.map(common::sign).unwrap_or(want);
         if got != want || side != want {
-            failures.push(record("orient3d", c.family, &[c.a, c.b, c.c, c.d], format!("{got:?}"), format!("{want:?} side {side:?}")));
+            failures.push(record(
+                "orient3d",
+                c.family,
+                &[c.a, c.b, c.c, c.d],
+                format!("{got:?}"),
+                format!("{want:?} side {side:?}"),
+            ));
         }
     }
     conclude("orient3d", all.len(), &k, &fb, &failures);
@@ -107,16 +142,25 @@ fn orient3d_and_side_agree_with_the_oracle() {
 #[test]
 fn orient_dir_and_proj_dot_agree_with_the_oracle() {
     let all = sample(generators::dir_case(), cases(), 2);
-    for (name, fam) in [("orient_dir", PredicateFamily::OrientDir), ("proj_dot", PredicateFamily::ProjDot)] {
+    for (name, fam) in [
+        ("orient_dir", PredicateFamily::OrientDir),
+        ("proj_dot", PredicateFamily::ProjDot),
+    ] {
         let k = FilteredKernel::new();
         let (mut failures, mut fb) = (Vec::new(), Fallbacks::default());
         for c in &all {
             let (r, or) = common::dir(&c.r);
             fb.start(&k);
             let (got, want) = if fam == PredicateFamily::OrientDir {
-                (k.orient_dir(v(c.a), v(c.b), v(c.c), r), oracle::orient_dir(c.a, c.b, c.c, or))
+                (
+                    k.orient_dir(v(c.a), v(c.b), v(c.c), r),
+                    oracle::orient_dir(c.a, c.b, c.c, or),
+                )
             } else {
-                (k.proj_dot(v(c.a), v(c.b), v(c.c), r), oracle::proj_dot(c.a, c.b, c.c, or))
+                (
+                    k.proj_dot(v(c.a), v(c.b), v(c.c), r),
+                    oracle::proj_dot(c.a, c.b, c.c, or),
+                )
             };
             fb.end(&k);
             let Ok(want) = want.map(common::sign) else { continue };
@@ -189,7 +233,11 @@ fn edge_silhouette_agrees_with_the_oracle() {
                 let start = if (pa + 1) % f.len() == pb { pb + 1 } else { pa + 1 };
                 thirds.push(third_point(&k, a, b, &pts, start % f.len()));
                 let cycle = pts.iter().map(|p| p.to_array()).collect();
-                adjacent.push(oracle::AdjacentFace { cycle, a_index: pa, b_index: pb });
+                adjacent.push(oracle::AdjacentFace {
+                    cycle,
+                    a_index: pa,
+                    b_index: pb,
+                });
             }
             let candidates: Vec<DVec3> = thirds.iter().flatten().copied().collect();
             if candidates.is_empty() {
@@ -205,7 +253,13 @@ fn edge_silhouette_agrees_with_the_oracle() {
                 let Ok(want) = want else { continue };
                 if format!("{got:?}") != format!("{want:?}") {
                     let pts = [a.to_array(), b.to_array()];
-                    failures.push(record("silhouette", "fan", &pts, format!("{got:?}"), format!("{want:?}")));
+                    failures.push(record(
+                        "silhouette",
+                        "fan",
+                        &pts,
+                        format!("{got:?}"),
+                        format!("{want:?}"),
+                    ));
                 }
                 n += 1;
                 if n >= cases() {
@@ -234,7 +288,10 @@ fn angular_coverage_agrees_with_the_oracle() {
             .map(|f| {
                 let i = f.iter().position(|&x| x == apex).unwrap();
                 let m = f.len();
-                (v(s.vertices[f[(i + m - 1) % m] as usize]), v(s.vertices[f[(i + 1) % m] as usize]))
+                (
+                    v(s.vertices[f[(i + m - 1) % m] as usize]),
+                    v(s.vertices[f[(i + 1) % m] as usize]),
+                )
             })
             .collect();
         let ow: Vec<([f64; 3], [f64; 3])> = wedges.iter().map(|(p, q)| (p.to_array(), q.to_array())).collect();
@@ -253,7 +310,9 @@ fn angular_coverage_agrees_with_the_oracle() {
                 Direction::Points(o, t) => oracle::Dir::Points(o.to_array(), t.to_array()),
                 Direction::Vector(d) => oracle::Dir::Vector(d.to_array()),
             };
-            let Ok(want) = oracle::covers(c.to_array(), &ow, od) else { continue };
+            let Ok(want) = oracle::covers(c.to_array(), &ow, od) else {
+                continue;
+            };
             fb.start(&k);
             let got = covers(&k, c, &wedges, r);
             fb.end(&k);

@@ -5,9 +5,9 @@
 //! inside and outside the grid). The BVH baseline must agree too.
 
 use epsvis::{
-    Bounder, BvhBaseline, BvhScratch, CastEnd, CastScratch, Element, FatElements, Grid, GridOptions, GridSizing,
-    HalfLine, ProbeRay, RayHit, Scene, SceneElements, SplitMix64, brute_hits, cast_brute, polygon_key, random_lines,
-    CellIndexKind,
+    Bounder, BvhBaseline, BvhScratch, CastEnd, CastScratch, CellIndexKind, Element, FatElements, Grid, GridOptions,
+    GridSizing, HalfLine, ProbeRay, RayHit, Scene, SceneElements, SplitMix64, brute_hits, cast_brute, polygon_key,
+    random_lines,
 };
 use glam::DVec3;
 use std::ops::ControlFlow;
@@ -91,7 +91,10 @@ fn bvh_hits(bvh: &BvhBaseline, elements: &SceneElements, ray: &HalfLine) -> Vec<
 
 fn assert_ordered_once(hits: &[RayHit<Element>], what: &str) {
     for w in hits.windows(2) {
-        assert!((w[0].t, w[0].index) < (w[1].t, w[1].index), "{what}: out of order {w:?}");
+        assert!(
+            (w[0].t, w[0].index) < (w[1].t, w[1].index),
+            "{what}: out of order {w:?}"
+        );
     }
     let mut ids: Vec<u32> = hits.iter().map(|h| h.index).collect();
     ids.sort_unstable();
@@ -102,7 +105,13 @@ fn assert_ordered_once(hits: &[RayHit<Element>], what: &str) {
 /// The sizings every case is checked with: the default, the report's, one cell, and a
 /// fine grid.
 fn sizings() -> [GridSizing; 5] {
-    [GridSizing::default(), GridSizing::Report, GridSizing::Bits(0), GridSizing::Bits(15), GridSizing::TargetPerCell(2.0)]
+    [
+        GridSizing::default(),
+        GridSizing::Report,
+        GridSizing::Bits(0),
+        GridSizing::Bits(15),
+        GridSizing::TargetPerCell(2.0),
+    ]
 }
 
 /// Checks the grid (every sizing, every index) and the BVH against brute force.
@@ -141,7 +150,11 @@ fn random_soups_random_rays() {
         for i in 0..100 {
             let o = rng.in_box(lo, hi);
             let d = rng.in_box(-DVec3::ONE, DVec3::ONE);
-            rays.push(HalfLine::new(o, d, if i % 2 == 0 { f64::INFINITY } else { rng.next_f64() }));
+            rays.push(HalfLine::new(
+                o,
+                d,
+                if i % 2 == 0 { f64::INFINITY } else { rng.next_f64() },
+            ));
         }
         for eps in [1e-3, 2e-2] {
             hits += check(&scene, eps, &rays);
@@ -181,7 +194,11 @@ fn degenerate_rays_on_a_lattice() {
         rays.push(HalfLine::new(v(-0.5, 0.31, h), v(1.0, 0.13, 0.0), f64::INFINITY));
         rays.push(HalfLine::new(v(0.27, -0.5, h), v(0.0, 1.0, 0.0), f64::INFINITY));
     }
-    rays.push(HalfLine::new(v(0.5 + 0.5 * eps, -1.0, 0.5), v(0.0, 1.0, 0.0), f64::INFINITY));
+    rays.push(HalfLine::new(
+        v(0.5 + 0.5 * eps, -1.0, 0.5),
+        v(0.0, 1.0, 0.0),
+        f64::INFINITY,
+    ));
     rays.push(HalfLine::new(v(0.5, -1.0, -1.0), v(0.0, 1.0, 1.0), f64::INFINITY));
     // Starting inside, pointing out; missing the box; ending before reaching anything.
     rays.push(HalfLine::new(v(0.4, 0.4, 0.5), v(0.0, 0.0, 1.0), f64::INFINITY));
@@ -207,14 +224,22 @@ fn early_exit_is_honoured() {
             let mut seen = Vec::new();
             let end = grid.cast(&elements, ray.origin, ray.dir, ray.t_max, |h| {
                 seen.push(h);
-                if seen.len() > stop { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+                if seen.len() > stop {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
             });
             assert_eq!(end, CastEnd::Stopped);
             assert_eq!(seen, all[..=stop]);
             let mut brute = 0;
             let end = cast_brute(&elements, ray.origin, ray.dir, ray.t_max, |_| {
                 brute += 1;
-                if brute > stop { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+                if brute > stop {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
             });
             assert_eq!((end, brute), (CastEnd::Stopped, stop + 1));
             checked += 1;
@@ -264,7 +289,9 @@ fn face_keys_are_the_first_point_within_eps() {
         let dist = |t: f64| point_triangle_distance(ray.at(t), &tri);
         let key = polygon_key(&ProbeRay::new(ray), &tri, n, eps);
         let samples = 20_000;
-        let first = (0..=samples).map(|i| 2.0 * f64::from(i) / f64::from(samples)).find(|&t| dist(t) <= eps);
+        let first = (0..=samples)
+            .map(|i| 2.0 * f64::from(i) / f64::from(samples))
+            .find(|&t| dist(t) <= eps);
         let step = 2.0 / f64::from(samples);
         match (key, first) {
             (Some(k), Some(f)) => {

@@ -98,11 +98,14 @@ fn ray_sphere_precision_against_exact_rationals() {
         }
         println!(
             "  r = {r:e}, |O| ≤ {far}: entry/exit points off the sphere by ≤ {:.2e} (rel. {:.2e}); \
-             closest-approach distance error ≤ {:.2e} (rel.); {} hit/miss disagreements with exact, {} points",
-            surface.abs, surface.rel, closest.rel, disagreements, surface.n
+             closest-approach distance error ≤ {:.2e} (rel. {:.2e}); {} hit/miss disagreements with exact, {} points",
+            surface.abs, surface.rel, closest.abs, closest.rel, disagreements, surface.n
         );
-        assert!(surface.abs < 1e-12 * far.max(1.0), "sphere points within 1e-12 of the surface");
-        assert!(closest.rel < 1e-9);
+        assert!(
+            surface.abs < 1e-12 * far.max(1.0),
+            "sphere points within 1e-12 of the surface"
+        );
+        assert!(closest.abs < 1e-12 * far.max(1.0), "closest approach within 1e-12");
     }
 }
 
@@ -140,7 +143,13 @@ fn ray_cylinder_precision_against_exact_rationals() {
                 let w = cross(&sub(&at(&qo, lam, &qu), &qa), &qab);
                 Rational::from(dot(&w, &w) / &l2)
             };
-            if let CylinderHit::Cross { enter, exit, enter_part, exit_part } = ray_cylinder(o, u, a, b, r) {
+            if let CylinderHit::Cross {
+                enter,
+                exit,
+                enter_part,
+                exit_part,
+            } = ray_cylinder(o, u, a, b, r)
+            {
                 for (lam, part) in [(enter.value(), enter_part), (exit.value(), exit_part)] {
                     if part == CylinderPart::Side {
                         side.record(&axis_d2(lam), r);
@@ -148,7 +157,11 @@ fn ray_cylinder_precision_against_exact_rationals() {
                         // On an end plane: its distance to the plane, exactly.
                         let rel = sub(&at(&qo, lam, &qu), &qa);
                         let h = Rational::from(dot(&rel, &qab)) / Rational::from(l2.clone());
-                        let off = if part == CylinderPart::End(epsvis::CylinderEnd::A) { h } else { h - 1u32 };
+                        let off = if part == CylinderPart::End(epsvis::CylinderEnd::A) {
+                            h
+                        } else {
+                            h - 1u32
+                        };
                         ends = ends.max(off.to_f64().abs() * axis.length());
                     }
                 }
@@ -164,7 +177,10 @@ fn ray_cylinder_precision_against_exact_rationals() {
              end-disc points off their plane by ≤ {:.2e}; the printed discriminant b² − ac: ≤ {:.2e} (rel. {:.2e})",
             side.abs, side.rel, side.n, ends, printed.abs, printed.rel
         );
-        assert!(side.abs < 1e-12 * far.max(1.0), "cylinder points within 1e-12 of the surface");
+        assert!(
+            side.abs < 1e-12 * far.max(1.0),
+            "cylinder points within 1e-12 of the surface"
+        );
         assert!(ends < 1e-12 * far.max(1.0));
     }
 }

@@ -2,8 +2,8 @@
 //! distribution, and a grid that stores exactly its non-empty cells.
 
 use epsvis::{
-    Bounder, CellIndexKind, Grid, GridOptions, GridSizing, MAX_GRID_BITS, Scene, SceneElements, SizeClass,
-    SplitMix64, distribute_bits, report_bits,
+    Bounder, CellIndexKind, Grid, GridOptions, GridSizing, MAX_GRID_BITS, Scene, SceneElements, SizeClass, SplitMix64,
+    distribute_bits, report_bits,
 };
 use glam::DVec3;
 
@@ -54,7 +54,13 @@ fn the_hollow_array_holds_exactly_the_non_empty_cells() {
     let scene = soup(60);
     let elements = SceneElements::new(&scene, 1e-3);
     for index in [CellIndexKind::RankBitmap, CellIndexKind::Hash, CellIndexKind::Sorted] {
-        let grid = Grid::build_with(&elements, &GridOptions { sizing: GridSizing::Bits(10), index });
+        let grid = Grid::build_with(
+            &elements,
+            &GridOptions {
+                sizing: GridSizing::Bits(10),
+                index,
+            },
+        );
         let d = grid.dims();
         assert_eq!(d[0] * d[1] * d[2], 1 << 10);
         let mut occupied = Vec::new();
@@ -80,7 +86,11 @@ fn the_hollow_array_holds_exactly_the_non_empty_cells() {
             }
         }
         occupied.sort_unstable();
-        assert_eq!(grid.occupied_codes(), occupied.as_slice(), "only non-empty cells are stored");
+        assert_eq!(
+            grid.occupied_codes(),
+            occupied.as_slice(),
+            "only non-empty cells are stored"
+        );
         assert_eq!(grid.stats().occupied_cells, occupied.len());
         assert!(occupied.len() < 1 << 10, "some cells are empty and not stored");
     }

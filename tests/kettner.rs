@@ -17,12 +17,16 @@ mod common;
 fn kettner_grids_naive_fails_filtered_never() {
     let filtered = FilteredKernel::new();
     for grid in kettner_grids() {
-        let (q, r) = (DVec3::new(grid.q[0], grid.q[1], 0.0), DVec3::new(grid.r[0], grid.r[1], 0.0));
+        let (q, r) = (
+            DVec3::new(grid.q[0], grid.q[1], 0.0),
+            DVec3::new(grid.r[0], grid.r[1], 0.0),
+        );
         let up = DVec3::new(q.x, q.y, 1.0);
         let (mut naive_wrong, mut naive_false_zero, mut filtered_wrong, mut n) = (0, 0, 0, 0);
         for (_, _, p) in grid.points() {
             let p = DVec3::new(p[0], p[1], 0.0);
-            let exact = common::sign(oracle::orient3d(p.to_array(), r.to_array(), q.to_array(), up.to_array()).unwrap());
+            let exact =
+                common::sign(oracle::orient3d(p.to_array(), r.to_array(), q.to_array(), up.to_array()).unwrap());
             let naive = PlainKernel.orient3d(p, r, q, up);
             if naive != exact {
                 naive_wrong += 1;
@@ -40,10 +44,21 @@ fn kettner_grids_naive_fails_filtered_never() {
             grid.name
         );
         assert_eq!(n, 256 * 256);
-        assert!(naive_wrong > 0, "{}: the naive predicate never failed: the grid is not hard", grid.name);
-        assert_eq!(filtered_wrong, 0, "{}: the filtered predicate disagrees with the oracle", grid.name);
+        assert!(
+            naive_wrong > 0,
+            "{}: the naive predicate never failed: the grid is not hard",
+            grid.name
+        );
+        assert_eq!(
+            filtered_wrong, 0,
+            "{}: the filtered predicate disagrees with the oracle",
+            grid.name
+        );
     }
     let s = filtered.stats(PredicateFamily::Orient3d);
-    println!("filtered orient3d: {} decided by the filter, {} exact", s.filtered, s.exact);
+    println!(
+        "filtered orient3d: {} decided by the filter, {} exact",
+        s.filtered, s.exact
+    );
     assert!(s.exact > 0);
 }

@@ -19,7 +19,9 @@ use common::v;
 fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
     let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n).filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current())).collect()
+    (0..n)
+        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
+        .collect()
 }
 
 /// The symmetry fitted so that it maps the points exactly, and their images.
@@ -39,7 +41,9 @@ fn exact_signs_follow_the_determinant() {
     let syms = sample(generators::symmetry(), 20_000, 21);
     let (mut n, mut bad) = (0, Vec::new());
     for (c, s) in sample(generators::orient_case(), 20_000, 22).iter().zip(&syms) {
-        let Some((s, img)) = exact_images(s, &[c.a, c.b, c.c, c.d]) else { continue };
+        let Some((s, img)) = exact_images(s, &[c.a, c.b, c.c, c.d]) else {
+            continue;
+        };
         let det = s.determinant_sign();
         let before = k.orient3d(v(c.a), v(c.b), v(c.c), v(c.d));
         let after = k.orient3d(v(img[0]), v(img[1]), v(img[2]), v(img[3]));
@@ -55,14 +59,25 @@ fn exact_signs_follow_the_determinant() {
         };
         // A vector maps by the linear part only.
         let s = match c.r {
-            generators::DirDesc::Vector(_) => Symmetry { translate: [0.0; 3], ..s.clone() },
+            generators::DirDesc::Vector(_) => Symmetry {
+                translate: [0.0; 3],
+                ..s.clone()
+            },
             _ => s.clone(),
         };
-        let Some((s, img)) = exact_images(&s, &pts) else { continue };
+        let Some((s, img)) = exact_images(&s, &pts) else {
+            continue;
+        };
         let det = s.determinant_sign();
         let (r0, r1) = (dir_of(&pts), dir_of(&img));
-        let od = (k.orient_dir(v(c.a), v(c.b), v(c.c), r0), k.orient_dir(v(img[0]), v(img[1]), v(img[2]), r1));
-        let pd = (k.proj_dot(v(c.a), v(c.b), v(c.c), r0), k.proj_dot(v(img[0]), v(img[1]), v(img[2]), r1));
+        let od = (
+            k.orient_dir(v(c.a), v(c.b), v(c.c), r0),
+            k.orient_dir(v(img[0]), v(img[1]), v(img[2]), r1),
+        );
+        let pd = (
+            k.proj_dot(v(c.a), v(c.b), v(c.c), r0),
+            k.proj_dot(v(img[0]), v(img[1]), v(img[2]), r1),
+        );
         n += 1;
         if od.1 != times(od.0, det) || pd.1 != pd.0 {
             bad.push(format!("orient_dir/proj_dot {c:?} under {s:?}: {od:?} {pd:?}"));
@@ -79,7 +94,9 @@ fn eps_tests_are_invariant_but_within_eta() {
     let syms = sample(generators::symmetry(), 20_000, 24);
     let (mut n, mut admissible, mut bad) = (0, 0, Vec::new());
     for (c, s) in sample(generators::point_line_case(), 20_000, 25).iter().zip(&syms) {
-        let Some((s, img)) = exact_images(s, &[c.p, c.line.origin, c.line.through]) else { continue };
+        let Some((s, img)) = exact_images(s, &[c.p, c.line.origin, c.line.through]) else {
+            continue;
+        };
         let eps2 = s.scale_eps(c.eps);
         let before = k.vertex_hit(v(c.p), common::line(&c.line), c.eps);
         let after = k.vertex_hit(v(img[0]), Line::new(v(img[1]), v(img[2])), eps2);
@@ -93,7 +110,10 @@ fn eps_tests_are_invariant_but_within_eta() {
             }
         }
     }
-    println!("vertex ε-hit under symmetries: {n} cases, {admissible} within η·ε of ε, {} violations", bad.len());
+    println!(
+        "vertex ε-hit under symmetries: {n} cases, {admissible} within η·ε of ε, {} violations",
+        bad.len()
+    );
     assert!(n > 10_000);
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
@@ -114,12 +134,18 @@ fn answers(k: &FilteredKernel, scene: &Scene, line: Line, eps: f64, mirror: bool
         let n = scene.face(FaceId(f)).len();
         out.push(format!("face {f}: {:?}", if mirror { mirrored(h, n) } else { h }));
         if h == FaceHit::Special {
-            out.push(format!("multiface {f}: {:?}", multiface_block(k, scene, FaceId(f), line, eps)));
+            out.push(format!(
+                "multiface {f}: {:?}",
+                multiface_block(k, scene, FaceId(f), line, eps)
+            ));
         }
     }
     for i in 0..scene.vertex_count() as u32 {
         if k.vertex_hit(scene.vertex(VertexId(i)), line, eps) {
-            out.push(format!("vertex {i}: {:?}", vertex_block(k, scene, VertexId(i), line, eps)));
+            out.push(format!(
+                "vertex {i}: {:?}",
+                vertex_block(k, scene, VertexId(i), line, eps)
+            ));
         }
     }
     out
@@ -133,7 +159,9 @@ fn scene_predicates_are_invariant_under_symmetries() {
     for (c, s) in sample(generators::scene_line_case(), 3_000, 27).iter().zip(&syms) {
         let mut pts = c.scene.vertices.clone();
         pts.extend([c.line.origin, c.line.through]);
-        let Some((s, img)) = exact_images(s, &pts) else { continue };
+        let Some((s, img)) = exact_images(s, &pts) else {
+            continue;
+        };
         let m = img.len();
         let faces = s.apply_scene(&c.scene).faces;
         let verts = |p: &[[f64; 3]]| p.iter().map(|&q| v(q)).collect::<Vec<DVec3>>();
@@ -144,7 +172,13 @@ fn scene_predicates_are_invariant_under_symmetries() {
             continue;
         };
         let before = answers(&k, &a, common::line(&c.line), c.eps, s.reverses_winding());
-        let after = answers(&k, &b, Line::new(v(img[m - 2]), v(img[m - 1])), s.scale_eps(c.eps), false);
+        let after = answers(
+            &k,
+            &b,
+            Line::new(v(img[m - 2]), v(img[m - 1])),
+            s.scale_eps(c.eps),
+            false,
+        );
         n += 1;
         if before != after {
             let polys: Vec<Vec<[f64; 3]>> = (0..c.scene.faces.len()).map(|f| c.scene.face_points(f)).collect();
@@ -155,7 +189,10 @@ fn scene_predicates_are_invariant_under_symmetries() {
             }
         }
     }
-    println!("scene predicates under symmetries: {n} scenes, {admissible} within η·ε of ε, {} violations", bad.len());
+    println!(
+        "scene predicates under symmetries: {n} scenes, {admissible} within η·ε of ε, {} violations",
+        bad.len()
+    );
     assert!(n > 1_000, "only {n} exactly mapped scenes");
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }

@@ -2,8 +2,7 @@
 //! figures give, each checked against the oracle's independent implementation.
 
 use epsvis::predicates::{
-    BlockOrGenerate, EdgeClass, FaceHit, Viewer, edge_silhouette, face_hit, multiface, multiface_block,
-    vertex_block,
+    BlockOrGenerate, EdgeClass, FaceHit, Viewer, edge_silhouette, face_hit, multiface, multiface_block, vertex_block,
 };
 use epsvis::{Direction, FaceId, FilteredKernel, Line, Scene, VertexId};
 use epsvis_oracle as oracle;
@@ -71,10 +70,19 @@ fn roof_ridge_blocks_from_above_and_is_silhouette_level_with_the_ridge() {
         assert_eq!(edge_silhouette(&k, &s, e, down), EdgeClass::Block);
         assert_eq!(edge_silhouette(&k, &s, e, along), EdgeClass::Silhouette);
         assert_eq!(edge_silhouette(&k, &s, e, slope), EdgeClass::SilhouetteFlat);
-        assert_eq!(edge_silhouette(&k, &s, e, Viewer::Dir(Direction::Vector(v(1., 0., 0.)))), EdgeClass::Flat);
+        assert_eq!(
+            edge_silhouette(&k, &s, e, Viewer::Dir(Direction::Vector(v(1., 0., 0.)))),
+            EdgeClass::Flat
+        );
         // From a point light above the ridge: block; level with the ridge: silhouette.
-        assert_eq!(edge_silhouette(&k, &s, e, Viewer::Point(v(0.5, 0.0, 5.0))), EdgeClass::Block);
-        assert_eq!(edge_silhouette(&k, &s, e, Viewer::Point(v(0.5, -9.0, 1.0))), EdgeClass::Silhouette);
+        assert_eq!(
+            edge_silhouette(&k, &s, e, Viewer::Point(v(0.5, 0.0, 5.0))),
+            EdgeClass::Block
+        );
+        assert_eq!(
+            edge_silhouette(&k, &s, e, Viewer::Point(v(0.5, -9.0, 1.0))),
+            EdgeClass::Silhouette
+        );
     }
 }
 
@@ -100,17 +108,27 @@ fn planar_sliver_is_special_its_multiface_blocks_inside_a_sheet_and_generates_at
     let (s, m) = scene(&p, sheet);
     assert_eq!(face_hit(&k, &s, FaceId(2), line, eps), FaceHit::Special);
     let mf = multiface(&k, &s, FaceId(2), line, eps);
-    let exact: Vec<FaceId> = oracle::multiface(&m, 2, oline(line), eps).unwrap().into_iter().map(FaceId).collect();
+    let exact: Vec<FaceId> = oracle::multiface(&m, 2, oline(line), eps)
+        .unwrap()
+        .into_iter()
+        .map(FaceId)
+        .collect();
     assert_eq!(mf, exact);
     assert_eq!(mf, [0, 2, 3, 4, 5].map(FaceId));
     assert_eq!(multiface_block(&k, &s, FaceId(2), line, eps), BlockOrGenerate::Block);
-    assert!(same_block(BlockOrGenerate::Block, oracle::multiface_block(&m, 2, oline(line), eps).unwrap()));
+    assert!(same_block(
+        BlockOrGenerate::Block,
+        oracle::multiface_block(&m, 2, oline(line), eps).unwrap()
+    ));
     // Without the left square, edge (1, 4) is the sheet's border and it is hit: the
     // multiface opens there and generates.
     let (s, m) = scene(&p, &sheet[2..]);
     let got = multiface_block(&k, &s, FaceId(0), line, eps);
     assert_eq!(got, BlockOrGenerate::Generate);
-    assert!(same_block(got, oracle::multiface_block(&m, 0, oline(line), eps).unwrap()));
+    assert!(same_block(
+        got,
+        oracle::multiface_block(&m, 0, oline(line), eps).unwrap()
+    ));
 }
 
 #[test]
@@ -118,7 +136,13 @@ fn standing_sliver_does_not_extend_its_multiface_across_silhouette_flat_edges() 
     // The sliver stands in the plane x = 1, containing the line's direction: every edge
     // of it is flat or silhouette-flat along the line, so the multiface is the sliver
     // alone, all its edges are hit, and it generates (the BlockerFan closes this case).
-    let p = [v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(1., 0.5, 1e-9), v(0., 1., 0.)];
+    let p = [
+        v(0., 0., 0.),
+        v(1., 0., 0.),
+        v(1., 1., 0.),
+        v(1., 0.5, 1e-9),
+        v(0., 1., 0.),
+    ];
     let (s, m) = scene(&p, &[&[1, 3, 2], &[0, 1, 2], &[0, 2, 4]]);
     let k = FilteredKernel::new();
     let line = Line::new(v(1.0, 0.5, 1.0), v(1.0, 0.5, -1.0));
@@ -126,5 +150,8 @@ fn standing_sliver_does_not_extend_its_multiface_across_silhouette_flat_edges() 
     assert_eq!(multiface(&k, &s, FaceId(0), line, 1e-6), [FaceId(0)]);
     let got = multiface_block(&k, &s, FaceId(0), line, 1e-6);
     assert_eq!(got, BlockOrGenerate::Generate);
-    assert!(same_block(got, oracle::multiface_block(&m, 0, oline(line), 1e-6).unwrap()));
+    assert!(same_block(
+        got,
+        oracle::multiface_block(&m, 0, oline(line), 1e-6).unwrap()
+    ));
 }

@@ -77,21 +77,11 @@ fn bad_input_exits_with_2_and_one_line() {
             "cannot read /nonexistent/x.obj",
         ),
         (
-            vec![
-                "inspect".into(),
-                CORNELL.into(),
-                "--eps".into(),
-                "-1".into(),
-            ],
+            vec!["inspect".into(), CORNELL.into(), "--eps".into(), "-1".into()],
             "--eps",
         ),
         (
-            vec![
-                "inspect".into(),
-                CORNELL.into(),
-                "--eps".into(),
-                "abc".into(),
-            ],
+            vec!["inspect".into(), CORNELL.into(), "--eps".into(), "abc".into()],
             "not a number",
         ),
         (
@@ -107,10 +97,7 @@ fn bad_input_exits_with_2_and_one_line() {
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-        assert!(
-            err.starts_with("epsvis: ") && err.contains(needle),
-            "{args:?}: {err}"
-        );
+        assert!(err.starts_with("epsvis: ") && err.contains(needle), "{args:?}: {err}");
         assert!(!err.contains("panicked"));
     }
     std::fs::remove_dir_all(&dir).unwrap();

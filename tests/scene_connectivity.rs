@@ -24,10 +24,7 @@ fn a_tetrahedron_is_closed() {
     let t = tetrahedron();
     assert_eq!(t.edge_count(), 6);
     assert!(t.edge_ids().all(|e| t.edge_faces(e).len() == 2));
-    assert_eq!(
-        t.boundary_edges().count() + t.non_manifold_edges().count(),
-        0
-    );
+    assert_eq!(t.boundary_edges().count() + t.non_manifold_edges().count(), 0);
     assert_eq!(t.inconsistently_oriented_edges().count(), 0);
     for v in (0..4).map(VertexId) {
         assert_eq!(t.vertex_neighbors(v).len(), 3);
@@ -48,13 +45,7 @@ fn a_tetrahedron_is_closed() {
 
 #[test]
 fn a_fin_is_non_manifold() {
-    let p = [
-        [0., 0., 0.],
-        [1., 0., 0.],
-        [0., 1., 0.],
-        [0., -1., 0.],
-        [0., 0., 1.],
-    ];
+    let p = [[0., 0., 0.], [1., 0., 0.], [0., 1., 0.], [0., -1., 0.], [0., 0., 1.]];
     let s = scene(&p, &[&[0, 1, 2], &[1, 0, 3], &[0, 1, 4]]);
     let shared = s.edge_between(VertexId(0), VertexId(1)).unwrap();
     assert_eq!(s.non_manifold_edges().collect::<Vec<_>>(), [shared]);
@@ -84,10 +75,7 @@ fn a_cube_of_quads_is_closed_and_oriented() {
         &[1, 3, 7, 5],
     ];
     let s = scene(&p, &faces);
-    assert_eq!(
-        (s.vertex_count(), s.edge_count(), s.face_count()),
-        (8, 12, 6)
-    );
+    assert_eq!((s.vertex_count(), s.edge_count(), s.face_count()), (8, 12, 6));
     assert!(s.edge_ids().all(|e| s.edge_faces(e).len() == 2));
     assert_eq!(s.inconsistently_oriented_edges().count(), 0);
     assert!((0..8).all(|v| s.vertex_neighbors(VertexId(v)).len() == 3));
@@ -144,9 +132,7 @@ fn scenes_are_shared_between_threads() {
     let t = tetrahedron();
     let t = Scene::from_faces(
         t.vertices().to_vec(),
-        t.face_ids()
-            .map(|f| t.face(f).iter().map(|v| v.0).collect())
-            .collect(),
+        t.face_ids().map(|f| t.face(f).iter().map(|v| v.0).collect()).collect(),
     )
     .unwrap();
     std::thread::scope(|s| {
@@ -184,8 +170,7 @@ fn from_faces_rejects_bad_input_without_repair() {
             ..
         }
     ));
-    let nan = Scene::from_faces(vec![DVec3::ZERO, DVec3::X, DVec3::NAN], vec![vec![0, 1, 2]])
-        .unwrap_err();
+    let nan = Scene::from_faces(vec![DVec3::ZERO, DVec3::X, DVec3::NAN], vec![vec![0, 1, 2]]).unwrap_err();
     assert!(matches!(
         nan,
         SceneError::NonFiniteVertex {
@@ -193,11 +178,7 @@ fn from_faces_rejects_bad_input_without_repair() {
             ..
         }
     ));
-    let huge = Scene::from_faces(
-        vec![DVec3::ZERO, DVec3::X, DVec3::splat(1e200)],
-        vec![vec![0, 1, 2]],
-    )
-    .unwrap_err();
+    let huge = Scene::from_faces(vec![DVec3::ZERO, DVec3::X, DVec3::splat(1e200)], vec![vec![0, 1, 2]]).unwrap_err();
     assert!(matches!(huge, SceneError::CoordinateOutOfRange { .. }));
     let objects = vec![epsvis::SceneObject {
         name: "a".into(),

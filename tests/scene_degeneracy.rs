@@ -34,13 +34,10 @@ fn a_clean_tetrahedron_has_none() {
     let (_, d) = census(&p, &[&[0, 2, 1], &[0, 1, 3], &[1, 2, 3], &[0, 3, 2]]);
     assert_eq!(counts(&d), [0; 7]);
     assert!(
-        Scene::from_faces(
-            p.iter().map(|&q| DVec3::from(q)).collect(),
-            vec![vec![0, 1, 2]]
-        )
-        .unwrap()
-        .degeneracies(0.0)
-        .is_err()
+        Scene::from_faces(p.iter().map(|&q| DVec3::from(q)).collect(), vec![vec![0, 1, 2]])
+            .unwrap()
+            .degeneracies(0.0)
+            .is_err()
     );
 }
 

@@ -21,11 +21,7 @@ fn exercise(text: &str) {
 }
 
 fn assert_no_panic(text: &str) -> Result<(), TestCaseError> {
-    prop_assert!(
-        catch_unwind(|| exercise(text)).is_ok(),
-        "panic on input:\n{}",
-        text
-    );
+    prop_assert!(catch_unwind(|| exercise(text)).is_ok(), "panic on input:\n{}", text);
     Ok(())
 }
 
@@ -68,11 +64,10 @@ fn token() -> impl Strategy<Value = String> {
 
 fn statement() -> impl Strategy<Value = String> {
     let keyword = prop::sample::select(vec![
-        "v", "v", "v", "f", "f", "f", "vt", "vn", "o", "g", "l", "p", "s", "usemtl", "mtllib", "#",
-        "vp", "x", "  v", "f\t",
+        "v", "v", "v", "f", "f", "f", "vt", "vn", "o", "g", "l", "p", "s", "usemtl", "mtllib", "#", "vp", "x", "  v",
+        "f\t",
     ]);
-    (keyword, prop::collection::vec(token(), 0..7))
-        .prop_map(|(k, t)| format!("{k} {}", t.join(" ")))
+    (keyword, prop::collection::vec(token(), 0..7)).prop_map(|(k, t)| format!("{k} {}", t.join(" ")))
 }
 
 /// A coordinate: mostly ordinary, sometimes hostile.

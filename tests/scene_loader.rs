@@ -4,10 +4,7 @@ use epsvis::{LoadOptions, NONPLANAR_REL_TOLERANCE, ObjErrorKind, RepairKind, Sce
 use glam::DVec3;
 
 const CORNELL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/corpus/real/cornell-box.obj");
-const BUNNY: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/corpus/real/stanford-bunny.obj"
-);
+const BUNNY: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/corpus/real/stanford-bunny.obj");
 
 fn parse(text: &str) -> Result<(Scene, epsvis::LoadReport), SceneError> {
     Scene::parse_obj(text, "test.obj", &LoadOptions::default())
@@ -44,23 +41,11 @@ fn each_error_kind_names_its_line() {
     assert_eq!(parse_error("v 0 0 0\nv inf 0 0\n").0, 2);
     assert_eq!(
         parse_error(&format!("{TRIANGLE}f 1 2 99\n")),
-        (
-            4,
-            ObjErrorKind::IndexOutOfRange {
-                index: 99,
-                count: 3
-            }
-        )
+        (4, ObjErrorKind::IndexOutOfRange { index: 99, count: 3 })
     );
     assert_eq!(
         parse_error(&format!("{TRIANGLE}f 1 2 -4\n")),
-        (
-            4,
-            ObjErrorKind::IndexOutOfRange {
-                index: -4,
-                count: 3
-            }
-        )
+        (4, ObjErrorKind::IndexOutOfRange { index: -4, count: 3 })
     );
     assert_eq!(
         parse_error(&format!("{TRIANGLE}f 1 2\n")),
@@ -74,9 +59,7 @@ fn each_error_kind_names_its_line() {
         parse_error(&format!("{TRIANGLE}f 1 2 3a\n")),
         (4, ObjErrorKind::BadReference { token: "3a".into() })
     );
-    let message = parse(&format!("{TRIANGLE}f 1 2 99\n"))
-        .unwrap_err()
-        .to_string();
+    let message = parse(&format!("{TRIANGLE}f 1 2 99\n")).unwrap_err().to_string();
     assert!(message.starts_with("test.obj:4: "), "{message}");
 }
 
@@ -123,11 +106,7 @@ fn identical_coordinates_are_welded_across_objects() {
         (4, 2, 1)
     );
     assert_eq!(
-        scene
-            .objects()
-            .iter()
-            .map(|o| o.name.as_str())
-            .collect::<Vec<_>>(),
+        scene.objects().iter().map(|o| o.name.as_str()).collect::<Vec<_>>(),
         ["a", "b"]
     );
     assert_eq!(scene.face_object(epsvis::FaceId(1)), 1);
@@ -182,11 +161,7 @@ fn planarity(points: &[DVec3]) -> f64 {
     let (lo, hi) = points
         .iter()
         .fold((points[0], points[0]), |(l, h), &p| (l.min(p), h.max(p)));
-    points
-        .iter()
-        .map(|&p| (p - c).dot(n).abs())
-        .fold(0.0, f64::max)
-        / (hi - lo).length()
+    points.iter().map(|&p| (p - c).dot(n).abs()).fold(0.0, f64::max) / (hi - lo).length()
 }
 
 #[test]
@@ -213,11 +188,7 @@ fn the_cornell_box_loads_and_its_warped_wall_is_fanned() {
         (wall.line, wall.kind, wall.object, wall.faces_out),
         (41, RepairKind::NonPlanar, 5, 2)
     );
-    assert!(
-        wall.measure > 100.0 * NONPLANAR_REL_TOLERANCE,
-        "{}",
-        wall.measure
-    );
+    assert!(wall.measure > 100.0 * NONPLANAR_REL_TOLERANCE, "{}", wall.measure);
     // The other quads are planar up to rounding, far below the tolerance.
     let noise = scene
         .face_ids()
@@ -230,11 +201,7 @@ fn the_cornell_box_loads_and_its_warped_wall_is_fanned() {
     );
     assert!(noise < 1e-3 * NONPLANAR_REL_TOLERANCE);
     assert_eq!(
-        (
-            scene.vertex_count(),
-            scene.face_count(),
-            report.welded_vertices
-        ),
+        (scene.vertex_count(), scene.face_count(), report.welded_vertices),
         (28, 17, 12)
     );
 }
@@ -242,15 +209,9 @@ fn the_cornell_box_loads_and_its_warped_wall_is_fanned() {
 #[test]
 fn the_bunny_loads_with_its_holes() {
     let (scene, report) = Scene::load_obj(BUNNY, &LoadOptions::default()).unwrap();
-    assert_eq!(
-        (report.vertex_records, report.face_records),
-        (35_947, 69_451)
-    );
+    assert_eq!((report.vertex_records, report.face_records), (35_947, 69_451));
     // 1,113 `v` statements are used by no face; no two used ones coincide.
-    assert_eq!(
-        (report.unreferenced_vertices, report.welded_vertices),
-        (1_113, 0)
-    );
+    assert_eq!((report.unreferenced_vertices, report.welded_vertices), (1_113, 0));
     assert_eq!((scene.vertex_count(), scene.face_count()), (34_834, 69_451));
     assert!(report.repairs.is_empty());
     assert_eq!(scene.edge_count(), 104_288);

@@ -7,8 +7,8 @@ use super::cast_hits::{Hit, HitSource};
 use crate::kernel::{Direction, Kernel, Sign};
 use crate::lines::Line;
 use crate::predicates::{
-    EdgeClass, FaceHit, Sector, Viewer, edge_silhouette, edge_third_points, face_hit, multiface_sectors,
-    sectors_cover, side_of, vertex_sectors,
+    EdgeClass, FaceHit, Sector, Viewer, edge_silhouette, edge_third_points, face_hit, multiface_sectors, sectors_cover,
+    side_of, vertex_sectors,
 };
 use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
 use crate::stabbing::Generator;
@@ -53,15 +53,37 @@ pub struct EslCast {
 /// whether the candidate with the `natives` generators is valid (fig. 5.1). A native
 /// edge also counts as met when the ray meets it at one of its endpoints (the vertex
 /// stands for the edge there, as in the face-hit rule of fig. 4.6).
-pub fn cast_esl<K, H>(k: &K, scene: &Scene, hits: &H, line: Line, natives: &[Generator], eps: f64, mode: CastMode) -> EslCast
+pub fn cast_esl<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    line: Line,
+    natives: &[Generator],
+    eps: f64,
+    mode: CastMode,
+) -> EslCast
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let mut walk = Walk { k, scene, line, eps, mode, r: Direction::of_line(line), fan: BlockerFan::new(), met: Vec::new(), blocker: None };
+    let mut walk = Walk {
+        k,
+        scene,
+        line,
+        eps,
+        mode,
+        r: Direction::of_line(line),
+        fan: BlockerFan::new(),
+        met: Vec::new(),
+        blocker: None,
+    };
     hits.for_each_hit(line, eps, &mut |h| walk.visit(h));
     let valid = natives.iter().all(|g| walk.is_met(*g));
-    EslCast { valid, generators: walk.met, blocker: walk.blocker }
+    EslCast {
+        valid,
+        generators: walk.met,
+        blocker: walk.blocker,
+    }
 }
 
 struct Walk<'a, K: Kernel + ?Sized> {
@@ -94,7 +116,12 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
             Effect::Blocks(closing) => self.stop(h.element, closing, t),
             Effect::Generates(g, sectors, members) => {
                 if self.mode == CastMode::Epsilon {
-                    let slice = Slice { lo: h.lo, hi: h.hi, sectors, members };
+                    let slice = Slice {
+                        lo: h.lo,
+                        hi: h.hi,
+                        sectors,
+                        members,
+                    };
                     if let Some(closing) = self.fan.add(self.k, self.r, slice) {
                         // The element that closes the fan is the blocker, not a
                         // generator met before it (definition 17).
@@ -109,7 +136,12 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
 
     fn stop(&mut self, element: Element, closing: Vec<Element>, t: f64) -> ControlFlow<()> {
         let point = self.line.origin + t * self.line.dir();
-        self.blocker = Some(Blocker { element, closing, t, point });
+        self.blocker = Some(Blocker {
+            element,
+            closing,
+            t,
+            point,
+        });
         ControlFlow::Break(())
     }
 
@@ -138,7 +170,11 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
         if edge_silhouette(self.k, self.scene, e, Viewer::Dir(self.r)) == EdgeClass::Block {
             return Effect::Blocks(vec![Element::Edge(e)]);
         }
-        Effect::Generates(Some(Generator::Edge(e)), self.edge_sectors(e, a, b), vec![Element::Edge(e)])
+        Effect::Generates(
+            Some(Generator::Edge(e)),
+            self.edge_sectors(e, a, b),
+            vec![Element::Edge(e)],
+        )
     }
 
     /// The half-pie on the side of each adjacent face (fig. 5.3): from `b − a`

@@ -47,10 +47,18 @@ impl<'s, K: Kernel + ?Sized> GridHits<'s, K> {
             .face_ids()
             .map(|f| {
                 let pts: Vec<_> = scene.face_points(f).collect();
-                pts.iter().flat_map(|a| pts.iter().map(move |b| (*a - *b).length())).fold(0.0, f64::max)
+                pts.iter()
+                    .flat_map(|a| pts.iter().map(move |b| (*a - *b).length()))
+                    .fold(0.0, f64::max)
             })
             .fold(0.0, f64::max);
-        GridHits { scene, kernel, elements, grid, reach }
+        GridHits {
+            scene,
+            kernel,
+            elements,
+            grid,
+            reach,
+        }
     }
 
     /// The grid.
@@ -129,7 +137,12 @@ impl<K: Kernel + ?Sized> HitSource for GridHits<'_, K> {
         // Elements whose interval reaches the origin may touch the line up to one
         // window behind it (definition 14 keeps them): start the walk there.
         let start = line.origin - window * r;
-        let probe = KernelProbe { hits: self, line, eps, shift: window };
+        let probe = KernelProbe {
+            hits: self,
+            line,
+            eps,
+            shift: window,
+        };
         self.grid.cast(&probe, start, r, f64::INFINITY, |rh| {
             let key = rh.t - window;
             if let Some(h) = hit_of(self.kernel, self.scene, line, eps, rh.element) {

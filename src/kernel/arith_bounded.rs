@@ -80,7 +80,10 @@ impl Add for Bounded {
     #[inline]
     fn add(self, rhs: Bounded) -> Bounded {
         let v = self.v + rhs.v;
-        Bounded { v, e: bound(self.e + rhs.e, v) }
+        Bounded {
+            v,
+            e: bound(self.e + rhs.e, v),
+        }
     }
 }
 
@@ -89,7 +92,10 @@ impl Sub for Bounded {
     #[inline]
     fn sub(self, rhs: Bounded) -> Bounded {
         let v = self.v - rhs.v;
-        Bounded { v, e: bound(self.e + rhs.e, v) }
+        Bounded {
+            v,
+            e: bound(self.e + rhs.e, v),
+        }
     }
 }
 

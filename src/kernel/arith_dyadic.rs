@@ -25,7 +25,10 @@ impl Dyadic {
     #[must_use]
     pub fn from_f64(x: f64) -> Dyadic {
         if x == 0.0 || !x.is_finite() {
-            return Dyadic { mantissa: BigInt::zero(), exponent: 0 };
+            return Dyadic {
+                mantissa: BigInt::zero(),
+                exponent: 0,
+            };
         }
         let bits = x.to_bits();
         let biased = ((bits >> 52) & 0x7ff) as i64;
@@ -63,7 +66,10 @@ impl Add for Dyadic {
     type Output = Dyadic;
     fn add(self, rhs: Dyadic) -> Dyadic {
         let (a, b, exponent) = self.aligned(rhs);
-        Dyadic { mantissa: a + b, exponent }
+        Dyadic {
+            mantissa: a + b,
+            exponent,
+        }
     }
 }
 
@@ -71,14 +77,20 @@ impl Sub for Dyadic {
     type Output = Dyadic;
     fn sub(self, rhs: Dyadic) -> Dyadic {
         let (a, b, exponent) = self.aligned(rhs);
-        Dyadic { mantissa: a - b, exponent }
+        Dyadic {
+            mantissa: a - b,
+            exponent,
+        }
     }
 }
 
 impl Mul for Dyadic {
     type Output = Dyadic;
     fn mul(self, rhs: Dyadic) -> Dyadic {
-        Dyadic { mantissa: self.mantissa * rhs.mantissa, exponent: self.exponent + rhs.exponent }
+        Dyadic {
+            mantissa: self.mantissa * rhs.mantissa,
+            exponent: self.exponent + rhs.exponent,
+        }
     }
 }
 

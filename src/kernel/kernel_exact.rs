@@ -22,7 +22,10 @@ fn p3(p: DVec3) -> oracle::P3 {
 }
 
 fn line(l: Line) -> oracle::Line {
-    oracle::Line { origin: p3(l.origin), through: p3(l.through) }
+    oracle::Line {
+        origin: p3(l.origin),
+        through: p3(l.through),
+    }
 }
 
 fn dir(r: Direction) -> oracle::Dir {

@@ -4,9 +4,7 @@ use glam::DVec3;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::epsilon_f64::{edge_hit_f64, vertex_hit_f64};
-use super::signs::{
-    Resolution, collinear_filtered, orient_dirs_filtered, orient3d_filtered, proj_dot_dirs_filtered,
-};
+use super::signs::{Resolution, collinear_filtered, orient_dirs_filtered, orient3d_filtered, proj_dot_dirs_filtered};
 use super::{Direction, Kernel, Sign};
 use crate::lines::Line;
 
@@ -59,7 +57,10 @@ impl FilteredKernel {
     #[must_use]
     pub fn stats(&self, family: PredicateFamily) -> FilterStats {
         let c = &self.counts[index(family)];
-        FilterStats { filtered: c[0].load(Ordering::Relaxed), exact: c[1].load(Ordering::Relaxed) }
+        FilterStats {
+            filtered: c[0].load(Ordering::Relaxed),
+            exact: c[1].load(Ordering::Relaxed),
+        }
     }
 
     /// The counts of every family.

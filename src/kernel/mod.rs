@@ -157,7 +157,6 @@ pub trait Kernel: Sync {
 
     /// Definition 6: the line crosses one of the fan triangles `(p0, pi, pi+1)`.
     fn crosses_polygon(&self, line: Line, poly: &[DVec3]) -> bool {
-        (1..poly.len().saturating_sub(1))
-            .any(|i| self.crosses_triangle(line, poly[0], poly[i], poly[i + 1]))
+        (1..poly.len().saturating_sub(1)).any(|i| self.crosses_triangle(line, poly[0], poly[i], poly[i + 1]))
     }
 }

@@ -206,7 +206,11 @@ fn dyadic3(p: DVec3) -> [Dyadic; 3] {
 }
 
 fn diff<T: Clone + Sub<Output = T>>(a: &[T; 3], b: &[T; 3]) -> [T; 3] {
-    [a[0].clone() - b[0].clone(), a[1].clone() - b[1].clone(), a[2].clone() - b[2].clone()]
+    [
+        a[0].clone() - b[0].clone(),
+        a[1].clone() - b[1].clone(),
+        a[2].clone() - b[2].clone(),
+    ]
 }
 
 fn dot<T: Clone + Add<Output = T> + Mul<Output = T>>(a: &[T; 3], b: &[T; 3]) -> T {
@@ -288,7 +292,10 @@ mod tests {
         let (a, b, c) = (v(1., 2., 3.), v(4., 5., 6.), v(0.5, 9., -1.));
         let d = v(2.5, 3.5, 4.5); // midpoint of a and b
         assert_eq!(orient3d_filtered(a, b, c, d).0, Sign::Zero);
-        assert_eq!(orient_dir_filtered(a, b, d, Direction::Vector(v(0., 0., 1.))).0, Sign::Zero);
+        assert_eq!(
+            orient_dir_filtered(a, b, d, Direction::Vector(v(0., 0., 1.))).0,
+            Sign::Zero
+        );
         assert!(collinear_filtered(a, b, d).0);
     }
 
@@ -296,7 +303,10 @@ mod tests {
     fn orient_dir_matches_orient3d_for_a_point_direction() {
         // det[b − a; c − a; t − o] with o = a equals orient3d(a, b, c, t).
         let (a, b, c, t) = (v(0.3, 0.1, 0.0), v(1.0, 0.2, 0.1), v(0.2, 1.1, -0.3), v(0.7, 0.4, 2.0));
-        assert_eq!(orient_dir_filtered(a, b, c, Direction::Points(a, t)).0, orient3d_exact(a, b, c, t));
+        assert_eq!(
+            orient_dir_filtered(a, b, c, Direction::Points(a, t)).0,
+            orient3d_exact(a, b, c, t)
+        );
     }
 
     #[test]

@@ -29,14 +29,22 @@ pub fn segment_line_dist2_scaled(a: DVec3, b: DVec3, line: Line) -> (f64, f64) {
     let w = (a - o).cross(r);
     let m = (b - a).cross(r);
     let mm = m.length_squared();
-    let t = if mm > 0.0 { (-w.dot(m) / mm).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if mm > 0.0 {
+        (-w.dot(m) / mm).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     ((w + t * m).length_squared(), r.length_squared())
 }
 
 #[inline]
 fn base_point(line: Line, near: DVec3) -> DVec3 {
     let (a, b) = (near - line.origin, near - line.through);
-    if a.abs().max_element() <= b.abs().max_element() { line.origin } else { line.through }
+    if a.abs().max_element() <= b.abs().max_element() {
+        line.origin
+    } else {
+        line.through
+    }
 }
 
 #[cfg(test)]

@@ -79,7 +79,10 @@ impl PluckerLine {
     #[inline]
     #[must_use]
     pub fn from_points(p: DVec3, q: DVec3) -> PluckerLine {
-        PluckerLine { u: q - p, v: p.cross(q) }
+        PluckerLine {
+            u: q - p,
+            v: p.cross(q),
+        }
     }
 
     /// The Plücker bilinear form (side operator) `u1 · v2 + u2 · v1`: zero when the
@@ -96,7 +99,10 @@ impl PluckerLine {
     #[must_use]
     pub fn normalized(self) -> Option<PluckerLine> {
         let len = self.u.length();
-        (len > 0.0 && len.is_finite()).then(|| PluckerLine { u: self.u / len, v: self.v / len })
+        (len > 0.0 && len.is_finite()).then(|| PluckerLine {
+            u: self.u / len,
+            v: self.v / len,
+        })
     }
 
     /// The point of the line nearest the coordinate origin, `Ω = u × v / |u|²`

@@ -42,7 +42,10 @@ impl Sector {
 /// covers nothing.
 #[must_use]
 pub fn covers<K: Kernel + ?Sized>(k: &K, center: DVec3, wedges: &[(DVec3, DVec3)], r: Direction) -> bool {
-    let sectors: Vec<Sector> = wedges.iter().filter_map(|&(p, n)| Sector::of_wedge(k, center, p, n, r)).collect();
+    let sectors: Vec<Sector> = wedges
+        .iter()
+        .filter_map(|&(p, n)| Sector::of_wedge(k, center, p, n, r))
+        .collect();
     sectors_cover(k, &sectors, r)
 }
 

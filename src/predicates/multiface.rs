@@ -81,13 +81,7 @@ pub fn multiface_sectors<K: Kernel + ?Sized>(
 /// the projected line to each boundary edge that is not ε-hit must cover the angle
 /// around the line.
 #[must_use]
-pub fn multiface_block<K: Kernel + ?Sized>(
-    k: &K,
-    scene: &Scene,
-    f: FaceId,
-    line: Line,
-    eps: f64,
-) -> BlockOrGenerate {
+pub fn multiface_block<K: Kernel + ?Sized>(k: &K, scene: &Scene, f: FaceId, line: Line, eps: f64) -> BlockOrGenerate {
     let (sectors, _) = multiface_sectors(k, scene, f, line, eps);
     if sectors_cover(k, &sectors, Direction::of_line(line)) {
         BlockOrGenerate::Block

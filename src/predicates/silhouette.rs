@@ -68,13 +68,7 @@ impl EdgeClass {
 /// cycle from position `start` (the vertex after the edge), the first point not
 /// exactly collinear with `a` and `b`.
 #[must_use]
-pub fn third_point<K: Kernel + ?Sized>(
-    k: &K,
-    a: DVec3,
-    b: DVec3,
-    cycle: &[DVec3],
-    start: usize,
-) -> Option<DVec3> {
+pub fn third_point<K: Kernel + ?Sized>(k: &K, a: DVec3, b: DVec3, cycle: &[DVec3], start: usize) -> Option<DVec3> {
     let n = cycle.len();
     (0..n).map(|i| cycle[(start + i) % n]).find(|&c| !k.collinear(a, b, c))
 }
@@ -100,7 +94,9 @@ pub fn edge_class<K: Kernel + ?Sized>(
     viewer: Viewer,
 ) -> EdgeClass {
     EdgeClass::from_sides(
-        thirds.iter().map(|c| c.map_or(Sign::Zero, |c| side_of(k, a, b, c, viewer))),
+        thirds
+            .iter()
+            .map(|c| c.map_or(Sign::Zero, |c| side_of(k, a, b, c, viewer))),
     )
 }
 

@@ -44,13 +44,7 @@ pub fn vertex_sectors<K: Kernel + ?Sized>(k: &K, scene: &Scene, v: VertexId, lin
 /// (fig. 4.7), counting only the faces that are vertex-hit at `v` itself (the
 /// special-hit filter of fig. 4.8). `v` is assumed ε-hit by the line.
 #[must_use]
-pub fn vertex_block<K: Kernel + ?Sized>(
-    k: &K,
-    scene: &Scene,
-    v: VertexId,
-    line: Line,
-    eps: f64,
-) -> BlockOrGenerate {
+pub fn vertex_block<K: Kernel + ?Sized>(k: &K, scene: &Scene, v: VertexId, line: Line, eps: f64) -> BlockOrGenerate {
     if sectors_cover(k, &vertex_sectors(k, scene, v, line, eps), Direction::of_line(line)) {
         BlockOrGenerate::Block
     } else {

@@ -35,7 +35,10 @@ type Row = [f64; 6];
 pub fn e4<K: Kernel + ?Sized>(k: &K, edges: [[DVec3; 2]; 4], eps: f64) -> Stabbing {
     let pts: Vec<DVec3> = edges.iter().flatten().copied().collect();
     let centre = pts.iter().fold(DVec3::ZERO, |s, p| s + *p) / 8.0;
-    let size = pts.iter().map(|p| (*p - centre).abs().max_element()).fold(0.0, f64::max);
+    let size = pts
+        .iter()
+        .map(|p| (*p - centre).abs().max_element())
+        .fold(0.0, f64::max);
     if !(size > 0.0 && size.is_finite()) {
         return Stabbing::Degenerate(Degeneracy::KernelAbove2);
     }
@@ -71,9 +74,9 @@ fn plucker_row(a: DVec3, b: DVec3) -> Row {
 fn kernel_pencil(mut m: [Row; 4], tol: f64) -> Option<[Row; 2]> {
     let mut cols = [0, 1, 2, 3, 4, 5];
     for r in 0..4 {
-        let (pi, pj) = (r..4).flat_map(|i| (r..6).map(move |j| (i, j))).max_by(|&(a, b), &(c, d)| {
-            m[a][b].abs().total_cmp(&m[c][d].abs())
-        })?;
+        let (pi, pj) = (r..4)
+            .flat_map(|i| (r..6).map(move |j| (i, j)))
+            .max_by(|&(a, b), &(c, d)| m[a][b].abs().total_cmp(&m[c][d].abs()))?;
         if m[pi][pj].abs() <= tol {
             return None; // rank below 4: a kernel of dimension above 2
         }
@@ -171,7 +174,9 @@ fn to_line(x: Row, centre: DVec3, size: f64, edges: &[[DVec3; 2]; 4]) -> Option<
     }
     let omega = u.cross(v) / uu;
     let dir = u / uu.sqrt();
-    let ts = edges.iter().map(|e| ((0.5 * (e[0] + e[1]) - centre) / size - omega).dot(dir));
+    let ts = edges
+        .iter()
+        .map(|e| ((0.5 * (e[0] + e[1]) - centre) / size - omega).dot(dir));
     let (lo, hi) = ts.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| (a.min(t), b.max(t)));
     let hi = hi.max(lo + MIN_POINT_SPREAD);
     let at = |t: f64| centre + size * (omega + t * dir);
@@ -211,13 +216,20 @@ mod tests {
 
     #[test]
     fn finds_the_z_axis_under_translation_and_scaling() {
-        for (offset, scale) in [(DVec3::ZERO, 1.0), (v(1e4, -3e3, 7e2), 1.0), (v(0.5, 0.25, 0.0), 1e-3), (DVec3::ZERO, 1e3)] {
+        for (offset, scale) in [
+            (DVec3::ZERO, 1.0),
+            (v(1e4, -3e3, 7e2), 1.0),
+            (v(0.5, 0.25, 0.0), 1e-3),
+            (DVec3::ZERO, 1e3),
+        ] {
             let k = FilteredKernel::new();
             let Stabbing::Lines(lines) = e4(&k, crossing_z(offset, scale), 1e-9 * scale) else {
                 panic!("degenerate")
             };
             let on_axis = |l: &Line| {
-                [0.0, 3.0].iter().all(|z| dist(offset + scale * v(0., 0., *z), *l) <= 1e-9 * scale)
+                [0.0, 3.0]
+                    .iter()
+                    .all(|z| dist(offset + scale * v(0., 0., *z), *l) <= 1e-9 * scale)
             };
             assert!(lines.iter().any(on_axis), "{offset} {scale}: {lines:?}");
         }
@@ -254,7 +266,9 @@ mod tests {
         let k = FilteredKernel::new();
         let mut e = crossing_z(DVec3::ZERO, 1.0);
         e[3] = [v(0.5, -1.0, 3.05), v(1., -2., 3.1)];
-        let Stabbing::Lines(lines) = e4(&k, e, 1e-9) else { panic!("degenerate") };
+        let Stabbing::Lines(lines) = e4(&k, e, 1e-9) else {
+            panic!("degenerate")
+        };
         for l in &lines {
             assert!(dist(v(0., 0., 0.), *l) > 1e-9 || dist(v(0., 0., 3.), *l) > 1e-9);
         }

@@ -101,6 +101,12 @@ fn push_if_valid<K, H>(
 {
     let cast = cast_esl(k, scene, hits, line, &generators, eps, CastMode::Epsilon);
     if cast.valid {
-        out.push(Esl { kind, generators, root, line, cast });
+        out.push(Esl {
+            kind,
+            generators,
+            root,
+            line,
+            cast,
+        });
     }
 }

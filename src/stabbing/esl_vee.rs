@@ -32,9 +32,10 @@ pub fn vee<K: Kernel + ?Sized>(k: &K, v: DVec3, e1: [DVec3; 2], e2: [DVec3; 2], 
     };
     // The second point at the distance of the farther edge, so that both generators
     // lie between or near the two defining points.
-    let reach = [e1[0], e1[1], e2[0], e2[1]].iter().map(|p| (*p - v).dot(dir)).fold(0.0, |m: f64, t| {
-        if t.abs() > m.abs() { t } else { m }
-    });
+    let reach = [e1[0], e1[1], e2[0], e2[1]]
+        .iter()
+        .map(|p| (*p - v).dot(dir))
+        .fold(0.0, |m: f64, t| if t.abs() > m.abs() { t } else { m });
     let reach = if reach == 0.0 { 1.0 } else { reach };
     let line = Line::new(v, v + reach * dir);
     finish(k, line, &[e1, e2], eps)

@@ -29,20 +29,40 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     group.throughput(Throughput::Elements(light_rays.len() as u64));
     group.bench_function("grid light-to-vertex", |b| {
-        let mut caster = GridCaster { grid: &grid, scratch: CastScratch::new() };
-        b.iter(|| black_box(cast_light_to_vertices(&mut caster, &elements, &light_rays, |r, h| stand_in_blocker(&elements, r, h))));
+        let mut caster = GridCaster {
+            grid: &grid,
+            scratch: CastScratch::new(),
+        };
+        b.iter(|| {
+            black_box(cast_light_to_vertices(&mut caster, &elements, &light_rays, |r, h| {
+                stand_in_blocker(&elements, r, h)
+            }))
+        });
     });
     group.bench_function("bvh light-to-vertex", |b| {
-        let mut caster = BvhCaster { bvh: &bvh, scratch: BvhScratch::default() };
-        b.iter(|| black_box(cast_light_to_vertices(&mut caster, &elements, &light_rays, |r, h| stand_in_blocker(&elements, r, h))));
+        let mut caster = BvhCaster {
+            bvh: &bvh,
+            scratch: BvhScratch::default(),
+        };
+        b.iter(|| {
+            black_box(cast_light_to_vertices(&mut caster, &elements, &light_rays, |r, h| {
+                stand_in_blocker(&elements, r, h)
+            }))
+        });
     });
     group.throughput(Throughput::Elements(random.len() as u64));
     group.bench_function("grid random", |b| {
-        let mut caster = GridCaster { grid: &grid, scratch: CastScratch::new() };
+        let mut caster = GridCaster {
+            grid: &grid,
+            scratch: CastScratch::new(),
+        };
         b.iter(|| black_box(cast_all_hits(&mut caster, &elements, &random)));
     });
     group.bench_function("bvh random", |b| {
-        let mut caster = BvhCaster { bvh: &bvh, scratch: BvhScratch::default() };
+        let mut caster = BvhCaster {
+            bvh: &bvh,
+            scratch: BvhScratch::default(),
+        };
         b.iter(|| black_box(cast_all_hits(&mut caster, &elements, &random)));
     });
     group.finish();

@@ -46,7 +46,11 @@ fn quads(degenerate: bool) -> Vec<[DVec3; 4]> {
 }
 
 fn kernels() -> Vec<Box<dyn Kernel>> {
-    vec![Box::new(PlainKernel), Box::new(FilteredKernel::new()), Box::new(ExactKernel)]
+    vec![
+        Box::new(PlainKernel),
+        Box::new(FilteredKernel::new()),
+        Box::new(ExactKernel),
+    ]
 }
 
 fn bench_signs(c: &mut Criterion) {
@@ -56,7 +60,11 @@ fn bench_signs(c: &mut Criterion) {
         let mut group = c.benchmark_group(format!("signs/{input}"));
         for k in kernels() {
             group.bench_function(BenchmarkId::new("orient3d", k.name()), |bench| {
-                bench.iter(|| qs.iter().map(|q| k.orient3d(q[0], q[1], q[2], q[3]) as i32).sum::<i32>())
+                bench.iter(|| {
+                    qs.iter()
+                        .map(|q| k.orient3d(q[0], q[1], q[2], q[3]) as i32)
+                        .sum::<i32>()
+                })
             });
             group.bench_function(BenchmarkId::new("orient_dir", k.name()), |bench| {
                 bench.iter(|| {

@@ -18,7 +18,10 @@ pub fn line(l: &generators::Line) -> Line {
 }
 
 pub fn oline(l: &generators::Line) -> oracle::Line {
-    oracle::Line { origin: l.origin, through: l.through }
+    oracle::Line {
+        origin: l.origin,
+        through: l.through,
+    }
 }
 
 pub fn sign(s: oracle::Sign) -> epsvis::Sign {
@@ -63,7 +66,11 @@ pub fn case_obj(case: &Case) -> String {
     let _ = writeln!(s, "# family: {}", case.family);
     let _ = writeln!(s, "# eps: {:?}", case.eps);
     if let Some((o, t)) = case.line {
-        let _ = writeln!(s, "# line: {:?} {:?} {:?} {:?} {:?} {:?}", o[0], o[1], o[2], t[0], t[1], t[2]);
+        let _ = writeln!(
+            s,
+            "# line: {:?} {:?} {:?} {:?} {:?} {:?}",
+            o[0], o[1], o[2], t[0], t[1], t[2]
+        );
     }
     let _ = writeln!(s, "# engine: {}", case.engine);
     let _ = writeln!(s, "# oracle: {}", case.oracle);
@@ -93,7 +100,9 @@ pub fn write_case(case: &Case) -> std::io::Result<PathBuf> {
 }
 
 fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
 }
 
 /// The header fields of a corpus case (`# key: value` lines).
@@ -114,7 +123,10 @@ pub fn header_line(text: &str) -> Option<Line> {
 
 /// The ε of a case header.
 pub fn header_eps(text: &str) -> Option<f64> {
-    header(text).into_iter().find(|(k, _)| k == "eps").and_then(|(_, e)| e.parse().ok())
+    header(text)
+        .into_iter()
+        .find(|(k, _)| k == "eps")
+        .and_then(|(_, e)| e.parse().ok())
 }
 
 /// A small deterministic generator (xorshift64*), for test inputs that must not depend
@@ -153,8 +165,7 @@ pub fn ambiguous(polys: &[Vec<[f64; 3]>], line: oracle::Line, eps: f64) -> bool 
     polys.iter().any(|p| {
         (0..p.len()).any(|i| {
             let (a, b) = (p[i], p[(i + 1) % p.len()]);
-            oracle::point_line_dist2(a, line).is_ok_and(near)
-                || oracle::segment_line_dist2(a, b, line).is_ok_and(near)
+            oracle::point_line_dist2(a, line).is_ok_and(near) || oracle::segment_line_dist2(a, b, line).is_ok_and(near)
         })
     })
 }
@@ -187,7 +198,12 @@ pub fn check_scene_line(
     let ol = oracle::Line::new(line.origin.to_array(), line.through.to_array());
     let all: Vec<u32> = (0..scene.face_count() as u32).collect();
     let faces = faces.unwrap_or(&all);
-    let poly = |f: u32| -> Vec<[f64; 3]> { mesh.faces[f as usize].iter().map(|&i| mesh.vertices[i as usize]).collect() };
+    let poly = |f: u32| -> Vec<[f64; 3]> {
+        mesh.faces[f as usize]
+            .iter()
+            .map(|&i| mesh.vertices[i as usize])
+            .collect()
+    };
     let polys: Vec<Vec<[f64; 3]>> = faces.iter().map(|&f| poly(f)).collect();
     let amb = ambiguous(&polys, ol, eps);
     let mut out = Outcome::default();
@@ -205,12 +221,26 @@ pub fn check_scene_line(
     for &f in faces {
         vertices.extend(mesh.faces[f as usize].iter().copied());
         let got = face_hit(&k, scene, FaceId(f), line, eps);
-        let Ok(want) = oracle::face_hit(&poly(f), ol, eps) else { continue };
-        judge(format!("{got:?}") == format!("{want:?}"), format!("face_hit {f}"), format!("{got:?}"), format!("{want:?}"));
+        let Ok(want) = oracle::face_hit(&poly(f), ol, eps) else {
+            continue;
+        };
+        judge(
+            format!("{got:?}") == format!("{want:?}"),
+            format!("face_hit {f}"),
+            format!("{got:?}"),
+            format!("{want:?}"),
+        );
         if got == FaceHit::Special {
             let got = multiface_block(&k, scene, FaceId(f), line, eps);
-            let Ok(want) = oracle::multiface_block(mesh, f, ol, eps) else { continue };
-            judge(format!("{got:?}") == format!("{want:?}"), format!("multiface {f}"), format!("{got:?}"), format!("{want:?}"));
+            let Ok(want) = oracle::multiface_block(mesh, f, ol, eps) else {
+                continue;
+            };
+            judge(
+                format!("{got:?}") == format!("{want:?}"),
+                format!("multiface {f}"),
+                format!("{got:?}"),
+                format!("{want:?}"),
+            );
         }
     }
     for i in vertices {
@@ -218,8 +248,15 @@ pub fn check_scene_line(
             continue;
         }
         let got = vertex_block(&k, scene, VertexId(i), line, eps);
-        let Ok(want) = oracle::vertex_block(mesh, i, ol, eps) else { continue };
-        judge(format!("{got:?}") == format!("{want:?}"), format!("vertex_block {i}"), format!("{got:?}"), format!("{want:?}"));
+        let Ok(want) = oracle::vertex_block(mesh, i, ol, eps) else {
+            continue;
+        };
+        judge(
+            format!("{got:?}") == format!("{want:?}"),
+            format!("vertex_block {i}"),
+            format!("{got:?}"),
+            format!("{want:?}"),
+        );
     }
     out
 }
@@ -228,6 +265,9 @@ pub fn check_scene_line(
 pub fn mesh_of(scene: &epsvis::Scene) -> oracle::Mesh {
     oracle::Mesh {
         vertices: scene.vertices().iter().map(|p| p.to_array()).collect(),
-        faces: scene.face_ids().map(|f| scene.face(f).iter().map(|v| v.0).collect()).collect(),
+        faces: scene
+            .face_ids()
+            .map(|f| scene.face(f).iter().map(|v| v.0).collect())
+            .collect(),
     }
 }
