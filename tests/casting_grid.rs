@@ -4,18 +4,10 @@
 use epsvis::{BruteHits, CastMode, FilteredKernel, GridHits, Line, LoadOptions, Scene, VertexId, cast_esl};
 use epsvis_generators as generators;
 use glam::DVec3;
-use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 mod common;
+use common::sample;
 
-fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
-    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
-    let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n)
-        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
-        .collect()
-}
 
 #[test]
 fn grid_casts_equal_brute_force_casts_on_degenerate_scenes() {

@@ -9,19 +9,10 @@ use epsvis::{FilteredKernel, Scene};
 use epsvis_generators as generators;
 use epsvis_oracle as oracle;
 use glam::DVec3;
-use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 mod common;
-use common::{Case, ambiguous, v, write_case};
+use common::{Case, ambiguous, v, write_case, sample};
 
-fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
-    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
-    let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n)
-        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
-        .collect()
-}
 
 fn same_hit(a: FaceHit, b: oracle::FaceHit) -> bool {
     format!("{a:?}") == format!("{b:?}")

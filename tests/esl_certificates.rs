@@ -7,19 +7,10 @@ use epsvis::{BruteHits, EPS_TEST_ETA, FilteredKernel, Generator, Light, Scene, l
 use epsvis_generators as generators;
 use epsvis_oracle::{self as oracle, Rational};
 use glam::DVec3;
-use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 mod common;
-use common::Rng;
+use common::{Rng, sample};
 
-fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
-    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
-    let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n)
-        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
-        .collect()
-}
 
 /// Lights for a scene: generic positions above it, one in the plane of a face, one on
 /// the extension of an edge, and a directional light.

@@ -18,20 +18,11 @@ use epsvis::{BruteHits, EPS_TEST_ETA, FilteredKernel, Generator, Light, Line, Sc
 use epsvis_generators as generators;
 use epsvis_oracle::{self as oracle, Rational};
 use glam::DVec3;
-use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::collections::BTreeMap;
 
 mod common;
-use common::Rng;
+use common::{Rng, sample};
 
-fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
-    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
-    let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n)
-        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
-        .collect()
-}
 
 /// An event's key: kind name and generator ids (vertex ids, or edges as vertex pairs).
 type Key = (String, Vec<(u32, u32)>);

@@ -12,11 +12,9 @@ use epsvis::{Direction, FilteredKernel, Kernel, PredicateFamily};
 use epsvis_generators as generators;
 use epsvis_oracle as oracle;
 use glam::DVec3;
-use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, TestRng, TestRunner};
 
 mod common;
-use common::{Case, v, write_case};
+use common::{Case, v, write_case, sample};
 
 /// Cases per family in the default run.
 const CASES: usize = 100_000;
@@ -28,18 +26,8 @@ fn cases() -> usize {
         .unwrap_or(CASES)
 }
 
-fn runner(seed: u8) -> TestRunner {
-    let rng = TestRng::from_seed(proptest::test_runner::RngAlgorithm::ChaCha, &[seed; 32]);
-    TestRunner::new_with_rng(Config::default(), rng)
-}
 
 /// `n` values of a strategy, deterministically.
-fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
-    let mut r = runner(seed);
-    (0..n)
-        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
-        .collect()
-}
 
 /// How many signs of every family the kernel has handed to the exact fallback.
 fn exact_total(k: &FilteredKernel) -> u64 {

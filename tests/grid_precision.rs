@@ -36,7 +36,7 @@ fn cross(a: &V, b: &V) -> V {
 /// `o + t u`, exactly.
 fn at(o: &V, t: f64, u: &V) -> V {
     let t = q(t);
-    [0, 1, 2].map(|i| Rational::from(&o[i] + Rational::from(&t * &u[i])))
+    [0, 1, 2].map(|i| &o[i] + Rational::from(&t * &u[i]))
 }
 
 /// A dyadic point of `[-1, 1]³` (24 fractional bits).
@@ -141,7 +141,7 @@ fn ray_cylinder_precision_against_exact_rationals() {
             let l2 = dot(&qab, &qab);
             let axis_d2 = |lam: f64| {
                 let w = cross(&sub(&at(&qo, lam, &qu), &qa), &qab);
-                Rational::from(dot(&w, &w) / &l2)
+                dot(&w, &w) / &l2
             };
             if let CylinderHit::Cross {
                 enter,
@@ -156,7 +156,7 @@ fn ray_cylinder_precision_against_exact_rationals() {
                     } else {
                         // On an end plane: its distance to the plane, exactly.
                         let rel = sub(&at(&qo, lam, &qu), &qa);
-                        let h = Rational::from(dot(&rel, &qab)) / Rational::from(l2.clone());
+                        let h = dot(&rel, &qab) / l2.clone();
                         let off = if part == CylinderPart::End(epsvis::CylinderEnd::A) {
                             h
                         } else {

@@ -10,19 +10,10 @@ use epsvis::{Direction, EPS_TEST_ETA, FaceId, FilteredKernel, Kernel, Line, Scen
 use epsvis_generators::{self as generators, Symmetry};
 use epsvis_oracle as oracle;
 use glam::DVec3;
-use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 mod common;
-use common::v;
+use common::{v, sample};
 
-fn sample<S: Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {
-    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
-    let mut r = TestRunner::new_with_rng(Config::default(), rng);
-    (0..n)
-        .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
-        .collect()
-}
 
 /// The symmetry fitted so that it maps the points exactly, and their images.
 fn exact_images(s: &Symmetry, points: &[[f64; 3]]) -> Option<(Symmetry, Vec<[f64; 3]>)> {

@@ -16,11 +16,14 @@ use std::time::Instant;
 /// The default ε of the benchmark, as a fraction of the scene's diagonal.
 pub const BENCH_EPS_FRACTION: f64 = 1e-4;
 
-/// A timed batch is repeated until it has run this long (seconds)...
-const MIN_BENCH_SECONDS: f64 = 0.5;
+/// A timed batch is repeated until it has run this long (seconds; `--min-seconds`)...
+const MIN_BENCH_SECONDS: f64 = 1.0;
 
 /// ... and at least this many times.
-const MIN_BATCHES: usize = 3;
+const MIN_BATCHES: usize = 5;
+
+/// A batch repeats its ray set to last at least this long (seconds).
+const MIN_BATCH_SECONDS: f64 = 0.05;
 
 /// Brute force is timed on as many rays as this many element probes allow.
 const BRUTE_PROBE_BUDGET: usize = 20_000_000;
@@ -63,6 +66,9 @@ pub struct CastArgs {
     /// Skip the grid sized by the report's rule (its build takes seconds on large scenes).
     #[arg(long)]
     pub no_report: bool,
+    /// Repeat each timed batch for at least this long (seconds; at least 5 batches).
+    #[arg(long, value_name = "S", default_value_t = MIN_BENCH_SECONDS)]
+    pub min_seconds: f64,
 }
 
 fn parse_index(s: &str) -> Result<CellIndexKind, String> {
@@ -97,23 +103,33 @@ impl Timing {
     }
 }
 
-/// Repeats `batch` (of `rays` rays) until [`MIN_BENCH_SECONDS`] have passed and at least
-/// [`MIN_BATCHES`] ran; keeps the fastest.
-fn time_batch(rays: usize, mut batch: impl FnMut() -> BatchOutcome) -> Timing {
+/// The wall-clock duration of `f`.
+fn timed<R>(f: impl FnOnce() -> R) -> (R, f64) {
     let start = Instant::now();
-    let mut best = f64::INFINITY;
+    let r = f();
+    (r, start.elapsed().as_secs_f64())
+}
+
+/// Repeats `batch` (of `rays` rays; itself repeated to last at least
+/// [`MIN_BATCH_SECONDS`]) until `min_seconds` have passed and at least [`MIN_BATCHES`]
+/// ran; keeps the fastest.
+fn time_batch(rays: usize, min_seconds: f64, mut batch: impl FnMut() -> BatchOutcome) -> Timing {
+    let _ = batch();
+    let (outcome, first) = timed(&mut batch);
+    let reps = ((MIN_BATCH_SECONDS / first.max(1e-9)).ceil() as usize).clamp(1, 1 << 20);
+    let start = Instant::now();
+    let mut best = if reps == 1 { first } else { f64::INFINITY };
     let mut batches = 0;
-    let mut outcome;
-    loop {
-        let t = Instant::now();
-        outcome = batch();
-        best = best.min(t.elapsed().as_secs_f64());
+    while batches < MIN_BATCHES || start.elapsed().as_secs_f64() < min_seconds {
+        let ((), seconds) = timed(|| {
+            for _ in 0..reps {
+                std::hint::black_box(batch());
+            }
+        });
+        best = best.min(seconds);
         batches += 1;
-        if batches >= MIN_BATCHES && start.elapsed().as_secs_f64() >= MIN_BENCH_SECONDS {
-            break;
-        }
     }
-    Timing { rays, seconds: best, batches, outcome }
+    Timing { rays: rays * reps, seconds: best, batches, outcome }
 }
 
 fn run_cast(args: &CastArgs) -> Result<(), CliError> {
@@ -154,7 +170,7 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     );
     let mut summary = String::new();
     for (name, rays, early) in &sets {
-        measure_set(&mut out, &mut summary, name, rays, *early, &elements, &grids, &bvh);
+        measure_set(&mut out, &mut summary, (name, rays, *early), &elements, &grids, &bvh, args.min_seconds);
     }
     out.push_str(&summary);
     emit(&out)
@@ -215,21 +231,20 @@ fn batch<'s, C: FatCaster<SceneElements<'s>>>(
     }
 }
 
-#[allow(clippy::too_many_arguments)]
+/// Times every method on one ray set `(name, rays, early exit)`.
 fn measure_set(
     out: &mut String,
     summary: &mut String,
-    name: &str,
-    rays: &[HalfLine],
-    early: bool,
+    (name, rays, early): (&str, &[HalfLine], bool),
     elements: &SceneElements,
     grids: &[(&str, &Grid)],
     bvh: &BvhBaseline,
+    min_seconds: f64,
 ) {
     let mut rows = Vec::new();
     for &(label, grid) in grids {
         let mut caster = GridCaster { grid, scratch: CastScratch::new() };
-        let t = time_batch(rays.len(), || batch(&mut caster, elements, rays, early));
+        let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
         let s = caster.scratch.stats;
         let per = |x: u64| x as f64 / s.rays as f64;
         let _ = writeln!(
@@ -251,7 +266,7 @@ fn measure_set(
         rows.push(t);
     }
     let mut caster = BvhCaster { bvh, scratch: BvhScratch::default() };
-    let t = time_batch(rays.len(), || batch(&mut caster, elements, rays, early));
+    let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
     let s = caster.scratch.stats;
     let _ = writeln!(
         out,
@@ -268,7 +283,7 @@ fn measure_set(
     let count = epsvis::Bounder::count(elements).max(1);
     let sample = (BRUTE_PROBE_BUDGET / count).clamp(1, rays.len());
     let sampled: Vec<HalfLine> = rays.iter().step_by(rays.len().div_ceil(sample).max(1)).copied().collect();
-    let brute = time_batch(sampled.len(), || batch(&mut BruteCaster, elements, &sampled, early));
+    let brute = time_batch(sampled.len(), min_seconds, || batch(&mut BruteCaster, elements, &sampled, early));
     let note = if sampled.len() < rays.len() { format!(", sampled {} of {} rays", sampled.len(), rays.len()) } else { String::new() };
     let _ = writeln!(
         out,

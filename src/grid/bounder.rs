@@ -60,6 +60,12 @@ pub trait FatElements: Bounder {
     /// within ε of the element (hence inside its inflated box). The hits of a cast are
     /// reported in increasing `(key, i)`.
     fn probe(&self, i: usize, ray: &ProbeRay) -> Option<f64>;
+
+    /// Reads (and returns) one number of element `i`'s geometry, so that a walk can
+    /// start the memory accesses of several probes at once; `0.0` by default.
+    fn touch(&self, _i: usize) -> f64 {
+        0.0
+    }
 }
 
 /// One element within ε of a cast ray (report §7.1: the elements "it successively hit").

@@ -9,7 +9,7 @@ use glam::DVec3;
 use std::ops::ControlFlow;
 
 /// Casts the half-line `origin + t dir`, `0 ≤ t ≤ t_max`, against every element; same
-/// hits, keys and order as [`Grid::cast`](super::grid_build::Grid::cast).
+/// hits, keys and order as [`Grid::cast`](crate::Grid::cast).
 pub fn cast_brute<E, F>(elements: &E, origin: DVec3, dir: DVec3, t_max: f64, mut visit: F) -> CastEnd
 where
     E: FatElements + ?Sized,

@@ -8,8 +8,8 @@
 //! * a vertex or an edge: the ray parameter of the closest approach;
 //! * a face: the first parameter at which the ray enters the ε-neighbourhood of the face
 //!   (the ε-slab over the polygon, the ε-cylinders of its edges and the ε-balls of its
-//!   vertices; computed with the plane, [`ray_capsule`](super::ray_cylinder::ray_capsule)
-//!   and [`ray_sphere`](super::ray_sphere::ray_sphere) code).
+//!   vertices; computed with the plane, [`ray_capsule`](crate::ray_capsule)
+//!   and [`ray_sphere`](crate::ray_sphere) code).
 //!
 //! In every case the point `O + key·u` lies within ε of the element, hence inside its
 //! ε-inflated box: the property the grid's ordered release relies on.

@@ -1,7 +1,7 @@
 //! The simple grid of report §7.1: built once from a [`Bounder`] ("we give as input of
 //! the simple grid construction the set of objects, as well as a bounder"), sized by
 //! [`GridSizing`], its occupied cells stored in the hollow array of
-//! [`grid_sparse`](super::grid_sparse).
+//! `grid_sparse`.
 //!
 //! Each element is inserted into every cell of its box's cell range that the bounder's
 //! box test accepts ("we then insert the elements into each cell which hits the
@@ -71,7 +71,7 @@ impl GridStats {
     }
 
     /// Mean cells per element of a class (e.g. 2: the faces of
-    /// [`SceneElements`](super::scene_elements::SceneElements)).
+    /// [`SceneElements`](crate::SceneElements)).
     #[must_use]
     pub fn cells_per_element(&self, class: usize) -> f64 {
         self.references_by_class[class] as f64 / self.count_by_class[class].max(1) as f64

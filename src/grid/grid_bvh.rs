@@ -114,7 +114,7 @@ impl BvhBaseline {
         self.bvh.nodes.len() * std::mem::size_of::<BvhNode<f64, 3>>()
     }
 
-    /// The same query as [`Grid::cast_with`](super::grid_build::Grid::cast_with): hits in
+    /// The same query as [`Grid::cast_with`](crate::Grid::cast_with): hits in
     /// increasing `(key, index)` until the visitor breaks.
     pub fn cast_with<E, F>(&self, scratch: &mut BvhScratch, elements: &E, ray: &HalfLine, mut visit: F) -> CastEnd
     where

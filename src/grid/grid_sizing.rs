@@ -13,12 +13,15 @@
 //! to `k`; the bits are handed out one at a time to the axis whose current cell extent is
 //! the largest, halving it ("in order to have cubic-shaped cells").
 //!
-//! Measured on the bunny (69451 faces) the rule gives `k = 29`: a 2⁹×2¹⁰×2¹⁰ grid whose
-//! cells are ~20 times smaller than a triangle, so that a triangle occupies ~240 cells and
-//! a ray crosses ~700 (see `epsvis bench cast`); past ~2·10⁵ elements it exceeds the
-//! report's own limit of 32 bits (4G cells). [`GridSizing::TargetPerCell`] instead picks
-//! the finest grid whose occupied cells still hold a target number of element references
-//! on average, and is the default.
+//! Measured on the bunny (69451 faces, `epsvis bench cast`) the rule gives `k = 29`: a
+//! 2¹⁰×2¹⁰×2⁹ grid of 3.6M occupied cells whose cells (~1.5e-4) are ten times smaller
+//! than a triangle's side, so that a face occupies 84 cells (176 MB in all, 2.7 s to
+//! build) and a ray crosses 431 cells (light to vertex) to 1421 (random lines) for 2.3
+//! references per occupied cell; past ~2·10⁵ elements it exceeds the report's own limit
+//! of 32 bits (4G cells). [`GridSizing::TargetPerCell`] instead picks the finest grid
+//! whose occupied cells still hold a target number of element references on average, and
+//! is the default: `k = 21` on the bunny (5.2 cells per face, 4.3 MB, 0.5 s, 58 and 213
+//! cells crossed per ray), about twelve times faster to cast through.
 
 use glam::DVec3;
 
@@ -41,8 +44,10 @@ pub const MEDIUM_LIMIT: usize = 1_000_000;
 
 /// The default target of [`GridSizing::TargetPerCell`]: mean element references (all
 /// vertices, edges and faces) per occupied cell. Chosen by measuring light-to-vertex and
-/// random fat rays on the bunny over targets 2–48 (`epsvis bench cast --target T`): the
-/// throughput is flat within ~10% between 6 and 16 and falls off on both sides.
+/// random fat rays on the bunny over targets 4–24 (`epsvis bench cast --target T`): the
+/// throughput is flat within ~10% for targets 8–24 (`k` = 21…19) and falls off for finer
+/// grids (targets 6 and 4, `k` = 23 and 26: −25% and −50%), where the walk's cell steps
+/// dominate.
 pub const DEFAULT_TARGET_PER_CELL: f64 = 10.0;
 
 /// How the number of cells of a grid is chosen (report §7.1).

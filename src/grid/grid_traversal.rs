@@ -27,6 +27,9 @@ use std::ops::ControlFlow;
 /// the cell boundaries and far below the inflation slack of the elements).
 pub const RELEASE_MARGIN_REL: f64 = 1.0 / (1u64 << 30) as f64;
 
+/// The new elements of a cell whose geometry is touched ahead of their probes.
+const FRESH_BATCH: usize = 64;
+
 /// Counters of the casts done with one scratch (report §7.1 measurements).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct CastStats {
@@ -245,13 +248,13 @@ impl Grid {
             t_next: [f64::INFINITY; 3],
             code: (0..3).map(|a| q[a] as u64 * self.strides[a]).sum(),
         };
-        for a in 0..3 {
+        for (a, &qa) in q.iter().enumerate() {
             let u = ray.dir[a];
             if u == 0.0 {
                 continue;
             }
             let inv = 1.0 / u;
-            let (step, boundary) = if u > 0.0 { (1, q[a] + 1) } else { (-1, q[a]) };
+            let (step, boundary) = if u > 0.0 { (1, qa + 1) } else { (-1, qa) };
             walk.step[a] = step;
             walk.t_first[a] = (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) * inv;
             walk.t_delta[a] = self.cell[a] * inv.abs();
@@ -302,15 +305,33 @@ impl Grid {
         }
         scratch.stats.occupied += 1;
         scratch.stats.references += list.len() as u64;
+        // First the new elements, touching their geometry so that its cache misses
+        // overlap (the probes themselves are long and would take them one at a time).
+        let mut fresh = [0u32; FRESH_BATCH];
+        let mut n = 0;
+        let mut touched = 0.0;
         for &e in list {
-            if !scratch.first_sight(e) {
-                continue;
+            if n < FRESH_BATCH && scratch.first_sight(e) {
+                touched += elements.touch(e as usize);
+                fresh[n] = e;
+                n += 1;
+            } else if n == FRESH_BATCH && scratch.first_sight(e) {
+                self.probe_one(scratch, elements, e, ray);
             }
-            scratch.stats.probes += 1;
-            if let Some(t) = elements.probe(e as usize, ray) {
-                scratch.stats.hits += 1;
-                scratch.heap.push(Reverse((t.to_bits(), e)));
-            }
+        }
+        std::hint::black_box(touched);
+        for &e in &fresh[..n] {
+            self.probe_one(scratch, elements, e, ray);
+        }
+    }
+
+    /// Probes one element, queueing a hit.
+    #[inline]
+    fn probe_one<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, e: u32, ray: &ProbeRay) {
+        scratch.stats.probes += 1;
+        if let Some(t) = elements.probe(e as usize, ray) {
+            scratch.stats.hits += 1;
+            scratch.heap.push(Reverse((t.to_bits(), e)));
         }
     }
 }

@@ -41,7 +41,8 @@ const ORDER_BITS: u32 = 10;
 /// occupied space; this is the count of the report's bunny figure (69k polygons).
 ///
 /// **ε-tests.** [`FatElements::probe`] uses the plain-f64 tests of
-/// [`fat_probe`](super::fat_probe); the engine's own kernel tests can replace them.
+/// [`point_key`](crate::point_key), [`segment_key`](crate::segment_key) and
+/// [`polygon_key`](crate::polygon_key); the engine's own kernel tests can replace them.
 #[derive(Debug)]
 pub struct SceneElements<'s> {
     scene: &'s Scene,
@@ -302,6 +303,19 @@ impl Bounder for SceneElements<'_> {
 
 impl FatElements for SceneElements<'_> {
     type Element = Element;
+
+    #[inline]
+    fn touch(&self, i: usize) -> f64 {
+        let i = i as u32;
+        if i < self.first_edge {
+            self.vertices[i as usize].x
+        } else if i < self.first_face {
+            self.edges[(i - self.first_edge) as usize][0].x
+        } else {
+            let f = (i - self.first_face) as usize;
+            self.face_points.get(self.face_starts[f] as usize).map_or(0.0, |p| p.x)
+        }
+    }
 
     #[inline]
     fn element(&self, i: usize) -> Element {
