@@ -8,7 +8,6 @@ use glam::DVec3;
 mod common;
 use common::sample;
 
-
 #[test]
 fn grid_casts_equal_brute_force_casts_on_degenerate_scenes() {
     let k = FilteredKernel::new();

@@ -11,7 +11,6 @@ use glam::DVec3;
 mod common;
 use common::sample;
 
-
 fn elem(scene: &Scene, e: Element) -> oracle::Elem {
     match e {
         Element::Vertex(v) => oracle::Elem::Vertex(v.0),

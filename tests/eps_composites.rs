@@ -11,8 +11,7 @@ use epsvis_oracle as oracle;
 use glam::DVec3;
 
 mod common;
-use common::{Case, ambiguous, v, write_case, sample};
-
+use common::{Case, ambiguous, sample, v, write_case};
 
 fn same_hit(a: FaceHit, b: oracle::FaceHit) -> bool {
     format!("{a:?}") == format!("{b:?}")

@@ -27,7 +27,7 @@ impl Tally {
     /// Record one elementary test: the engine's answer, the exact squared distance, ε,
     /// and the scene size.
     fn record(&mut self, engine: bool, d2: &Rational, eps: f64, scale: f64, what: &str) {
-        if !(eps > 0.0) {
+        if eps.is_nan() || eps <= 0.0 {
             return;
         }
         self.cases += 1;

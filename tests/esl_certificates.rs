@@ -11,7 +11,6 @@ use glam::DVec3;
 mod common;
 use common::{Rng, sample};
 
-
 /// Lights for a scene: generic positions above it, one in the plane of a face, one on
 /// the extension of an edge, and a directional light.
 fn lights(scene: &Scene, rng: &mut Rng) -> Vec<Light> {

@@ -23,7 +23,6 @@ use std::collections::BTreeMap;
 mod common;
 use common::{Rng, sample};
 
-
 /// An event's key: kind name and generator ids (vertex ids, or edges as vertex pairs).
 type Key = (String, Vec<(u32, u32)>);
 

@@ -14,7 +14,7 @@ use epsvis_oracle as oracle;
 use glam::DVec3;
 
 mod common;
-use common::{Case, v, write_case, sample};
+use common::{Case, sample, v, write_case};
 
 /// Cases per family in the default run.
 const CASES: usize = 100_000;
@@ -25,9 +25,6 @@ fn cases() -> usize {
         .and_then(|s| s.parse().ok())
         .unwrap_or(CASES)
 }
-
-
-/// `n` values of a strategy, deterministically.
 
 /// How many signs of every family the kernel has handed to the exact fallback.
 fn exact_total(k: &FilteredKernel) -> u64 {

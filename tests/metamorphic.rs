@@ -12,8 +12,7 @@ use epsvis_oracle as oracle;
 use glam::DVec3;
 
 mod common;
-use common::{v, sample};
-
+use common::{sample, v};
 
 /// The symmetry fitted so that it maps the points exactly, and their images.
 fn exact_images(s: &Symmetry, points: &[[f64; 3]]) -> Option<(Symmetry, Vec<[f64; 3]>)> {
@@ -21,6 +20,9 @@ fn exact_images(s: &Symmetry, points: &[[f64; 3]]) -> Option<(Symmetry, Vec<[f64
     let images: Option<Vec<[f64; 3]>> = points.iter().map(|&p| s.apply_exact(p)).collect();
     Some((s.clone(), images?))
 }
+
+/// How a case's direction is read back from its (mapped) points.
+type DirOf = fn(&[[f64; 3]]) -> Direction;
 
 fn times(s: Sign, det: i32) -> Sign {
     if det < 0 { s.flip() } else { s }
@@ -44,7 +46,7 @@ fn exact_signs_follow_the_determinant() {
         }
     }
     for (c, s) in sample(generators::dir_case(), 20_000, 23).iter().zip(&syms) {
-        let (pts, dir_of): (Vec<[f64; 3]>, fn(&[[f64; 3]]) -> Direction) = match c.r {
+        let (pts, dir_of): (Vec<[f64; 3]>, DirOf) = match c.r {
             generators::DirDesc::Points(o, t) => (vec![c.a, c.b, c.c, o, t], |p| Direction::Points(v(p[3]), v(p[4]))),
             generators::DirDesc::Vector(d) => (vec![c.a, c.b, c.c, d], |p| Direction::Vector(v(p[3]))),
         };

@@ -5,7 +5,7 @@
 use crate::contact::{box_params, build_boxes, build_collinear, build_coplanar, collinear_params, coplanar_params};
 use crate::draft::Built;
 use crate::frame::{Placed, Plan, plan};
-use crate::lattice::{I3, lattice_point, lattice_vector, mul, orthogonal_to, shl, sub, add, to_f64};
+use crate::lattice::{I3, add, lattice_point, lattice_vector, mul, orthogonal_to, shl, sub, to_f64};
 use crate::lines::{ALL_KINDS, EDGE_KINDS, LineSpec, Target, VERTEX_KINDS, line_spec};
 use crate::names::{Geometry, family};
 use crate::polyhedra::{FAN_SIDES, POLYHEDRON_KINDS, SPHERE_BANDS, build_fan, build_polyhedron, fan_params};
@@ -33,12 +33,23 @@ pub(crate) fn point_case(plan: &Plan, p: I3, spec: &LineSpec) -> PointLineCase {
     let bits = plan.coarse_shift(&[sub(p, corner), add(p, corner)]);
     let v = shl(p, bits);
     let size = bbox_diagonal(&[to_f64(shl(sub(p, corner), bits)), to_f64(shl(add(p, corner), bits))]);
-    let target = Target { v, edge: (v, v), plane: None, size };
+    let target = Target {
+        v,
+        edge: (v, v),
+        plane: None,
+        size,
+    };
     let line = spec.build(&target, plan);
     let placed = Placed::new(plan, &[v, line.origin, line.through]);
     let (p, line) = (placed.p(v), line.finish(&placed));
     let scale = scale_of(&[p], &line);
-    PointLineCase { p, line, eps: placed.eps, scale, family: family(Geometry::Point, spec.kind) }
+    PointLineCase {
+        p,
+        line,
+        eps: placed.eps,
+        scale,
+        family: family(Geometry::Point, spec.kind),
+    }
 }
 
 /// A vertex and a line through it (exactly, with the vertex as `through` or strictly
@@ -55,13 +66,29 @@ pub(crate) fn segment_case(plan: &Plan, c: I3, k: I3, half: i64, perp: bool, spe
     let bits = plan.coarse_shift(&[a, b]);
     let (a, b) = (shl(a, bits), shl(b, bits));
     let size = bbox_diagonal(&[to_f64(a), to_f64(b)]);
-    let target = Target { v: a, edge: (a, b), plane: None, size };
+    let target = Target {
+        v: a,
+        edge: (a, b),
+        plane: None,
+        size,
+    };
     let line = spec.build(&target, plan);
     let placed = Placed::new(plan, &[a, b, line.origin, line.through]);
     let (a, b, line) = (placed.p(a), placed.p(b), line.finish(&placed));
     let scale = scale_of(&[a, b], &line);
-    let geometry = if perp { Geometry::Segment } else { Geometry::SegmentOblique };
-    SegmentLineCase { a, b, line, eps: placed.eps, scale, family: family(geometry, spec.kind) }
+    let geometry = if perp {
+        Geometry::Segment
+    } else {
+        Geometry::SegmentOblique
+    };
+    SegmentLineCase {
+        a,
+        b,
+        line,
+        eps: placed.eps,
+        scale,
+        family: family(geometry, spec.kind),
+    }
 }
 
 /// An edge and a line along its supporting line (exactly, or a few ulps off), through
@@ -73,7 +100,12 @@ pub(crate) fn segment_case(plan: &Plan, c: I3, k: I3, half: i64, perp: bool, spe
 pub fn segment_line_case() -> impl Strategy<Value = SegmentLineCase> {
     (
         plan(),
-        (lattice_point(CENTRE_MAX), lattice_vector(SEGMENT_DIR), SEGMENT_HALF, any::<bool>()),
+        (
+            lattice_point(CENTRE_MAX),
+            lattice_vector(SEGMENT_DIR),
+            SEGMENT_HALF,
+            any::<bool>(),
+        ),
         line_spec(&EDGE_KINDS),
     )
         .prop_map(|(plan, (c, k, half, oblique), spec)| segment_case(&plan, c, k, half, !oblique, &spec))
@@ -85,7 +117,13 @@ fn face_case(b: &Built, geometry: Geometry, spec: &LineSpec) -> FaceLineCase {
     let face = scene.face_points(0);
     let line = line.finish(&placed);
     let scale = scale_of(&face, &line);
-    FaceLineCase { face, line, eps: placed.eps, scale, family: family(geometry, spec.kind) }
+    FaceLineCase {
+        face,
+        line,
+        eps: placed.eps,
+        scale,
+        family: family(geometry, spec.kind),
+    }
 }
 
 /// A convex face and a line: inside its plane (exactly or a few ulps off), through a
@@ -96,12 +134,21 @@ fn face_case(b: &Built, geometry: Geometry, spec: &LineSpec) -> FaceLineCase {
 pub fn face_line_case() -> impl Strategy<Value = FaceLineCase> {
     let spec = || line_spec(&ALL_KINDS);
     prop_oneof![
-        (plan(), coplanar_params(), spec())
-            .prop_map(|(plan, p, s)| face_case(&build_coplanar(&plan, &p), Geometry::Face, &s)),
-        (plan(), sliver_params(), spec())
-            .prop_map(|(plan, p, s)| face_case(&build_sliver(&plan, &p), Geometry::Sliver, &s)),
-        (plan(), tiny_params(), spec())
-            .prop_map(|(plan, p, s)| face_case(&build_tiny(&plan, &p), Geometry::TinyFace, &s)),
+        (plan(), coplanar_params(), spec()).prop_map(|(plan, p, s)| face_case(
+            &build_coplanar(&plan, &p),
+            Geometry::Face,
+            &s
+        )),
+        (plan(), sliver_params(), spec()).prop_map(|(plan, p, s)| face_case(
+            &build_sliver(&plan, &p),
+            Geometry::Sliver,
+            &s
+        )),
+        (plan(), tiny_params(), spec()).prop_map(|(plan, p, s)| face_case(
+            &build_tiny(&plan, &p),
+            Geometry::TinyFace,
+            &s
+        )),
     ]
 }
 
@@ -110,7 +157,13 @@ fn scene_case(b: &Built, geometry: Geometry, spec: &LineSpec) -> SceneLineCase {
     let (placed, scene) = b.place(&[line.origin, line.through]);
     let line = line.finish(&placed);
     let scale = scale_of(&scene.vertices, &line);
-    SceneLineCase { scene, line, eps: placed.eps, scale, family: family(geometry, spec.kind) }
+    SceneLineCase {
+        scene,
+        line,
+        eps: placed.eps,
+        scale,
+        family: family(geometry, spec.kind),
+    }
 }
 
 /// A scene and a line aimed at its degenerate feature: a fan's apex (closed, open,
@@ -126,14 +179,26 @@ pub fn scene_line_case() -> impl Strategy<Value = SceneLineCase> {
         (plan(), shapes, spec()).prop_map(|(plan, (k, n, bands), s)| {
             scene_case(&build_polyhedron(&plan, k, n, bands), Geometry::Polyhedron, &s)
         }),
-        (plan(), collinear_params(), spec())
-            .prop_map(|(plan, p, s)| scene_case(&build_collinear(&plan, &p), Geometry::CollinearEdges, &s)),
-        (plan(), coplanar_params(), spec())
-            .prop_map(|(plan, p, s)| scene_case(&build_coplanar(&plan, &p), Geometry::CoplanarFaces, &s)),
-        (plan(), box_params(), spec())
-            .prop_map(|(plan, p, s)| scene_case(&build_boxes(&plan, &p), Geometry::BoxContact, &s)),
-        (plan(), sliver_params(), spec())
-            .prop_map(|(plan, p, s)| scene_case(&build_sliver(&plan, &p), Geometry::Sliver, &s)),
+        (plan(), collinear_params(), spec()).prop_map(|(plan, p, s)| scene_case(
+            &build_collinear(&plan, &p),
+            Geometry::CollinearEdges,
+            &s
+        )),
+        (plan(), coplanar_params(), spec()).prop_map(|(plan, p, s)| scene_case(
+            &build_coplanar(&plan, &p),
+            Geometry::CoplanarFaces,
+            &s
+        )),
+        (plan(), box_params(), spec()).prop_map(|(plan, p, s)| scene_case(
+            &build_boxes(&plan, &p),
+            Geometry::BoxContact,
+            &s
+        )),
+        (plan(), sliver_params(), spec()).prop_map(|(plan, p, s)| scene_case(
+            &build_sliver(&plan, &p),
+            Geometry::Sliver,
+            &s
+        )),
         (plan(), tiny_params(), spec()).prop_map(|(plan, p, s)| {
             let mesh = crate::slivers::with_mesh(p);
             scene_case(&build_tiny(&plan, &mesh), Geometry::TinyFace, &s)

@@ -26,8 +26,12 @@ const BOX_SLIDE: i64 = 64;
 const BOX_HALF: std::ops::RangeInclusive<i64> = 8..=64;
 
 /// Names of the collinear-edge families, by mode.
-const COLLINEAR_NAMES: [&str; 4] =
-    ["collinear_identical", "collinear_touching", "collinear_overlapping", "collinear_contained"];
+const COLLINEAR_NAMES: [&str; 4] = [
+    "collinear_identical",
+    "collinear_touching",
+    "collinear_overlapping",
+    "collinear_contained",
+];
 /// Names of the coplanar-face families, by mode.
 const COPLANAR_NAMES: [&str; 7] = [
     "coplanar_identical",
@@ -53,8 +57,24 @@ pub(crate) struct CollinearParams {
 
 pub(crate) fn collinear_params() -> impl Strategy<Value = CollinearParams> {
     let v = || lattice_vector(HELPER_MAX);
-    (v(), v(), v(), EDGE_HALF, 0..COLLINEAR_NAMES.len(), 0..3usize, [any::<bool>(), any::<bool>()])
-        .prop_map(|(e, w1, w2, half, mode, side, flips)| CollinearParams { e, w1, w2, half, mode, side, flips })
+    (
+        v(),
+        v(),
+        v(),
+        EDGE_HALF,
+        0..COLLINEAR_NAMES.len(),
+        0..3usize,
+        [any::<bool>(), any::<bool>()],
+    )
+        .prop_map(|(e, w1, w2, half, mode, side, flips)| CollinearParams {
+            e,
+            w1,
+            w2,
+            half,
+            mode,
+            side,
+            flips,
+        })
 }
 
 /// Two triangles of different objects whose edges lie on one line: the same segment,
@@ -85,7 +105,13 @@ pub(crate) fn build_collinear(plan: &Plan, p: &CollinearParams) -> Built {
         }
     }
     let target = Built::target_with(u[3], (u[0], u[1]), Some([u[0], u[1], u[2]]), &d);
-    Built { plan: plan.clone(), draft: d, target, family: COLLINEAR_NAMES[p.mode % 4], vertex_ulps: None }
+    Built {
+        plan: plan.clone(),
+        draft: d,
+        target,
+        family: COLLINEAR_NAMES[p.mode % 4],
+        vertex_ulps: None,
+    }
 }
 
 /// Choices of a coplanar-faces case.
@@ -101,8 +127,22 @@ pub(crate) struct CoplanarParams {
 
 pub(crate) fn coplanar_params() -> impl Strategy<Value = CoplanarParams> {
     let s = || QUAD_SIDE;
-    (lattice_plane(), [s(), s(), s(), s()], -QUAD_SHIFT..=QUAD_SHIFT, 0..COPLANAR_NAMES.len(), eps_factor(), any::<bool>())
-        .prop_map(|(plane, sides, shift, mode, factor, opposite)| CoplanarParams { plane, sides, shift, mode, factor, opposite })
+    (
+        lattice_plane(),
+        [s(), s(), s(), s()],
+        -QUAD_SHIFT..=QUAD_SHIFT,
+        0..COPLANAR_NAMES.len(),
+        eps_factor(),
+        any::<bool>(),
+    )
+        .prop_map(|(plane, sides, shift, mode, factor, opposite)| CoplanarParams {
+            plane,
+            sides,
+            shift,
+            mode,
+            factor,
+            opposite,
+        })
 }
 
 /// The second parallelogram, in doubled plane steps `[i0, i1] × [j0, j1]`.
@@ -115,7 +155,12 @@ fn second_quad(p: &CoplanarParams) -> [i64; 4] {
         2 => [a, a + a2, b, b + b2],
         3 => [a / 2, a / 2 + a2, j0, j0 + b2],
         4 => [1, a - 1, 1, b - 1],
-        5 => [a + 2 * (1 + p.shift.abs()), a + 2 * (1 + p.shift.abs()) + a2, j0, j0 + b2],
+        5 => [
+            a + 2 * (1 + p.shift.abs()),
+            a + 2 * (1 + p.shift.abs()) + a2,
+            j0,
+            j0 + b2,
+        ],
         _ => [a, a + a2, j0, j0 + b2],
     }
 }
@@ -138,7 +183,11 @@ pub(crate) fn build_coplanar(plan: &Plan, p: &CoplanarParams) -> Built {
     let coarse: Vec<I3> = qa.iter().chain(qb.iter()).copied().collect();
     let bits = plan.coarse_shift(&coarse);
     let ua = qa.map(|c| shl(c, bits));
-    let gap = if p.mode == 6 { eps_gap(plan, &plane, p.factor) } else { [0; 3] };
+    let gap = if p.mode == 6 {
+        eps_gap(plan, &plane, p.factor)
+    } else {
+        [0; 3]
+    };
     let ub = qb.map(|c| add(shl(c, bits), gap));
     let mut d = Draft::default();
     d.face_of(&ua);
@@ -148,7 +197,13 @@ pub(crate) fn build_coplanar(plan: &Plan, p: &CoplanarParams) -> Built {
     }
     let target = Built::target_with(ub[0], (ua[1], ua[2]), Some([ua[0], ua[1], ua[2]]), &d);
     let family = COPLANAR_NAMES[p.mode % COPLANAR_NAMES.len()];
-    Built { plan: plan.clone(), draft: d, target, family, vertex_ulps: None }
+    Built {
+        plan: plan.clone(),
+        draft: d,
+        target,
+        family,
+        vertex_ulps: None,
+    }
 }
 
 /// The in-plane shift along `u` that opens a gap of `factor · ε` across lines of
@@ -172,8 +227,20 @@ pub(crate) struct BoxParams {
 }
 
 pub(crate) fn box_params() -> impl Strategy<Value = BoxParams> {
-    (BOX_HALF, -BOX_SLIDE..=BOX_SLIDE, -BOX_SLIDE..=BOX_SLIDE, any::<bool>(), eps_factor())
-        .prop_map(|(half, dy, dz, gap, factor)| BoxParams { half, dy, dz, gap, factor })
+    (
+        BOX_HALF,
+        -BOX_SLIDE..=BOX_SLIDE,
+        -BOX_SLIDE..=BOX_SLIDE,
+        any::<bool>(),
+        eps_factor(),
+    )
+        .prop_map(|(half, dy, dz, gap, factor)| BoxParams {
+            half,
+            dy,
+            dz,
+            gap,
+            factor,
+        })
 }
 
 /// Two cubes, unconnected, the second resting against the first's `+x` face (face
@@ -187,7 +254,11 @@ pub(crate) fn build_boxes(plan: &Plan, p: &BoxParams) -> Built {
     let mut coarse = first.clone();
     coarse.append(&second);
     let bits = plan.coarse_shift(&coarse.vertices);
-    let gap = if p.gap { (p.factor * plan.eps_units() as f64).round() as i64 } else { 0 };
+    let gap = if p.gap {
+        (p.factor * plan.eps_units() as f64).round() as i64
+    } else {
+        0
+    };
     let mut d = first.shifted(bits);
     let mut moved = second.shifted(bits);
     moved.vertices.iter_mut().for_each(|v| v[0] += gap);
@@ -196,7 +267,13 @@ pub(crate) fn build_boxes(plan: &Plan, p: &BoxParams) -> Built {
     let plane = [contact[0], contact[1], contact[2]];
     let target = Built::target_with(moved.vertices[0], (contact[0], contact[1]), Some(plane), &d);
     let family = if p.gap { "box_eps_gap" } else { "box_contact" };
-    Built { plan: plan.clone(), draft: d, target, family, vertex_ulps: None }
+    Built {
+        plan: plan.clone(),
+        draft: d,
+        target,
+        family,
+        vertex_ulps: None,
+    }
 }
 
 /// Two triangles of different objects with edges on one line (identical, touching,

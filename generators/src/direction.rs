@@ -39,7 +39,10 @@ fn place(plan: &Plan, d: &DirDraft, as_points: bool, axis: usize, n: i64) -> (P3
         t[axis % 3] = ulps(t[axis % 3], n);
         DirDesc::Points(placed.p(d.origin), t)
     } else {
-        let linear = Symmetry { translate: [0.0; 3], ..placed.sym.clone() };
+        let linear = Symmetry {
+            translate: [0.0; 3],
+            ..placed.sym.clone()
+        };
         let mut v = linear.apply(to_f64(d.r));
         v[axis % 3] = ulps(v[axis % 3], n);
         DirDesc::Vector(v)
@@ -49,7 +52,13 @@ fn place(plan: &Plan, d: &DirDraft, as_points: bool, axis: usize, n: i64) -> (P3
 
 fn finish(plan: &Plan, d: &DirDraft, opts: (bool, usize, i64), names: [&'static str; 2]) -> DirCase {
     let (a, b, c, r) = place(plan, d, opts.0, opts.1, opts.2);
-    DirCase { a, b, c, r, family: if opts.2 == 0 { names[0] } else { names[1] } }
+    DirCase {
+        a,
+        b,
+        c,
+        r,
+        family: if opts.2 == 0 { names[0] } else { names[1] },
+    }
 }
 
 fn triangle(plane: &LatticePlane, ij: [(i64, i64); 3]) -> [I3; 3] {
@@ -70,46 +79,58 @@ fn options() -> impl Strategy<Value = (bool, usize, i64)> {
 /// `"dir_in_plane_ulps"`.
 pub fn dir_in_plane() -> impl Strategy<Value = DirCase> {
     let k = || -DIR_COEFF..=DIR_COEFF;
-    (plan(), lattice_plane(), tri_coeffs(), k(), k(), options()).prop_map(
-        |(plan, plane, ij, al, be, opts)| {
-            let tri = triangle(&plane, ij);
-            let (u, v) = (sub(tri[1], tri[0]), sub(tri[2], tri[0]));
-            let r = add(mul(u, al), mul(v, be));
-            let r = if is_zero(r) { plane.u } else { r };
-            let d = DirDraft { tri, r, origin: plane.o };
-            finish(&plan, &d, opts, ["dir_in_plane", "dir_in_plane_ulps"])
-        },
-    )
+    (plan(), lattice_plane(), tri_coeffs(), k(), k(), options()).prop_map(|(plan, plane, ij, al, be, opts)| {
+        let tri = triangle(&plane, ij);
+        let (u, v) = (sub(tri[1], tri[0]), sub(tri[2], tri[0]));
+        let r = add(mul(u, al), mul(v, be));
+        let r = if is_zero(r) { plane.u } else { r };
+        let d = DirDraft {
+            tri,
+            r,
+            origin: plane.o,
+        };
+        finish(&plan, &d, opts, ["dir_in_plane", "dir_in_plane_ulps"])
+    })
 }
 
 /// A direction `fl(s (b − a) + t (c − a))` for arbitrary `s`, `t`: in the plane up to
 /// the rounding of one evaluation. Family `"dir_in_plane_rounded"`.
 pub fn dir_in_plane_rounded() -> impl Strategy<Value = DirCase> {
-    (plan(), lattice_plane(), tri_coeffs(), ROUNDED_COEFF, ROUNDED_COEFF).prop_map(
-        |(plan, plane, ij, s, t)| {
-            let d = DirDraft { tri: triangle(&plane, ij), r: plane.u, origin: plane.o };
-            let (a, b, c, _) = place(&plan, &d, false, 0, 0);
-            let rounded = affine(a, b, c, s, t);
-            let v = [0, 1, 2].map(|k| rounded[k] - a[k]);
-            let v = if v == [0.0; 3] { [0, 1, 2].map(|k| b[k] - a[k]) } else { v };
-            DirCase { a, b, c, r: DirDesc::Vector(v), family: "dir_in_plane_rounded" }
-        },
-    )
+    (plan(), lattice_plane(), tri_coeffs(), ROUNDED_COEFF, ROUNDED_COEFF).prop_map(|(plan, plane, ij, s, t)| {
+        let d = DirDraft {
+            tri: triangle(&plane, ij),
+            r: plane.u,
+            origin: plane.o,
+        };
+        let (a, b, c, _) = place(&plan, &d, false, 0, 0);
+        let rounded = affine(a, b, c, s, t);
+        let v = [0, 1, 2].map(|k| rounded[k] - a[k]);
+        let v = if v == [0.0; 3] {
+            [0, 1, 2].map(|k| b[k] - a[k])
+        } else {
+            v
+        };
+        DirCase {
+            a,
+            b,
+            c,
+            r: DirDesc::Vector(v),
+            family: "dir_in_plane_rounded",
+        }
+    })
 }
 
 /// A direction along one edge of the triangle (`b − a`, `c − b` or `a − c`; as two
 /// points it is the edge itself), then moved by `n` ulps, `n` shrinking to 0.
 /// Families `"dir_along_edge"` and `"dir_along_edge_ulps"`.
 pub fn dir_along_edge() -> impl Strategy<Value = DirCase> {
-    (plan(), lattice_plane(), tri_coeffs(), 0..3usize, options()).prop_map(
-        |(plan, plane, ij, e, opts)| {
-            let tri = triangle(&plane, ij);
-            let (from, to) = (tri[e], tri[(e + 1) % 3]);
-            let r = if from == to { plane.u } else { sub(to, from) };
-            let d = DirDraft { tri, r, origin: from };
-            finish(&plan, &d, opts, ["dir_along_edge", "dir_along_edge_ulps"])
-        },
-    )
+    (plan(), lattice_plane(), tri_coeffs(), 0..3usize, options()).prop_map(|(plan, plane, ij, e, opts)| {
+        let tri = triangle(&plane, ij);
+        let (from, to) = (tri[e], tri[(e + 1) % 3]);
+        let r = if from == to { plane.u } else { sub(to, from) };
+        let d = DirDraft { tri, r, origin: from };
+        finish(&plan, &d, opts, ["dir_along_edge", "dir_along_edge_ulps"])
+    })
 }
 
 /// Edges whose projections orthogonal to `r` are exactly orthogonal: `b − a =
@@ -125,7 +146,11 @@ pub fn proj_orthogonal() -> impl Strategy<Value = DirCase> {
             let alpha = if alpha == 0 { 1 } else { alpha };
             let b = add(a, add(u0, mul(r, kappa)));
             let c = add(a, add(mul(w0, alpha), mul(r, lambda)));
-            let d = DirDraft { tri: [a, b, c], r, origin: a };
+            let d = DirDraft {
+                tri: [a, b, c],
+                r,
+                origin: a,
+            };
             finish(&plan, &d, opts, ["proj_orthogonal", "proj_orthogonal_ulps"])
         },
     )
@@ -135,12 +160,14 @@ pub fn proj_orthogonal() -> impl Strategy<Value = DirCase> {
 /// `proj_dot` is exactly 0 whatever `c`. Family `"proj_parallel"`.
 pub fn proj_parallel() -> impl Strategy<Value = DirCase> {
     let v = || lattice_vector(PROJ_VECTOR);
-    (plan(), v(), v(), v(), 1..=PROJ_ALONG, any::<bool>()).prop_map(
-        |(plan, a, r, w, kappa, as_points)| {
-            let d = DirDraft { tri: [a, add(a, mul(r, kappa)), add(a, w)], r, origin: a };
-            finish(&plan, &d, (as_points, 0, 0), ["proj_parallel", "proj_parallel"])
-        },
-    )
+    (plan(), v(), v(), v(), 1..=PROJ_ALONG, any::<bool>()).prop_map(|(plan, a, r, w, kappa, as_points)| {
+        let d = DirDraft {
+            tri: [a, add(a, mul(r, kappa)), add(a, w)],
+            r,
+            origin: a,
+        };
+        finish(&plan, &d, (as_points, 0, 0), ["proj_parallel", "proj_parallel"])
+    })
 }
 
 /// Any direction family, exact in-plane first.

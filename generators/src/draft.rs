@@ -29,7 +29,8 @@ impl Draft {
     pub(crate) fn append(&mut self, other: &Draft) {
         let base = self.vertices.len() as u32;
         self.vertices.extend_from_slice(&other.vertices);
-        self.faces.extend(other.faces.iter().map(|f| f.iter().map(|i| i + base).collect()));
+        self.faces
+            .extend(other.faces.iter().map(|f| f.iter().map(|i| i + base).collect()));
     }
 
     /// Every coordinate multiplied by `2^bits`.
@@ -44,7 +45,11 @@ impl Draft {
     pub(crate) fn face_points(&self, f: usize) -> Vec<I3> {
         self.faces
             .get(f)
-            .map(|face| face.iter().filter_map(|&i| self.vertices.get(i as usize).copied()).collect())
+            .map(|face| {
+                face.iter()
+                    .filter_map(|&i| self.vertices.get(i as usize).copied())
+                    .collect()
+            })
             .unwrap_or_default()
     }
 
@@ -94,7 +99,12 @@ pub(crate) struct Built {
 impl Built {
     /// The target for lines, with the size of the scene.
     pub(crate) fn target_with(v: I3, edge: (I3, I3), plane: Option<[I3; 3]>, draft: &Draft) -> crate::lines::Target {
-        crate::lines::Target { v, edge, plane, size: draft.size() }
+        crate::lines::Target {
+            v,
+            edge,
+            plane,
+            size: draft.size(),
+        }
     }
 
     /// The placed scene (`extra` points, such as the line's, take part in the fit of
@@ -104,7 +114,9 @@ impl Built {
         all.extend_from_slice(extra);
         let placed = crate::frame::Placed::new(&self.plan, &all);
         let mut scene = placed.scene(&self.draft);
-        let moved = self.vertex_ulps.and_then(|(v, axis, n)| Some((scene.vertices.get_mut(v as usize)?, axis, n)));
+        let moved = self
+            .vertex_ulps
+            .and_then(|(v, axis, n)| Some((scene.vertices.get_mut(v as usize)?, axis, n)));
         if let Some((p, axis, n)) = moved {
             p[axis % 3] = crate::ulps::ulps(p[axis % 3], n);
         }

@@ -156,7 +156,10 @@ mod tests {
         assert_eq!(exact_orient3d(a, b, c, [1e3, -7.5, 0.0]), Some(0));
         assert_eq!(exact_collinear(a, [0.5, 0.0, 0.0], b), Some(true));
         assert_eq!(exact_on_segment(a, b, [1.5, 0.0, 0.0]), Some(false));
-        let line = Line { origin: [0.0, 1.0, 0.0], through: [1.0, 1.0, 0.0] };
+        let line = Line {
+            origin: [0.0, 1.0, 0.0],
+            through: [1.0, 1.0, 0.0],
+        };
         assert_eq!(exact_point_line_cmp(a, &line, 1.0), Some(Ordering::Equal));
         assert_eq!(exact_point_line_cmp(a, &line, 0.75), Some(Ordering::Greater));
         let r = DirDesc::Vector([0.0, 0.0, 1.0]);

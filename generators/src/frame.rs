@@ -65,7 +65,10 @@ impl Plan {
 
     /// This plan with ε given `bits` fraction bits in lattice units.
     pub(crate) fn with_fine_bits(&self, bits: u32) -> Plan {
-        Plan { fine_bits: bits, ..self.clone() }
+        Plan {
+            fine_bits: bits,
+            ..self.clone()
+        }
     }
 
     /// The offset of length `factor · ε` along the exact-length direction: a whole
@@ -164,8 +167,16 @@ fn bbox_centre(points: &[I3]) -> I3 {
 }
 
 fn shift() -> impl Strategy<Value = Shift> {
-    let near = [-NEAR_MANTISSA..=NEAR_MANTISSA, -NEAR_MANTISSA..=NEAR_MANTISSA, -NEAR_MANTISSA..=NEAR_MANTISSA];
-    let far = [-FAR_SPREAD..=FAR_SPREAD, -FAR_SPREAD..=FAR_SPREAD, -FAR_SPREAD..=FAR_SPREAD];
+    let near = [
+        -NEAR_MANTISSA..=NEAR_MANTISSA,
+        -NEAR_MANTISSA..=NEAR_MANTISSA,
+        -NEAR_MANTISSA..=NEAR_MANTISSA,
+    ];
+    let far = [
+        -FAR_SPREAD..=FAR_SPREAD,
+        -FAR_SPREAD..=FAR_SPREAD,
+        -FAR_SPREAD..=FAR_SPREAD,
+    ];
     prop_oneof![
         2 => Just(Shift::None),
         1 => near.prop_map(Shift::Near),

@@ -38,9 +38,24 @@ const C_Q: [f64; 2] = [8.8000000000000007, 8.8000000000000007];
 /// q = (8.8000000000000007, 8.8000000000000007), r = (12.1, 12.1).
 pub fn kettner_grids() -> Vec<KettnerGrid> {
     vec![
-        KettnerGrid { name: "kettner_a", p: [0.5, 0.5], q: [12.0, 12.0], r: [24.0, 24.0] },
-        KettnerGrid { name: "kettner_b", p: B_P, q: [17.3, 17.3], r: B_R },
-        KettnerGrid { name: "kettner_c", p: [0.5, 0.5], q: C_Q, r: [12.1, 12.1] },
+        KettnerGrid {
+            name: "kettner_a",
+            p: [0.5, 0.5],
+            q: [12.0, 12.0],
+            r: [24.0, 24.0],
+        },
+        KettnerGrid {
+            name: "kettner_b",
+            p: B_P,
+            q: [17.3, 17.3],
+            r: B_R,
+        },
+        KettnerGrid {
+            name: "kettner_c",
+            p: [0.5, 0.5],
+            q: C_Q,
+            r: [12.1, 12.1],
+        },
     ]
 }
 

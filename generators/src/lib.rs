@@ -42,7 +42,7 @@ pub use cases::{face_line_case, point_line_case, scene_line_case, segment_line_c
 pub use contact::{box_contact, collinear_edges, coplanar_faces};
 pub use direction::{dir_along_edge, dir_case, dir_in_plane, dir_in_plane_rounded, proj_orthogonal, proj_parallel};
 pub use exact::{
-    exact_collinear, exact_on_segment, exact_orient3d, exact_orient_dir, exact_point_line_cmp, exact_proj_dot,
+    exact_collinear, exact_on_segment, exact_orient_dir, exact_orient3d, exact_point_line_cmp, exact_proj_dot,
 };
 pub use frame::{FAR_TRANSLATION, MAGNITUDE_EXPS, RATIO_EXPS};
 pub use kettner::{GRID_SIDE, KettnerGrid, kettner_grids};
@@ -66,7 +66,14 @@ use proptest::prelude::*;
 /// Any ε-degenerate scene: sliver, tiny triangle, T-junction, collinear edges,
 /// coplanar faces, boxes in contact (§4.3 fig. 4.10, §5.1 fig. 5.2, §6.2).
 pub fn degenerate_scene() -> impl Strategy<Value = SceneCase> {
-    prop_oneof![sliver(), tiny_triangle(), t_junction(), collinear_edges(), coplanar_faces(), box_contact()]
+    prop_oneof![
+        sliver(),
+        tiny_triangle(),
+        t_junction(),
+        collinear_edges(),
+        coplanar_faces(),
+        box_contact()
+    ]
 }
 
 #[cfg(test)]

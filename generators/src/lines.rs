@@ -107,13 +107,28 @@ pub(crate) struct LineSpec {
 pub(crate) fn line_spec(kinds: &[LineKind]) -> impl Strategy<Value = LineSpec> + use<> {
     let frac = || -FRAC_ONE..=2 * FRAC_ONE;
     (
-        (select(kinds.to_vec()), lattice_vector(DIR_MAX), [frac(), frac(), frac(), frac()]),
+        (
+            select(kinds.to_vec()),
+            lattice_vector(DIR_MAX),
+            [frac(), frac(), frac(), frac()],
+        ),
         (eps_factor(), ulp_offset(), 0..3usize, any::<bool>(), any::<bool>()),
         (ROUNDED_PARAM, [lattice_point(RANDOM_MAX), lattice_point(RANDOM_MAX)]),
     )
-        .prop_map(|((kind, dir, fracs), (factor, ulps, axis, on_origin, flip), (s, random))| {
-            LineSpec { kind, dir, fracs, factor, ulps, axis, on_origin, flip, s, random }
-        })
+        .prop_map(
+            |((kind, dir, fracs), (factor, ulps, axis, on_origin, flip), (s, random))| LineSpec {
+                kind,
+                dir,
+                fracs,
+                factor,
+                ulps,
+                axis,
+                on_origin,
+                flip,
+                s,
+                random,
+            },
+        )
 }
 
 /// What a line is built against, in units.
@@ -167,10 +182,20 @@ fn frac_point(a: I3, b: I3, j: i64) -> I3 {
 /// or to `e` and an axis when `u` is parallel to `e`.
 fn rounded_normal(e: I3, u: I3, len: f64) -> I3 {
     let e = to_f64(e);
-    let cross = |u: P3| [e[1] * u[2] - e[2] * u[1], e[2] * u[0] - e[0] * u[2], e[0] * u[1] - e[1] * u[0]];
+    let cross = |u: P3| {
+        [
+            e[1] * u[2] - e[2] * u[1],
+            e[2] * u[0] - e[0] * u[2],
+            e[0] * u[1] - e[1] * u[0],
+        ]
+    };
     let norm = |n: P3| n.iter().map(|x| x * x).sum::<f64>().sqrt();
     let candidates = [to_f64(u), [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    let n = candidates.iter().map(|&c| cross(c)).find(|&n| norm(n) > 0.0).unwrap_or([1.0, 0.0, 0.0]);
+    let n = candidates
+        .iter()
+        .map(|&c| cross(c))
+        .find(|&n| norm(n) > 0.0)
+        .unwrap_or([1.0, 0.0, 0.0]);
     let l = norm(n);
     if l == 0.0 {
         return [len.round() as i64, 0, 0];
@@ -186,7 +211,11 @@ impl LineSpec {
     }
 
     fn ulps_post(&self) -> Post {
-        Post::Ulps { on_origin: self.on_origin, axis: self.axis, n: self.ulps }
+        Post::Ulps {
+            on_origin: self.on_origin,
+            axis: self.axis,
+            n: self.ulps,
+        }
     }
 
     /// The line against `t`.
@@ -209,8 +238,16 @@ impl LineSpec {
             LineKind::InPlane => self.in_plane(t, Post::None),
             LineKind::InPlaneUlps => self.in_plane(t, self.ulps_post()),
         };
-        let through = if origin == through { add(origin, scale_dir(self.dir, t.size)) } else { through };
-        LineDraft { origin, through: lengthened(origin, through, t.size), post }
+        let through = if origin == through {
+            add(origin, scale_dir(self.dir, t.size))
+        } else {
+            through
+        };
+        LineDraft {
+            origin,
+            through: lengthened(origin, through, t.size),
+            post,
+        }
     }
 
     fn through_vertex(&self, t: &Target, post: Post) -> (I3, I3, Post) {
@@ -251,7 +288,11 @@ impl LineSpec {
     fn edge_mid(t: &Target) -> I3 {
         let (a, b) = t.edge;
         let s = add(a, b);
-        if s.iter().all(|x| x % 2 == 0) { s.map(|x| x / 2) } else { frac_point(a, b, FRAC_ONE / 2) }
+        if s.iter().all(|x| x % 2 == 0) {
+            s.map(|x| x / 2)
+        } else {
+            frac_point(a, b, FRAC_ONE / 2)
+        }
     }
 
     fn graze_edge(&self, t: &Target, plan: &Plan) -> (I3, I3, Post) {

@@ -39,7 +39,11 @@ impl LatticePlane {
 
 /// A random lattice plane (its basis may be parallel: the plane is then a line).
 pub(crate) fn lattice_plane() -> impl Strategy<Value = LatticePlane> {
-    (lattice_point(PLANE_ORIGIN), lattice_vector(PLANE_BASIS), lattice_vector(PLANE_BASIS))
+    (
+        lattice_point(PLANE_ORIGIN),
+        lattice_vector(PLANE_BASIS),
+        lattice_vector(PLANE_BASIS),
+    )
         .prop_map(|(o, u, v)| LatticePlane { o, u, v })
 }
 
@@ -67,27 +71,23 @@ pub fn exact_coplanar() -> impl Strategy<Value = OrientCase> {
 /// Four coplanar points with `d` moved by `n` ulps on one axis, `n` in −64..=64,
 /// shrinking to 0 (family `"exact_coplanar"` when `n = 0`).
 pub fn nearly_coplanar() -> impl Strategy<Value = OrientCase> {
-    (plan(), lattice_plane(), coeffs(), 0..3usize, ulp_offset()).prop_map(
-        |(plan, plane, ij, axis, n)| {
-            let mut case = coplanar_case(&plan, &plane, ij);
-            case.d[axis] = ulps(case.d[axis], n);
-            case.family = if n == 0 { "exact_coplanar" } else { "nearly_coplanar" };
-            case
-        },
-    )
+    (plan(), lattice_plane(), coeffs(), 0..3usize, ulp_offset()).prop_map(|(plan, plane, ij, axis, n)| {
+        let mut case = coplanar_case(&plan, &plane, ij);
+        case.d[axis] = ulps(case.d[axis], n);
+        case.family = if n == 0 { "exact_coplanar" } else { "nearly_coplanar" };
+        case
+    })
 }
 
 /// The classic hard case: `d = a + s (b − a) + t (c − a)` evaluated in f64 for
 /// arbitrary `s`, `t`, so `d` is off the plane by rounding only.
 pub fn rounded_coplanar() -> impl Strategy<Value = OrientCase> {
-    (plan(), lattice_plane(), coeffs(), AFFINE_COEFF, AFFINE_COEFF).prop_map(
-        |(plan, plane, ij, s, t)| {
-            let mut case = coplanar_case(&plan, &plane, ij);
-            case.d = affine(case.a, case.b, case.c, s, t);
-            case.family = "rounded_coplanar";
-            case
-        },
-    )
+    (plan(), lattice_plane(), coeffs(), AFFINE_COEFF, AFFINE_COEFF).prop_map(|(plan, plane, ij, s, t)| {
+        let mut case = coplanar_case(&plan, &plane, ij);
+        case.d = affine(case.a, case.b, case.c, s, t);
+        case.family = "rounded_coplanar";
+        case
+    })
 }
 
 /// `a + s (b − a) + t (c − a)` in f64.
@@ -98,9 +98,8 @@ pub(crate) fn affine(a: P3, b: P3, c: P3, s: f64, t: f64) -> P3 {
 /// Four points on one lattice line (some may coincide): every orientation is 0.
 pub fn collinear_points() -> impl Strategy<Value = OrientCase> {
     let i = || -PLANE_COEFF..=PLANE_COEFF;
-    (plan(), lattice_plane(), [i(), i(), i(), i()]).prop_map(|(plan, plane, is)| {
-        placed_four(&plan, is.map(|i| plane.at(i, 0)), "collinear")
-    })
+    (plan(), lattice_plane(), [i(), i(), i(), i()])
+        .prop_map(|(plan, plane, is)| placed_four(&plan, is.map(|i| plane.at(i, 0)), "collinear"))
 }
 
 /// Kettner et al.'s 2D orientation grids lifted to 3D: `a, b, c` are `p_ij, q, r` on

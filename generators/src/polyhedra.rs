@@ -37,16 +37,35 @@ fn ring_point(k: usize, n: usize, radius: i64, z: i64) -> I3 {
 /// A regular tetrahedron (alternate corners of a cube).
 pub(crate) fn tetrahedron(s: i64) -> Draft {
     let v: [I3; 4] = [[s, s, s], [s, -s, -s], [-s, s, -s], [-s, -s, s]];
-    let mut d = Draft { vertices: v.to_vec(), faces: vec![vec![0, 1, 2], vec![0, 3, 1], vec![0, 2, 3], vec![1, 3, 2]] };
+    let mut d = Draft {
+        vertices: v.to_vec(),
+        faces: vec![vec![0, 1, 2], vec![0, 3, 1], vec![0, 2, 3], vec![1, 3, 2]],
+    };
     d.orient_outward([0, 0, 0]);
     d
 }
 
 /// An axis-aligned cube `[lo, hi]³` as six quads.
 pub(crate) fn cuboid(lo: I3, hi: I3) -> Draft {
-    let corner = |k: usize| [if k & 1 == 0 { lo[0] } else { hi[0] }, if k & 2 == 0 { lo[1] } else { hi[1] }, if k & 4 == 0 { lo[2] } else { hi[2] }];
-    let faces = vec![vec![0, 2, 3, 1], vec![4, 5, 7, 6], vec![0, 1, 5, 4], vec![2, 6, 7, 3], vec![0, 4, 6, 2], vec![1, 3, 7, 5]];
-    let mut d = Draft { vertices: (0..8).map(corner).collect(), faces };
+    let corner = |k: usize| {
+        [
+            if k & 1 == 0 { lo[0] } else { hi[0] },
+            if k & 2 == 0 { lo[1] } else { hi[1] },
+            if k & 4 == 0 { lo[2] } else { hi[2] },
+        ]
+    };
+    let faces = vec![
+        vec![0, 2, 3, 1],
+        vec![4, 5, 7, 6],
+        vec![0, 1, 5, 4],
+        vec![2, 6, 7, 3],
+        vec![0, 4, 6, 2],
+        vec![1, 3, 7, 5],
+    ];
+    let mut d = Draft {
+        vertices: (0..8).map(corner).collect(),
+        faces,
+    };
     let centre = [0, 1, 2].map(|k| (lo[k] + hi[k]) / 2);
     d.orient_outward(centre);
     d
@@ -95,7 +114,9 @@ pub(crate) fn sphere(n: usize, bands: usize, radius: i64) -> Draft {
     for b in 1..bands {
         let phi = std::f64::consts::PI * b as f64 / bands as f64;
         let (r, z) = (radius as f64 * phi.sin(), -radius as f64 * phi.cos());
-        let ring: Vec<u32> = (0..n).map(|k| d.vertex(ring_point(k, n, r.round() as i64, z.round() as i64))).collect();
+        let ring: Vec<u32> = (0..n)
+            .map(|k| d.vertex(ring_point(k, n, r.round() as i64, z.round() as i64)))
+            .collect();
         rings.push(ring);
     }
     let north = d.vertex([0, 0, radius]);
@@ -185,7 +206,13 @@ fn built_from(plan: &crate::frame::Plan, coarse: &Draft, family: &'static str) -
     let f = d.face_points(0);
     let (p0, p1, p2) = (f[0], f[1 % f.len()], f[2 % f.len()]);
     let target = crate::draft::Built::target_with(p0, (p0, p1), Some([p0, p1, p2]), &d);
-    crate::draft::Built { plan: plan.clone(), draft: d, target, family, vertex_ulps: None }
+    crate::draft::Built {
+        plan: plan.clone(),
+        draft: d,
+        target,
+        family,
+        vertex_ulps: None,
+    }
 }
 
 /// A fan aimed at its apex (vertex 0 is the first vertex of face 0).

@@ -18,7 +18,11 @@ pub(crate) const UNIT_COORD: std::ops::Range<f64> = -1.0..1.0;
 
 /// `a + t (b − a)` computed in f64.
 pub(crate) fn lerp(a: P3, b: P3, t: f64) -> P3 {
-    [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])]
+    [
+        a[0] + t * (b[0] - a[0]),
+        a[1] + t * (b[1] - a[1]),
+        a[2] + t * (b[2] - a[2]),
+    ]
 }
 
 fn exact_case(plan: &Plan, a: I3, b: I3, m: u32, j_raw: u64) -> SegmentPointCase {
@@ -57,12 +61,17 @@ pub fn exact_segment_point() -> impl Strategy<Value = SegmentPointCase> {
 /// rounding of that evaluation only.
 pub fn rounded_segment_point() -> impl Strategy<Value = SegmentPointCase> {
     let c = || UNIT_COORD;
-    (plan(), [c(), c(), c()], [c(), c(), c()], 0.0f64..1.0)
-        .prop_map(|(plan, a, b, t)| {
-            let sym = plan.symmetry_for(&[[0; 3], [1, 1, 1]]);
-            let (a, b) = (sym.apply(a), sym.apply(b));
-            SegmentPointCase { a, b, p: lerp(a, b, t), t, family: "segment_point_rounded" }
-        })
+    (plan(), [c(), c(), c()], [c(), c(), c()], 0.0f64..1.0).prop_map(|(plan, a, b, t)| {
+        let sym = plan.symmetry_for(&[[0; 3], [1, 1, 1]]);
+        let (a, b) = (sym.apply(a), sym.apply(b));
+        SegmentPointCase {
+            a,
+            b,
+            p: lerp(a, b, t),
+            t,
+            family: "segment_point_rounded",
+        }
+    })
 }
 
 /// Either family, exact first.

@@ -40,8 +40,22 @@ pub(crate) struct SliverParams {
 }
 
 pub(crate) fn sliver_params() -> impl Strategy<Value = SliverParams> {
-    (lattice_vector(HELPER_MAX), EDGE_HALF, NEIGHBOUR_HEIGHT, -APEX_SPAN..=APEX_SPAN, sliver_factor(), any::<bool>())
-        .prop_map(|(k, half, height, x, factor, strip)| SliverParams { k, half, height, x, factor, strip })
+    (
+        lattice_vector(HELPER_MAX),
+        EDGE_HALF,
+        NEIGHBOUR_HEIGHT,
+        -APEX_SPAN..=APEX_SPAN,
+        sliver_factor(),
+        any::<bool>(),
+    )
+        .prop_map(|(k, half, height, x, factor, strip)| SliverParams {
+            k,
+            half,
+            height,
+            x,
+            factor,
+            strip,
+        })
 }
 
 /// A sliver triangle `(a, b, s)`: base `[a, b]`, apex `s` at exactly `factor · ε`
@@ -52,7 +66,11 @@ pub(crate) fn build_sliver(plan: &Plan, p: &SliverParams) -> Built {
     let w = plan.pyth().0;
     let e = orthogonal_to(w, p.k);
     let l = p.half;
-    let x = if p.strip { p.x.clamp(1 - l, l - 1) } else { p.x.clamp(-2 * l, 2 * l) };
+    let x = if p.strip {
+        p.x.clamp(1 - l, l - 1)
+    } else {
+        p.x.clamp(-2 * l, 2 * l)
+    };
     let coarse = [mul(e, -l), mul(e, l), mul(w, -p.height), mul(w, p.height), mul(e, x)];
     let used = if p.strip { &coarse[..] } else { &coarse[..2] };
     let bits = plan.coarse_shift(used);
@@ -68,7 +86,13 @@ pub(crate) fn build_sliver(plan: &Plan, p: &SliverParams) -> Built {
     let plane = if p.strip { [a, b, top] } else { [a, b, s] };
     let target = Built::target_with(s, (a, b), Some(plane), &d);
     let family = if p.strip { "sliver_strip" } else { "sliver" };
-    Built { plan: plan.clone(), draft: d, target, family, vertex_ulps: None }
+    Built {
+        plan: plan.clone(),
+        draft: d,
+        target,
+        family,
+        vertex_ulps: None,
+    }
 }
 
 /// Choices of a tiny-triangle case.
@@ -81,8 +105,12 @@ pub(crate) struct TinyParams {
 }
 
 pub(crate) fn tiny_params() -> impl Strategy<Value = TinyParams> {
-    (lattice_plane(), OUTER_SIZE, tiny_factor(), any::<bool>())
-        .prop_map(|(plane, outer, factor, mesh)| TinyParams { plane, outer, factor, mesh })
+    (lattice_plane(), OUTER_SIZE, tiny_factor(), any::<bool>()).prop_map(|(plane, outer, factor, mesh)| TinyParams {
+        plane,
+        outer,
+        factor,
+        mesh,
+    })
 }
 
 /// A triangle whose diameter is about `factor · ε` (within 1 %), alone or at the
@@ -112,15 +140,27 @@ pub(crate) fn build_tiny(plan: &Plan, p: &TinyParams) -> Built {
         }
     }
     let mut target = Built::target_with(tiny[0], (tiny[0], tiny[1]), Some(outer), &d);
-    target.size = Draft { vertices: outer.to_vec(), faces: Vec::new() }.size();
+    target.size = Draft {
+        vertices: outer.to_vec(),
+        faces: Vec::new(),
+    }
+    .size();
     let family = if p.mesh { "tiny_face_mesh" } else { "tiny_face" };
-    Built { plan, draft: d, target, family, vertex_ulps: None }
+    Built {
+        plan,
+        draft: d,
+        target,
+        family,
+        vertex_ulps: None,
+    }
 }
 
 /// The integer homothety ratio giving `shape` a diameter closest to `diameter`.
 fn tiny_multiplier(shape: &[I3; 3], diameter: f64) -> i64 {
     let len = |v: I3| to_f64(v).iter().map(|x| x * x).sum::<f64>().sqrt();
-    let diam = (0..3).map(|k| len(sub(shape[k], shape[(k + 1) % 3]))).fold(0.0, f64::max);
+    let diam = (0..3)
+        .map(|k| len(sub(shape[k], shape[(k + 1) % 3])))
+        .fold(0.0, f64::max);
     (diameter / diam.max(1.0)).round().max(1.0) as i64
 }
 
@@ -139,8 +179,26 @@ pub(crate) struct TParams {
 
 pub(crate) fn t_params() -> impl Strategy<Value = TParams> {
     let j = 1..(1i64 << T_BITS);
-    (lattice_vector(HELPER_MAX), EDGE_HALF, NEIGHBOUR_HEIGHT, j, any::<bool>(), offset(), 0..3usize, any::<bool>())
-        .prop_map(|(k, half, height, j, folded, offset, axis, away)| TParams { k, half, height, j, folded, offset, axis, away })
+    (
+        lattice_vector(HELPER_MAX),
+        EDGE_HALF,
+        NEIGHBOUR_HEIGHT,
+        j,
+        any::<bool>(),
+        offset(),
+        0..3usize,
+        any::<bool>(),
+    )
+        .prop_map(|(k, half, height, j, folded, offset, axis, away)| TParams {
+            k,
+            half,
+            height,
+            j,
+            folded,
+            offset,
+            axis,
+            away,
+        })
 }
 
 /// Names of the T-junction families by offset kind (exact, ulps, ε) and folding.
@@ -183,7 +241,13 @@ pub(crate) fn build_t(plan: &Plan, p: &TParams) -> Built {
     d.faces.extend([vec![ia, ib, ir], vec![ib, it, is], vec![it, ia, is]]);
     let target = Built::target_with(t, (a, b), Some([a, b, r]), &d);
     let family = T_NAMES[kind][usize::from(p.folded)];
-    Built { plan: plan.clone(), draft: d, target, family, vertex_ulps }
+    Built {
+        plan: plan.clone(),
+        draft: d,
+        target,
+        family,
+        vertex_ulps,
+    }
 }
 
 /// A sliver triangle of height `factor · ε`, factor from [0, 0.1, 0.5, 0.99, 1.01, 2]
@@ -195,9 +259,7 @@ pub fn sliver() -> impl Strategy<Value = SceneCase> {
 /// A triangle smaller than ε (diameter `factor · ε`) at the centre of a mesh of
 /// three trapezoids (§4.3, fig. 4.10); the mesh keeps ε/scale in range.
 pub fn tiny_triangle() -> impl Strategy<Value = SceneCase> {
-    (plan(), tiny_params()).prop_map(|(plan, p)| {
-        build_tiny(&plan, &TinyParams { mesh: true, ..p }).scene_case()
-    })
+    (plan(), tiny_params()).prop_map(|(plan, p)| build_tiny(&plan, &TinyParams { mesh: true, ..p }).scene_case())
 }
 
 /// A T-junction, exact or a few ulps / ε multiples off, flat or folded (§6.2,

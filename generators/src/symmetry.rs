@@ -9,8 +9,7 @@ use proptest::prelude::*;
 use proptest::sample::select;
 
 /// The six permutations of three axes, identity first (so shrinking reaches it).
-pub const PERMUTATIONS: [[usize; 3]; 6] =
-    [[0, 1, 2], [1, 0, 2], [0, 2, 1], [2, 1, 0], [1, 2, 0], [2, 0, 1]];
+pub const PERMUTATIONS: [[usize; 3]; 6] = [[0, 1, 2], [1, 0, 2], [0, 2, 1], [2, 1, 0], [1, 2, 0], [2, 0, 1]];
 
 /// Largest |scale_exp| drawn by [`symmetry`].
 pub const MAX_SCALE_EXP: i32 = 8;
@@ -50,7 +49,12 @@ impl Default for Symmetry {
 impl Symmetry {
     /// The identity.
     pub fn identity() -> Symmetry {
-        Symmetry { perm: [0, 1, 2], flips: [false; 3], scale_exp: 0, translate: [0.0; 3] }
+        Symmetry {
+            perm: [0, 1, 2],
+            flips: [false; 3],
+            scale_exp: 0,
+            translate: [0.0; 3],
+        }
     }
 
     /// `perm`, with invalid entries replaced so that it is a permutation.
@@ -70,7 +74,11 @@ impl Symmetry {
         for i in 0..3 {
             let v = if self.flips[i] { -p[perm[i]] } else { p[perm[i]] };
             let scaled = v * factor;
-            out[i] = if self.translate[i] == 0.0 { scaled } else { scaled + self.translate[i] };
+            out[i] = if self.translate[i] == 0.0 {
+                scaled
+            } else {
+                scaled + self.translate[i]
+            };
         }
         out
     }
@@ -78,12 +86,19 @@ impl Symmetry {
     /// The inverse map (exact inverse of an exact application).
     pub fn inverse(&self) -> Symmetry {
         let perm = self.safe_perm();
-        let mut inv = Symmetry { scale_exp: -self.scale_exp, ..Symmetry::identity() };
+        let mut inv = Symmetry {
+            scale_exp: -self.scale_exp,
+            ..Symmetry::identity()
+        };
         let factor = pow2(-self.scale_exp);
         for (i, &j) in perm.iter().enumerate() {
             inv.perm[j] = i;
             inv.flips[j] = self.flips[i];
-            let back = if self.flips[i] { self.translate[i] } else { -self.translate[i] };
+            let back = if self.flips[i] {
+                self.translate[i]
+            } else {
+                -self.translate[i]
+            };
             inv.translate[j] = back * factor;
         }
         inv
@@ -148,8 +163,7 @@ impl Symmetry {
 
     /// [`Symmetry::apply_scene`] when every vertex maps exactly.
     pub fn apply_scene_exact(&self, scene: &SceneDesc) -> Option<SceneDesc> {
-        let vertices: Option<Vec<P3>> =
-            scene.vertices.iter().map(|&p| self.apply_exact(p)).collect();
+        let vertices: Option<Vec<P3>> = scene.vertices.iter().map(|&p| self.apply_exact(p)).collect();
         Some(SceneDesc {
             vertices: vertices?,
             faces: scene.faces.iter().map(|f| self.orient_face(f)).collect(),
@@ -170,7 +184,10 @@ impl Symmetry {
     /// finest bit of that axis and divided by [`TRANSLATION_BACKOFF`] while rounding
     /// would occur, and dropped after [`TRANSLATION_ATTEMPTS`] tries.
     pub fn fitted_to(&self, points: &[P3]) -> Symmetry {
-        let linear = Symmetry { translate: [0.0; 3], ..self.clone() };
+        let linear = Symmetry {
+            translate: [0.0; 3],
+            ..self.clone()
+        };
         let images: Vec<P3> = points.iter().map(|&p| linear.apply(p)).collect();
         let mut out = linear;
         for k in 0..3 {
@@ -201,8 +218,7 @@ fn fit_axis(values: &[f64], desired: f64) -> f64 {
 
 /// A translation component `m · 2^t`, shrinking to 0.
 fn translation_component() -> impl Strategy<Value = f64> {
-    (-MAX_TRANSLATE_MANTISSA..=MAX_TRANSLATE_MANTISSA, TRANSLATE_EXPS)
-        .prop_map(|(m, t)| m as f64 * pow2(t))
+    (-MAX_TRANSLATE_MANTISSA..=MAX_TRANSLATE_MANTISSA, TRANSLATE_EXPS).prop_map(|(m, t)| m as f64 * pow2(t))
 }
 
 /// A random exact symmetry; shrinks to the identity (identity permutation, no flips,
@@ -211,7 +227,11 @@ fn translation_component() -> impl Strategy<Value = f64> {
 pub fn symmetry() -> impl Strategy<Value = Symmetry> {
     let translate = prop_oneof![
         Just([0.0; 3]),
-        [translation_component(), translation_component(), translation_component()],
+        [
+            translation_component(),
+            translation_component(),
+            translation_component()
+        ],
     ];
     (
         select(PERMUTATIONS.to_vec()),
@@ -219,5 +239,10 @@ pub fn symmetry() -> impl Strategy<Value = Symmetry> {
         -MAX_SCALE_EXP..=MAX_SCALE_EXP,
         translate,
     )
-        .prop_map(|(perm, flips, scale_exp, translate)| Symmetry { perm, flips, scale_exp, translate })
+        .prop_map(|(perm, flips, scale_exp, translate)| Symmetry {
+            perm,
+            flips,
+            scale_exp,
+            translate,
+        })
 }

@@ -1,7 +1,7 @@
 //! Construction-level checks: the exact offsets are exactly ε multiples.
 
 use crate::cases::{point_case, segment_case};
-use crate::contact::{build_coplanar, build_collinear, coplanar_params, collinear_params};
+use crate::contact::{build_collinear, build_coplanar, collinear_params, coplanar_params};
 use crate::exact::{exact_collinear, exact_on_segment, exact_orient3d, exact_point_line_cmp};
 use crate::frame::plan;
 use crate::lattice::{lattice_point, lattice_vector};
@@ -148,26 +148,43 @@ fn b_top(v: &[P3]) -> P3 {
 
 /// The distance from `p` to the line through `a` and `b`, over ε, in f64.
 fn offset_factor(a: crate::lattice::I3, b: crate::lattice::I3, p: crate::lattice::I3, eps_units: i64) -> f64 {
-    let (a, b, p) = (crate::lattice::to_f64(a), crate::lattice::to_f64(b), crate::lattice::to_f64(p));
+    let (a, b, p) = (
+        crate::lattice::to_f64(a),
+        crate::lattice::to_f64(b),
+        crate::lattice::to_f64(p),
+    );
     let (u, w) = ([0, 1, 2].map(|k| b[k] - a[k]), [0, 1, 2].map(|k| p[k] - a[k]));
-    let n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+    let n = [
+        u[1] * w[2] - u[2] * w[1],
+        u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0],
+    ];
     let norm = |v: [f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
     norm(n) / norm(u) / eps_units as f64
 }
 
 /// The entry of `factors` nearest to `f`.
 fn nearest(factors: &[f64], f: f64) -> f64 {
-    *factors.iter().min_by(|x, y| (*x - f).abs().total_cmp(&(*y - f).abs())).unwrap_or(&1.0)
+    *factors
+        .iter()
+        .min_by(|x, y| (*x - f).abs().total_cmp(&(*y - f).abs()))
+        .unwrap_or(&1.0)
 }
 
 /// The height factor of a built sliver.
 fn p_factor(b: &crate::draft::Built) -> f64 {
     let v = &b.draft.vertices;
-    nearest(&crate::ulps::SLIVER_FACTORS, offset_factor(v[0], v[1], v[2], b.plan.eps_units()))
+    nearest(
+        &crate::ulps::SLIVER_FACTORS,
+        offset_factor(v[0], v[1], v[2], b.plan.eps_units()),
+    )
 }
 
 /// The ε offset of a built T-junction.
 fn t_offset(b: &crate::draft::Built) -> Offset {
     let v = &b.draft.vertices;
-    Offset::Eps(nearest(&crate::ulps::EPS_FACTORS, offset_factor(v[0], v[1], v[3], b.plan.eps_units())))
+    Offset::Eps(nearest(
+        &crate::ulps::EPS_FACTORS,
+        offset_factor(v[0], v[1], v[3], b.plan.eps_units()),
+    ))
 }

@@ -60,8 +60,16 @@ fn scenes_shrink_to_exact() {
         let v = &c.scene.vertices;
         assert_eq!(exact_collinear(v[0], v[1], v[2]), Some(true));
     }
-    assert!(shrunk(coplanar_faces()).iter().all(|c| c.family == "coplanar_identical"));
-    assert!(shrunk(collinear_edges()).iter().all(|c| c.family == "collinear_identical"));
+    assert!(
+        shrunk(coplanar_faces())
+            .iter()
+            .all(|c| c.family == "coplanar_identical")
+    );
+    assert!(
+        shrunk(collinear_edges())
+            .iter()
+            .all(|c| c.family == "collinear_identical")
+    );
 }
 
 #[test]

@@ -36,14 +36,7 @@ const QUADRUPLES: [([i64; 3], i64); 6] = [
 ];
 
 /// The six permutations of three coordinates.
-const PERMUTATIONS: [[usize; 3]; 6] = [
-    [0, 1, 2],
-    [0, 2, 1],
-    [1, 0, 2],
-    [1, 2, 0],
-    [2, 0, 1],
-    [2, 1, 0],
-];
+const PERMUTATIONS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
 
 /// The number of distinct directions addressed by `quad_index`
 /// (6 quadruples × 6 permutations × 8 sign patterns); larger indices wrap.

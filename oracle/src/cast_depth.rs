@@ -138,11 +138,7 @@ pub(crate) fn met_elements(em: &ExactMesh<'_>, l: &ExactLine, eps2: &Rational) -
 }
 
 fn plain(elem: Elem, depth: Depth) -> Met {
-    Met {
-        elem,
-        depth,
-        hit: None,
-    }
+    Met { elem, depth, hit: None }
 }
 
 /// The parameter of the point of `[a, b]` nearest ℓ: `a + s(b − a)` with `s`
@@ -245,10 +241,7 @@ mod tests {
         let full = face_depth(&refs, FaceHit::Full, &l);
         assert_eq!(full, Depth::at(q(5, 8)));
         let special = face_depth(&refs, FaceHit::Special, &l);
-        assert_eq!(
-            (special.lo, special.hi, special.c),
-            (q(1, 4), q(3, 4), q(5, 8))
-        );
+        assert_eq!((special.lo, special.hi, special.c), (q(1, 4), q(3, 4), q(5, 8)));
     }
 
     #[test]

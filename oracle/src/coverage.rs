@@ -81,9 +81,7 @@ impl P2 {
 
 /// Counter-clockwise angular order from the positive x axis.
 fn angle_cmp(a: &P2, b: &P2) -> Ordering {
-    a.half()
-        .cmp(&b.half())
-        .then_with(|| a.cross(b).cmp0().reverse())
+    a.half().cmp(&b.half()).then_with(|| a.cross(b).cmp0().reverse())
 }
 
 /// An exact orthogonal frame `(e1, e2)` of the plane orthogonal to `r ≠ 0`,
@@ -140,11 +138,7 @@ impl DirSector {
 
     /// The half-turn counter-clockwise from `u` to `−u`.
     pub(crate) fn half_turn(u: V3) -> Self {
-        let to = [
-            Rational::from(-&u[0]),
-            Rational::from(-&u[1]),
-            Rational::from(-&u[2]),
-        ];
+        let to = [Rational::from(-&u[0]), Rational::from(-&u[1]), Rational::from(-&u[2])];
         Self { from: u, to }
     }
 }
@@ -165,13 +159,9 @@ impl Sector {
 
     fn contains(&self, m: &P2) -> bool {
         match self.start.cross(&self.end).cmp0() {
-            Ordering::Greater => {
-                self.start.cross(m).is_positive() && m.cross(&self.end).is_positive()
-            }
+            Ordering::Greater => self.start.cross(m).is_positive() && m.cross(&self.end).is_positive(),
             // Reflex: the complement of the closed convex arc from `end` to `start`.
-            Ordering::Less => {
-                !(self.end.cross(m).cmp0().is_ge() && m.cross(&self.start).cmp0().is_ge())
-            }
+            Ordering::Less => !(self.end.cross(m).cmp0().is_ge() && m.cross(&self.start).cmp0().is_ge()),
             Ordering::Equal => self.start.cross(m).is_positive(),
         }
     }
@@ -194,10 +184,7 @@ pub(crate) fn sectors_cover(sectors: &[DirSector], r: &V3) -> bool {
         .iter()
         .filter_map(|s| Sector::new(frame.project(&s.from), frame.project(&s.to)))
         .collect();
-    let mut dirs: Vec<P2> = sectors
-        .iter()
-        .flat_map(|s| [s.start.clone(), s.end.clone()])
-        .collect();
+    let mut dirs: Vec<P2> = sectors.iter().flat_map(|s| [s.start.clone(), s.end.clone()]).collect();
     dirs.sort_by(angle_cmp);
     dirs.dedup_by(|a, b| angle_cmp(a, b) == Ordering::Equal);
     if dirs.len() < 2 {
@@ -233,12 +220,7 @@ mod tests {
             [-5.0, 0.25, 7.0],
             [0.0, 1.0, 0.0],
         ];
-        let pts = [
-            [1.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0],
-            [0.3, -0.7, 2.0],
-            [-1.0, 0.5, 0.0],
-        ];
+        let pts = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.3, -0.7, 2.0], [-1.0, 0.5, 0.0]];
         let o = point([0.0; 3]).expect("finite");
         for d in dirs {
             let r = point(d).expect("finite");

@@ -44,8 +44,7 @@ pub(crate) fn crosses_polygon_exact(l: &ExactLine, poly: &[&V3]) -> bool {
     let Some((p0, rest)) = poly.split_first() else {
         return false;
     };
-    rest.windows(2)
-        .any(|w| crosses_triangle_exact(l, p0, w[0], w[1]))
+    rest.windows(2).any(|w| crosses_triangle_exact(l, p0, w[0], w[1]))
 }
 
 #[cfg(test)]

@@ -101,23 +101,14 @@ mod tests {
 
     #[test]
     fn point_distances() {
-        assert_eq!(
-            point_line_dist2([3.0, 4.0, 7.0], z_axis()),
-            Ok(Rational::from(25))
-        );
+        assert_eq!(point_line_dist2([3.0, 4.0, 7.0], z_axis()), Ok(Rational::from(25)));
         let diag = Line::new([0.0, 0.0, 0.0], [1.0, 1.0, 1.0]);
         // (1,0,0) is at distance sqrt(2/3) from the main diagonal.
-        assert_eq!(
-            point_line_dist2([1.0, 0.0, 0.0], diag),
-            Ok(Rational::from((2, 3)))
-        );
+        assert_eq!(point_line_dist2([1.0, 0.0, 0.0], diag), Ok(Rational::from((2, 3))));
         assert_eq!(vertex_hit([3.0, 4.0, 0.0], z_axis(), 5.0), Ok(true));
         assert_eq!(vertex_hit([3.0, 4.0, 0.0], z_axis(), 4.999), Ok(false));
         assert_eq!(vertex_hit([0.0, 0.0, 9.0], z_axis(), 0.0), Ok(true));
-        assert_eq!(
-            vertex_hit([0.0; 3], z_axis(), f64::NAN),
-            Err(OracleError::NonFinite)
-        );
+        assert_eq!(vertex_hit([0.0; 3], z_axis(), f64::NAN), Err(OracleError::NonFinite));
     }
 
     #[test]
@@ -143,14 +134,8 @@ mod tests {
             segment_line_dist2([-1.0, -1.0, 0.0], [1.0, 1.0, 3.0], l),
             Ok(Rational::from(0))
         );
-        assert_eq!(
-            edge_hit([-1.0, 2.0, 5.0], [1.0, 2.0, 5.0], l, 2.0),
-            Ok(true)
-        );
-        assert_eq!(
-            edge_hit([1.0, 2.0, 5.0], [3.0, 2.0, -5.0], l, 2.0),
-            Ok(false)
-        );
+        assert_eq!(edge_hit([-1.0, 2.0, 5.0], [1.0, 2.0, 5.0], l, 2.0), Ok(true));
+        assert_eq!(edge_hit([1.0, 2.0, 5.0], [3.0, 2.0, -5.0], l, 2.0), Ok(false));
     }
 
     #[test]

@@ -105,14 +105,9 @@ pub(crate) fn e4_exact(edges: [&E4Edge; 4]) -> EslCandidate {
     let esls = lines
         .into_iter()
         .filter_map(|line| {
-            let meets = edges
-                .iter()
-                .map(|e| line.meet_coplanar(&e.seg[0], &e.seg[1]));
+            let meets = edges.iter().map(|e| line.meet_coplanar(&e.seg[0], &e.seg[1]));
             let meets: Option<Vec<_>> = meets.collect();
-            Some(Esl {
-                line,
-                meets: meets?,
-            })
+            Some(Esl { line, meets: meets? })
         })
         .collect();
     EslCandidate::from_lines(esls)
@@ -130,12 +125,7 @@ pub(crate) fn transversals_exact(edges: [&E4Edge; 4]) -> Transversals {
     let anchors = [midpoint(&edges[0].seg), midpoint(&edges[3].seg)];
     match real_members(&x1, &x2) {
         Pencil::Family => Transversals::Degenerate(Degeneracy::LineFamily),
-        Pencil::Roots(roots) => Transversals::Lines(
-            roots
-                .iter()
-                .filter_map(|r| root_line(r, &anchors))
-                .collect(),
-        ),
+        Pencil::Roots(roots) => Transversals::Lines(roots.iter().filter_map(|r| root_line(r, &anchors)).collect()),
     }
 }
 
@@ -179,8 +169,7 @@ fn bareiss(m: &mut [I6]) -> Vec<usize> {
         let pivot_row = &top[r];
         for row in rest.iter_mut() {
             for j in col + 1..6 {
-                let x = Integer::from(&pivot_row[col] * &row[j])
-                    - Integer::from(&row[col] * &pivot_row[j]);
+                let x = Integer::from(&pivot_row[col] * &row[j]) - Integer::from(&row[col] * &pivot_row[j]);
                 row[j] = x.div_exact(&prev);
             }
             row[col] = Integer::new();
@@ -302,11 +291,7 @@ fn root_line(r: &Root, anchors: &[V3; 2]) -> Option<ExactLine> {
     let lift = |x: &V3, y: &V3| -> QV3 {
         [0, 1, 2].map(|i| QSqrt::new(x[i].clone(), y[i].clone(), d.clone()).expect("Δ > 0"))
     };
-    Some(ExactLine::from_coords(
-        lift(&ua, &ub),
-        lift(&va, &vb),
-        anchors.clone(),
-    ))
+    Some(ExactLine::from_coords(lift(&ua, &ub), lift(&va, &vb), anchors.clone()))
 }
 
 #[cfg(test)]
@@ -385,10 +370,7 @@ mod tests {
         let x2 = [0, 1, 0, 0, -1, 0].map(r); // a = −1, b = 0: Δ = 4, a square
         let rs = roots(real_members(&imaginary(), &x2));
         assert_eq!(rs.len(), 2);
-        assert!(
-            rs.iter()
-                .all(|x| x.beta.is_none() && uv(&x.alpha, &x.alpha) == 0)
-        );
+        assert!(rs.iter().all(|x| x.beta.is_none() && uv(&x.alpha, &x.alpha) == 0));
         let x2 = [0, 1, 0, 0, 1, 0].map(r); // a = 1, b = 0: Δ = −4
         assert!(roots(real_members(&imaginary(), &x2)).is_empty());
         let x2 = [0, 1, 0, 2, 1, 0].map(r); // a = 1, b = 2: Δ = 0, λ = −1
@@ -398,10 +380,7 @@ mod tests {
         let x2 = [0, 1, 0, 0, -2, 0].map(r); // a = −2, b = 0: Δ = 8, irrational
         let rs = roots(real_members(&imaginary(), &x2));
         assert_eq!(rs.len(), 2);
-        assert!(
-            rs.iter()
-                .all(|r| r.beta.as_ref().is_some_and(|(_, d)| *d == 8))
-        );
+        assert!(rs.iter().all(|r| r.beta.as_ref().is_some_and(|(_, d)| *d == 8)));
         // Its lines are real in Q(√8) and conjugate.
         let o = [0, 0, 0].map(Rational::from);
         let lines: Vec<_> = rs

@@ -4,9 +4,7 @@
 
 use crate::e4::{E4Edge, e4_exact};
 use crate::error::OracleError;
-use crate::esl::{
-    Degeneracy, Esl, EslCandidate, ExactSegment, dee_exact, dv_exact, vee_exact, vv_exact,
-};
+use crate::esl::{Degeneracy, Esl, EslCandidate, ExactSegment, dee_exact, dv_exact, vee_exact, vv_exact};
 use crate::exact_number::{P3, V3, point};
 use crate::line::{Dir, exact_dir};
 use crate::mesh::{ExactMesh, Mesh, cycle_edges};
@@ -98,11 +96,7 @@ impl Enumeration {
         match c {
             EslCandidate::Lines(lines) => self.candidates.extend(lines.into_iter().map(|esl| {
                 let generators = generators.clone();
-                Candidate {
-                    kind,
-                    generators,
-                    esl,
-                }
+                Candidate { kind, generators, esl }
             })),
             EslCandidate::None => {}
             EslCandidate::Degenerate(reason) => self.degenerate.push(DegenerateSet {
@@ -131,10 +125,7 @@ pub fn mesh_edges(mesh: &Mesh) -> Result<Vec<(u32, u32)>, OracleError> {
 /// a point light: SV over vertices and SEE over edge pairs; with a
 /// directional light DV and DEE. Degenerate sets are skipped but listed.
 /// Cost: `O(E⁴)` exact 4×6 eliminations (1–2 s in release for 30 edges).
-pub fn enumerate_candidates(
-    mesh: &Mesh,
-    light: Option<LightKind>,
-) -> Result<Enumeration, OracleError> {
+pub fn enumerate_candidates(mesh: &Mesh, light: Option<LightKind>) -> Result<Enumeration, OracleError> {
     let em = ExactMesh::new(mesh)?;
     let ids = mesh_edges(mesh)?;
     let edges: Vec<ExactSegment> = ids
@@ -176,11 +167,7 @@ impl Scene<'_> {
         for i in 0..n {
             for j in i + 1..n {
                 let c = vv_exact(&self.points[i as usize], &self.points[j as usize]);
-                out.push(
-                    EslKind::VV,
-                    vec![Generator::Vertex(i), Generator::Vertex(j)],
-                    c,
-                );
+                out.push(EslKind::VV, vec![Generator::Vertex(i), Generator::Vertex(j)], c);
             }
         }
     }

@@ -95,11 +95,7 @@ pub fn vv(p: P3, q: P3) -> Result<EslCandidate, OracleError> {
 /// sides of `π2` or on it (and likewise `e2` with `π1`); a line parallel to an
 /// edge leaves both its endpoints strictly on one side, so it misses it.
 pub fn vee(v: P3, e1: Segment, e2: Segment) -> Result<EslCandidate, OracleError> {
-    Ok(vee_exact(
-        &point(v)?,
-        &exact_segment(e1)?,
-        &exact_segment(e2)?,
-    ))
+    Ok(vee_exact(&point(v)?, &exact_segment(e1)?, &exact_segment(e2)?))
 }
 
 /// SV: the line from the point light `light` through vertex `v` (a VV).
@@ -209,8 +205,7 @@ pub(crate) fn dee_exact(d: &V3, e1: &ExactSegment, e2: &ExactSegment) -> EslCand
             EslCandidate::None
         };
     }
-    let mut v: V3 =
-        [0, 1, 2].map(|i| rug::Rational::from(&h2 * &m1[i]) - rug::Rational::from(&h1 * &m2[i]));
+    let mut v: V3 = [0, 1, 2].map(|i| rug::Rational::from(&h2 * &m1[i]) - rug::Rational::from(&h1 * &m2[i]));
     if dot(&u, d).is_negative() {
         u = u.map(|c| -c);
         v = v.map(|c| -c);

@@ -44,10 +44,7 @@ pub fn face_hit(poly: &[P3], l: Line, eps: f64) -> Result<FaceHit, OracleError> 
 /// Exact definition 9 on an exact cycle of points.
 pub(crate) fn face_hit_exact(poly: &[&V3], l: &ExactLine, eps2: &Rational) -> FaceHit {
     let n = poly.len();
-    let in_v: Vec<bool> = poly
-        .iter()
-        .map(|p| point_line_dist2_exact(p, l) <= *eps2)
-        .collect();
+    let in_v: Vec<bool> = poly.iter().map(|p| point_line_dist2_exact(p, l) <= *eps2).collect();
     let hit_edges: Vec<usize> = (0..n)
         .filter(|&i| !in_v[i] && !in_v[(i + 1) % n])
         .filter(|&i| segment_line_dist2_exact(poly[i], poly[(i + 1) % n], l) <= *eps2)
@@ -76,29 +73,14 @@ mod tests {
     fn regular_hits() {
         assert_eq!(face_hit(&TRI, vertical(1.0, 1.0), 0.25), Ok(FaceHit::Full));
         assert_eq!(face_hit(&TRI, vertical(5.0, 5.0), 0.25), Ok(FaceHit::No));
-        assert_eq!(
-            face_hit(&TRI, vertical(4.0, 0.0), 0.0),
-            Ok(FaceHit::Vertex(1))
-        );
-        assert_eq!(
-            face_hit(&TRI, vertical(0.0, 4.0), 0.0),
-            Ok(FaceHit::Vertex(2))
-        );
+        assert_eq!(face_hit(&TRI, vertical(4.0, 0.0), 0.0), Ok(FaceHit::Vertex(1)));
+        assert_eq!(face_hit(&TRI, vertical(0.0, 4.0), 0.0), Ok(FaceHit::Vertex(2)));
         // ε/2 off the edge (p1, p2), outside the triangle.
-        assert_eq!(
-            face_hit(&TRI, vertical(2.25, 2.25), 0.5),
-            Ok(FaceHit::Edge(1))
-        );
+        assert_eq!(face_hit(&TRI, vertical(2.25, 2.25), 0.5), Ok(FaceHit::Edge(1)));
         // ε/2 off the edge (p0, p1), inside the triangle.
-        assert_eq!(
-            face_hit(&TRI, vertical(2.0, 0.25), 0.5),
-            Ok(FaceHit::Edge(0))
-        );
+        assert_eq!(face_hit(&TRI, vertical(2.0, 0.25), 0.5), Ok(FaceHit::Edge(0)));
         // Exactly at distance ε: closed test.
-        assert_eq!(
-            face_hit(&TRI, vertical(2.0, -0.5), 0.5),
-            Ok(FaceHit::Edge(0))
-        );
+        assert_eq!(face_hit(&TRI, vertical(2.0, -0.5), 0.5), Ok(FaceHit::Edge(0)));
         assert_eq!(face_hit(&TRI, vertical(2.0, -0.5), 0.25), Ok(FaceHit::No));
     }
 
@@ -115,10 +97,7 @@ mod tests {
         let l = Line::new([0.5, 0.0, -1.0], [0.5, 0.0, 1.0]);
         assert_eq!(face_hit(&sliver, l, 0.75), Ok(FaceHit::Special));
         // Two edges hit near the vertex p0 without hitting it (non-planar double edge).
-        assert_eq!(
-            face_hit(&TRI, vertical(0.25, 0.25), 0.3),
-            Ok(FaceHit::Special)
-        );
+        assert_eq!(face_hit(&TRI, vertical(0.25, 0.25), 0.3), Ok(FaceHit::Special));
         assert_eq!(
             face_hit(&TRI[..2], vertical(0.0, 0.0), 0.0),
             Err(OracleError::PolygonTooSmall { len: 2 })

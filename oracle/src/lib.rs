@@ -64,13 +64,10 @@ pub use rug::Rational;
 pub use cast_walk::{Elem, ExactBlocker, ExactCast, Gen, cast, segment_blocked};
 pub use coverage::covers;
 pub use crossing::{crosses_polygon, crosses_triangle};
-pub use distance::{
-    dist_ratio, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band,
-};
+pub use distance::{dist_ratio, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band};
 pub use e4::{Transversals, e4, transversals4};
 pub use enumerate::{
-    Candidate, DegenerateSet, Enumeration, EslKind, Generator, LightKind, enumerate_candidates,
-    mesh_edges,
+    Candidate, DegenerateSet, Enumeration, EslKind, Generator, LightKind, enumerate_candidates, mesh_edges,
 };
 pub use error::OracleError;
 pub use esl::{Degeneracy, Esl, EslCandidate, Segment, dee, dv, see, sv, vee, vv};

@@ -151,16 +151,10 @@ mod tests {
     fn invalid_meshes() {
         let mut m = quad_pair();
         m.faces.push(vec![0, 1]);
-        assert_eq!(
-            ExactMesh::new(&m).err(),
-            Some(OracleError::FaceTooSmall { face: 3 })
-        );
+        assert_eq!(ExactMesh::new(&m).err(), Some(OracleError::FaceTooSmall { face: 3 }));
         m.faces[3] = vec![0, 1, 9];
         let err = ExactMesh::new(&m).err();
-        assert_eq!(
-            err,
-            Some(OracleError::FaceVertexOutOfRange { face: 3, vertex: 9 })
-        );
+        assert_eq!(err, Some(OracleError::FaceVertexOutOfRange { face: 3, vertex: 9 }));
         m.faces.pop();
         m.vertices[1][2] = f64::INFINITY;
         assert_eq!(ExactMesh::new(&m).err(), Some(OracleError::NonFinite));

@@ -35,12 +35,7 @@ impl BlockOrGenerate {
 ///
 /// Faces with any other hit are left out (fig. 4.8). If `v` is not ε-hit no
 /// face is `Vertex(v)`, so the answer is `Generate`.
-pub fn vertex_block(
-    mesh: &Mesh,
-    v: u32,
-    l: Line,
-    eps: f64,
-) -> Result<BlockOrGenerate, OracleError> {
+pub fn vertex_block(mesh: &Mesh, v: u32, l: Line, eps: f64) -> Result<BlockOrGenerate, OracleError> {
     let query = Query::new(mesh, l, eps)?;
     query.em.check_vertex(v)?;
     let em = &query.em;
@@ -78,12 +73,7 @@ pub fn multiface(mesh: &Mesh, f: u32, l: Line, eps: f64) -> Result<Vec<u32>, Ora
 ///
 /// The boundary is the set of edges of multiface faces that belong to
 /// exactly one multiface face, or that are silhouette or silhouette-flat.
-pub fn multiface_block(
-    mesh: &Mesh,
-    f: u32,
-    l: Line,
-    eps: f64,
-) -> Result<BlockOrGenerate, OracleError> {
+pub fn multiface_block(mesh: &Mesh, f: u32, l: Line, eps: f64) -> Result<BlockOrGenerate, OracleError> {
     let mut query = Query::new(mesh, l, eps)?;
     query.em.face(f)?;
     let mf = query.multiface(f);
@@ -156,13 +146,7 @@ impl<'m> Query<'m> {
             if self.edge_class(a, b).is_silhouette() {
                 continue;
             }
-            out.extend(
-                self.em
-                    .edge_uses(a, b)
-                    .iter()
-                    .map(|u| u.face)
-                    .filter(|&h| h != g),
-            );
+            out.extend(self.em.edge_uses(a, b).iter().map(|u| u.face).filter(|&h| h != g));
         }
         out
     }

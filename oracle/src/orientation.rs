@@ -89,10 +89,7 @@ mod tests {
         assert_eq!(orient3d(O, X, Y, Z), Ok(Sign::Positive));
         assert_eq!(orient3d(O, Y, X, Z), Ok(Sign::Negative));
         assert_eq!(orient3d(O, X, Y, [3.0, -7.0, 0.0]), Ok(Sign::Zero));
-        assert_eq!(
-            orient3d(O, X, Y, [f64::NAN, 0.0, 0.0]),
-            Err(OracleError::NonFinite)
-        );
+        assert_eq!(orient3d(O, X, Y, [f64::NAN, 0.0, 0.0]), Err(OracleError::NonFinite));
     }
 
     #[test]
@@ -100,28 +97,16 @@ mod tests {
         assert_eq!(orient_dir(O, X, Y, Dir::Vector(Z)), Ok(Sign::Positive));
         assert_eq!(orient_dir(O, X, Y, Dir::Points(Z, O)), Ok(Sign::Negative));
         assert_eq!(orient_dir(O, X, Z, Dir::Vector(X)), Ok(Sign::Zero));
-        assert_eq!(
-            orient_dir(O, X, Y, Dir::Points(X, X)),
-            Err(OracleError::ZeroDirection)
-        );
-        assert_eq!(
-            orient_dir(O, X, Y, Dir::Vector(O)),
-            Err(OracleError::ZeroDirection)
-        );
+        assert_eq!(orient_dir(O, X, Y, Dir::Points(X, X)), Err(OracleError::ZeroDirection));
+        assert_eq!(orient_dir(O, X, Y, Dir::Vector(O)), Err(OracleError::ZeroDirection));
     }
 
     #[test]
     fn projected_dot_product() {
         // X and X + Z are at 45° in space but parallel once projected along Z.
-        assert_eq!(
-            proj_dot(O, X, [1.0, 0.0, 1.0], Dir::Vector(Z)),
-            Ok(Sign::Positive)
-        );
+        assert_eq!(proj_dot(O, X, [1.0, 0.0, 1.0], Dir::Vector(Z)), Ok(Sign::Positive));
         // X and Y + X seen along (1, 1, 0): projections are opposite-ish.
-        assert_eq!(
-            proj_dot(O, X, Y, Dir::Vector([1.0, 1.0, 0.0])),
-            Ok(Sign::Negative)
-        );
+        assert_eq!(proj_dot(O, X, Y, Dir::Vector([1.0, 1.0, 0.0])), Ok(Sign::Negative));
         // Orthogonal in space, one of them along r: projects to zero.
         assert_eq!(proj_dot(O, X, Z, Dir::Vector(Z)), Ok(Sign::Zero));
         assert_eq!(proj_dot(O, X, Y, Dir::Vector(Z)), Ok(Sign::Zero));

@@ -131,11 +131,7 @@ impl ExactLine {
     /// `Some(Δ)` when a coordinate is irrational in `Q(√Δ)`, `None` when the
     /// line is rational.
     pub fn radicand(&self) -> Option<&Rational> {
-        self.u
-            .iter()
-            .chain(&self.v)
-            .find(|c| !c.is_rational())
-            .map(QSqrt::d)
+        self.u.iter().chain(&self.v).find(|c| !c.is_rational()).map(QSqrt::d)
     }
 
     /// Whether every coordinate is rational.
@@ -373,13 +369,9 @@ mod tests {
         assert_eq!(l.contains([0.0, 1.0, -7.0]), Ok(false));
         let d = l.point_dist2([3.0, 4.0, 1.0]).expect("finite");
         assert_eq!(d.to_rational(), Some(Rational::from(25)));
-        let d = l
-            .segment_dist2([1.0, 2.0, 5.0], [3.0, 2.0, -5.0])
-            .expect("finite");
+        let d = l.segment_dist2([1.0, 2.0, 5.0], [3.0, 2.0, -5.0]).expect("finite");
         assert_eq!(d.to_rational(), Some(Rational::from(5)));
-        let d = l
-            .segment_dist2([-1.0, 2.0, 5.0], [1.0, 2.0, 5.0])
-            .expect("finite");
+        let d = l.segment_dist2([-1.0, 2.0, 5.0], [1.0, 2.0, 5.0]).expect("finite");
         assert_eq!(d.to_rational(), Some(Rational::from(4)));
         assert!(d.within(2.0, 0.0).expect("finite"));
         assert!(!d.within(1.5, 0.3).expect("finite")); // 1.95² < 4
@@ -400,10 +392,7 @@ mod tests {
         assert_eq!(l.meets_segment([1.0, 0.0, 3.0], [1.0, 0.0, 4.0]), Ok(None)); // parallel
         assert_eq!(l.meets_segment([-1.0, 1.0, 3.0], [1.0, 1.0, 3.0]), Ok(None)); // skew
         let (a, b) = ([-1.0, 1.0, 3.0], [1.0, 1.0, 3.0]);
-        let want = crate::side(
-            crate::Line::new([0.0; 3], [0.0, 0.0, 2.0]),
-            crate::Line::new(a, b),
-        );
+        let want = crate::side(crate::Line::new([0.0; 3], [0.0, 0.0, 2.0]), crate::Line::new(a, b));
         assert_eq!(l.side_segment(a, b), want);
         assert_ne!(want, Ok(Sign::Zero));
         assert_eq!(
@@ -424,34 +413,18 @@ mod tests {
         // Segment [(0,1,1), (0,2,1)] crosses y = √2 at x = 0: distance 0, interior.
         let (a, b) = ([0.0, 1.0, 1.0], [0.0, 2.0, 1.0]);
         assert_eq!(l.meets_segment(a, b), Ok(Some(EdgeMeet::Interior)));
-        assert!(
-            l.segment_dist2(a, b)
-                .expect("finite")
-                .is_at_most(&Rational::new())
-        );
+        assert!(l.segment_dist2(a, b).expect("finite").is_at_most(&Rational::new()));
         // [(0,0,1),(0,1,1)] stops at y = 1: distance² (√2 − 1)² = 3 − 2√2 ≈ 0.1716.
-        let d = l
-            .segment_dist2([0.0, 0.0, 1.0], [0.0, 1.0, 1.0])
-            .expect("finite");
-        assert_eq!(
-            d.cmp_rational(&Rational::from((1715, 10000))),
-            Ordering::Greater
-        );
-        assert_eq!(
-            d.cmp_rational(&Rational::from((1716, 10000))),
-            Ordering::Less
-        );
+        let d = l.segment_dist2([0.0, 0.0, 1.0], [0.0, 1.0, 1.0]).expect("finite");
+        assert_eq!(d.cmp_rational(&Rational::from((1715, 10000))), Ordering::Greater);
+        assert_eq!(d.cmp_rational(&Rational::from((1716, 10000))), Ordering::Less);
         assert_eq!(l.meets_segment([0.0, 0.0, 1.0], [0.0, 1.0, 1.0]), Ok(None));
         // A segment parallel to the line, at distance 1 below it.
-        let d = l
-            .segment_dist2([0.0, 0.0, 0.0], [5.0, 0.0, 0.0])
-            .expect("finite");
+        let d = l.segment_dist2([0.0, 0.0, 0.0], [5.0, 0.0, 0.0]).expect("finite");
         assert!((d.to_f64() - 3.0).abs() < 1e-15);
         // Oblique segment whose closest point is interior: from (0,0,0) to (0,4,2):
         // points (0, 2s, s); dist² to (t, √2, 1) = (2s − √2)² + (s − 1)², min at s = (2√2+1)/5.
-        let d = l
-            .segment_dist2([0.0, 0.0, 0.0], [0.0, 4.0, 2.0])
-            .expect("finite");
+        let d = l.segment_dist2([0.0, 0.0, 0.0], [0.0, 4.0, 2.0]).expect("finite");
         let s = (2.0 * 2f64.sqrt() + 1.0) / 5.0;
         let want = (2.0 * s - 2f64.sqrt()).powi(2) + (s - 1.0).powi(2);
         assert!((d.to_f64() - want).abs() < 1e-15);

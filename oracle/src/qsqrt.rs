@@ -311,19 +311,9 @@ mod tests {
     #[test]
     fn rational_and_fractional_radicands() {
         // (1/2)√(1/4) = 1/4 exactly.
-        let x = QSqrt::new(
-            Rational::from((-1, 4)),
-            Rational::from((1, 2)),
-            Rational::from((1, 4)),
-        )
-        .expect("d >= 0");
+        let x = QSqrt::new(Rational::from((-1, 4)), Rational::from((1, 2)), Rational::from((1, 4))).expect("d >= 0");
         assert_eq!(x.sign(), Sign::Zero);
-        let y = QSqrt::new(
-            Rational::from((1, 3)),
-            Rational::from((-1, 2)),
-            Rational::from((4, 9)),
-        )
-        .expect("d >= 0"); // 1/3 − (1/2)(2/3) = 0
+        let y = QSqrt::new(Rational::from((1, 3)), Rational::from((-1, 2)), Rational::from((4, 9))).expect("d >= 0"); // 1/3 − (1/2)(2/3) = 0
         assert_eq!(y.sign(), Sign::Zero);
         assert_eq!(y.to_f64(), 0.0);
     }
@@ -338,10 +328,7 @@ mod tests {
         assert_eq!(&x * &y, qs(2, -7, 3));
         assert_eq!(-&x, qs(-1, -2, 3));
         assert_eq!(x.norm(), Rational::from(-11));
-        assert_eq!(
-            (&x * &x.conjugate()).to_rational(),
-            Some(Rational::from(-11))
-        );
+        assert_eq!((&x * &x.conjugate()).to_rational(), Some(Rational::from(-11)));
         let q = x.checked_div(&y).expect("non-zero norm");
         assert_eq!(&q * &y, x);
         assert!(qs(2, 1, 4).checked_div(&qs(2, -1, 4)).is_none()); // norm 0, d square

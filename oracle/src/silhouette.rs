@@ -58,12 +58,7 @@ pub struct AdjacentFace {
 /// Each face's third point `cF` is the first vertex met going round the
 /// cycle from the vertex following the edge with `(b − a) × (cF − a) ≠ 0`;
 /// a face without one has σ = 0. Needs at least one face.
-pub fn edge_silhouette(
-    a: P3,
-    b: P3,
-    faces: &[AdjacentFace],
-    viewer: Viewer,
-) -> Result<EdgeClass, OracleError> {
+pub fn edge_silhouette(a: P3, b: P3, faces: &[AdjacentFace], viewer: Viewer) -> Result<EdgeClass, OracleError> {
     if faces.is_empty() {
         return Err(OracleError::NoAdjacentFaces);
     }
@@ -178,10 +173,7 @@ mod tests {
         let f = face(&[A, B, [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]], 0, 1);
         assert_eq!(edge_silhouette(A, B, &[f], UP), Ok(EdgeClass::Silhouette));
         let all_collinear = face(&[A, B, [2.0, 0.0, 0.0]], 0, 1);
-        assert_eq!(
-            edge_silhouette(A, B, &[all_collinear], UP),
-            Ok(EdgeClass::Flat)
-        );
+        assert_eq!(edge_silhouette(A, B, &[all_collinear], UP), Ok(EdgeClass::Flat));
     }
 
     #[test]
@@ -196,10 +188,7 @@ mod tests {
     #[test]
     fn invalid_faces_are_rejected() {
         let c = [A, B, [0.0, 1.0, 0.0]];
-        assert_eq!(
-            edge_silhouette(A, B, &[], UP),
-            Err(OracleError::NoAdjacentFaces)
-        );
+        assert_eq!(edge_silhouette(A, B, &[], UP), Err(OracleError::NoAdjacentFaces));
         let bad = [face(&c, 0, 1), face(&c, 0, 7)];
         assert_eq!(
             edge_silhouette(A, B, &bad, UP),

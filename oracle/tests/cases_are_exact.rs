@@ -1,9 +1,7 @@
 //! The `cases` module builds configurations at exactly distance ε.
 
 use epsvis_oracle::cases::{DIRECTION_COUNT, edge_at_eps, edge_endpoint_at_eps, vertex_at_eps};
-use epsvis_oracle::{
-    Rational, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band,
-};
+use epsvis_oracle::{Rational, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band};
 
 const OFFSETS: [[f64; 3]; 3] = [[0.0, 0.0, 0.0], [0.5, -1.25, 3.0], [-64.0, 17.75, 0.125]];
 const KS: [i32; 4] = [0, 3, 10, 30];

@@ -2,8 +2,8 @@
 //! hand cases with known answers and under exact symmetries.
 
 use epsvis_oracle::{
-    BlockOrGenerate, Elem, ExactBlocker, ExactCast, FaceHit, Gen, Line, Mesh, OracleError, P3,
-    Rational, cast, face_hit, multiface_block, segment_blocked,
+    BlockOrGenerate, Elem, ExactBlocker, ExactCast, FaceHit, Gen, Line, Mesh, OracleError, P3, Rational, cast,
+    face_hit, multiface_block, segment_blocked,
 };
 
 fn q(n: i64, d: u64) -> Rational {
@@ -251,7 +251,11 @@ fn special_face_without_sectors_bridges_the_slices() {
     let c = cast_ok(&step(1.0 / 16.0), l, &[], 0.125);
     let b = c.blocker.expect("blocked by the fan");
     assert_eq!(b.element, Elem::Edge(4, 5));
-    assert!(b.closing.contains(&Elem::Edge(1, 2)) && b.closing.contains(&Elem::Edge(4, 5)), "{:?}", b.closing);
+    assert!(
+        b.closing.contains(&Elem::Edge(1, 2)) && b.closing.contains(&Elem::Edge(4, 5)),
+        "{:?}",
+        b.closing
+    );
     assert_eq!(c.generators, vec![Gen::Edge(1, 2)]);
 }
 
@@ -274,10 +278,7 @@ fn grid(n: i32) -> Mesh {
 
 fn grid_face_hit(m: &Mesh, e: Elem, l: Line, eps: f64) -> Option<FaceHit> {
     let Elem::Face(f) = e else { return None };
-    let pts: Vec<P3> = m.faces[f as usize]
-        .iter()
-        .map(|&v| m.vertices[v as usize])
-        .collect();
+    let pts: Vec<P3> = m.faces[f as usize].iter().map(|&v| m.vertices[v as usize]).collect();
     face_hit(&pts, l, eps).ok()
 }
 
@@ -295,9 +296,7 @@ fn wide_rays_on_a_grid() {
     assert!(before.len() >= 2 && before.iter().all(|w| vertex_hit(w.0)));
     assert_eq!(grid_face_hit(&m, last.0, l, eps), Some(FaceHit::Special));
     assert_eq!(c.blocker, blocker(last.0, &[last.0], q(29, 69)));
-    let Elem::Face(f) = last.0 else {
-        unreachable!()
-    };
+    let Elem::Face(f) = last.0 else { unreachable!() };
     assert_eq!(multiface_block(&m, f, l, eps), Ok(BlockOrGenerate::Block));
     // Vertical: every element at depth 1/2; the vertices come first and
     // their sectors (from the faces they alone hit) close the fan.
@@ -328,17 +327,11 @@ fn lit_test_of_points() {
     assert_eq!(segment_blocked(&m, light, [3.0, 0.5, 0.0], eps), Ok(false));
     // On the square itself, then ε and 2ε under it.
     let above = [0.25, 0.25, 3.0];
-    assert_eq!(
-        segment_blocked(&m, above, [0.25, 0.25, 1.0], eps),
-        Ok(false)
-    );
+    assert_eq!(segment_blocked(&m, above, [0.25, 0.25, 1.0], eps), Ok(false));
     let under = |d: f64| segment_blocked(&m, above, [0.25, 0.25, 1.0 - d], eps);
     assert_eq!(under(eps), Ok(false));
     assert_eq!(under(2.0 * eps), Ok(true));
-    assert_eq!(
-        segment_blocked(&m, light, light, eps),
-        Err(OracleError::DegenerateLine)
-    );
+    assert_eq!(segment_blocked(&m, light, light, eps), Err(OracleError::DegenerateLine));
 }
 
 /// A small deterministic generator (xorshift64*).

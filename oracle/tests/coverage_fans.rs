@@ -25,10 +25,7 @@ fn regular_fans_cover_along_their_axis() {
     for n in [3, 4, 5, 6, 8, 13] {
         let w = z_fan(n);
         assert_eq!(covers([0.0; 3], &w, Dir::Vector(Z)), Ok(true), "n = {n}");
-        assert_eq!(
-            covers([0.0; 3], &w, Dir::Vector([0.0, 0.0, -2.0])),
-            Ok(true)
-        );
+        assert_eq!(covers([0.0; 3], &w, Dir::Vector([0.0, 0.0, -2.0])), Ok(true));
         let reversed: Vec<(P3, P3)> = w.iter().map(|&(p, q)| (q, p)).collect();
         assert_eq!(covers([0.0; 3], &reversed, Dir::Vector(Z)), Ok(true));
     }
@@ -67,10 +64,7 @@ fn degenerate_wedges_cover_nothing() {
     // Collinear with the centre, or a point at the centre.
     assert_eq!(covers(o, &[(x, [2.0, 0.0, 5.0]), (o, x)], up), Ok(false));
     // A fan seen edge-on: every wedge projects to a segment.
-    assert_eq!(
-        covers(o, &z_fan(6), Dir::Vector([0.0, 1.0, 0.0])),
-        Ok(false)
-    );
+    assert_eq!(covers(o, &z_fan(6), Dir::Vector([0.0, 1.0, 0.0])), Ok(false));
     // Degenerate wedges neither help nor hurt a covering fan.
     let mut w = z_fan(5);
     w.extend([(x, mx), (o, x), (x, [3.0, 0.0, 0.0])]);
@@ -87,13 +81,7 @@ fn quadrants_cover_with_shared_boundary_rays() {
     assert_eq!(covers(o, &quads, up), Ok(true));
     assert_eq!(covers(o, &quads[..3], up), Ok(false));
     // Overlapping wedges and several wedges sharing one ray.
-    let overlap = [
-        (x, y),
-        ([1.0, 1.0, 0.0], mx),
-        (mx, my),
-        ([-1.0, -1.0, 0.0], x),
-        (my, x),
-    ];
+    let overlap = [(x, y), ([1.0, 1.0, 0.0], mx), (mx, my), ([-1.0, -1.0, 0.0], x), (my, x)];
     assert_eq!(covers(o, &overlap, up), Ok(true));
 }
 

@@ -2,8 +2,8 @@
 //! the degenerate and "report is wrong" cases of the E4 pencil.
 
 use epsvis_oracle::{
-    Degeneracy, Dir, EdgeMeet, EslCandidate, P3, QSqrt, Rational, Segment, Sign, Transversals, dee,
-    dv, e4, see, sv, transversals4, vee, vv,
+    Degeneracy, Dir, EdgeMeet, EslCandidate, P3, QSqrt, Rational, Segment, Sign, Transversals, dee, dv, e4, see, sv,
+    transversals4, vee, vv,
 };
 
 use EdgeMeet::{AtA, AtB, Interior};
@@ -33,9 +33,7 @@ fn degeneracy(c: EslCandidate) -> Degeneracy {
 fn check_e4(edges: [Segment; 4], c: &EslCandidate) {
     for esl in c.lines() {
         let l = &esl.line;
-        let uv = (0..3).fold(QSqrt::rational(Rational::new()), |s, i| {
-            &s + &(&l.u()[i] * &l.v()[i])
-        });
+        let uv = (0..3).fold(QSqrt::rational(Rational::new()), |s, i| &s + &(&l.u()[i] * &l.v()[i]));
         assert_eq!(uv.sign(), Sign::Zero, "imaginary line");
         for (e, m) in edges.iter().zip(&esl.meets) {
             assert_eq!(l.side_segment(e[0], e[1]), Ok(Sign::Zero));
@@ -77,11 +75,7 @@ fn e4_with_two_known_rational_transversals() {
     check_e4(edges, &c);
     let lines = c.lines();
     assert_eq!(lines.len(), 2);
-    assert!(
-        lines
-            .iter()
-            .all(|e| e.line.is_rational() && e.meets == [Interior; 4])
-    );
+    assert!(lines.iter().all(|e| e.line.is_rational() && e.meets == [Interior; 4]));
     let on = |e: &epsvis_oracle::Esl, p: P3| e.line.contains(p).expect("finite");
     let x_axis = lines
         .iter()
@@ -136,10 +130,7 @@ fn e4_irrational_pair_in_q_sqrt_5() {
     let h = 5f64.sqrt() / 2.0;
     let mut xs: Vec<f64> = c.lines().iter().map(|e| x_at_half(&e.line)).collect();
     xs.sort_by(f64::total_cmp);
-    assert!(
-        (xs[0] + h).abs() < 1e-12 && (xs[1] - h).abs() < 1e-12,
-        "{xs:?}"
-    );
+    assert!((xs[0] + h).abs() < 1e-12 && (xs[1] - h).abs() < 1e-12, "{xs:?}");
     for e in c.lines() {
         let d = e.line.radicand().expect("irrational");
         let r = Rational::from(d / 5u32);
@@ -166,9 +157,7 @@ fn e4_irrational_pair_in_q_sqrt_5() {
     let half = with_fourth([[0.0, 0.0, 0.5], [2.0, 0.0, 0.5]]);
     let c = e4(half).expect("finite");
     check_e4(half, &c);
-    let [esl] = c.lines() else {
-        panic!("one line expected")
-    };
+    let [esl] = c.lines() else { panic!("one line expected") };
     assert!((x_at_half(&esl.line) - h).abs() < 1e-12);
     assert_eq!(lines_of(transversals4(half).expect("finite")).len(), 2);
 }
@@ -183,10 +172,7 @@ fn e4_transversals_parallel_to_edges_miss_them() {
     assert!(t.iter().all(|l| l.is_rational()));
     assert!(matches!(e4(edges), Ok(EslCandidate::None)));
     for l in &t {
-        let misses = edges
-            .iter()
-            .filter(|e| l.meets_segment(e[0], e[1]) == Ok(None))
-            .count();
+        let misses = edges.iter().filter(|e| l.meets_segment(e[0], e[1]) == Ok(None)).count();
         assert_eq!(misses, 1);
     }
 }
@@ -204,9 +190,7 @@ fn e4_with_two_parallel_edges() {
     assert_eq!(t.len(), 2);
     let c = e4(edges).expect("finite");
     check_e4(edges, &c);
-    let [esl] = c.lines() else {
-        panic!("one line expected")
-    };
+    let [esl] = c.lines() else { panic!("one line expected") };
     assert_eq!(esl.meets, [Interior; 4]);
     assert_eq!(esl.line.contains([-5.0, 0.0, 0.0]), Ok(true));
     assert_eq!(esl.line.contains([7.0, 1.0, 0.0]), Ok(true));
@@ -218,10 +202,7 @@ fn e4_with_two_parallel_edges() {
     let (p, _) = parallel.to_f64_points();
     assert!((p[1] - 2.0 / 3.0).abs() < 1e-15 && (p[2] - 1.0 / 3.0).abs() < 1e-15);
     assert_eq!(parallel.meets_segment(edges[0][0], edges[0][1]), Ok(None));
-    assert_eq!(
-        parallel.side_segment(edges[0][0], edges[0][1]),
-        Ok(Sign::Zero)
-    );
+    assert_eq!(parallel.side_segment(edges[0][0], edges[0][1]), Ok(Sign::Zero));
 }
 
 #[test]
@@ -247,12 +228,7 @@ fn e4_discards_the_line_at_infinity() {
 
 #[test]
 fn e4_degenerate_configurations() {
-    let star = [
-        [1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [1.0, 1.0, 1.0],
-    ];
+    let star = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]];
     let through_origin = star.map(|d| seg([0.0; 3], d, 1.0));
     assert_eq!(
         degeneracy(e4(through_origin).expect("finite")),
@@ -270,10 +246,7 @@ fn e4_degenerate_configurations() {
     );
     // A fourth line of the same ruling (θ = 270°): infinitely many transversals.
     let regulus = with_fourth(seg([0.0, -1.0, 0.0], [1.0, 0.0, 1.0], 10.0));
-    assert_eq!(
-        degeneracy(e4(regulus).expect("finite")),
-        Degeneracy::KernelDimension(3)
-    );
+    assert_eq!(degeneracy(e4(regulus).expect("finite")), Degeneracy::KernelDimension(3));
     // Three sides of a triangle and an edge piercing its plane: the kernel
     // is the pencil through the piercing point, all real (q ≡ 0).
     let triangle = [
@@ -282,26 +255,12 @@ fn e4_degenerate_configurations() {
         [[0.0, 4.0, 0.0], [0.0, 0.0, 0.0]],
         [[1.0, 1.0, -1.0], [1.0, 1.0, 1.0]],
     ];
-    assert_eq!(
-        degeneracy(e4(triangle).expect("finite")),
-        Degeneracy::LineFamily
-    );
+    assert_eq!(degeneracy(e4(triangle).expect("finite")), Degeneracy::LineFamily);
     let doubled = [triangle[0], triangle[0], triangle[1], triangle[3]];
-    assert_eq!(
-        degeneracy(e4(doubled).expect("finite")),
-        Degeneracy::KernelDimension(3)
-    );
+    assert_eq!(degeneracy(e4(doubled).expect("finite")), Degeneracy::KernelDimension(3));
     let point = [triangle[0], triangle[1], triangle[2], [[1.0; 3], [1.0; 3]]];
-    assert_eq!(
-        degeneracy(e4(point).expect("finite")),
-        Degeneracy::ZeroLengthEdge
-    );
-    let nan = [
-        triangle[0],
-        triangle[1],
-        triangle[2],
-        [[f64::NAN; 3], [1.0; 3]],
-    ];
+    assert_eq!(degeneracy(e4(point).expect("finite")), Degeneracy::ZeroLengthEdge);
+    let nan = [triangle[0], triangle[1], triangle[2], [[f64::NAN; 3], [1.0; 3]]];
     assert!(e4(nan).is_err());
 }
 
@@ -373,10 +332,7 @@ fn vee_through_an_endpoint_is_flagged() {
     assert_eq!(e.meets, [Interior, AtA]);
     assert!(e.through_endpoint());
     let e1 = [[3.0, 1.0, 1.0], [1.0, 1.0, 1.0]];
-    assert_eq!(
-        vee([0.0; 3], e1, e2).expect("finite").lines()[0].meets,
-        [AtB, AtA]
-    );
+    assert_eq!(vee([0.0; 3], e1, e2).expect("finite").lines()[0].meets, [AtB, AtA]);
 }
 
 #[test]
@@ -388,22 +344,13 @@ fn vee_degenerate_and_parallel() {
     );
     assert_eq!(degeneracy(coplanar.expect("finite")), Degeneracy::Coplanar);
     let on_line = vee([4.0, 1.0, 1.0], E1, E2);
-    assert_eq!(
-        degeneracy(on_line.expect("finite")),
-        Degeneracy::PointOnEdgeLine
-    );
+    assert_eq!(degeneracy(on_line.expect("finite")), Degeneracy::PointOnEdgeLine);
     let zero = vee([0.0; 3], [[1.0; 3], [1.0; 3]], E2);
-    assert_eq!(
-        degeneracy(zero.expect("finite")),
-        Degeneracy::ZeroLengthEdge
-    );
+    assert_eq!(degeneracy(zero.expect("finite")), Degeneracy::ZeroLengthEdge);
     // E2 parallel to the apparent line (1,1,1): it meets E2's line only at
     // infinity, so no VEE although the planes are transverse.
     let parallel = [[0.0, 1.0, 0.0], [1.0, 2.0, 1.0]];
-    assert!(matches!(
-        vee([0.0; 3], E1, parallel),
-        Ok(EslCandidate::None)
-    ));
+    assert!(matches!(vee([0.0; 3], E1, parallel), Ok(EslCandidate::None)));
 }
 
 #[test]
@@ -426,17 +373,9 @@ fn directional_forms() {
     assert_eq!(down.lines()[0].line.u()[2].sign(), Sign::Negative);
     let along = dee(up, [[0.0; 3], [0.0, 0.0, 1.0]], e2).expect("finite");
     assert_eq!(degeneracy(along), Degeneracy::EdgeAlongDirection);
-    let same_proj = dee(
-        up,
-        [[0.0; 3], [1.0, 0.0, 0.0]],
-        [[2.0, 0.0, 4.0], [3.0, 0.0, 1.0]],
-    );
+    let same_proj = dee(up, [[0.0; 3], [1.0, 0.0, 0.0]], [[2.0, 0.0, 4.0], [3.0, 0.0, 1.0]]);
     assert_eq!(degeneracy(same_proj.expect("finite")), Degeneracy::Coplanar);
-    let apart = dee(
-        up,
-        [[0.0; 3], [1.0, 0.0, 0.0]],
-        [[2.0, 1.0, 4.0], [3.0, 1.0, 1.0]],
-    );
+    let apart = dee(up, [[0.0; 3], [1.0, 0.0, 0.0]], [[2.0, 1.0, 4.0], [3.0, 1.0, 1.0]]);
     assert!(matches!(apart, Ok(EslCandidate::None)));
     let short = dee(up, [[0.5, 0.0, 5.0], [1.0, 0.0, 7.0]], e2).expect("finite");
     assert!(matches!(short, EslCandidate::None));

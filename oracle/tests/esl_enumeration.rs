@@ -3,8 +3,7 @@
 use std::time::Instant;
 
 use epsvis_oracle::{
-    Degeneracy, Dir, EdgeMeet, EslKind, Generator, LightKind, Mesh, Sign, enumerate_candidates,
-    mesh_edges, see,
+    Degeneracy, Dir, EdgeMeet, EslKind, Generator, LightKind, Mesh, Sign, enumerate_candidates, mesh_edges, see,
 };
 
 use EslKind::{DEE, DV, E4, SEE, SV, VEE, VV};
@@ -89,10 +88,7 @@ fn tetrahedron_with_a_point_light() {
     let en = enumerate_candidates(&m, Some(LightKind::Point(light))).expect("valid");
     // SV: 4; SEE: 12 adjacent pairs through their shared vertex, the 3
     // opposite pairs are not met by a line from the light.
-    assert_eq!(
-        (en.count(SV), en.count(SEE), en.degenerate.len()),
-        (4, 12, 0)
-    );
+    assert_eq!((en.count(SV), en.count(SEE), en.degenerate.len()), (4, 12, 0));
     assert_eq!(en.count(VV) + en.count(VEE) + en.count(E4), 0);
     let edges = mesh_edges(&m).expect("valid");
     for c in &en.candidates {
@@ -113,16 +109,12 @@ fn tetrahedron_with_a_point_light() {
 fn tetrahedron_with_a_directional_light() {
     let d = Dir::Vector([1.0, 1.0, 1.0]);
     let en = enumerate_candidates(&tetrahedron(), Some(LightKind::Directional(d))).expect("valid");
-    assert_eq!(
-        (en.count(DV), en.count(DEE), en.degenerate.len()),
-        (4, 12, 0)
-    );
+    assert_eq!((en.count(DV), en.count(DEE), en.degenerate.len()), (4, 12, 0));
     for c in &en.candidates {
         assert!(c.esl.line.u().iter().all(|x| x.sign() == Sign::Positive));
     }
     let along = Dir::Vector([1.0, 0.0, 0.0]); // edge 01 is along it
-    let en =
-        enumerate_candidates(&tetrahedron(), Some(LightKind::Directional(along))).expect("valid");
+    let en = enumerate_candidates(&tetrahedron(), Some(LightKind::Directional(along))).expect("valid");
     assert_eq!(
         en.degenerate
             .iter()
@@ -201,10 +193,7 @@ fn icosahedron_enumeration_is_fast_and_exact() {
         "icosahedron: {} candidates ({} E4, {} irrational), {} degenerate, {secs:.2} s",
         en.candidates.len(),
         en.count(E4),
-        en.candidates
-            .iter()
-            .filter(|c| !c.esl.line.is_rational())
-            .count(),
+        en.candidates.iter().filter(|c| !c.esl.line.is_rational()).count(),
         en.degenerate.len()
     );
 }

@@ -2,8 +2,7 @@
 //! multiface construction and the multiface block/generate predicate.
 
 use epsvis_oracle::{
-    BlockOrGenerate, FaceHit, Line, Mesh, OracleError, P3, face_hit, multiface, multiface_block,
-    vertex_block,
+    BlockOrGenerate, FaceHit, Line, Mesh, OracleError, P3, face_hit, multiface, multiface_block, vertex_block,
 };
 
 use BlockOrGenerate::{Block, Generate};
@@ -53,18 +52,11 @@ fn flat_fan(rim1: P3) -> Mesh {
 #[test]
 fn special_hit_faces_are_left_out_of_the_vertex_wedges() {
     let vertical = Line::new([0.0, 0.0, -1.0], [0.0, 0.0, 1.0]);
-    assert_eq!(
-        vertex_block(&flat_fan([2.0, 0.0, 0.0]), 0, vertical, 0.5),
-        Ok(Block)
-    );
+    assert_eq!(vertex_block(&flat_fan([2.0, 0.0, 0.0]), 0, vertical, 0.5), Ok(Block));
     // Rim vertex 1 within ε: its two faces are special hits and drop out.
     let m = flat_fan([0.25, 0.25, 0.0]);
     assert_eq!(
-        face_hit(
-            &[[0.0; 3], [0.25, 0.25, 0.0], [1.0, 2.0, 0.0]],
-            vertical,
-            0.5
-        ),
+        face_hit(&[[0.0; 3], [0.25, 0.25, 0.0], [1.0, 2.0, 0.0]], vertical, 0.5),
         Ok(FaceHit::Special)
     );
     assert_eq!(vertex_block(&m, 0, vertical, 0.5), Ok(Generate));
@@ -96,11 +88,7 @@ fn grid(n: i32) -> Mesh {
 
 /// The id of a special-hit face.
 fn special_face(m: &Mesh, l: Line, eps: f64) -> u32 {
-    let points = |f: &Vec<u32>| {
-        f.iter()
-            .map(|&v| m.vertices[v as usize])
-            .collect::<Vec<_>>()
-    };
+    let points = |f: &Vec<u32>| f.iter().map(|&v| m.vertices[v as usize]).collect::<Vec<_>>();
     let k = m
         .faces
         .iter()
@@ -150,12 +138,7 @@ fn small_tetrahedron_inside_the_cylinder_generates() {
 fn roof(flip: bool) -> Mesh {
     let second = if flip { vec![0, 1, 3] } else { vec![1, 0, 3] };
     Mesh {
-        vertices: vec![
-            [0.0, 0.0, 1.0],
-            [0.0, 4.0, 1.0],
-            [-2.0, 2.0, 0.0],
-            [2.0, 2.0, 0.0],
-        ],
+        vertices: vec![[0.0, 0.0, 1.0], [0.0, 4.0, 1.0], [-2.0, 2.0, 0.0], [2.0, 2.0, 0.0]],
         faces: vec![vec![0, 1, 2], second],
     }
 }
@@ -199,10 +182,7 @@ fn mesh_errors_name_the_offender() {
         vertex_block(&m, 4, l, 0.1),
         Err(OracleError::VertexOutOfRange { vertex: 4 })
     );
-    assert_eq!(
-        multiface(&m, 4, l, 0.1),
-        Err(OracleError::FaceOutOfRange { face: 4 })
-    );
+    assert_eq!(multiface(&m, 4, l, 0.1), Err(OracleError::FaceOutOfRange { face: 4 }));
     let mut bad = m.clone();
     bad.faces[2] = vec![0, 7, 1];
     let err = Err(OracleError::FaceVertexOutOfRange { face: 2, vertex: 7 });
@@ -212,10 +192,7 @@ fn mesh_errors_name_the_offender() {
         vertex_block(&bad, 0, l, 0.1),
         Err(OracleError::FaceTooSmall { face: 2 })
     );
-    assert_eq!(
-        vertex_block(&m, 0, l, -1.0),
-        Err(OracleError::NegativeEpsilon)
-    );
+    assert_eq!(vertex_block(&m, 0, l, -1.0), Err(OracleError::NegativeEpsilon));
     assert_eq!(
         vertex_block(&m, 0, Line::new([1.0; 3], [1.0; 3]), 0.1),
         Err(OracleError::DegenerateLine)

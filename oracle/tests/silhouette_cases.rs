@@ -43,10 +43,7 @@ fn boundary_edge_of_a_single_triangle_is_silhouette() {
         Ok(EdgeClass::Silhouette)
     );
     // Seen within the triangle's plane.
-    assert_eq!(
-        edge_silhouette(A, B, &t, along([-2.0, 2.0, -1.0])),
-        Ok(EdgeClass::Flat)
-    );
+    assert_eq!(edge_silhouette(A, B, &t, along([-2.0, 2.0, -1.0])), Ok(EdgeClass::Flat));
 }
 
 #[test]
@@ -77,16 +74,10 @@ fn roof_seen_along_the_ridge_planes_is_silhouette() {
         );
         // Within the plane of the left face.
         let in_left = along([-2.0, 2.0, -1.0]);
-        assert_eq!(
-            edge_silhouette(A, B, &faces, in_left),
-            Ok(EdgeClass::SilhouetteFlat)
-        );
+        assert_eq!(edge_silhouette(A, B, &faces, in_left), Ok(EdgeClass::SilhouetteFlat));
         // From a point in the plane of the right face.
         let in_right = Viewer::Point([4.0, 7.0, -1.0]);
-        assert_eq!(
-            edge_silhouette(A, B, &faces, in_right),
-            Ok(EdgeClass::SilhouetteFlat)
-        );
+        assert_eq!(edge_silhouette(A, B, &faces, in_right), Ok(EdgeClass::SilhouetteFlat));
         // Along the ridge itself: every side is 0.
         assert_eq!(
             edge_silhouette(A, B, &faces, along([0.0, 1.0, 0.0])),
@@ -100,30 +91,12 @@ fn non_manifold_edge_with_three_faces() {
     let (p, q): (P3, P3) = ([0.0; 3], [1.0, 0.0, 0.0]);
     let fin = |c: P3| face(&[p, q, c], 0, 1);
     let down = along([0.0, 0.0, 1.0]);
-    let both = [
-        fin([0.5, 1.0, 0.0]),
-        fin([0.5, -1.0, 0.0]),
-        fin([0.5, 0.0, 1.0]),
-    ];
+    let both = [fin([0.5, 1.0, 0.0]), fin([0.5, -1.0, 0.0]), fin([0.5, 0.0, 1.0])];
     assert_eq!(edge_silhouette(p, q, &both, down), Ok(EdgeClass::Block));
-    let one_side = [
-        fin([0.5, 1.0, 0.0]),
-        fin([0.5, 1.0, 1.0]),
-        fin([0.5, 2.0, -1.0]),
-    ];
-    assert_eq!(
-        edge_silhouette(p, q, &one_side, down),
-        Ok(EdgeClass::Silhouette)
-    );
-    let with_flat = [
-        fin([0.5, 1.0, 0.0]),
-        fin([0.5, 0.0, 1.0]),
-        fin([3.0, 2.0, 0.0]),
-    ];
-    assert_eq!(
-        edge_silhouette(p, q, &with_flat, down),
-        Ok(EdgeClass::SilhouetteFlat)
-    );
+    let one_side = [fin([0.5, 1.0, 0.0]), fin([0.5, 1.0, 1.0]), fin([0.5, 2.0, -1.0])];
+    assert_eq!(edge_silhouette(p, q, &one_side, down), Ok(EdgeClass::Silhouette));
+    let with_flat = [fin([0.5, 1.0, 0.0]), fin([0.5, 0.0, 1.0]), fin([3.0, 2.0, 0.0])];
+    assert_eq!(edge_silhouette(p, q, &with_flat, down), Ok(EdgeClass::SilhouetteFlat));
 }
 
 #[test]
@@ -136,8 +109,5 @@ fn rejected_inputs() {
         Err(OracleError::ZeroDirection)
     );
     let nan = Viewer::Point([f64::NAN, 0.0, 0.0]);
-    assert_eq!(
-        edge_silhouette(A, B, &roof(), nan),
-        Err(OracleError::NonFinite)
-    );
+    assert_eq!(edge_silhouette(A, B, &roof(), nan), Err(OracleError::NonFinite));
 }

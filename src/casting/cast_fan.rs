@@ -41,10 +41,7 @@ impl BlockerFan {
     /// Returns the elements of the closed slice when the pie is full.
     pub fn add<K: Kernel + ?Sized>(&mut self, k: &K, r: Direction, mut slice: Slice) -> Option<Vec<Element>> {
         self.pool.retain(|s| s.hi >= slice.lo);
-        loop {
-            let Some(i) = self.pool.iter().position(|s| s.lo <= slice.hi && s.hi >= slice.lo) else {
-                break;
-            };
+        while let Some(i) = self.pool.iter().position(|s| s.lo <= slice.hi && s.hi >= slice.lo) {
             let s = self.pool.swap_remove(i);
             slice.lo = slice.lo.min(s.lo);
             slice.hi = slice.hi.max(s.hi);

@@ -129,7 +129,12 @@ fn time_batch(rays: usize, min_seconds: f64, mut batch: impl FnMut() -> BatchOut
         best = best.min(seconds);
         batches += 1;
     }
-    Timing { rays: rays * reps, seconds: best, batches, outcome }
+    Timing {
+        rays: rays * reps,
+        seconds: best,
+        batches,
+        outcome,
+    }
 }
 
 fn run_cast(args: &CastArgs) -> Result<(), CliError> {
@@ -142,7 +147,15 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     let target = GridSizing::TargetPerCell(args.target.unwrap_or(epsvis::DEFAULT_TARGET_PER_CELL));
     let grid = Grid::build_with(&elements, &GridOptions { sizing: target, index });
     grid_line(&mut out, "grid (default)", grid.stats());
-    let report = (!args.no_report).then(|| Grid::build_with(&elements, &GridOptions { sizing: GridSizing::Report, index }));
+    let report = (!args.no_report).then(|| {
+        Grid::build_with(
+            &elements,
+            &GridOptions {
+                sizing: GridSizing::Report,
+                index,
+            },
+        )
+    });
     if let Some(r) = &report {
         grid_line(&mut out, "grid (report)", r.stats());
     }
@@ -159,7 +172,14 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     let light = light_above(&scene);
     let sets = [
         ("light-to-vertex", light_to_vertex_rays(&scene, light), true),
-        ("random", { let (lo, hi) = scene.bbox(); random_lines(lo, hi, args.rays, args.seed) }, false),
+        (
+            "random",
+            {
+                let (lo, hi) = scene.bbox();
+                random_lines(lo, hi, args.rays, args.seed)
+            },
+            false,
+        ),
     ];
     let _ = writeln!(
         out,
@@ -170,10 +190,45 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     );
     let mut summary = String::new();
     for (name, rays, early) in &sets {
-        measure_set(&mut out, &mut summary, (name, rays, *early), &elements, &grids, &bvh, args.min_seconds);
+        measure_set(
+            &mut out,
+            &mut summary,
+            (name, rays, *early),
+            &elements,
+            &grids,
+            &bvh,
+            args.min_seconds,
+        );
     }
     out.push_str(&summary);
+    measure_esl(&mut out, &scene, light, eps);
     emit(&out)
+}
+
+/// The whole ESL casting of §5.1 (ε-predicates with filtered exact signs, multiface,
+/// BlockerFan) on the light-to-vertex rays, through the grid: every SV candidate of
+/// the light, validated.
+fn measure_esl(out: &mut String, scene: &Scene, light: glam::DVec3, eps: f64) {
+    let k = epsvis::FilteredKernel::new();
+    let (hits, build) = timed(|| epsvis::GridHits::new(scene, &k, eps));
+    let ((valid, blocked), seconds) = timed(|| {
+        let (mut valid, mut blocked) = (0usize, 0usize);
+        for i in 0..scene.vertex_count() as u32 {
+            let v = epsvis::VertexId(i);
+            let line = epsvis::Line::new(light, scene.vertex(v));
+            let natives = [epsvis::Generator::Vertex(v)];
+            let c = epsvis::cast_esl(&k, scene, &hits, line, &natives, eps, epsvis::CastMode::Epsilon);
+            valid += usize::from(c.valid);
+            blocked += usize::from(c.blocker.is_some());
+        }
+        (valid, blocked)
+    });
+    let n = scene.vertex_count();
+    let _ = writeln!(
+        out,
+        "esl light-to-vertex (grid, filtered kernel, multiface and BlockerFan): {:.0} rays/s ({n} rays, {seconds:.3} s, one pass; grid build {build:.3} s); {valid} valid SV, {blocked} blocked",
+        n as f64 / seconds
+    );
 }
 
 fn header(out: &mut String, args: &CastArgs, scene: &Scene, elements: &SceneElements) {
@@ -186,8 +241,16 @@ fn header(out: &mut String, args: &CastArgs, scene: &Scene, elements: &SceneElem
         scene.face_count(),
         epsvis::Bounder::count(elements)
     );
-    let source = if args.eps.is_some() { "--eps" } else { "1e-4 × diagonal" };
-    let _ = writeln!(out, "eps {:e} ({source}); single-threaded; each rate is the best of several batches", elements.eps());
+    let source = if args.eps.is_some() {
+        "--eps"
+    } else {
+        "1e-4 × diagonal"
+    };
+    let _ = writeln!(
+        out,
+        "eps {:e} ({source}); single-threaded; each rate is the best of several batches",
+        elements.eps()
+    );
 }
 
 fn grid_line(out: &mut String, name: &str, s: &GridStats) {
@@ -243,7 +306,10 @@ fn measure_set(
 ) {
     let mut rows = Vec::new();
     for &(label, grid) in grids {
-        let mut caster = GridCaster { grid, scratch: CastScratch::new() };
+        let mut caster = GridCaster {
+            grid,
+            scratch: CastScratch::new(),
+        };
         let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
         let s = caster.scratch.stats;
         let per = |x: u64| x as f64 / s.rays as f64;
@@ -265,7 +331,10 @@ fn measure_set(
         );
         rows.push(t);
     }
-    let mut caster = BvhCaster { bvh, scratch: BvhScratch::default() };
+    let mut caster = BvhCaster {
+        bvh,
+        scratch: BvhScratch::default(),
+    };
     let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
     let s = caster.scratch.stats;
     let _ = writeln!(
@@ -282,9 +351,19 @@ fn measure_set(
     rows.push(t);
     let count = epsvis::Bounder::count(elements).max(1);
     let sample = (BRUTE_PROBE_BUDGET / count).clamp(1, rays.len());
-    let sampled: Vec<HalfLine> = rays.iter().step_by(rays.len().div_ceil(sample).max(1)).copied().collect();
-    let brute = time_batch(sampled.len(), min_seconds, || batch(&mut BruteCaster, elements, &sampled, early));
-    let note = if sampled.len() < rays.len() { format!(", sampled {} of {} rays", sampled.len(), rays.len()) } else { String::new() };
+    let sampled: Vec<HalfLine> = rays
+        .iter()
+        .step_by(rays.len().div_ceil(sample).max(1))
+        .copied()
+        .collect();
+    let brute = time_batch(sampled.len(), min_seconds, || {
+        batch(&mut BruteCaster, elements, &sampled, early)
+    });
+    let note = if sampled.len() < rays.len() {
+        format!(", sampled {} of {} rays", sampled.len(), rays.len())
+    } else {
+        String::new()
+    };
     let _ = writeln!(
         out,
         "brute {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}{note})",
@@ -320,10 +399,16 @@ fn agreement(
 ) {
     let mut same = true;
     for &(_, grid) in grids {
-        let mut c = GridCaster { grid, scratch: CastScratch::new() };
+        let mut c = GridCaster {
+            grid,
+            scratch: CastScratch::new(),
+        };
         same &= batch(&mut c, elements, sampled, early) == brute;
     }
-    let mut c = BvhCaster { bvh, scratch: BvhScratch::default() };
+    let mut c = BvhCaster {
+        bvh,
+        scratch: BvhScratch::default(),
+    };
     same &= batch(&mut c, elements, sampled, early) == brute;
     let verdict = if same { "agree" } else { "DISAGREE" };
     let _ = writeln!(

@@ -3,8 +3,7 @@
 
 use super::{CliError, emit, positive_number};
 use epsvis::{
-    Category, DEFAULT_EPS_FRACTION, DegeneracyReport, EdgeId, LayerMemory, LoadOptions, LoadReport,
-    Scene, TJunction,
+    Category, DEFAULT_EPS_FRACTION, DegeneracyReport, EdgeId, LayerMemory, LoadOptions, LoadReport, Scene, TJunction,
 };
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -209,9 +208,7 @@ fn render(r: &Inspection) -> String {
     let k = &r.connectivity;
     let _ = writeln!(o, "connectivity");
     line(o, "boundary edges", &k.boundary_edges, |e| e.to_string());
-    line(o, "non-manifold edges", &k.non_manifold_edges, |e| {
-        e.to_string()
-    });
+    line(o, "non-manifold edges", &k.non_manifold_edges, |e| e.to_string());
     line(
         o,
         "inconsistently oriented edges",
@@ -245,11 +242,7 @@ fn render_repairs(o: &mut String, r: &Inspection) {
         if repairs.is_empty() { "" } else { ": " }
     );
     for rep in repairs.iter().take(epsvis::SAMPLE_LIMIT) {
-        let object = r
-            .counts
-            .objects
-            .get(rep.object)
-            .map_or("?", |x| x.name.as_str());
+        let object = r.counts.objects.get(rep.object).map_or("?", |x| x.name.as_str());
         let _ = writeln!(
             o,
             "  line {} ({object}): {} ({}-gon, measure {:.3e}, {} face(s) out)",
@@ -264,10 +257,7 @@ fn render_repairs(o: &mut String, r: &Inspection) {
 fn render_degeneracies(o: &mut String, r: &Inspection) {
     let d = &r.degeneracies;
     let source = match r.eps_source {
-        "default" => format!(
-            "DEFAULT_EPS_FRACTION {:e} × diagonal",
-            r.default_eps_fraction
-        ),
+        "default" => format!("DEFAULT_EPS_FRACTION {:e} × diagonal", r.default_eps_fraction),
         _ => "--eps".to_owned(),
     };
     let _ = writeln!(
@@ -276,9 +266,7 @@ fn render_degeneracies(o: &mut String, r: &Inspection) {
         d.eps, d.cell_size
     );
     let pair = |p: &[_; 2]| format!("{}–{}", p[0], p[1]);
-    line(o, "sliver faces (width < ε)", &d.sliver_faces, |f| {
-        f.to_string()
-    });
+    line(o, "sliver faces (width < ε)", &d.sliver_faces, |f| f.to_string());
     line(o, "faces smaller than ε", &d.tiny_faces, |f| f.to_string());
     line(o, "collinear adjacent edges", &d.collinear_edges, pair);
     line(o, "overlapping edges", &d.overlapping_edges, pair);

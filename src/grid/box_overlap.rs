@@ -95,7 +95,11 @@ fn separates(points: &[DVec3], n: DVec3, center: DVec3, half: DVec3) -> bool {
 #[inline]
 #[must_use]
 pub fn points_bbox(points: &[DVec3]) -> (DVec3, DVec3) {
-    points.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)))
+    points
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        })
 }
 
 #[cfg(test)]

@@ -27,13 +27,19 @@ where
 #[must_use]
 pub fn brute_hits<E: FatElements + ?Sized>(elements: &E, ray: &HalfLine) -> Vec<RayHit<E::Element>> {
     let (lo, hi) = elements.bounds();
-    let Some((_, t1)) = clip_to_box(ray, lo, hi) else { return Vec::new() };
+    let Some((_, t1)) = clip_to_box(ray, lo, hi) else {
+        return Vec::new();
+    };
     let probe_ray = ProbeRay::new(HalfLine { t_max: t1, ..*ray });
     let mut keys: Vec<(u64, u32)> = (0..elements.count())
         .filter_map(|i| elements.probe(i, &probe_ray).map(|t| (t.to_bits(), i as u32)))
         .collect();
     keys.sort_unstable();
     keys.into_iter()
-        .map(|(bits, i)| RayHit { element: elements.element(i as usize), index: i, t: f64::from_bits(bits) })
+        .map(|(bits, i)| RayHit {
+            element: elements.element(i as usize),
+            index: i,
+            t: f64::from_bits(bits),
+        })
         .collect()
 }

@@ -39,7 +39,11 @@ impl HalfLine {
     /// The segment from `a` to `b` (`t ∈ [0, 1]`).
     #[must_use]
     pub fn segment(a: DVec3, b: DVec3) -> HalfLine {
-        HalfLine { origin: a, dir: b - a, t_max: 1.0 }
+        HalfLine {
+            origin: a,
+            dir: b - a,
+            t_max: 1.0,
+        }
     }
 
     /// The point at parameter `t`.
@@ -70,7 +74,13 @@ impl ProbeRay {
     #[must_use]
     pub fn new(line: HalfLine) -> ProbeRay {
         let scale = unit_scale(line.dir);
-        ProbeRay { line, inv_dir: DVec3::ONE / line.dir, dir_len2: line.dir.length_squared(), unit: line.dir * scale, scale }
+        ProbeRay {
+            line,
+            inv_dir: DVec3::ONE / line.dir,
+            dir_len2: line.dir.length_squared(),
+            unit: line.dir * scale,
+            scale,
+        }
     }
 
     /// Whether the segment `[0, t_max]` meets the closed box `[lo, hi]`.
@@ -126,7 +136,11 @@ pub fn point_closest(ray: &HalfLine, p: DVec3) -> (f64, f64) {
     let w = u.dot(u);
     let t = (op.dot(u) / w).clamp(0.0, ray.t_max);
     let t = key(t);
-    let d = if t > 0.0 && t < ray.t_max { op.cross(u).length_squared() / w } else { (o + u * t - p).length_squared() };
+    let d = if t > 0.0 && t < ray.t_max {
+        op.cross(u).length_squared() / w
+    } else {
+        (o + u * t - p).length_squared()
+    };
     (t, d)
 }
 
@@ -155,7 +169,11 @@ pub fn segment_closest(ray: &HalfLine, a: DVec3, b: DVec3) -> (f64, f64, f64) {
     let (aa, bb, cc) = (u.dot(u), u.dot(e), e.dot(e));
     let (d, f) = (u.dot(w0), e.dot(w0));
     let denom = u.cross(e).length_squared();
-    let mut t = if denom > 0.0 { ((bb * f - cc * d) / denom).clamp(0.0, tm) } else { 0.0 };
+    let mut t = if denom > 0.0 {
+        ((bb * f - cc * d) / denom).clamp(0.0, tm)
+    } else {
+        0.0
+    };
     let mut s = (bb * t + f) / cc;
     if s < 0.0 {
         s = 0.0;
@@ -309,7 +327,10 @@ fn prism_clip(o: DVec3, u: DVec3, points: &[DVec3], n: DVec3, t0: f64, t1: f64, 
 /// Whether `p` projects inside the polygon (on the inner side of every side plane).
 #[inline]
 fn projects_inside(p: DVec3, points: &[DVec3], n: DVec3) -> bool {
-    points.iter().enumerate().all(|(i, &a)| n.cross(points[(i + 1) % points.len()] - a).dot(p - a) >= 0.0)
+    points
+        .iter()
+        .enumerate()
+        .all(|(i, &a)| n.cross(points[(i + 1) % points.len()] - a).dot(p - a) >= 0.0)
 }
 
 /// The closest approach of the ray (clamped to `[0, t_max]`, finite) to a convex
@@ -384,6 +405,9 @@ mod tests {
         assert!((k - expect).abs() < 1e-12, "{k} vs {expect}");
         let (t, d2) = polygon_closest(&ray, &side, v(0., 0., 1.));
         assert!((t - 9.0).abs() < 1e-12 && (d2 - 0.0025).abs() < 1e-15);
-        assert_eq!(polygon_key(&ray, &sq.map(|p| p + v(-2.2, 0., 0.)), v(0., 0., 1.), eps), None);
+        assert_eq!(
+            polygon_key(&ray, &sq.map(|p| p + v(-2.2, 0., 0.)), v(0., 0., 1.), eps),
+            None
+        );
     }
 }

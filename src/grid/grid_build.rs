@@ -107,7 +107,13 @@ impl Grid {
     /// Builds the grid of the bounder's elements with the given sizing.
     #[must_use]
     pub fn build<B: Bounder + ?Sized>(elements: &B, sizing: GridSizing) -> Grid {
-        Grid::build_with(elements, &GridOptions { sizing, ..GridOptions::default() })
+        Grid::build_with(
+            elements,
+            &GridOptions {
+                sizing,
+                ..GridOptions::default()
+            },
+        )
     }
 
     /// Builds the grid with explicit options.
@@ -115,7 +121,11 @@ impl Grid {
     pub fn build_with<B: Bounder + ?Sized>(elements: &B, options: &GridOptions) -> Grid {
         let start = Instant::now();
         let n = elements.count();
-        let bounds = if n == 0 { (DVec3::ZERO, DVec3::ZERO) } else { elements.bounds() };
+        let bounds = if n == 0 {
+            (DVec3::ZERO, DVec3::ZERO)
+        } else {
+            elements.bounds()
+        };
         let lo = bounds.0;
         let extent = (bounds.1 - bounds.0).max(DVec3::splat(f64::MIN_POSITIVE));
         let boxes: Vec<(DVec3, DVec3)> = (0..n).map(|i| elements.bbox(i)).collect();
@@ -155,7 +165,12 @@ impl Grid {
             memory_bytes: cells.memory() + std::mem::size_of::<Grid>() + brick_bytes(bits),
             build_seconds: 0.0,
         };
-        let scale = bounds.0.abs().max(bounds.1.abs()).max_element().max(extent.max_element());
+        let scale = bounds
+            .0
+            .abs()
+            .max(bounds.1.abs())
+            .max_element()
+            .max(extent.max_element());
         let (bricks, brick_shift, brick_strides) = brick_bitmap(&pairs, &layout, bits);
         let mut grid = Grid {
             bricks,

@@ -74,7 +74,10 @@ pub struct BvhBaseline {
 
 impl std::fmt::Debug for BvhBaseline {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("BvhBaseline").field("nodes", &self.bvh.nodes.len()).field("count", &self.count).finish()
+        f.debug_struct("BvhBaseline")
+            .field("nodes", &self.bvh.nodes.len())
+            .field("count", &self.count)
+            .finish()
     }
 }
 
@@ -87,13 +90,31 @@ impl BvhBaseline {
         let mut shapes: Vec<BoxShape> = (0..count)
             .map(|i| {
                 let (lo, hi) = elements.bbox(i);
-                BoxShape { aabb: Aabb::with_bounds(lo.to_array().into(), hi.to_array().into()), node: 0 }
+                BoxShape {
+                    aabb: Aabb::with_bounds(lo.to_array().into(), hi.to_array().into()),
+                    node: 0,
+                }
             })
             .collect();
         let bvh = Bvh::build(&mut shapes);
-        let bounds = if count == 0 { (DVec3::ZERO, DVec3::ZERO) } else { elements.bounds() };
-        let scale = bounds.0.abs().max(bounds.1.abs()).max_element().max((bounds.1 - bounds.0).max_element());
-        BvhBaseline { bvh, bounds, scale, count, build_seconds: start.elapsed().as_secs_f64() }
+        let bounds = if count == 0 {
+            (DVec3::ZERO, DVec3::ZERO)
+        } else {
+            elements.bounds()
+        };
+        let scale = bounds
+            .0
+            .abs()
+            .max(bounds.1.abs())
+            .max_element()
+            .max((bounds.1 - bounds.0).max_element());
+        BvhBaseline {
+            bvh,
+            bounds,
+            scale,
+            count,
+            build_seconds: start.elapsed().as_secs_f64(),
+        }
     }
 
     /// The number of nodes.
@@ -157,7 +178,13 @@ impl BvhBaseline {
                     scratch.hits.push(Reverse((t.to_bits(), *shape_index as u32)));
                 }
             }
-            BvhNode::Node { child_l_index, child_l_aabb, child_r_index, child_r_aabb, .. } => {
+            BvhNode::Node {
+                child_l_index,
+                child_l_aabb,
+                child_r_index,
+                child_r_aabb,
+                ..
+            } => {
                 for (child, aabb) in [(*child_l_index, child_l_aabb), (*child_r_index, child_r_aabb)] {
                     let lo = DVec3::new(aabb.min[0], aabb.min[1], aabb.min[2]);
                     let hi = DVec3::new(aabb.max[0], aabb.max[1], aabb.max[2]);
@@ -184,7 +211,11 @@ where
         }
         scratch.hits.pop();
         scratch.stats.reported += 1;
-        visit(RayHit { element: elements.element(e as usize), index: e, t })?;
+        visit(RayHit {
+            element: elements.element(e as usize),
+            index: e,
+            t,
+        })?;
     }
     ControlFlow::Continue(())
 }

@@ -47,7 +47,11 @@ struct RankWord {
 #[derive(Debug)]
 enum CellIndex {
     Rank(Vec<RankWord>),
-    Hash { keys: Vec<u64>, slots: Vec<u32>, shift: u32 },
+    Hash {
+        keys: Vec<u64>,
+        slots: Vec<u32>,
+        shift: u32,
+    },
     Sorted,
 }
 
@@ -90,7 +94,12 @@ impl SparseCells {
             CellIndexKind::Hash => hash_index(&codes),
             _ => CellIndex::Sorted,
         };
-        SparseCells { codes, offsets, elements, index }
+        SparseCells {
+            codes,
+            offsets,
+            elements,
+            index,
+        }
     }
 
     /// The elements of the cell `code`, empty when the cell is not stored.

@@ -203,7 +203,11 @@ impl Grid {
         E: FatElements + ?Sized,
         F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
     {
-        debug_assert_eq!(elements.count(), self.count, "cast against the elements the grid was built from");
+        debug_assert_eq!(
+            elements.count(),
+            self.count,
+            "cast against the elements the grid was built from"
+        );
         scratch.begin(self.count);
         let Some((t0, t1)) = clip_to_box(ray, self.bounds.0, self.bounds.1) else {
             return CastEnd::Exhausted;
@@ -266,7 +270,9 @@ impl Grid {
     /// Whether the 4×4×4 brick of cell `q` holds an occupied cell.
     #[inline]
     fn brick_occupied(&self, q: &[i64; 3]) -> bool {
-        let b = (0..3).map(|a| ((q[a] as u64) >> self.brick_shift[a]) * self.brick_strides[a]).sum::<u64>();
+        let b = (0..3)
+            .map(|a| ((q[a] as u64) >> self.brick_shift[a]) * self.brick_strides[a])
+            .sum::<u64>();
         self.bricks[(b >> 6) as usize] & (1u64 << (b & 63)) != 0
     }
 
@@ -290,7 +296,11 @@ impl Grid {
             return None;
         }
         walk.q[a] = q;
-        walk.code = if walk.step[a] > 0 { walk.code + self.strides[a] } else { walk.code - self.strides[a] };
+        walk.code = if walk.step[a] > 0 {
+            walk.code + self.strides[a]
+        } else {
+            walk.code - self.strides[a]
+        };
         walk.crossed[a] += 1.0;
         walk.t_next[a] = walk.t_first[a] + walk.crossed[a] * walk.t_delta[a];
         Some(t)
@@ -350,7 +360,11 @@ where
         }
         scratch.heap.pop();
         scratch.stats.reported += 1;
-        visit(RayHit { element: elements.element(e as usize), index: e, t })?;
+        visit(RayHit {
+            element: elements.element(e as usize),
+            index: e,
+            t,
+        })?;
     }
     ControlFlow::Continue(())
 }

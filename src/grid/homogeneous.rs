@@ -21,7 +21,11 @@ impl RayParam {
     #[must_use]
     pub fn new(num: f64, den: f64) -> RayParam {
         debug_assert!(den != 0.0, "a homogeneous parameter needs a non-zero denominator");
-        if den < 0.0 { RayParam { num: -num, den: -den } } else { RayParam { num, den } }
+        if den < 0.0 {
+            RayParam { num: -num, den: -den }
+        } else {
+            RayParam { num, den }
+        }
     }
 
     /// The parameter as a float (the only division).
@@ -57,7 +61,10 @@ impl RayParam {
     #[inline]
     #[must_use]
     pub(crate) fn rescaled(self, scale: f64) -> RayParam {
-        RayParam { num: self.num * scale, den: self.den }
+        RayParam {
+            num: self.num * scale,
+            den: self.den,
+        }
     }
 }
 

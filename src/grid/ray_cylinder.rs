@@ -73,7 +73,12 @@ pub struct ParamSpan {
 pub fn ray_cylinder(origin: DVec3, dir: DVec3, a: DVec3, b: DVec3, radius: f64) -> CylinderHit {
     let scale = unit_scale(dir);
     match ray_cylinder_unit(origin, dir * scale, a, b, radius) {
-        CylinderHit::Cross { enter, exit, enter_part, exit_part } => CylinderHit::Cross {
+        CylinderHit::Cross {
+            enter,
+            exit,
+            enter_part,
+            exit_part,
+        } => CylinderHit::Cross {
             enter: enter.rescaled(scale),
             exit: exit.rescaled(scale),
             enter_part,
@@ -109,12 +114,20 @@ pub(crate) fn ray_capsule_unit(origin: DVec3, u: DVec3, a: DVec3, b: DVec3, radi
     match ray_cylinder_unit(origin, u, a, b, radius) {
         CylinderHit::FarFromAxis => None,
         CylinderHit::BeyondEnd(end) => ball(end),
-        CylinderHit::Cross { enter, exit, enter_part, exit_part } => {
+        CylinderHit::Cross {
+            enter,
+            exit,
+            enter_part,
+            exit_part,
+        } => {
             let mut span = ParamSpan { enter, exit };
             for part in [enter_part, exit_part] {
                 let CylinderPart::End(end) = part else { continue };
                 if let Some(s) = ball(end) {
-                    span = ParamSpan { enter: span.enter.min(s.enter), exit: span.exit.max(s.exit) };
+                    span = ParamSpan {
+                        enter: span.enter.min(s.enter),
+                        exit: span.exit.max(s.exit),
+                    };
                 }
             }
             Some(span)
@@ -162,7 +175,16 @@ fn lateral_interval(u: DVec3, p: DVec3, ab: DVec3, radius: f64) -> Lateral {
     }
     let root = (l * reduced).sqrt();
     let b = m.dot(q);
-    Some(Some((RayParam { num: -b - root, den: qa }, RayParam { num: -b + root, den: qa })))
+    Some(Some((
+        RayParam {
+            num: -b - root,
+            den: qa,
+        },
+        RayParam {
+            num: -b + root,
+            den: qa,
+        },
+    )))
 }
 
 /// The parameters of the end planes `(p + μu)·AB = 0` (at `A`) and `= AB²` (at `B`).
@@ -181,13 +203,23 @@ fn end_slab(u: DVec3, p: DVec3, ab: DVec3) -> Slab {
     }
     let at_a = RayParam::new(-pa, e);
     let at_b = RayParam::new(l - pa, e);
-    Ok(Some(if e > 0.0 { (at_a, at_b, CylinderEnd::A) } else { (at_b, at_a, CylinderEnd::B) }))
+    Ok(Some(if e > 0.0 {
+        (at_a, at_b, CylinderEnd::A)
+    } else {
+        (at_b, at_a, CylinderEnd::B)
+    }))
 }
 
 /// Intersects the lateral interval with the slab (at least one of them is bounded,
 /// since `u ≠ 0` cannot be both parallel and orthogonal to the axis).
 fn combine(lateral: Option<(RayParam, RayParam)>, slab: Option<(RayParam, RayParam, CylinderEnd)>) -> CylinderHit {
-    let other = |end: CylinderEnd| if end == CylinderEnd::A { CylinderEnd::B } else { CylinderEnd::A };
+    let other = |end: CylinderEnd| {
+        if end == CylinderEnd::A {
+            CylinderEnd::B
+        } else {
+            CylinderEnd::A
+        }
+    };
     match (lateral, slab) {
         (Some((m1, m2)), None) => CylinderHit::Cross {
             enter: m1,
@@ -213,8 +245,16 @@ fn combine(lateral: Option<(RayParam, RayParam)>, slab: Option<(RayParam, RayPar
             CylinderHit::Cross {
                 enter: if side_in { m1 } else { s1 },
                 exit: if side_out { m2 } else { s2 },
-                enter_part: if side_in { CylinderPart::Side } else { CylinderPart::End(first) },
-                exit_part: if side_out { CylinderPart::Side } else { CylinderPart::End(other(first)) },
+                enter_part: if side_in {
+                    CylinderPart::Side
+                } else {
+                    CylinderPart::End(first)
+                },
+                exit_part: if side_out {
+                    CylinderPart::Side
+                } else {
+                    CylinderPart::End(other(first))
+                },
             }
         }
         (None, None) => unreachable!("a non-zero direction is not both parallel and orthogonal to the axis"),
@@ -233,26 +273,40 @@ mod tests {
     fn side_end_and_beyond() {
         let (a, b) = (v(0., 0., 0.), v(4., 0., 0.));
         // Across the side, orthogonal to the axis.
-        let CylinderHit::Cross { enter, exit, enter_part, exit_part } =
-            ray_cylinder(v(1., -3., 0.), v(0., 1., 0.), a, b, 1.0)
+        let CylinderHit::Cross {
+            enter,
+            exit,
+            enter_part,
+            exit_part,
+        } = ray_cylinder(v(1., -3., 0.), v(0., 1., 0.), a, b, 1.0)
         else {
             panic!()
         };
         assert_eq!((enter.value(), exit.value()), (2.0, 4.0));
         assert_eq!((enter_part, exit_part), (CylinderPart::Side, CylinderPart::Side));
         // Along the axis: through both discs.
-        let CylinderHit::Cross { enter, exit, enter_part, .. } =
-            ray_cylinder(v(-2., 0.5, 0.), v(1., 0., 0.), a, b, 1.0)
+        let CylinderHit::Cross {
+            enter,
+            exit,
+            enter_part,
+            ..
+        } = ray_cylinder(v(-2., 0.5, 0.), v(1., 0., 0.), a, b, 1.0)
         else {
             panic!()
         };
-        assert_eq!((enter.value(), exit.value(), enter_part), (2.0, 6.0, CylinderPart::End(CylinderEnd::A)));
+        assert_eq!(
+            (enter.value(), exit.value(), enter_part),
+            (2.0, 6.0, CylinderPart::End(CylinderEnd::A))
+        );
         // Orthogonal, beyond B.
         assert_eq!(
             ray_cylinder(v(5., -3., 0.), v(0., 1., 0.), a, b, 1.0),
             CylinderHit::BeyondEnd(CylinderEnd::B)
         );
-        assert_eq!(ray_cylinder(v(1., -3., 1.5), v(0., 1., 0.), a, b, 1.0), CylinderHit::FarFromAxis);
+        assert_eq!(
+            ray_cylinder(v(1., -3., 1.5), v(0., 1., 0.), a, b, 1.0),
+            CylinderHit::FarFromAxis
+        );
         // The capsule still has the ball at B there.
         let s = ray_capsule(v(4.5, -3., 0.), v(0., 1., 0.), a, b, 1.0).unwrap();
         let h = (1.0f64 - 0.25).sqrt();

@@ -9,11 +9,11 @@
 //! * random: incoherent lines through the bounding box, every hit reported.
 
 use super::bounder::{CastEnd, FatElements, RayHit};
+use super::cast_brute::cast_brute;
 use super::fat_probe::HalfLine;
 use super::grid_build::Grid;
 use super::grid_bvh::{BvhBaseline, BvhScratch};
 use super::grid_traversal::CastScratch;
-use super::cast_brute::cast_brute;
 use super::scene_elements::SceneElements;
 use crate::scene::Element;
 use crate::scene::Scene;
@@ -64,7 +64,11 @@ pub fn light_above(scene: &Scene) -> DVec3 {
 /// One ray per vertex, from `light` to the vertex (`dir = vertex − light`, `t_max = 1`).
 #[must_use]
 pub fn light_to_vertex_rays(scene: &Scene, light: DVec3) -> Vec<HalfLine> {
-    scene.vertices().iter().map(|&v| HalfLine::new(light, v - light, 1.0)).collect()
+    scene
+        .vertices()
+        .iter()
+        .map(|&v| HalfLine::new(light, v - light, 1.0))
+        .collect()
 }
 
 /// `n` random lines through the box: two uniform points `a`, `b` of the box, the unit
@@ -86,7 +90,12 @@ pub fn random_lines(lo: DVec3, hi: DVec3, n: usize, seed: u64) -> Vec<HalfLine> 
 /// Something that casts fat rays front to back with early exit.
 pub trait FatCaster<E: FatElements + ?Sized> {
     /// Casts `ray`, calling `visit` with the hits in increasing `(key, index)`.
-    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(&mut self, elements: &E, ray: &HalfLine, visit: F) -> CastEnd;
+    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(
+        &mut self,
+        elements: &E,
+        ray: &HalfLine,
+        visit: F,
+    ) -> CastEnd;
 }
 
 /// The grid with its scratch.
@@ -99,7 +108,12 @@ pub struct GridCaster<'g> {
 }
 
 impl<E: FatElements + ?Sized> FatCaster<E> for GridCaster<'_> {
-    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(&mut self, elements: &E, ray: &HalfLine, visit: F) -> CastEnd {
+    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(
+        &mut self,
+        elements: &E,
+        ray: &HalfLine,
+        visit: F,
+    ) -> CastEnd {
         self.grid.cast_with(&mut self.scratch, elements, ray, visit)
     }
 }
@@ -114,7 +128,12 @@ pub struct BvhCaster<'b> {
 }
 
 impl<E: FatElements + ?Sized> FatCaster<E> for BvhCaster<'_> {
-    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(&mut self, elements: &E, ray: &HalfLine, visit: F) -> CastEnd {
+    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(
+        &mut self,
+        elements: &E,
+        ray: &HalfLine,
+        visit: F,
+    ) -> CastEnd {
         self.bvh.cast_with(&mut self.scratch, elements, ray, visit)
     }
 }
@@ -124,7 +143,12 @@ impl<E: FatElements + ?Sized> FatCaster<E> for BvhCaster<'_> {
 pub struct BruteCaster;
 
 impl<E: FatElements + ?Sized> FatCaster<E> for BruteCaster {
-    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(&mut self, elements: &E, ray: &HalfLine, visit: F) -> CastEnd {
+    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(
+        &mut self,
+        elements: &E,
+        ray: &HalfLine,
+        visit: F,
+    ) -> CastEnd {
         cast_brute(elements, ray.origin, ray.dir, ray.t_max, visit)
     }
 }
@@ -148,11 +172,18 @@ where
     C: FatCaster<E>,
     B: FnMut(&HalfLine, &RayHit<E::Element>) -> bool,
 {
-    let mut out = BatchOutcome { rays: rays.len(), ..BatchOutcome::default() };
+    let mut out = BatchOutcome {
+        rays: rays.len(),
+        ..BatchOutcome::default()
+    };
     for ray in rays {
         let end = caster.cast_ray(elements, ray, |hit| {
             out.hits += 1;
-            if blocks(ray, &hit) { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+            if blocks(ray, &hit) {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
         });
         out.blocked += usize::from(end == CastEnd::Stopped);
     }
@@ -165,7 +196,10 @@ where
     E: FatElements + ?Sized,
     C: FatCaster<E>,
 {
-    let mut out = BatchOutcome { rays: rays.len(), ..BatchOutcome::default() };
+    let mut out = BatchOutcome {
+        rays: rays.len(),
+        ..BatchOutcome::default()
+    };
     for ray in rays {
         caster.cast_ray(elements, ray, |_| {
             out.hits += 1;

@@ -61,7 +61,10 @@ pub fn ray_point_closest(origin: DVec3, dir: DVec3, p: DVec3) -> ClosestApproach
     let scale = unit_scale(dir);
     let u = dir * scale;
     let (w, s, d) = closest_homogeneous(origin, u, p);
-    ClosestApproach { t: RayParam::new(s, w).rescaled(scale), dist2: d / (w * w) }
+    ClosestApproach {
+        t: RayParam::new(s, w).rescaled(scale),
+        dist2: d / (w * w),
+    }
 }
 
 /// [`ray_sphere`] for a direction already scaled by [`unit_scale`]; parameters refer to `u`.
@@ -75,7 +78,10 @@ pub(crate) fn ray_sphere_unit(origin: DVec3, u: DVec3, center: DVec3, radius: f6
     let h = (w * (r2w2 - d)).sqrt();
     let den = w * w;
     let sw = s * w;
-    SphereHit::Cross { enter: RayParam { num: sw - h, den }, exit: RayParam { num: sw + h, den } }
+    SphereHit::Cross {
+        enter: RayParam { num: sw - h, den },
+        exit: RayParam { num: sw + h, den },
+    }
 }
 
 /// `(w, s, D)`: `w = u·u`, `s = OC·u` and `D = |s u − w OC|² = w² |CI|²`.
@@ -101,7 +107,10 @@ mod tests {
         };
         // x = -5 + 2λ crosses the chord x = 1 ± 0.8.
         assert!((enter.value() - 2.6).abs() < 1e-15 && (exit.value() - 3.4).abs() < 1e-15);
-        assert_eq!(ray_sphere(o, u, DVec3::new(1.0, 1.0 + 1e-12, 0.0), 1.0), SphereHit::Miss);
+        assert_eq!(
+            ray_sphere(o, u, DVec3::new(1.0, 1.0 + 1e-12, 0.0), 1.0),
+            SphereHit::Miss
+        );
         let c = ray_point_closest(o, u, DVec3::new(1.0, 3.0, 4.0));
         assert_eq!((c.t.value(), c.dist2), (3.0, 25.0));
     }

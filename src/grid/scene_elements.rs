@@ -3,7 +3,9 @@
 
 use super::bounder::{Bounder, FatElements};
 use super::box_overlap::{boxes_overlap, points_bbox, polygon_overlaps_box, segment_overlaps_box};
-use super::fat_probe::{HalfLine, ProbeRay, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key};
+use super::fat_probe::{
+    HalfLine, ProbeRay, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key,
+};
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use glam::DVec3;
 
@@ -21,7 +23,6 @@ pub const INFLATION_SCENE_REL: f64 = 1.0 / (1u64 << 40) as f64;
 
 /// Bits per axis of the Morton code that orders the elements in memory.
 const ORDER_BITS: u32 = 10;
-
 
 /// All vertices, edges and faces of a scene as fat-ray elements (report §7.1).
 ///
@@ -73,7 +74,11 @@ impl<'s> SceneElements<'s> {
         let rho = eps * (1.0 + INFLATION_EPS_REL) + INFLATION_SCENE_REL * scale;
         let (normals, deviation) = face_planes(scene);
         let order = spatial_order(scene);
-        let mut inverse = [vec![0; scene.vertex_count()], vec![0; scene.edge_count()], vec![0; scene.face_count()]];
+        let mut inverse = [
+            vec![0; scene.vertex_count()],
+            vec![0; scene.edge_count()],
+            vec![0; scene.face_count()],
+        ];
         let (mut vertices, mut edges) = (Vec::new(), Vec::new());
         let (mut face_starts, mut face_points) = (Vec::new(), Vec::new());
         for (i, &e) in order.iter().enumerate() {
@@ -214,7 +219,9 @@ fn spatial_order(scene: &Scene) -> Vec<Element> {
     let cells = f64::from(1u32 << ORDER_BITS);
     let inv = DVec3::splat(cells) / (hi - lo).max(DVec3::splat(f64::MIN_POSITIVE));
     let morton = |c: DVec3| {
-        let q = ((c - lo) * inv).to_array().map(|x| (x.max(0.0) as u64).min((1 << ORDER_BITS) - 1));
+        let q = ((c - lo) * inv)
+            .to_array()
+            .map(|x| (x.max(0.0) as u64).min((1 << ORDER_BITS) - 1));
         (0..ORDER_BITS).fold(0u64, |m, b| {
             m | (((q[0] >> b) & 1) << (3 * b)) | (((q[1] >> b) & 1) << (3 * b + 1)) | (((q[2] >> b) & 1) << (3 * b + 2))
         })
@@ -223,9 +230,16 @@ fn spatial_order(scene: &Scene) -> Vec<Element> {
         let (a, b) = points_bbox(pts);
         0.5 * (a + b)
     };
-    let mut keyed: Vec<(u8, u64, Element)> = Vec::with_capacity(scene.vertex_count() + scene.edge_count() + scene.face_count());
-    keyed.extend((0..scene.vertex_count() as u32).map(|v| (0, morton(scene.vertex(VertexId(v))), Element::Vertex(VertexId(v)))));
-    keyed.extend(scene.edge_ids().map(|e| (1, morton(centre(&scene.edge_points(e))), Element::Edge(e))));
+    let mut keyed: Vec<(u8, u64, Element)> =
+        Vec::with_capacity(scene.vertex_count() + scene.edge_count() + scene.face_count());
+    keyed.extend(
+        (0..scene.vertex_count() as u32).map(|v| (0, morton(scene.vertex(VertexId(v))), Element::Vertex(VertexId(v)))),
+    );
+    keyed.extend(
+        scene
+            .edge_ids()
+            .map(|e| (1, morton(centre(&scene.edge_points(e))), Element::Edge(e))),
+    );
     keyed.extend(scene.face_ids().map(|f| {
         let pts: Vec<DVec3> = scene.face_points(f).collect();
         (2, morton(centre(&pts)), Element::Face(f))
@@ -243,10 +257,9 @@ fn face_planes(scene: &Scene) -> (Vec<DVec3>, f64) {
         .map(|f| {
             let pts: Vec<DVec3> = scene.face_points(f).collect();
             let c = pts.iter().copied().sum::<DVec3>() / pts.len() as f64;
-            let n = pts
-                .iter()
-                .enumerate()
-                .fold(DVec3::ZERO, |n, (i, &a)| n + (a - c).cross(pts[(i + 1) % pts.len()] - c));
+            let n = pts.iter().enumerate().fold(DVec3::ZERO, |n, (i, &a)| {
+                n + (a - c).cross(pts[(i + 1) % pts.len()] - c)
+            });
             let n = n.normalize_or_zero();
             for p in &pts {
                 deviation = deviation.max(n.dot(*p - pts[0]).abs());

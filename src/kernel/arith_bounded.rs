@@ -32,7 +32,7 @@ pub const BOUND_INFLATION: f64 = 1.0 + 4.0 * 4.0 * U; // 1 + 2^-49
 
 /// Absolute error allowance per operation for results in the subnormal range
 /// (their rounding error is at most 2^-1075; 2^-1070 over-covers it).
-pub const SUBNORMAL_SLACK: f64 = 7.458_340_731_200_207e-323; // 2^-1070
+pub const SUBNORMAL_SLACK: f64 = f64::from_bits(1 << 4); // 2^-1070
 
 /// An f64 value with a proven bound on its error.
 #[derive(Clone, Copy, Debug)]

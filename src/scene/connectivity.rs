@@ -72,10 +72,7 @@ fn prefix_sums(counts: &mut [u32]) {
 }
 
 /// A CSR table of `rows` rows from `(row, value)` pairs produced twice by `pairs`.
-fn csr<T: Copy + Default>(
-    rows: usize,
-    pairs: impl Fn(&mut dyn FnMut(usize, T)),
-) -> (Vec<u32>, Vec<T>) {
+fn csr<T: Copy + Default>(rows: usize, pairs: impl Fn(&mut dyn FnMut(usize, T))) -> (Vec<u32>, Vec<T>) {
     let mut starts = vec![0u32; rows + 1];
     pairs(&mut |r, _| starts[r] += 1);
     prefix_sums(&mut starts);
@@ -168,22 +165,18 @@ impl Scene {
 
     fn vertex_face_layer(&self) -> &VertexFaces {
         self.vertex_face_layer.get_or_init(|| {
-            let (starts, faces) = csr(
-                self.vertex_count(),
-                |push: &mut dyn FnMut(usize, FaceId)| {
-                    for f in self.face_ids() {
-                        self.face(f).iter().for_each(|v| push(v.index(), f));
-                    }
-                },
-            );
+            let (starts, faces) = csr(self.vertex_count(), |push: &mut dyn FnMut(usize, FaceId)| {
+                for f in self.face_ids() {
+                    self.face(f).iter().for_each(|v| push(v.index(), f));
+                }
+            });
             VertexFaces { starts, faces }
         })
     }
 
     fn edge_face_layer(&self) -> &EdgeFaces {
         self.edge_face_layer.get_or_init(|| {
-            let corner_edges: Vec<EdgeId> =
-                self.face_ids().flat_map(|f| self.face_edges(f)).collect();
+            let corner_edges: Vec<EdgeId> = self.face_ids().flat_map(|f| self.face_edges(f)).collect();
             let (starts, faces) = csr(self.edge_count(), |push: &mut dyn FnMut(usize, FaceId)| {
                 let mut k = 0;
                 for f in self.face_ids() {
@@ -297,10 +290,7 @@ impl Scene {
     /// Whether face `f` has `b` right after `a` (cyclically).
     fn face_runs_forward(&self, f: FaceId, a: VertexId, b: VertexId) -> bool {
         let face = self.face(f);
-        let i = face
-            .iter()
-            .position(|&v| v == a)
-            .expect("the edge is on the face");
+        let i = face.iter().position(|&v| v == a).expect("the edge is on the face");
         face[(i + 1) % face.len()] == b
     }
 
@@ -337,11 +327,9 @@ impl Scene {
     #[must_use]
     pub fn layer_memory(&self) -> LayerMemory {
         use std::mem::size_of;
-        let layer1 = self.vertices.len() * size_of::<DVec3>()
-            + (self.face_starts.len() + self.corners.len()) * 4;
+        let layer1 = self.vertices.len() * size_of::<DVec3>() + (self.face_starts.len() + self.corners.len()) * 4;
         let layer2 = self.edge_layer.get().map_or(0, |l| {
-            (l.neighbor_starts.len() + l.neighbors.len() + l.edge_starts.len() + 2 * l.edges.len())
-                * 4
+            (l.neighbor_starts.len() + l.neighbors.len() + l.edge_starts.len() + 2 * l.edges.len()) * 4
         });
         let vf = self
             .vertex_face_layer

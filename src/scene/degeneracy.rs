@@ -185,12 +185,7 @@ impl Scene {
         for e in self.edge_ids() {
             let faces = self.edge_faces(e);
             for (i, &f) in faces.iter().enumerate() {
-                pairs.extend(
-                    faces[i + 1..]
-                        .iter()
-                        .filter(|&&g| near(f, g))
-                        .map(|&g| [f, g]),
-                );
+                pairs.extend(faces[i + 1..].iter().filter(|&&g| near(f, g)).map(|&g| [f, g]));
             }
         }
         pairs.sort_unstable();
@@ -232,10 +227,7 @@ impl Scene {
             for edge in near.iter().map(|&e| EdgeId(e)) {
                 let ends = self.edge_vertices(edge);
                 let [a, b] = self.edge_points(edge);
-                if !ends.contains(&v)
-                    && p.distance(a) >= eps
-                    && p.distance(b) >= eps
-                    && segment_distance(p, a, b) < eps
+                if !ends.contains(&v) && p.distance(a) >= eps && p.distance(b) >= eps && segment_distance(p, a, b) < eps
                 {
                     found.push(TJunction { vertex: v, edge });
                 }
@@ -313,27 +305,9 @@ mod tests {
     #[test]
     fn segment_tests() {
         let p = |x: f64, y: f64| DVec3::new(x, y, 0.0);
-        assert!(segments_overlap(
-            p(0., 0.),
-            p(2., 0.),
-            p(1., 1e-9),
-            p(3., 0.),
-            1e-6
-        ));
-        assert!(!segments_overlap(
-            p(0., 0.),
-            p(1., 0.),
-            p(1., 0.),
-            p(2., 0.),
-            1e-6
-        ));
-        assert!(!segments_overlap(
-            p(0., 0.),
-            p(2., 0.),
-            p(1., 1e-3),
-            p(3., 0.),
-            1e-6
-        ));
+        assert!(segments_overlap(p(0., 0.), p(2., 0.), p(1., 1e-9), p(3., 0.), 1e-6));
+        assert!(!segments_overlap(p(0., 0.), p(1., 0.), p(1., 0.), p(2., 0.), 1e-6));
+        assert!(!segments_overlap(p(0., 0.), p(2., 0.), p(1., 1e-3), p(3., 0.), 1e-6));
         assert!((segment_distance(p(1., 1.), p(0., 0.), p(2., 0.)) - 1.0).abs() < 1e-15);
         assert!(triangle_width(p(0., 0.), p(1., 1e-9), p(2., 0.)) < 1e-8);
     }

@@ -29,18 +29,13 @@ impl Grid {
     }
 
     fn key(&self, p: DVec3) -> [i64; 3] {
-        ((p - self.origin) / self.cell)
-            .floor()
-            .to_array()
-            .map(|c| c as i64)
+        ((p - self.origin) / self.cell).floor().to_array().map(|c| c as i64)
     }
 
     /// The keys of the cells met by a box.
     fn keys(&self, lo: DVec3, hi: DVec3) -> impl Iterator<Item = [i64; 3]> + use<> {
         let (a, b) = (self.key(lo), self.key(hi));
-        (a[0]..=b[0]).flat_map(move |x| {
-            (a[1]..=b[1]).flat_map(move |y| (a[2]..=b[2]).map(move |z| [x, y, z]))
-        })
+        (a[0]..=b[0]).flat_map(move |x| (a[1]..=b[1]).flat_map(move |y| (a[2]..=b[2]).map(move |z| [x, y, z])))
     }
 
     /// Registers an item in every cell met by a box.
@@ -60,12 +55,7 @@ impl Grid {
     /// The segment cut into pieces no longer than a cell.
     fn pieces(&self, a: DVec3, b: DVec3) -> impl Iterator<Item = (DVec3, DVec3)> + use<> {
         let n = ((a.distance(b) / self.cell).ceil() as usize).max(1);
-        (0..n).map(move |i| {
-            (
-                a.lerp(b, i as f64 / n as f64),
-                a.lerp(b, (i + 1) as f64 / n as f64),
-            )
-        })
+        (0..n).map(move |i| (a.lerp(b, i as f64 / n as f64), a.lerp(b, (i + 1) as f64 / n as f64)))
     }
 
     /// Appends the items of the cells met by a box (with repetitions).

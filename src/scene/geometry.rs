@@ -23,9 +23,9 @@ pub(crate) fn centroid(points: &[DVec3]) -> DVec3 {
 
 /// The diagonal of the points' bounding box: the size of a face.
 pub(crate) fn size(points: &[DVec3]) -> f64 {
-    let (lo, hi) = points.iter().fold((points[0], points[0]), |(lo, hi), &p| {
-        (lo.min(p), hi.max(p))
-    });
+    let (lo, hi) = points
+        .iter()
+        .fold((points[0], points[0]), |(lo, hi), &p| (lo.min(p), hi.max(p)));
     (hi - lo).length()
 }
 
@@ -58,10 +58,7 @@ pub(crate) fn width(points: &[DVec3]) -> f64 {
     (0..n)
         .map(|i| {
             let (a, b) = (points[i], points[(i + 1) % n]);
-            points
-                .iter()
-                .map(|&p| line_distance(p, a, b))
-                .fold(0.0, f64::max)
+            points.iter().map(|&p| line_distance(p, a, b)).fold(0.0, f64::max)
         })
         .fold(f64::INFINITY, f64::min)
 }
@@ -132,13 +129,11 @@ pub(crate) fn ear_clip(points: &[DVec2]) -> Vec<[usize; 3]> {
     while ring.len() > 3 {
         let m = ring.len();
         let corner = |i: usize| (ring[(i + m - 1) % m], ring[i], ring[(i + 1) % m]);
-        let ear = (0..m)
-            .find(|&i| is_ear(points, &ring, corner(i)))
-            .unwrap_or_else(|| {
-                (0..m)
-                    .max_by(|&i, &j| turn(points, corner(i)).total_cmp(&turn(points, corner(j))))
-                    .unwrap_or(0)
-            });
+        let ear = (0..m).find(|&i| is_ear(points, &ring, corner(i))).unwrap_or_else(|| {
+            (0..m)
+                .max_by(|&i, &j| turn(points, corner(i)).total_cmp(&turn(points, corner(j))))
+                .unwrap_or(0)
+        });
         let (a, b, c) = corner(ear);
         triangles.push([a, b, c]);
         ring.remove(ear);
@@ -168,9 +163,7 @@ fn is_ear(points: &[DVec2], ring: &[usize], (a, b, c): (usize, usize, usize)) ->
 
 /// Whether `p` is inside or on the counter-clockwise triangle `abc`.
 fn in_triangle(p: DVec2, a: DVec2, b: DVec2, c: DVec2) -> bool {
-    (b - a).perp_dot(p - a) >= 0.0
-        && (c - b).perp_dot(p - b) >= 0.0
-        && (a - c).perp_dot(p - c) >= 0.0
+    (b - a).perp_dot(p - a) >= 0.0 && (c - b).perp_dot(p - b) >= 0.0 && (a - c).perp_dot(p - c) >= 0.0
 }
 
 #[cfg(test)]
@@ -179,8 +172,7 @@ mod tests {
 
     #[test]
     fn ear_clip_of_an_l_shape_covers_its_area() {
-        let l = [(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)]
-            .map(|(x, y)| DVec2::new(x, y));
+        let l = [(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)].map(|(x, y)| DVec2::new(x, y));
         let tris = ear_clip(&l);
         assert_eq!(tris.len(), 4);
         let area: f64 = tris

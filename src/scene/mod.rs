@@ -23,7 +23,5 @@ pub use degeneracy::{Category, DegeneracyReport, SAMPLE_LIMIT, TJunction};
 pub use error::{ObjErrorKind, SceneError};
 pub use ids::{EdgeId, Element, FaceId, VertexId};
 pub use obj::{LoadOptions, LoadReport};
-pub use repair::{
-    CONVEXITY_TOLERANCE, DEGENERATE_REL_TOLERANCE, NONPLANAR_REL_TOLERANCE, Repair, RepairKind,
-};
+pub use repair::{CONVEXITY_TOLERANCE, DEGENERATE_REL_TOLERANCE, NONPLANAR_REL_TOLERANCE, Repair, RepairKind};
 pub use scene_core::{DEFAULT_EPS_FRACTION, LayersBuilt, MAX_ABS_COORDINATE, Scene, SceneObject};

@@ -9,8 +9,7 @@
 use super::error::{ObjErrorKind, SceneError};
 use super::obj_scan::{Scan, scan};
 use super::repair::{
-    CONVEXITY_TOLERANCE, DEGENERATE_REL_TOLERANCE, NONPLANAR_REL_TOLERANCE, Repair, RepairKind,
-    Tolerances, repair_face,
+    CONVEXITY_TOLERANCE, DEGENERATE_REL_TOLERANCE, NONPLANAR_REL_TOLERANCE, Repair, RepairKind, Tolerances, repair_face,
 };
 use super::scene_core::{Scene, SceneObject};
 use glam::DVec3;
@@ -90,10 +89,7 @@ impl Scene {
     /// # Errors
     /// [`SceneError::Io`] if the file cannot be read, [`SceneError::Parse`] with
     /// [`ObjErrorKind::InvalidUtf8`] if it is not UTF-8, and those of [`Scene::parse_obj`].
-    pub fn load_obj(
-        path: impl AsRef<Path>,
-        options: &LoadOptions,
-    ) -> Result<(Scene, LoadReport), SceneError> {
+    pub fn load_obj(path: impl AsRef<Path>, options: &LoadOptions) -> Result<(Scene, LoadReport), SceneError> {
         let path = path.as_ref();
         let bytes = std::fs::read(path).map_err(|source| SceneError::Io {
             path: path.to_owned(),
@@ -101,10 +97,7 @@ impl Scene {
         })?;
         let file = path.display().to_string();
         let text = std::str::from_utf8(&bytes).map_err(|e| {
-            let line = 1 + bytes[..e.valid_up_to()]
-                .iter()
-                .filter(|&&b| b == b'\n')
-                .count();
+            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
             SceneError::Parse {
                 file: file.clone(),
                 line,
@@ -125,11 +118,7 @@ impl Scene {
     /// [`SceneError::Parse`] for the first malformed line (with its number),
     /// [`SceneError::Empty`] if no face remains, [`SceneError::InvalidTolerance`] for
     /// bad options, and those of [`Scene::from_objects`] when `repair` is off.
-    pub fn parse_obj(
-        text: &str,
-        file: &str,
-        options: &LoadOptions,
-    ) -> Result<(Scene, LoadReport), SceneError> {
+    pub fn parse_obj(text: &str, file: &str, options: &LoadOptions) -> Result<(Scene, LoadReport), SceneError> {
         let tolerances = check_options(options)?;
         let scan = scan(text, file)?;
         let raw = read_with_tobj(&scan, file)?;
@@ -194,13 +183,11 @@ fn read_with_tobj(scan: &Scan, file: &str) -> Result<RawScene, SceneError> {
         ignore_lines: true,
     };
     let mut reader = scan.sanitized.as_bytes();
-    let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| {
-        Err(tobj::LoadError::OpenFileFailed)
-    })
-    .map_err(|e| SceneError::Reader {
-        file: file.to_owned(),
-        message: e.to_string(),
-    })?;
+    let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| Err(tobj::LoadError::OpenFileFailed))
+        .map_err(|e| SceneError::Reader {
+            file: file.to_owned(),
+            message: e.to_string(),
+        })?;
     let mut raw = RawScene {
         points: Vec::new(),
         faces: Vec::new(),
@@ -209,11 +196,8 @@ fn read_with_tobj(scan: &Scan, file: &str) -> Result<RawScene, SceneError> {
     for model in models.iter().filter(|m| !m.mesh.indices.is_empty()) {
         let mesh = &model.mesh;
         let base = raw.points.len() as u32;
-        raw.points.extend(
-            mesh.positions
-                .chunks_exact(3)
-                .map(|c| DVec3::new(c[0], c[1], c[2])),
-        );
+        raw.points
+            .extend(mesh.positions.chunks_exact(3).map(|c| DVec3::new(c[0], c[1], c[2])));
         let before = raw.faces.len();
         let mut next = 0;
         let arities = mesh.face_arities.iter().map(|&a| a as usize);
@@ -223,23 +207,14 @@ fn read_with_tobj(scan: &Scan, file: &str) -> Result<RawScene, SceneError> {
             Box::new(arities)
         };
         for arity in arities {
-            raw.faces.push(
-                mesh.indices[next..next + arity]
-                    .iter()
-                    .map(|&i| base + i)
-                    .collect(),
-            );
+            raw.faces
+                .push(mesh.indices[next..next + arity].iter().map(|&i| base + i).collect());
             next += arity;
         }
-        raw.objects
-            .push((model.name.clone(), raw.faces.len() - before));
+        raw.objects.push((model.name.clone(), raw.faces.len() - before));
     }
     if raw.faces.len() != scan.face_lines.len() {
-        let message = format!(
-            "{} faces read for {} `f` lines",
-            raw.faces.len(),
-            scan.face_lines.len()
-        );
+        let message = format!("{} faces read for {} `f` lines", raw.faces.len(), scan.face_lines.len());
         return Err(SceneError::Reader {
             file: file.to_owned(),
             message,
@@ -251,19 +226,14 @@ fn read_with_tobj(scan: &Scan, file: &str) -> Result<RawScene, SceneError> {
 /// Welds bit-identical points (−0 = +0): the distinct points in order of first
 /// appearance, and the new index of every input point.
 fn weld(points: &[DVec3]) -> (Vec<DVec3>, Vec<u32>) {
-    let key = |p: DVec3| {
-        p.to_array()
-            .map(|c| if c == 0.0 { 0u64 } else { c.to_bits() })
-    };
+    let key = |p: DVec3| p.to_array().map(|c| if c == 0.0 { 0u64 } else { c.to_bits() });
     let mut seen: HashMap<[u64; 3], u32> = HashMap::with_capacity(points.len());
     let mut unique = Vec::with_capacity(points.len());
     let remap = points
         .iter()
         .map(|&p| {
             *seen.entry(key(p)).or_insert_with(|| {
-                unique.push(DVec3::from_array(
-                    p.to_array().map(|c| if c == 0.0 { 0.0 } else { c }),
-                ));
+                unique.push(DVec3::from_array(p.to_array().map(|c| if c == 0.0 { 0.0 } else { c })));
                 (unique.len() - 1) as u32
             })
         })
@@ -304,18 +274,14 @@ fn repair_all(
         let before = out.len();
         for (face, &line) in faces.by_ref().take(*count) {
             repair_face(points, &face, tol, &mut out, &mut events);
-            repairs.extend(
-                events
-                    .drain(..)
-                    .map(|(kind, arity, measure, faces_out)| Repair {
-                        line,
-                        object,
-                        kind,
-                        arity,
-                        measure,
-                        faces_out,
-                    }),
-            );
+            repairs.extend(events.drain(..).map(|(kind, arity, measure, faces_out)| Repair {
+                line,
+                object,
+                kind,
+                arity,
+                measure,
+                faces_out,
+            }));
         }
         counts.push((name.clone(), out.len() - before));
     }

@@ -142,9 +142,7 @@ impl Scan {
     /// `f` with at least 3 corners `v`, `v/vt`, `v//vn` or `v/vt/vn`.
     fn face(&mut self, corners: Vec<&str>, number: usize) -> Result<(), ObjErrorKind> {
         if corners.len() < 3 {
-            return Err(ObjErrorKind::TooFewFaceVertices {
-                count: corners.len(),
-            });
+            return Err(ObjErrorKind::TooFewFaceVertices { count: corners.len() });
         }
         let indices = corners
             .iter()
@@ -171,10 +169,7 @@ impl Scan {
         if parts.len() > 3 || parts[0].is_empty() {
             return Err(bad());
         }
-        let mut values = parts
-            .iter()
-            .filter(|p| !p.is_empty())
-            .map(|p| p.parse::<i64>());
+        let mut values = parts.iter().filter(|p| !p.is_empty()).map(|p| p.parse::<i64>());
         let index = values.next().ok_or_else(bad)?.map_err(|_| bad())?;
         if values.any(|r| r.is_err()) {
             return Err(bad());
@@ -223,20 +218,13 @@ mod tests {
 
     #[test]
     fn relative_indices_resolve_against_the_vertices_so_far() {
-        let s = scan(
-            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nvt 0 0\nl 1 2\n",
-            "t",
-        )
-        .unwrap();
+        let s = scan("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nvt 0 0\nl 1 2\n", "t").unwrap();
         assert_eq!(s.sanitized, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\n\n");
         assert_eq!((s.face_lines.clone(), s.referenced), (vec![4], 3));
         assert_eq!(s.ignored.get("vt"), Some(&1));
         assert_eq!(
             kind("v 0 0 0\nf -1 -2 -3").1,
-            ObjErrorKind::IndexOutOfRange {
-                index: -2,
-                count: 1
-            }
+            ObjErrorKind::IndexOutOfRange { index: -2, count: 1 }
         );
     }
 
@@ -246,14 +234,9 @@ mod tests {
         assert_eq!(kind("v 1 2 3 0").1, ObjErrorKind::ZeroWeight);
         assert_eq!(
             kind("v 1e308 0 0 1e-300").1,
-            ObjErrorKind::NonFiniteCoordinate {
-                value: f64::INFINITY
-            }
+            ObjErrorKind::NonFiniteCoordinate { value: f64::INFINITY }
         );
-        assert_eq!(
-            kind("v 1 2 3 4 5").1,
-            ObjErrorKind::VertexArity { found: 5 }
-        );
+        assert_eq!(kind("v 1 2 3 4 5").1, ObjErrorKind::VertexArity { found: 5 });
         assert!(matches!(
             kind("v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1/2/3/4 2 3").1,
             ObjErrorKind::BadReference { .. }

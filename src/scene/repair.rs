@@ -133,22 +133,11 @@ fn collapse_repeats(face: &[u32]) -> Vec<u32> {
 
 /// The first pair of positions `i < j` holding the same vertex.
 fn first_pinch(loop_: &[u32]) -> Option<(usize, usize)> {
-    (1..loop_.len()).find_map(|j| {
-        loop_[..j]
-            .iter()
-            .position(|&v| v == loop_[j])
-            .map(|i| (i, j))
-    })
+    (1..loop_.len()).find_map(|j| loop_[..j].iter().position(|&v| v == loop_[j]).map(|i| (i, j)))
 }
 
 /// Repairs a loop of pairwise distinct vertices: drop, keep, fan or ear-clip.
-fn repair_simple(
-    points: &[DVec3],
-    loop_: Vec<u32>,
-    tol: Tolerances,
-    out: &mut Vec<Vec<u32>>,
-    events: &mut Vec<Event>,
-) {
+fn repair_simple(points: &[DVec3], loop_: Vec<u32>, tol: Tolerances, out: &mut Vec<Vec<u32>>, events: &mut Vec<Event>) {
     let pts: Vec<DVec3> = loop_.iter().map(|&v| points[v as usize]).collect();
     let s = size(&pts);
     let area2 = newell_normal(&pts).length();
@@ -176,8 +165,7 @@ fn repair_simple(
         (true, true) => fan(&pts, tol).map(|t| (RepairKind::NonPlanar, t)),
         (false, _) => None,
     };
-    let (kind, triangles) =
-        triangles.unwrap_or_else(|| (RepairKind::NonConvex, ear_clip(&plane.project(&pts))));
+    let (kind, triangles) = triangles.unwrap_or_else(|| (RepairKind::NonConvex, ear_clip(&plane.project(&pts))));
     let before = out.len();
     for t in triangles {
         let tri: Vec<u32> = t.iter().map(|&k| loop_[k]).collect();
@@ -191,13 +179,9 @@ fn fan(pts: &[DVec3], tol: Tolerances) -> Option<Vec<[usize; 3]>> {
     let n = pts.len();
     let s = size(pts);
     (0..n).find_map(|apex| {
-        let tris: Vec<[usize; 3]> = (1..n - 1)
-            .map(|i| [apex, (apex + i) % n, (apex + i + 1) % n])
-            .collect();
+        let tris: Vec<[usize; 3]> = (1..n - 1).map(|i| [apex, (apex + i) % n, (apex + i + 1) % n]).collect();
         let ok = tris.iter().all(|t| {
-            let a2 = (pts[t[1]] - pts[t[0]])
-                .cross(pts[t[2]] - pts[t[0]])
-                .length();
+            let a2 = (pts[t[1]] - pts[t[0]]).cross(pts[t[2]] - pts[t[0]]).length();
             a2 > tol.degenerate * s * s
         });
         ok.then_some(tris)
@@ -221,37 +205,22 @@ mod tests {
     }
 
     fn square() -> Vec<DVec3> {
-        [
-            (0., 0., 0.),
-            (1., 0., 0.),
-            (1., 1., 0.),
-            (0., 1., 0.),
-            (0.3, 0.3, 0.),
-        ]
-        .map(DVec3::from)
-        .to_vec()
+        [(0., 0., 0.), (1., 0., 0.), (1., 1., 0.), (0., 1., 0.), (0.3, 0.3, 0.)]
+            .map(DVec3::from)
+            .to_vec()
     }
 
     #[test]
     fn planar_convex_faces_are_kept() {
-        assert_eq!(
-            run(&square(), &[0, 1, 2, 3]),
-            (vec![vec![0, 1, 2, 3]], vec![])
-        );
+        assert_eq!(run(&square(), &[0, 1, 2, 3]), (vec![vec![0, 1, 2, 3]], vec![]));
     }
 
     #[test]
     fn repeats_are_collapsed_and_empty_loops_dropped() {
-        assert_eq!(
-            run(&square(), &[0, 1, 1, 2, 3, 0]).0,
-            vec![vec![0, 1, 2, 3]]
-        );
+        assert_eq!(run(&square(), &[0, 1, 1, 2, 3, 0]).0, vec![vec![0, 1, 2, 3]]);
         let (out, kinds) = run(&square(), &[0, 1, 1, 0]);
         assert!(out.is_empty());
-        assert_eq!(
-            kinds,
-            vec![RepairKind::RepeatedVertices, RepairKind::Degenerate]
-        );
+        assert_eq!(kinds, vec![RepairKind::RepeatedVertices, RepairKind::Degenerate]);
     }
 
     #[test]

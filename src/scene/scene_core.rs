@@ -238,10 +238,7 @@ fn check_vertices(vertices: &[DVec3]) -> Result<(), SceneError> {
 }
 
 /// The double-entry face table, after checking every face.
-fn pack_faces(
-    faces: &[Vec<u32>],
-    vertex_count: usize,
-) -> Result<(Vec<u32>, Vec<VertexId>), SceneError> {
+fn pack_faces(faces: &[Vec<u32>], vertex_count: usize) -> Result<(Vec<u32>, Vec<VertexId>), SceneError> {
     if faces.is_empty() {
         return Err(SceneError::Empty {
             origin: "Scene::from_faces".to_owned(),
@@ -272,11 +269,7 @@ fn pack_faces(
 }
 
 /// At least 3 vertices, all in range and pairwise distinct.
-pub(super) fn check_face(
-    face: FaceId,
-    vertices: &[u32],
-    vertex_count: usize,
-) -> Result<(), SceneError> {
+pub(super) fn check_face(face: FaceId, vertices: &[u32], vertex_count: usize) -> Result<(), SceneError> {
     if vertices.len() < 3 {
         return Err(SceneError::TooFewVertices {
             face,
@@ -321,10 +314,7 @@ pub(super) fn check_objects(objects: &[SceneObject], face_count: usize) -> Resul
             detail,
         };
         if o.faces.start != expected || o.faces.end < o.faces.start {
-            return Err(bad(format!(
-                "face range {:?} should start at {expected}",
-                o.faces
-            )));
+            return Err(bad(format!("face range {:?} should start at {expected}", o.faces)));
         }
         expected = o.faces.end;
     }
@@ -332,11 +322,7 @@ pub(super) fn check_objects(objects: &[SceneObject], face_count: usize) -> Resul
         let object = objects.len().saturating_sub(1);
         let name = objects.last().map(|o| o.name.clone()).unwrap_or_default();
         let detail = format!("the objects cover {expected} faces, the scene has {face_count}");
-        return Err(SceneError::BadObjects {
-            object,
-            name,
-            detail,
-        });
+        return Err(SceneError::BadObjects { object, name, detail });
     }
     Ok(())
 }

@@ -63,10 +63,7 @@ impl Scene {
             });
         }
         let monotone = self.face_starts.windows(2).all(|w| w[0] <= w[1]);
-        if self.face_starts[0] != 0
-            || !monotone
-            || *self.face_starts.last().unwrap() as usize != self.corners.len()
-        {
+        if self.face_starts[0] != 0 || !monotone || *self.face_starts.last().unwrap() as usize != self.corners.len() {
             return Err(corrupt(
                 "face table",
                 "the face offsets are not a partition of the corners".into(),
@@ -102,10 +99,7 @@ impl Scene {
                     format!("the neighbours of {v} are not increasing and distinct from it"),
                 ));
             }
-            if let Some(w) = row
-                .iter()
-                .find(|&&w| layer.neighbors(w).binary_search(&v).is_err())
-            {
+            if let Some(w) = row.iter().find(|&&w| layer.neighbors(w).binary_search(&v).is_err()) {
                 return Err(corrupt(
                     "layer 2",
                     format!("{w} is a neighbour of {v} but not the reverse"),
@@ -131,12 +125,9 @@ impl Scene {
             let face = self.face(f);
             for (i, &a) in face.iter().enumerate() {
                 let b = face[(i + 1) % face.len()];
-                let e = layer.edge_between(a, b).ok_or_else(|| {
-                    corrupt(
-                        "layer 2",
-                        format!("the side ({a}, {b}) of face {f} is not an edge"),
-                    )
-                })?;
+                let e = layer
+                    .edge_between(a, b)
+                    .ok_or_else(|| corrupt("layer 2", format!("the side ({a}, {b}) of face {f} is not an edge")))?;
                 used[e.index()] = true;
             }
         }
@@ -152,10 +143,7 @@ impl Scene {
             let faces = self.vertex_faces(v);
             total += faces.len();
             if !faces.windows(2).all(|w| w[0] < w[1]) {
-                return Err(corrupt(
-                    "layer 3",
-                    format!("the faces of {v} are not increasing"),
-                ));
+                return Err(corrupt("layer 3", format!("the faces of {v} are not increasing")));
             }
             if let Some(f) = faces.iter().find(|&&f| !self.face(f).contains(&v)) {
                 return Err(corrupt(
@@ -193,10 +181,7 @@ impl Scene {
         if total == self.corner_count() {
             return Ok(());
         }
-        let detail = format!(
-            "{what} holds {total} entries for {} face corners",
-            self.corner_count()
-        );
+        let detail = format!("{what} holds {total} entries for {} face corners", self.corner_count());
         Err(corrupt("layer 3", detail))
     }
 }

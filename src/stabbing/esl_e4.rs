@@ -108,9 +108,9 @@ fn eliminate(m: &mut [Row; 4], r: usize) {
     m[r] = m[r].map(|x| x / p);
     for i in 0..4 {
         if i != r {
-            let f = m[i][r];
-            for j in 0..6 {
-                m[i][j] -= f * m[r][j];
+            let (f, pivot) = (m[i][r], m[r]);
+            for (x, p) in m[i].iter_mut().zip(pivot) {
+                *x -= f * p;
             }
         }
     }
