@@ -8,6 +8,7 @@ use std::ops::ControlFlow;
 
 use super::cast_hits::{Hit, HitSource, hit_of};
 use crate::grid::bounder::{Bounder, FatElements};
+use crate::grid::box_overlap::ray_box_span;
 use crate::grid::fat_probe::ProbeRay;
 use crate::grid::grid_build::Grid;
 use crate::grid::grid_sizing::GridSizing;
@@ -78,6 +79,9 @@ struct KernelProbe<'a, 's, K: Kernel + ?Sized> {
     /// Line parameter of the walk's start (the key of a hit is its contact parameter
     /// plus this).
     shift: f64,
+    /// The hits found by `probe`, by element index, until the visitor takes them (the
+    /// grid reports an element right after probing it, so this stays short).
+    found: std::cell::RefCell<Vec<(u32, Hit)>>,
 }
 
 impl<K: Kernel + ?Sized> Bounder for KernelProbe<'_, '_, K> {
@@ -101,7 +105,13 @@ impl<K: Kernel + ?Sized> FatElements for KernelProbe<'_, '_, K> {
         self.hits.elements.element_of(i)
     }
     fn probe(&self, i: usize, ray: &ProbeRay) -> Option<f64> {
+        // A cheap conservative rejection first: the element's box is inflated by the
+        // grid radius, wider than ε by GRID_RADIUS_SLACK, far beyond the rounding of
+        // the slab test.
+        let (lo, hi) = self.hits.elements.bbox(i);
+        ray_box_span(ray.line.origin, ray.line.dir, lo, hi)?;
         let h = hit_of(self.hits.kernel, self.hits.scene, self.line, self.eps, self.element(i))?;
+        self.found.borrow_mut().push((i as u32, h));
         Some((h.t + self.shift).clamp(0.0, ray.line.t_max))
     }
 }
@@ -137,15 +147,14 @@ impl<K: Kernel + ?Sized> HitSource for GridHits<'_, K> {
         // Elements whose interval reaches the origin may touch the line up to one
         // window behind it (definition 14 keeps them): start the walk there.
         let start = line.origin - window * r;
-        let probe = KernelProbe {
-            hits: self,
-            line,
-            eps,
-            shift: window,
-        };
+        let probe = KernelProbe { hits: self, line, eps, shift: window, found: Default::default() };
         self.grid.cast(&probe, start, r, f64::INFINITY, |rh| {
             let key = rh.t - window;
-            if let Some(h) = hit_of(self.kernel, self.scene, line, eps, rh.element) {
+            let taken = {
+                let mut found = probe.found.borrow_mut();
+                found.iter().rposition(|(i, _)| *i == rh.index).map(|p| found.swap_remove(p).1)
+            };
+            if let Some(h) = taken.or_else(|| hit_of(self.kernel, self.scene, line, eps, rh.element)) {
                 heap.push(Reverse(Ordered(h)));
             }
             while heap.peek().is_some_and(|Reverse(Ordered(h))| h.lo + window < key) {
