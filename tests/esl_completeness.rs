@@ -1,5 +1,6 @@
-//! Completeness, both ways, and the casting certificates of the ESLs of a point light
-//! (§3.2, §5.1): on small generated scenes, the engine's validated SV and SEE lines and
+//! Completeness, both ways, and the casting certificates of the ESLs of point and
+//! directional lights (§3.2, §5.1): on small generated scenes, the engine's validated
+//! SV and SEE (DV and DEE) lines and
 //! the oracle's brute-force exact ones (exact candidates, exact ε-casting) match one to
 //! one by generator set, except events that merge because they lie within ε of each
 //! other, and casts decided by a distance within η·ε of ε.
@@ -64,21 +65,24 @@ fn near(p: DVec3, l: Line, b: &Rational) -> bool {
     oracle::point_line_dist2(p.to_array(), ol).is_ok_and(|d| d <= *b)
 }
 
-/// The oracle's valid SV/SEE events, with their f64 lines from the light.
-fn exact_events(mesh: &oracle::Mesh, light: DVec3, eps: f64) -> BTreeMap<Key, Line> {
+/// The oracle's valid SV/SEE (DV/DEE) events, with their f64 lines from the light.
+fn exact_events(scene: &Scene, mesh: &oracle::Mesh, light: Light, eps: f64) -> BTreeMap<Key, Line> {
     let mut out = BTreeMap::new();
-    let Ok(en) = oracle::enumerate_candidates(mesh, Some(oracle::LightKind::Point(light.to_array()))) else {
+    let kind = match light {
+        Light::Point(l) => oracle::LightKind::Point(l.to_array()),
+        Light::Directional(d) => oracle::LightKind::Directional(oracle::Dir::Vector(d.to_array())),
+    };
+    let Ok(en) = oracle::enumerate_candidates(mesh, Some(kind)) else {
         return out;
     };
     let edges = oracle::mesh_edges(mesh).unwrap_or_default();
     for c in &en.candidates {
         let (p, q) = c.esl.line.to_f64_points();
-        let far = if (DVec3::from(p) - light).length() > (DVec3::from(q) - light).length() {
-            p
-        } else {
-            q
+        let (p, q) = (DVec3::from(p), DVec3::from(q));
+        let line = match light {
+            Light::Point(l) => light.ray_to(scene, if (p - l).length() > (q - l).length() { p } else { q }),
+            Light::Directional(_) => light.ray_to(scene, p),
         };
-        let line = Line::new(light, DVec3::from(far));
         let mut ids = Vec::new();
         let mut nat = Vec::new();
         for g in &c.generators {
@@ -146,24 +150,31 @@ fn merged(scene: &Scene, key: &Key, line: Line, others: &BTreeMap<Key, Line>, ep
 /// the configuration is degenerate enough (the line in a face's plane, where an exact
 /// silhouette sign of fig. 4.9 is zero) for rounding to decide. Both casts are then
 /// right about their own lines.
-fn engine_line_invalid_too(scene: &Scene, mesh: &oracle::Mesh, key: &Key, light: DVec3, eps: f64) -> bool {
+fn engine_line_invalid_too(scene: &Scene, mesh: &oracle::Mesh, key: &Key, light: Light, eps: f64) -> bool {
     let k = FilteredKernel::new();
     let edge = |&(a, b): &(u32, u32)| scene.edge_between(epsvis::VertexId(a), epsvis::VertexId(b));
     let (line, nat) = match (key.0.as_str(), key.1.as_slice()) {
-        ("SV", [(v, _)]) => (
-            Line::new(light, scene.vertex(epsvis::VertexId(*v))),
+        ("SV" | "DV", [(v, _)]) => (
+            light.ray_to(scene, scene.vertex(epsvis::VertexId(*v))),
             vec![oracle::Gen::Vertex(*v)],
         ),
-        ("SEE", [e1, e2]) => {
+        ("SEE" | "DEE", [e1, e2]) => {
             let (Some(i), Some(j)) = (edge(e1), edge(e2)) else {
                 return false;
             };
-            let epsvis::Stabbing::Lines(ls) = epsvis::vee(&k, light, scene.edge_points(i), scene.edge_points(j), eps)
-            else {
+            let (a, b) = (scene.edge_points(i), scene.edge_points(j));
+            let lines = match light {
+                Light::Point(l) => epsvis::vee(&k, l, a, b, eps),
+                Light::Directional(d) => epsvis::dee(&k, d, a, b, eps),
+            };
+            let epsvis::Stabbing::Lines(ls) = lines else {
                 return true; // degenerate for the engine's exact tests
             };
             let Some(&l) = ls.first() else { return true };
-            (l, vec![oracle::Gen::Edge(e1.0, e1.1), oracle::Gen::Edge(e2.0, e2.1)])
+            (
+                light.ray_to(scene, l.through),
+                vec![oracle::Gen::Edge(e1.0, e1.1), oracle::Gen::Edge(e2.0, e2.1)],
+            )
         }
         _ => return false,
     };
@@ -183,7 +194,7 @@ struct Tally {
     uncertified: Vec<String>,
 }
 
-fn check(t: &mut Tally, desc: &generators::SceneDesc, light: DVec3, eps: f64) {
+fn check(t: &mut Tally, desc: &generators::SceneDesc, light: Light, eps: f64) {
     let k = FilteredKernel::new();
     let verts = desc.vertices.iter().map(|&p| DVec3::from(p)).collect();
     let Ok(scene) = Scene::from_faces(verts, desc.faces.clone()) else {
@@ -204,14 +215,14 @@ fn check(t: &mut Tally, desc: &generators::SceneDesc, light: DVec3, eps: f64) {
     };
     let mut engine = BTreeMap::new();
     let mut tied = Vec::new();
-    for esl in light_esls(&k, &scene, &hits, Light::Point(light), eps) {
+    for esl in light_esls(&k, &scene, &hits, light, eps) {
         let key = engine_key(&scene, esl.kind, &esl.generators);
         if !certify(t, &scene, &mesh, &polys, &esl, eps) {
             tied.push(key.clone());
         }
         engine.insert(key, esl.line);
     }
-    let exact = exact_events(&mesh, light, eps);
+    let exact = exact_events(&scene, &mesh, light, eps);
     for (side, mine, theirs) in [("engine", &engine, &exact), ("oracle", &exact, &engine)] {
         for (key, &line) in mine {
             let ol = oracle::Line::new(line.origin.to_array(), line.through.to_array());
@@ -313,21 +324,29 @@ fn scenes() -> Vec<(generators::SceneDesc, f64)> {
 }
 
 #[test]
-fn point_light_esls_match_the_oracle_both_ways() {
+fn light_esls_match_the_oracle_both_ways() {
     let mut t = Tally::default();
     let mut rng = Rng(61);
     for (desc, eps) in scenes() {
         let d = generators::bbox_diagonal(&desc.vertices);
         let c = desc.vertices.iter().fold(DVec3::ZERO, |s, p| s + DVec3::from(*p)) / desc.vertices.len() as f64;
         let light = c + DVec3::new(0.3 * rng.unit(), 0.2 * rng.unit(), 1.0) * 2.0 * d;
-        check(&mut t, &desc, light, eps);
+        check(&mut t, &desc, Light::Point(light), eps);
         // A light on the line of an edge: SEE and SV events at grazing incidence.
         let e = &desc.faces[0];
         let (a, b) = (
             DVec3::from(desc.vertices[e[0] as usize]),
             DVec3::from(desc.vertices[e[1] as usize]),
         );
-        check(&mut t, &desc, a + (b - a) * 3.0, eps);
+        check(&mut t, &desc, Light::Point(a + (b - a) * 3.0), eps);
+        // A directional light, generic and along a face's edge.
+        check(
+            &mut t,
+            &desc,
+            Light::Directional(DVec3::new(0.3 * rng.unit(), -1.0, 0.2 * rng.unit())),
+            eps,
+        );
+        check(&mut t, &desc, Light::Directional(b - a), eps);
     }
     println!(
         "{} scenes: {} events matched, {} merged within ε, {} admissible (a depth tie, or a distance within η·ε of ε), {} decided by the rounding of a degenerate line, {} unmatched; {} ESLs certified by exact casting, {} not",

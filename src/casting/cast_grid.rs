@@ -147,12 +147,21 @@ impl<K: Kernel + ?Sized> HitSource for GridHits<'_, K> {
         // Elements whose interval reaches the origin may touch the line up to one
         // window behind it (definition 14 keeps them): start the walk there.
         let start = line.origin - window * r;
-        let probe = KernelProbe { hits: self, line, eps, shift: window, found: Default::default() };
+        let probe = KernelProbe {
+            hits: self,
+            line,
+            eps,
+            shift: window,
+            found: Default::default(),
+        };
         self.grid.cast(&probe, start, r, f64::INFINITY, |rh| {
             let key = rh.t - window;
             let taken = {
                 let mut found = probe.found.borrow_mut();
-                found.iter().rposition(|(i, _)| *i == rh.index).map(|p| found.swap_remove(p).1)
+                found
+                    .iter()
+                    .rposition(|(i, _)| *i == rh.index)
+                    .map(|p| found.swap_remove(p).1)
             };
             if let Some(h) = taken.or_else(|| hit_of(self.kernel, self.scene, line, eps, rh.element)) {
                 heap.push(Reverse(Ordered(h)));

@@ -40,13 +40,18 @@ pub struct Esl {
 /// direction `d` starts this far before `p`, in scene diagonals, outside the scene.
 const DIRECTIONAL_SOURCE_DIAGONALS: f64 = 2.0;
 
-/// The candidate line from the light through a point `p` on it.
-fn ray_through(scene: &Scene, light: Light, p: DVec3) -> Line {
-    match light {
-        Light::Point(l) => Line::new(l, p),
-        Light::Directional(d) => {
-            let back = d.normalize_or_zero() * DIRECTIONAL_SOURCE_DIAGONALS * scene.diagonal().max(1.0);
-            Line::new(p - back, p)
+impl Light {
+    /// The ray of this light that reaches `p`: from the point light, or, for a
+    /// directional light, from a point [`DIRECTIONAL_SOURCE_DIAGONALS`] scene
+    /// diagonals before `p` along the light's direction (outside the scene).
+    #[must_use]
+    pub fn ray_to(self, scene: &Scene, p: DVec3) -> Line {
+        match self {
+            Light::Point(l) => Line::new(l, p),
+            Light::Directional(d) => {
+                let back = d.normalize_or_zero() * DIRECTIONAL_SOURCE_DIAGONALS * scene.diagonal().max(1.0);
+                Line::new(p - back, p)
+            }
         }
     }
 }
@@ -64,7 +69,7 @@ where
     };
     let mut out = Vec::new();
     for v in (0..scene.vertex_count() as u32).map(VertexId) {
-        let line = ray_through(scene, light, scene.vertex(v));
+        let line = light.ray_to(scene, scene.vertex(v));
         if line.is_valid() {
             push_if_valid(k, scene, hits, &mut out, (kv, vec![Generator::Vertex(v)], 0, line), eps);
         }
@@ -79,7 +84,7 @@ where
             };
             let Stabbing::Lines(lines) = lines else { continue };
             for (root, line) in lines.into_iter().enumerate() {
-                let line = ray_through(scene, light, line.through);
+                let line = light.ray_to(scene, line.through);
                 let gens = vec![Generator::Edge(EdgeId(i)), Generator::Edge(EdgeId(j))];
                 push_if_valid(k, scene, hits, &mut out, (kee, gens, root as u8, line), eps);
             }
