@@ -157,3 +157,78 @@ fn casting_agrees_with_the_oracle() {
         failures[..failures.len().min(8)].join("\n")
     );
 }
+
+/// The faces that make up the closing set's contributions: a face itself, and the
+/// faces around a closing vertex or edge (their wedges and half-turns).
+fn closing_faces(scene: &Scene, closing: &[Element]) -> Vec<u32> {
+    let mut faces: Vec<u32> = closing
+        .iter()
+        .flat_map(|e| match *e {
+            Element::Vertex(v) => scene.vertex_faces(v).iter().map(|f| f.0).collect::<Vec<_>>(),
+            Element::Edge(id) => scene.edge_faces(id).iter().map(|f| f.0).collect(),
+            Element::Face(f) => vec![f.0],
+        })
+        .collect();
+    faces.sort_unstable();
+    faces.dedup();
+    faces
+}
+
+/// §5.1: the set of elements that closed the BlockerFan blocks the ray by itself: the
+/// oracle's exact casting against only the faces of the closing set blocks it too.
+#[test]
+fn the_closing_set_alone_blocks_exactly() {
+    let k = FilteredKernel::new();
+    let (mut closed, mut admissible, mut failures) = (0, 0, Vec::new());
+    for c in sample(generators::scene_line_case(), 4000, 43) {
+        let verts = c.scene.vertices.iter().map(|&p| DVec3::from(p)).collect();
+        let Ok(scene) = Scene::from_faces(verts, c.scene.faces.clone()) else {
+            continue;
+        };
+        let line = common::line(&c.line);
+        let got = cast_esl(
+            &k,
+            &scene,
+            &BruteHits {
+                scene: &scene,
+                kernel: &k,
+            },
+            line,
+            &[],
+            c.eps,
+            CastMode::Epsilon,
+        );
+        let Some(b) = got.blocker.filter(|b| b.closing.len() > 1) else {
+            continue;
+        };
+        closed += 1;
+        let faces = closing_faces(&scene, &b.closing);
+        let mesh = oracle::Mesh {
+            vertices: c.scene.vertices.clone(),
+            faces: faces.iter().map(|&f| c.scene.faces[f as usize].clone()).collect(),
+        };
+        let blocked = oracle::cast(&mesh, common::oline(&c.line), &[], c.eps).is_ok_and(|x| x.blocker.is_some());
+        if blocked {
+            continue;
+        }
+        let polys: Vec<Vec<[f64; 3]>> = mesh
+            .faces
+            .iter()
+            .map(|f| f.iter().map(|&i| mesh.vertices[i as usize]).collect())
+            .collect();
+        if common::ambiguous(&polys, common::oline(&c.line), c.eps) {
+            admissible += 1;
+        } else {
+            failures.push(format!(
+                "{}: closing {:?} does not block {:?} eps {:?}",
+                c.family, b.closing, c.line, c.eps
+            ));
+        }
+    }
+    println!(
+        "closing sets: {closed} fans closed by several elements, {admissible} within η·ε of ε, {} not blocking",
+        failures.len()
+    );
+    assert!(closed > 100, "only {closed} closed fans");
+    assert!(failures.is_empty(), "{}", failures[..failures.len().min(8)].join("\n"));
+}
