@@ -3,7 +3,7 @@
 //! generators and the same first blocker, except where a distance lies within η·ε of ε
 //! (both answers admissible, counted).
 
-use epsvis::{BruteHits, CastMode, Element, FilteredKernel, Generator, Scene, cast_esl};
+use epsvis::{Element, FilteredKernel, Generator, Scene};
 use epsvis_generators as generators;
 use epsvis_oracle as oracle;
 use glam::DVec3;
@@ -106,18 +106,7 @@ fn casting_agrees_with_the_oracle() {
         let Ok(exact) = oracle::cast(&mesh, common::oline(&c.line), &[], c.eps) else {
             continue;
         };
-        let got = cast_esl(
-            &k,
-            &scene,
-            &BruteHits {
-                scene: &scene,
-                kernel: &k,
-            },
-            line,
-            &[],
-            c.eps,
-            CastMode::Epsilon,
-        );
+        let got = common::brute_cast(&k, &scene, line, c.eps);
         // Generators as sets: elements at the same depth may be met in either order.
         let mut gens: Vec<oracle::Gen> = got.generators.iter().filter_map(|g| gen_of(&scene, *g)).collect();
         gens.sort();
@@ -186,18 +175,7 @@ fn the_closing_set_alone_blocks_exactly() {
             continue;
         };
         let line = common::line(&c.line);
-        let got = cast_esl(
-            &k,
-            &scene,
-            &BruteHits {
-                scene: &scene,
-                kernel: &k,
-            },
-            line,
-            &[],
-            c.eps,
-            CastMode::Epsilon,
-        );
+        let got = common::brute_cast(&k, &scene, line, c.eps);
         let Some(b) = got.blocker.filter(|b| b.closing.len() > 1) else {
             continue;
         };

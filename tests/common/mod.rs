@@ -282,3 +282,9 @@ pub fn sample<S: proptest::strategy::Strategy>(s: S, n: usize, seed: u8) -> Vec<
         .filter_map(|_| s.new_tree(&mut r).ok().map(|t| t.current()))
         .collect()
 }
+
+/// The engine's ε casting of a line by brute force over the scene (production kernel).
+pub fn brute_cast(k: &epsvis::FilteredKernel, scene: &epsvis::Scene, line: Line, eps: f64) -> epsvis::EslCast {
+    let hits = epsvis::BruteHits { scene, kernel: k };
+    epsvis::cast_esl(k, scene, &hits, line, &[], eps, epsvis::CastMode::Epsilon)
+}
