@@ -98,6 +98,62 @@ fn replay_sign(check: &str, pts: &[[f64; 3]]) -> Result<(), String> {
         .ok_or(format!("{check}: engine {got:?}, oracle {want:?}"))
 }
 
+/// Re-decides a recorded edge silhouette (fig. 4.9) on its scene, as generated (no
+/// welding).
+fn replay_silhouette(
+    vs: &[[f64; 3]],
+    fs: &[Vec<u32>],
+    edge: Option<String>,
+    viewer: Option<String>,
+) -> Result<(), String> {
+    let ids: Vec<u32> = edge
+        .unwrap_or_default()
+        .split_whitespace()
+        .filter_map(|t| t.parse().ok())
+        .collect();
+    let viewer = viewer.as_deref().and_then(common::parse_viewer).ok_or("no viewer")?;
+    let [ia, ib] = ids[..] else {
+        return Err("no edge".into());
+    };
+    let scene =
+        Scene::from_faces(vs.iter().map(|&p| DVec3::from(p)).collect(), fs.to_vec()).map_err(|e| e.to_string())?;
+    let e = scene
+        .edge_between(VertexId(ia), VertexId(ib))
+        .ok_or("the edge is not in the scene")?;
+    let got = epsvis::predicates::edge_silhouette(&FilteredKernel::new(), &scene, e, viewer);
+    let (a, b) = (vs[ia.min(ib) as usize], vs[ia.max(ib) as usize]);
+    let adjacent = common::adjacent_faces(vs, fs, ia.min(ib), ia.max(ib));
+    let want = oracle::edge_silhouette(a, b, &adjacent, common::oracle_viewer(viewer)).map_err(|e| e.to_string())?;
+    let same = format!("{got:?}") == format!("{want:?}");
+    same.then_some(())
+        .ok_or(format!("silhouette: engine {got:?}, oracle {want:?}"))
+}
+
+/// Re-decides a recorded angular coverage (definition 11) around a fan's apex.
+fn replay_coverage(
+    vs: &[[f64; 3]],
+    fs: &[Vec<u32>],
+    apex: Option<String>,
+    viewer: Option<String>,
+) -> Result<(), String> {
+    let apex: u32 = apex.and_then(|a| a.parse().ok()).ok_or("no apex")?;
+    let Some(epsvis::predicates::Viewer::Dir(r)) = viewer.as_deref().and_then(common::parse_viewer) else {
+        return Err("no direction".into());
+    };
+    let wedges = common::wedges_around(vs, fs, apex);
+    let c = DVec3::from(vs[apex as usize]);
+    let got = epsvis::predicates::covers(&FilteredKernel::new(), c, &wedges, r);
+    let ow: Vec<([f64; 3], [f64; 3])> = wedges.iter().map(|(p, q)| (p.to_array(), q.to_array())).collect();
+    let od = match r {
+        Direction::Points(o, t) => oracle::Dir::Points(o.to_array(), t.to_array()),
+        Direction::Vector(d) => oracle::Dir::Vector(d.to_array()),
+    };
+    let want = oracle::covers(c.to_array(), &ow, od).map_err(|e| e.to_string())?;
+    (got == want)
+        .then_some(())
+        .ok_or(format!("coverage: engine {got}, oracle {want}"))
+}
+
 fn failures_of(out: common::Outcome) -> Result<usize, String> {
     if out.failures.is_empty() {
         Ok(out.judged)
@@ -188,6 +244,12 @@ fn replay(path: &Path) -> Result<usize, String> {
     let (vs, fs) = raw_faces(&text);
     if let Some(c @ ("orient3d" | "orient_dir" | "proj_dot")) = check {
         return replay_sign(c, &vs).map(|()| 1);
+    }
+    let field = |key: &str| header.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone());
+    match check {
+        Some("silhouette") => return replay_silhouette(&vs, &fs, field("edge"), field("viewer")).map(|()| 1),
+        Some("coverage") => return replay_coverage(&vs, &fs, field("apex"), field("viewer")).map(|()| 1),
+        _ => {}
     }
     let (scene, _) = Scene::load_obj(path, &LoadOptions::default()).map_err(|e| format!("does not load: {e}"))?;
     scene.validate().map_err(|e| format!("not well formed: {e}"))?;

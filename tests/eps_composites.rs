@@ -56,6 +56,7 @@ fn save(check: &str, c: &generators::SceneLineCase, engine: String, exact: Strin
         faces: &c.scene.faces,
         engine,
         oracle: exact,
+        extra: Vec::new(),
     };
     match write_case(&case) {
         Ok(p) => format!(

@@ -84,6 +84,7 @@ fn record(check: &str, family: &str, vertices: &[[f64; 3]], engine: String, exac
         faces: &[],
         engine,
         oracle: exact,
+        extra: Vec::new(),
     };
     match write_case(&case) {
         Ok(p) => format!(
@@ -93,6 +94,36 @@ fn record(check: &str, family: &str, vertices: &[[f64; 3]], engine: String, exac
             case.oracle
         ),
         Err(e) => format!("{family}: could not write the case: {e}"),
+    }
+}
+
+/// Records a counterexample on a scene, with the header fields its replay needs.
+fn record_scene(
+    check: &str,
+    s: &generators::SceneDesc,
+    extra: Vec<(&'static str, String)>,
+    engine: String,
+    exact: String,
+) -> String {
+    let case = Case {
+        check,
+        family: "fan",
+        eps: 0.0,
+        line: None,
+        vertices: &s.vertices,
+        faces: &s.faces,
+        engine,
+        oracle: exact,
+        extra,
+    };
+    match write_case(&case) {
+        Ok(p) => format!(
+            "{check}: {} (engine {} oracle {})",
+            p.display(),
+            case.engine,
+            case.oracle
+        ),
+        Err(e) => format!("{check}: could not write the case: {e}"),
     }
 }
 
@@ -179,14 +210,6 @@ fn viewers(a: DVec3, b: DVec3, thirds: &[DVec3], pick: u64) -> Viewer {
     }
 }
 
-fn oracle_viewer(viewer: Viewer) -> oracle::Viewer {
-    match viewer {
-        Viewer::Dir(Direction::Points(o, t)) => oracle::Viewer::Dir(oracle::Dir::Points(o.to_array(), t.to_array())),
-        Viewer::Dir(Direction::Vector(d)) => oracle::Viewer::Dir(oracle::Dir::Vector(d.to_array())),
-        Viewer::Point(p) => oracle::Viewer::Point(p.to_array()),
-    }
-}
-
 /// The edges of a scene with the adjacent faces, by brute force over indices.
 fn edges(scene: &generators::SceneDesc) -> Vec<(u32, u32, Vec<usize>)> {
     let mut map = std::collections::BTreeMap::<(u32, u32), Vec<usize>>::new();
@@ -234,14 +257,15 @@ fn edge_silhouette_agrees_with_the_oracle() {
                 fb.start(&k);
                 let got = edge_class(&k, a, b, &thirds, viewer);
                 fb.end(&k);
-                let want = oracle::edge_silhouette(a.to_array(), b.to_array(), &adjacent, oracle_viewer(viewer));
+                let want =
+                    oracle::edge_silhouette(a.to_array(), b.to_array(), &adjacent, common::oracle_viewer(viewer));
                 let Ok(want) = want else { continue };
                 if format!("{got:?}") != format!("{want:?}") {
-                    let pts = [a.to_array(), b.to_array()];
-                    failures.push(record(
+                    let extra = vec![("edge", format!("{ia} {ib}")), ("viewer", common::viewer_text(viewer))];
+                    failures.push(record_scene(
                         "silhouette",
-                        "fan",
-                        &pts,
+                        s,
+                        extra,
                         format!("{got:?}"),
                         format!("{want:?}"),
                     ));
@@ -302,8 +326,11 @@ fn angular_coverage_agrees_with_the_oracle() {
             let got = covers(&k, c, &wedges, r);
             fb.end(&k);
             if got != want {
-                let pts: Vec<[f64; 3]> = s.vertices.clone();
-                failures.push(record("coverage", "fan", &pts, format!("{got}"), format!("{want}")));
+                let extra = vec![
+                    ("apex", apex.to_string()),
+                    ("viewer", common::viewer_text(Viewer::Dir(r))),
+                ];
+                failures.push(record_scene("coverage", s, extra, format!("{got}"), format!("{want}")));
             }
             n += 1;
             if n >= cases() {

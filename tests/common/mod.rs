@@ -55,6 +55,8 @@ pub struct Case<'a> {
     pub faces: &'a [Vec<u32>],
     pub engine: String,
     pub oracle: String,
+    /// More header fields the replay needs (`edge`, `apex`, `viewer`, …).
+    pub extra: Vec<(&'static str, String)>,
 }
 
 /// The OBJ text of a case. Coordinates are written with Rust's shortest round-trip
@@ -71,6 +73,9 @@ pub fn case_obj(case: &Case) -> String {
             "# line: {:?} {:?} {:?} {:?} {:?} {:?}",
             o[0], o[1], o[2], t[0], t[1], t[2]
         );
+    }
+    for (k, v) in &case.extra {
+        let _ = writeln!(s, "# {k}: {v}");
     }
     let _ = writeln!(s, "# engine: {}", case.engine);
     let _ = writeln!(s, "# oracle: {}", case.oracle);
@@ -287,4 +292,68 @@ pub fn sample<S: proptest::strategy::Strategy>(s: S, n: usize, seed: u8) -> Vec<
 pub fn brute_cast(k: &epsvis::FilteredKernel, scene: &epsvis::Scene, line: Line, eps: f64) -> epsvis::EslCast {
     let hits = epsvis::BruteHits { scene, kernel: k };
     epsvis::cast_esl(k, scene, &hits, line, &[], eps, epsvis::CastMode::Epsilon)
+}
+
+/// A viewer (definition 10) as header text with exact f64 bits, and back.
+pub fn viewer_text(v: epsvis::predicates::Viewer) -> String {
+    use epsvis::predicates::Viewer;
+    let f = |p: DVec3| format!("{:?} {:?} {:?}", p.x, p.y, p.z);
+    match v {
+        Viewer::Dir(Direction::Points(o, t)) => format!("points {} {}", f(o), f(t)),
+        Viewer::Dir(Direction::Vector(d)) => format!("vector {}", f(d)),
+        Viewer::Point(p) => format!("point {}", f(p)),
+    }
+}
+
+/// The viewer of [`viewer_text`].
+pub fn parse_viewer(s: &str) -> Option<epsvis::predicates::Viewer> {
+    use epsvis::predicates::Viewer;
+    let mut it = s.split_whitespace();
+    let kind = it.next()?;
+    let x: Vec<f64> = it.filter_map(|t| t.parse().ok()).collect();
+    let p = |i: usize| DVec3::new(x[i], x[i + 1], x[i + 2]);
+    match (kind, x.len()) {
+        ("points", 6) => Some(Viewer::Dir(Direction::Points(p(0), p(3)))),
+        ("vector", 3) => Some(Viewer::Dir(Direction::Vector(p(0)))),
+        ("point", 3) => Some(Viewer::Point(p(0))),
+        _ => None,
+    }
+}
+
+/// The oracle's form of a viewer.
+pub fn oracle_viewer(viewer: epsvis::predicates::Viewer) -> oracle::Viewer {
+    use epsvis::predicates::Viewer;
+    match viewer {
+        Viewer::Dir(Direction::Points(o, t)) => oracle::Viewer::Dir(oracle::Dir::Points(o.to_array(), t.to_array())),
+        Viewer::Dir(Direction::Vector(d)) => oracle::Viewer::Dir(oracle::Dir::Vector(d.to_array())),
+        Viewer::Point(p) => oracle::Viewer::Point(p.to_array()),
+    }
+}
+
+/// The faces of an indexed face set around the edge `(ia, ib)`, as the oracle's
+/// adjacent faces (each cycle with the positions of both endpoints).
+pub fn adjacent_faces(vs: &[[f64; 3]], fs: &[Vec<u32>], ia: u32, ib: u32) -> Vec<oracle::AdjacentFace> {
+    fs.iter()
+        .filter_map(|f| {
+            let n = f.len();
+            let pa = f.iter().position(|&x| x == ia)?;
+            let pb = f.iter().position(|&x| x == ib)?;
+            ((pa + 1) % n == pb || (pb + 1) % n == pa).then(|| oracle::AdjacentFace {
+                cycle: f.iter().map(|&i| vs[i as usize]).collect(),
+                a_index: pa,
+                b_index: pb,
+            })
+        })
+        .collect()
+}
+
+/// The wedges `(previous, next)` of the faces around vertex `apex`.
+pub fn wedges_around(vs: &[[f64; 3]], fs: &[Vec<u32>], apex: u32) -> Vec<(DVec3, DVec3)> {
+    fs.iter()
+        .filter_map(|f| {
+            let i = f.iter().position(|&x| x == apex)?;
+            let m = f.len();
+            Some((v(vs[f[(i + m - 1) % m] as usize]), v(vs[f[(i + 1) % m] as usize])))
+        })
+        .collect()
 }
