@@ -9,7 +9,7 @@
 
 use super::bounder::{Bounder, CastEnd, FatElements, RayHit};
 use super::fat_probe::{HalfLine, ProbeRay, key};
-use super::grid_traversal::{RELEASE_MARGIN_REL, clip_to_box};
+use super::grid_traversal::{HitQueue, RELEASE_MARGIN_REL, clip_to_box, release};
 use bvh::aabb::{Aabb, Bounded};
 use bvh::bounding_hierarchy::BHShape;
 use bvh::bvh::{Bvh, BvhNode};
@@ -58,7 +58,7 @@ pub struct BvhStats {
 #[derive(Debug, Default)]
 pub struct BvhScratch {
     nodes: BinaryHeap<Reverse<(u64, u32)>>,
-    hits: BinaryHeap<Reverse<(u64, u32)>>,
+    hits: HitQueue,
     /// The counters, accumulated over the casts.
     pub stats: BvhStats,
 }
@@ -155,13 +155,27 @@ impl BvhBaseline {
         let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
         scratch.nodes.push(Reverse((key(t0).to_bits(), 0)));
         while let Some(&Reverse((bits, node))) = scratch.nodes.peek() {
-            if release(scratch, elements, f64::from_bits(bits) - margin, &mut visit).is_break() {
+            if release(
+                &mut scratch.hits,
+                &mut scratch.stats.reported,
+                elements,
+                f64::from_bits(bits) - margin,
+                &mut visit,
+            )
+            .is_break()
+            {
                 return CastEnd::Stopped;
             }
             scratch.nodes.pop();
             self.expand(scratch, elements, node as usize, &probe_ray);
         }
-        match release(scratch, elements, f64::INFINITY, &mut visit) {
+        match release(
+            &mut scratch.hits,
+            &mut scratch.stats.reported,
+            elements,
+            f64::INFINITY,
+            &mut visit,
+        ) {
             ControlFlow::Break(()) => CastEnd::Stopped,
             ControlFlow::Continue(()) => CastEnd::Exhausted,
         }
@@ -195,27 +209,4 @@ impl BvhBaseline {
             }
         }
     }
-}
-
-/// Hands the queued hits with a key below `limit` to the visitor, in order.
-#[inline]
-fn release<E, F>(scratch: &mut BvhScratch, elements: &E, limit: f64, visit: &mut F) -> ControlFlow<()>
-where
-    E: FatElements + ?Sized,
-    F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
-{
-    while let Some(&Reverse((bits, e))) = scratch.hits.peek() {
-        let t = f64::from_bits(bits);
-        if t >= limit {
-            break;
-        }
-        scratch.hits.pop();
-        scratch.stats.reported += 1;
-        visit(RayHit {
-            element: elements.element(e as usize),
-            index: e,
-            t,
-        })?;
-    }
-    ControlFlow::Continue(())
 }

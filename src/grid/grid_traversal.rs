@@ -63,7 +63,7 @@ pub struct CastScratch {
     generation: u32,
     stamps: Vec<u32>,
     stamp: u32,
-    heap: BinaryHeap<Reverse<(u64, u32)>>,
+    heap: HitQueue,
     /// The counters, accumulated over the casts.
     pub stats: CastStats,
 }
@@ -219,7 +219,16 @@ impl Grid {
         let mut cells = 0u64;
         loop {
             cells += 1;
-            if !scratch.heap.is_empty() && release(scratch, elements, t_cell - margin, &mut visit).is_break() {
+            if !scratch.heap.is_empty()
+                && release(
+                    &mut scratch.heap,
+                    &mut scratch.stats.reported,
+                    elements,
+                    t_cell - margin,
+                    &mut visit,
+                )
+                .is_break()
+            {
                 scratch.stats.cells += cells;
                 return CastEnd::Stopped;
             }
@@ -230,7 +239,13 @@ impl Grid {
             t_cell = t;
         }
         scratch.stats.cells += cells;
-        match release(scratch, elements, f64::INFINITY, &mut visit) {
+        match release(
+            &mut scratch.heap,
+            &mut scratch.stats.reported,
+            elements,
+            f64::INFINITY,
+            &mut visit,
+        ) {
             ControlFlow::Break(()) => CastEnd::Stopped,
             ControlFlow::Continue(()) => CastEnd::Exhausted,
         }
@@ -346,20 +361,30 @@ impl Grid {
     }
 }
 
-/// Hands the queued hits with a key below `limit` to the visitor, in order.
+/// The queue of found hits, keyed by the bits of their (non-negative) key, then index.
+pub(crate) type HitQueue = BinaryHeap<Reverse<(u64, u32)>>;
+
+/// Hands the queued hits with a key below `limit` to the visitor, in order, counting
+/// them in `reported` (shared by the grid walk and the BVH baseline).
 #[inline]
-fn release<E, F>(scratch: &mut CastScratch, elements: &E, limit: f64, visit: &mut F) -> ControlFlow<()>
+pub(crate) fn release<E, F>(
+    queue: &mut HitQueue,
+    reported: &mut u64,
+    elements: &E,
+    limit: f64,
+    visit: &mut F,
+) -> ControlFlow<()>
 where
     E: FatElements + ?Sized,
     F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
 {
-    while let Some(&Reverse((bits, e))) = scratch.heap.peek() {
+    while let Some(&Reverse((bits, e))) = queue.peek() {
         let t = f64::from_bits(bits);
         if t >= limit {
             break;
         }
-        scratch.heap.pop();
-        scratch.stats.reported += 1;
+        queue.pop();
+        *reported += 1;
         visit(RayHit {
             element: elements.element(e as usize),
             index: e,

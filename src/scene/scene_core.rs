@@ -211,7 +211,7 @@ impl Scene {
 }
 
 /// Every coordinate finite and within [`MAX_ABS_COORDINATE`]; the table fits 32-bit ids.
-fn check_vertices(vertices: &[DVec3]) -> Result<(), SceneError> {
+pub(super) fn check_vertices(vertices: &[DVec3]) -> Result<(), SceneError> {
     if vertices.len() > MAX_TABLE {
         return Err(SceneError::TooLarge {
             what: "vertices",

@@ -4,7 +4,7 @@
 use super::connectivity::EdgeLayer;
 use super::error::SceneError;
 use super::ids::{EdgeId, VertexId};
-use super::scene_core::{MAX_ABS_COORDINATE, Scene, bounding_box, check_face, check_objects};
+use super::scene_core::{Scene, bounding_box, check_face, check_objects};
 
 fn corrupt(layer: &'static str, detail: String) -> SceneError {
     SceneError::Corrupt { layer, detail }
@@ -42,21 +42,7 @@ impl Scene {
     }
 
     fn validate_layer1(&self) -> Result<(), SceneError> {
-        for (i, p) in self.vertices.iter().enumerate() {
-            let vertex = VertexId(i as u32);
-            if !p.is_finite() {
-                return Err(SceneError::NonFiniteVertex {
-                    vertex,
-                    point: p.to_array(),
-                });
-            }
-            if p.abs().max_element() > MAX_ABS_COORDINATE {
-                return Err(SceneError::CoordinateOutOfRange {
-                    vertex,
-                    point: p.to_array(),
-                });
-            }
-        }
+        super::scene_core::check_vertices(&self.vertices)?;
         if self.face_count() == 0 {
             return Err(SceneError::Empty {
                 origin: "Scene".to_owned(),
