@@ -14,10 +14,14 @@
 
 mod casting;
 mod grid;
+mod imesh;
 mod kernel;
 mod lines;
+mod meshing;
 pub mod predicates;
+mod render;
 mod scene;
+mod shadows;
 mod stabbing;
 
 pub use casting::{
@@ -53,12 +57,30 @@ pub use kernel::{
     Direction, EPS_TEST_ETA, EPS_TEST_MIN_RELATIVE_EPS, FilterStats, FilteredKernel, Kernel, PlainKernel,
     PredicateFamily, Resolution, Sign,
 };
+pub use meshing::{
+    Constraint, ConstraintKind, FLAT_FACE_REL, FaceMesh, FaceMeshReport, InsertedConstraint, MAX_ARRANGEMENT_ROUNDS,
+    MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR, SNAP_SIZE_FLOOR_REL, Shade, mesh_face, mesh_faces,
+    snap_tolerance, write_mtl, write_obj, write_obj_with_mtllib,
+};
+pub use imesh::{DEGENERATE_FACE_REL, IEdge, IEdgeKind, IMesh, IMeshStats, IVertex, IVertexKind};
 pub use lines::{Line, Plane, PluckerLine};
+pub use render::{
+    AMBIENT, COORDINATE_DECIMALS, DEFAULT_FOV_Y_DEGREES, DEFAULT_HEIGHT, DEFAULT_WIDTH, FRAME_MARGIN, NEAR_FRACTION,
+    Projection, SHADING_LEVELS, Stroke, VIEW_AZIMUTH_OFFSET_DEGREES, VIEW_ELEVATION_DEGREES, View, render_svg,
+};
 pub use scene::{
     CONVEXITY_TOLERANCE, Category, Components, DEFAULT_EPS_FRACTION, DEGENERATE_REL_TOLERANCE, DegeneracyReport,
-    EdgeId, Element, FaceId, LayerMemory, LayersBuilt, LoadOptions, LoadReport, MAX_ABS_COORDINATE,
-    NONPLANAR_REL_TOLERANCE, ObjErrorKind, Repair, RepairKind, SAMPLE_LIMIT, Scene, SceneError, SceneObject, TJunction,
-    VertexId,
+    EdgeId, Element, FLOOR_HALF_SIZE, FLOOR_OBJECT, FaceId, LayerMemory, LayersBuilt, LoadOptions, LoadReport,
+    MAX_ABS_COORDINATE, MAX_RING_SEGMENTS, MAX_TARGET_TRIANGLES, MIN_RING_SEGMENTS, MIN_SPHERE_STACKS,
+    NONPLANAR_REL_TOLERANCE, ObjErrorKind, Repair, RepairKind, SAMPLE_LIMIT, SPHERES_OVER_FLOOR, Scene, SceneError,
+    SceneObject, TJunction, VertexId, floor_quad, spheres_over_floor, torus, uv_sphere, with_floor,
+};
+pub use shadows::{
+    Arc, ArcKey, Candidate, Graph, Node, NodeKey, Outcome, PhaseTimes, Progress, SkeletonStats, cast_candidate,
+    edge_pair_candidates, edge_parameter, nodes_by_generator, silhouette_edges, silhouette_vertices, skeleton,
+    sub_swaths, swath_edges, vertex_candidates, viewer_of, was_met, COORDINATE_ROUNDING_EPS, Violation, arc_segment,
+    assert_well_formed, check_graph, element_name, face_plane, generator_name, line_plane, readable, rounded_point,
+    swath_line, to_json, ShadowRun, face_constraints, sharp_shadows, SHADE_END_MARGIN_EPS, faces_away, point_shade,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

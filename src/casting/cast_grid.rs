@@ -67,6 +67,18 @@ impl<'s, K: Kernel + ?Sized> GridHits<'s, K> {
     pub fn grid(&self) -> &Grid {
         &self.grid
     }
+
+    /// The scene's elements in the grid's index space.
+    #[must_use]
+    pub fn elements(&self) -> &SceneElements<'s> {
+        &self.elements
+    }
+
+    /// The scene.
+    #[must_use]
+    pub fn scene(&self) -> &'s Scene {
+        self.scene
+    }
 }
 
 /// The scene's elements as the grid sees them (their ε-inflated boxes), with the

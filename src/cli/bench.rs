@@ -41,6 +41,8 @@ pub struct Args {
 pub enum What {
     /// Fat-ray casting: grid (both sizings), BVH and brute force.
     Cast(CastArgs),
+    /// The sharp-shadow pipeline per phase, on 1 and 2 threads; or the scaling study.
+    Shadow(super::bench_shadow::ShadowArgs),
 }
 
 /// The options of `bench cast`.
@@ -85,6 +87,7 @@ fn parse_index(s: &str) -> Result<CellIndexKind, String> {
 pub fn run(args: &Args) -> Result<(), CliError> {
     match &args.what {
         What::Cast(a) => run_cast(a),
+        What::Shadow(a) => super::bench_shadow::run(a),
     }
 }
 

@@ -3,7 +3,9 @@
 //! `run(&Args) -> Result<(), CliError>`.
 
 pub mod bench;
+pub mod bench_shadow;
 pub mod inspect;
+pub mod shadow;
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
@@ -24,6 +26,8 @@ pub enum Command {
     Inspect(inspect::Args),
     /// Benchmarks: `bench cast` measures fat-ray casting (grid, BVH, brute force).
     Bench(bench::Args),
+    /// Sharp shadows of a point or directional light: graph.json, mesh.obj, shadows.svg.
+    Shadow(shadow::Args),
 }
 
 /// Why a subcommand failed (reported on one line, exit code 2).
@@ -42,6 +46,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
     match &cli.command {
         Command::Inspect(args) => inspect::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Shadow(args) => shadow::run(args),
     }
 }
 

@@ -17,6 +17,7 @@ pub mod box_overlap;
 pub mod cast_brute;
 pub mod fat_probe;
 pub mod grid_build;
+mod grid_region;
 pub mod grid_bvh;
 pub mod grid_sizing;
 pub mod grid_sparse;

@@ -15,6 +15,7 @@ mod ids;
 mod obj;
 mod obj_scan;
 mod repair;
+mod scene_builders;
 mod scene_core;
 mod validate;
 
@@ -24,4 +25,8 @@ pub use error::{ObjErrorKind, SceneError};
 pub use ids::{EdgeId, Element, FaceId, VertexId};
 pub use obj::{LoadOptions, LoadReport};
 pub use repair::{CONVEXITY_TOLERANCE, DEGENERATE_REL_TOLERANCE, NONPLANAR_REL_TOLERANCE, Repair, RepairKind};
+pub use scene_builders::{
+    FLOOR_HALF_SIZE, FLOOR_OBJECT, MAX_RING_SEGMENTS, MAX_TARGET_TRIANGLES, MIN_RING_SEGMENTS, MIN_SPHERE_STACKS,
+    SPHERES_OVER_FLOOR, floor_quad, spheres_over_floor, torus, uv_sphere, with_floor,
+};
 pub use scene_core::{DEFAULT_EPS_FRACTION, LayersBuilt, MAX_ABS_COORDINATE, Scene, SceneObject};

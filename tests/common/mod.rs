@@ -2,6 +2,8 @@
 //! oracle's and the generators' plain types, and the corpus of counterexamples.
 #![allow(dead_code)]
 
+pub mod shadow;
+
 use epsvis::{Direction, Line};
 use epsvis_generators as generators;
 use epsvis_oracle as oracle;

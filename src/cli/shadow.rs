@@ -1,0 +1,240 @@
+//! `epsvis shadow SCENE.obj --light point:X,Y,Z | dir:X,Y,Z [--eps E] --out DIR`: the
+//! sharp shadows of a point or directional light (report §6.3): the graph
+//! (`graph.json`), the scene subdivided along the shadow boundaries (`mesh.obj`, with
+//! `mesh.mtl`) and a picture (`shadows.svg`).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use glam::DVec3;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use super::{CliError, emit, positive_number};
+use epsvis::{
+    DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Progress, Scene, Shade,
+    ShadowRun, Stroke, View, arc_segment, check_graph, render_svg, sharp_shadows, to_json, write_mtl, write_obj,
+};
+
+/// The options of `shadow`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The scene (Wavefront OBJ).
+    pub scene: PathBuf,
+    /// The light: `point:X,Y,Z` (a point light) or `dir:X,Y,Z` (a directional light
+    /// whose rays travel along X,Y,Z).
+    #[arg(long, value_parser = parse_light, allow_hyphen_values = true)]
+    pub light: Light,
+    /// ε, in scene units [default: DEFAULT_EPS_FRACTION (1e-5) × the bounding-box diagonal].
+    #[arg(long, value_name = "E", value_parser = positive_number, allow_negative_numbers = true)]
+    pub eps: Option<f64>,
+    /// The output directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+/// Parses `point:X,Y,Z` or `dir:X,Y,Z`.
+pub fn parse_light(text: &str) -> Result<Light, String> {
+    let (kind, rest) = text
+        .split_once(':')
+        .ok_or_else(|| format!("'{text}' is not a light: expected point:X,Y,Z or dir:X,Y,Z"))?;
+    let coords: Vec<&str> = rest.split(',').collect();
+    let values: Result<Vec<f64>, _> = coords.iter().map(|c| c.trim().parse::<f64>()).collect();
+    let values = match values {
+        Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => v,
+        _ => return Err(format!("'{rest}' is not three finite numbers X,Y,Z")),
+    };
+    let p = DVec3::new(values[0], values[1], values[2]);
+    match kind {
+        "point" => Ok(Light::Point(p)),
+        "dir" if p != DVec3::ZERO => Ok(Light::Directional(p)),
+        "dir" => Err("a directional light needs a non-zero direction".into()),
+        _ => Err(format!("unknown light kind '{kind}': expected point or dir")),
+    }
+}
+
+/// A progress bar on stderr (hidden when stderr is not a terminal).
+struct Bar(ProgressBar);
+
+impl Progress for Bar {
+    fn phase(&self, name: &'static str, total: u64) {
+        self.0.set_length(total);
+        self.0.set_position(0);
+        self.0.set_message(name);
+    }
+    fn tick(&self, n: u64) {
+        self.0.inc(n);
+    }
+}
+
+fn bar() -> Bar {
+    let pb = ProgressBar::new(0);
+    if let Ok(style) = ProgressStyle::with_template("{msg:>9} [{bar:40}] {pos}/{len} {per_sec}") {
+        pb.set_style(style.progress_chars("=> "));
+    }
+    Bar(pb)
+}
+
+/// Runs `shadow`.
+pub fn run(args: &Args) -> Result<(), CliError> {
+    let start = Instant::now();
+    let (scene, _load) = Scene::load_obj(&args.scene, &LoadOptions::default())?;
+    if scene.face_count() == 0 {
+        return Err(CliError::Invalid(format!("{}: the scene has no faces", args.scene.display())));
+    }
+    if let Light::Point(p) = args.light {
+        check_point_light(&scene, p)?;
+    }
+    let eps = args.eps.unwrap_or_else(|| scene.default_eps());
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| CliError::Invalid(format!("cannot create {}: {e}", args.out.display())))?;
+    let k = FilteredKernel::new();
+    let t = Instant::now();
+    let hits = GridHits::new(&scene, &k, eps);
+    let imesh = IMesh::build(&scene, eps);
+    let setup = t.elapsed();
+    let contacts = contact_segments(&scene, &imesh);
+    let progress = bar();
+    let run = sharp_shadows(&k, &hits, args.light, eps, &contacts, &progress);
+    progress.0.finish_and_clear();
+    let t = Instant::now();
+    write_outputs(&args.out, &scene, &run, &contacts)?;
+    let output = t.elapsed();
+    let violations = check_graph(&scene, &run.graph).len();
+    let times = Times {
+        setup,
+        output,
+        total: start.elapsed(),
+    };
+    emit(&summary(args, &scene, eps, &run, violations, imesh.stats().contact_edges_on_faces + imesh.stats().intersection_edges, times))
+}
+
+fn check_point_light(scene: &Scene, p: DVec3) -> Result<(), CliError> {
+    let (lo, hi) = scene.bbox();
+    let far = 1e6 * scene.diagonal().max(lo.abs().max(hi.abs()).max_element()).max(1.0);
+    if (p - 0.5 * (lo + hi)).length() > far {
+        return Err(CliError::Invalid(format!(
+            "the point light {p} is too far from the scene (over 1e6 scene sizes): use dir:X,Y,Z for a directional light"
+        )));
+    }
+    Ok(())
+}
+
+/// The i-edges of each face (§6.2), as segments.
+fn contact_segments(scene: &Scene, imesh: &IMesh) -> BTreeMap<FaceId, Vec<[DVec3; 2]>> {
+    scene
+        .face_ids()
+        .filter_map(|f| {
+            let segs = imesh.segments_on_face(f);
+            (!segs.is_empty()).then_some((f, segs))
+        })
+        .collect()
+}
+
+fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, bytes)
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .map_err(|e| CliError::Invalid(format!("cannot write {}: {e}", path.display())))
+}
+
+fn write_outputs(
+    dir: &Path,
+    scene: &Scene,
+    run: &ShadowRun,
+    contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>,
+) -> Result<(), CliError> {
+    let json = serde_json::to_string_pretty(&to_json(&run.graph)).unwrap_or_default();
+    write_file(&dir.join("graph.json"), json.as_bytes())?;
+    let mut obj = b"mtllib mesh.mtl\n".to_vec();
+    write_obj(&mut obj, &run.meshes, &run.shades)
+        .map_err(|e| CliError::Invalid(format!("cannot write the mesh: {e}")))?;
+    write_file(&dir.join("mesh.obj"), &obj)?;
+    let mut mtl = Vec::new();
+    write_mtl(&mut mtl).map_err(|e| CliError::Invalid(format!("cannot write the materials: {e}")))?;
+    write_file(&dir.join("mesh.mtl"), &mtl)?;
+    let svg = picture(scene, run, contacts);
+    write_file(&dir.join("shadows.svg"), svg.as_bytes())
+}
+
+/// The scene from the light's side, each triangle shaded, the shadow boundaries and
+/// contacts drawn over it.
+fn picture(scene: &Scene, run: &ShadowRun, contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>) -> String {
+    let mut triangles = Vec::new();
+    for (m, shades) in run.meshes.iter().zip(&run.shades) {
+        for (t, &r) in m.triangles.iter().zip(&m.triangle_region) {
+            let shade = shades.get(r as usize).copied().unwrap_or(Shade::Umbra);
+            triangles.push((t.map(|i| m.vertices[i as usize]), shade));
+        }
+    }
+    let mut lines: Vec<([DVec3; 2], Stroke)> = run
+        .graph
+        .arcs
+        .iter()
+        .filter_map(|a| arc_segment(scene, run.graph.light, a))
+        .map(|(_, s)| (s, Stroke::ShadowBoundary))
+        .collect();
+    lines.extend(contacts.values().flatten().map(|s| (*s, Stroke::Contact)));
+    let (lo, hi) = scene.bbox();
+    let light = match run.graph.light {
+        Light::Point(p) => Some(p),
+        Light::Directional(d) => Some(0.5 * (lo + hi) - d.normalize_or_zero() * scene.diagonal()),
+    };
+    let view = View::looking_at_scene(lo, hi, light);
+    render_svg(&view, &triangles, &lines, "epsvis: sharp shadows")
+}
+
+/// Wall-clock times outside the pipeline's phases.
+struct Times {
+    setup: Duration,
+    output: Duration,
+    total: Duration,
+}
+
+fn ms(d: Duration) -> String {
+    format!("{:.1} ms", d.as_secs_f64() * 1e3)
+}
+
+fn summary(args: &Args, scene: &Scene, eps: f64, run: &ShadowRun, violations: usize, iedges: usize, t: Times) -> String {
+    let st = &run.stats;
+    let mut lit = 0;
+    let mut umbra = 0;
+    for (m, shades) in run.meshes.iter().zip(&run.shades) {
+        for &r in &m.triangle_region {
+            match shades.get(r as usize) {
+                Some(Shade::Lit) => lit += 1,
+                _ => umbra += 1,
+            }
+        }
+    }
+    let eps_source = if args.eps.is_some() { "--eps".to_owned() } else { format!("default, {DEFAULT_EPS_FRACTION:e} x diagonal") };
+    let d = args.out.display();
+    format!(
+        "{}: {} faces, {} edges; eps = {eps:.3e} ({eps_source}). {} silhouette edges, {} SV and {} SEE candidates cast; \
+         graph of {} nodes ({} crossing a receiver edge) and {} arcs, {} invariant violation(s); {} i-edges of contacts \
+         and intersections; mesh of {} triangles ({lit} lit, {umbra} umbra), {} constraint(s) refused by the \
+         triangulation. Time: setup {}, enumeration {}, casting {}, swaths {}, meshing and shading {}, output {}, \
+         total {}. Open {d}/shadows.svg for the picture, {d}/mesh.obj (MeshLab, Blender) for the subdivided scene, \
+         {d}/graph.json for the graph.\n",
+        args.scene.display(),
+        scene.face_count(),
+        scene.edge_count(),
+        st.silhouette_edges,
+        st.vertex_candidates,
+        st.edge_pair_candidates,
+        run.graph.nodes.len(),
+        st.crossing,
+        st.arcs,
+        violations,
+        iedges,
+        lit + umbra,
+        run.constraints_refused(),
+        ms(t.setup),
+        ms(st.times.enumeration),
+        ms(st.times.casting),
+        ms(st.times.swaths),
+        ms(run.meshing),
+        ms(t.output),
+        ms(t.total),
+    )
+}

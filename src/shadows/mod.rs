@@ -1,0 +1,26 @@
+//! Sharp shadows (§6.3): the light's ESLs from the silhouette (fig. 6.4), the swaths
+//! partitioned and validated into the graph, its invariants and serialization, and the
+//! receivers' constraints and shades.
+
+mod shadow_build;
+mod shadow_enumerate;
+mod shadow_graph;
+mod shadow_pipeline;
+mod shadow_receiver;
+mod shadow_serialize;
+mod shadow_shade;
+mod shadow_swath;
+mod shadow_validate;
+
+pub use shadow_build::{PhaseTimes, Progress, SkeletonStats, skeleton};
+pub use shadow_enumerate::{
+    Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, swath_edges,
+    vertex_candidates, viewer_of, was_met,
+};
+pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
+pub use shadow_swath::{edge_parameter, nodes_by_generator, sub_swaths};
+pub use shadow_receiver::{arc_segment, face_plane, line_plane, swath_line};
+pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name, readable, rounded_point, to_json};
+pub use shadow_validate::{Violation, assert_well_formed, check_graph};
+pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
+pub use shadow_shade::{SHADE_END_MARGIN_EPS, faces_away, point_shade};

@@ -1,0 +1,254 @@
+//! Enumeration of the light's ESLs for sharp shadows (§6.3, fig. 6.4): SV (DV) ESLs
+//! for the vertices on silhouette edges, and SEE (DEE) ESLs from each silhouette edge
+//! and the edges that the swath-casting traversal of fig. 6.3 finds near its swath.
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use crate::casting::{CastMode, EslCast, GridHits, HitSource, cast_esl};
+use crate::kernel::{Direction, Kernel};
+use crate::lines::Line;
+use crate::predicates::{Viewer, edge_silhouette};
+use crate::scene::{EdgeId, Element, Scene, VertexId};
+use crate::stabbing::{EslKind, Generator, Light, Stabbing, dee, vee};
+
+/// Relative slack of the box-against-swath tests of the traversal (fig. 6.3), in units
+/// of the scene's coordinate scale: the tests only prune, so rounding must never make
+/// them reject a box that meets the swath; 1e-9 is far above the error of the f64 dot
+/// products involved (a few ulps of the coordinate scale).
+const SWATH_BOX_SLACK_REL: f64 = 1e-9;
+
+/// The silhouette edges of the scene as seen from the light (fig. 4.9, decided exactly
+/// from the input points), increasing.
+#[must_use]
+pub fn silhouette_edges<K: Kernel + ?Sized>(k: &K, scene: &Scene, light: Light) -> Vec<EdgeId> {
+    let viewer = viewer_of(light);
+    let edges: Vec<EdgeId> = scene.edge_ids().collect();
+    edges
+        .into_par_iter()
+        .filter(|&e| edge_silhouette(k, scene, e, viewer).is_silhouette())
+        .collect()
+}
+
+/// The viewer a light defines for the silhouette predicate.
+#[must_use]
+pub fn viewer_of(light: Light) -> Viewer {
+    match light {
+        Light::Point(p) => Viewer::Point(p),
+        Light::Directional(d) => Viewer::Dir(Direction::Vector(d)),
+    }
+}
+
+/// The vertices on silhouette edges, increasing.
+#[must_use]
+pub fn silhouette_vertices(scene: &Scene, silhouettes: &[EdgeId]) -> Vec<VertexId> {
+    let mut vs: Vec<VertexId> = silhouettes.iter().flat_map(|&e| scene.edge_vertices(e)).collect();
+    vs.sort_unstable();
+    vs.dedup();
+    vs
+}
+
+/// An ESL candidate of the light: its kind, native generators (sorted), root, line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    /// SV/SEE (point light) or DV/DEE (directional light).
+    pub kind: EslKind,
+    /// The native generators, sorted.
+    pub generators: Vec<Generator>,
+    /// Which root, when one generator set gives two lines.
+    pub root: u8,
+    /// The line, from the light's side.
+    pub line: Line,
+}
+
+/// The SV (DV) candidates of the silhouette vertices.
+#[must_use]
+pub fn vertex_candidates(scene: &Scene, light: Light, vertices: &[VertexId]) -> Vec<Candidate> {
+    let kind = match light {
+        Light::Point(_) => EslKind::SV,
+        Light::Directional(_) => EslKind::DV,
+    };
+    vertices
+        .iter()
+        .map(|&v| Candidate {
+            kind,
+            generators: vec![Generator::Vertex(v)],
+            root: 0,
+            line: light.ray_to(scene, scene.vertex(v)),
+        })
+        .filter(|c| c.line.is_valid())
+        .collect()
+}
+
+/// The edges near the swath of the light and edge `e` (fig. 6.3): every edge stored
+/// in a grid cell that meets the swath's plane π between the planes πa and πb, not
+/// sharing a vertex with `e`, increasing.
+#[must_use]
+pub fn swath_edges<K: Kernel + ?Sized>(hits: &GridHits<'_, K>, light: Light, e: EdgeId) -> Vec<EdgeId> {
+    let scene = hits.scene();
+    let [a, b] = scene.edge_points(e);
+    let Some(wedge) = Wedge::new(light, a, b, scene) else {
+        return Vec::new();
+    };
+    let ends = scene.edge_vertices(e);
+    let elements = hits.elements();
+    let mut out = Vec::new();
+    hits.grid().visit_region(&|lo, hi| wedge.meets_box(lo, hi), &mut |cell| {
+        for &i in cell {
+            if let Element::Edge(x) = elements.element_of(i as usize) {
+                let vs = scene.edge_vertices(x);
+                if x != e && !vs.iter().any(|v| ends.contains(v)) {
+                    out.push(x);
+                }
+            }
+        }
+    });
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// The swath's planes of fig. 6.3: π through the light and the edge, and the two
+/// bounding half-spaces (normals in π, pointing inwards) through each endpoint.
+struct Wedge {
+    origin: DVec3,
+    normal: DVec3,
+    sides: [(DVec3, DVec3); 2],
+    slack: f64,
+}
+
+impl Wedge {
+    fn new(light: Light, a: DVec3, b: DVec3, scene: &Scene) -> Option<Wedge> {
+        let (origin, da, db) = match light {
+            Light::Point(s) => (s, a - s, b - s),
+            Light::Directional(d) => (a, d, d),
+        };
+        let normal = match light {
+            Light::Point(_) => da.cross(db),
+            Light::Directional(d) => (b - a).cross(d),
+        }
+        .try_normalize()?;
+        let na = normal.cross(da).try_normalize()?;
+        let nb = normal.cross(db).try_normalize()?;
+        let na = if na.dot(b - a) < 0.0 { -na } else { na };
+        let nb = if nb.dot(a - b) < 0.0 { -nb } else { nb };
+        let (lo, hi) = scene.bbox();
+        let scale = lo.abs().max(hi.abs()).max_element().max(scene.diagonal());
+        let slack = SWATH_BOX_SLACK_REL * scale;
+        Some(Wedge {
+            origin,
+            normal,
+            sides: [(a, na), (b, nb)],
+            slack,
+        })
+    }
+
+    /// Whether the box may meet the swath: it straddles π and is not wholly outside
+    /// either bounding half-space.
+    fn meets_box(&self, lo: DVec3, hi: DVec3) -> bool {
+        let (c, h) = ((lo + hi) * 0.5, (hi - lo) * 0.5);
+        let reach = |n: DVec3| h.dot(n.abs()) + self.slack;
+        let d = self.normal.dot(c - self.origin);
+        if d.abs() > reach(self.normal) {
+            return false;
+        }
+        self.sides.iter().all(|&(p, n)| n.dot(c - p) >= -reach(n))
+    }
+}
+
+/// The SEE (DEE) candidates from the silhouette edge `e` and the edges near its swath.
+#[must_use]
+pub fn edge_pair_candidates<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: Light,
+    e: EdgeId,
+    eps: f64,
+) -> Vec<Candidate> {
+    let scene = hits.scene();
+    let kind = match light {
+        Light::Point(_) => EslKind::SEE,
+        Light::Directional(_) => EslKind::DEE,
+    };
+    let mut out = Vec::new();
+    for x in swath_edges(hits, light, e) {
+        // The pair in id order, so that both swaths of a pair give the same line.
+        let (lo, hi) = (e.min(x), e.max(x));
+        let (e1, e2) = (scene.edge_points(lo), scene.edge_points(hi));
+        let lines = match light {
+            Light::Point(l) => vee(k, l, e1, e2, eps),
+            Light::Directional(d) => dee(k, d, e1, e2, eps),
+        };
+        let Stabbing::Lines(lines) = lines else { continue };
+        let generators = vec![Generator::Edge(lo), Generator::Edge(hi)];
+        for (root, line) in lines.into_iter().enumerate() {
+            let line = light.ray_to(scene, line.through);
+            if line.is_valid() {
+                let generators = generators.clone();
+                out.push(Candidate {
+                    kind,
+                    generators,
+                    root: root as u8,
+                    line,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// How a candidate fared.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    /// Every native generator met before the first blocker (§5.1).
+    Valid(EslCast),
+    /// All natives met but one edge, which is the blocker itself (the edge, or one of its
+    /// endpoints): the shadow of the other edge crosses the receiver's edge there (a VEE
+    /// with a non-silhouette edge, §6.3 "Silhouette Elements").
+    Crossing(EslCast),
+    /// Not an event.
+    Invalid,
+}
+
+/// Casts a candidate (§5.1) and decides its outcome.
+#[must_use]
+pub fn cast_candidate<K, H>(k: &K, scene: &Scene, hits: &H, c: &Candidate, eps: f64) -> Outcome
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let cast = cast_esl(k, scene, hits, c.line, &c.generators, eps, CastMode::Epsilon);
+    if cast.valid {
+        return Outcome::Valid(cast);
+    }
+    if c.generators.len() != 2 {
+        return Outcome::Invalid;
+    }
+    let Some(blocker) = &cast.blocker else {
+        return Outcome::Invalid;
+    };
+    for (i, g) in c.generators.iter().enumerate() {
+        let Generator::Edge(x) = *g else { continue };
+        let other = c.generators[1 - i];
+        let at_x = match blocker.element {
+            Element::Edge(b) => b == x,
+            Element::Vertex(v) => scene.edge_vertices(x).contains(&v),
+            Element::Face(_) => false,
+        };
+        if at_x && was_met(scene, &cast.generators, other) {
+            return Outcome::Crossing(cast);
+        }
+    }
+    Outcome::Invalid
+}
+
+/// Whether generator `g` was met (an edge also through one of its endpoints).
+#[must_use]
+pub fn was_met(scene: &Scene, met: &[Generator], g: Generator) -> bool {
+    match g {
+        Generator::Edge(e) => {
+            met.contains(&g) || scene.edge_vertices(e).iter().any(|&v| met.contains(&Generator::Vertex(v)))
+        }
+        _ => met.contains(&g),
+    }
+}

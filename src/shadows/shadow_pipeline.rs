@@ -1,0 +1,142 @@
+//! Sharp shadows end to end (§6.3, §6.5): the graph, each arc's segment on its
+//! receiver, the contacts' i-edges, every face meshed along them, and each region
+//! shaded.
+
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use super::shadow_build::{Progress, SkeletonStats, skeleton};
+use super::shadow_graph::Graph;
+use super::shadow_receiver::arc_segment;
+use super::shadow_shade::point_shade;
+use crate::casting::GridHits;
+use crate::kernel::Kernel;
+use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
+use crate::scene::FaceId;
+use crate::stabbing::Light;
+
+/// The result of one sharp-shadow run.
+#[derive(Clone, Debug)]
+pub struct ShadowRun {
+    /// The graph.
+    pub graph: Graph,
+    /// Its construction counts and times.
+    pub stats: SkeletonStats,
+    /// Every face of the scene, meshed (in face order).
+    pub meshes: Vec<FaceMesh>,
+    /// The shade of each region of each mesh.
+    pub shades: Vec<Vec<Shade>>,
+    /// Time spent meshing and shading.
+    pub meshing: Duration,
+}
+
+impl ShadowRun {
+    /// Constraints refused by the triangulation, over all faces.
+    #[must_use]
+    pub fn constraints_refused(&self) -> usize {
+        self.meshes.iter().map(|m| m.report.constraints_refused).sum()
+    }
+
+    /// The shade of the point `p` of face `f`: the shade of the region of the mesh
+    /// triangle that holds it (the nearest triangle when rounding puts it outside all).
+    #[must_use]
+    pub fn shade_at(&self, f: FaceId, p: DVec3) -> Option<Shade> {
+        let m = self.meshes.get(f.index())?;
+        let t = nearest_triangle(m, p)?;
+        let r = *m.triangle_region.get(t)? as usize;
+        self.shades.get(f.index())?.get(r).copied()
+    }
+}
+
+/// The index of the triangle of `m` nearest `p` (0 distance inside).
+fn nearest_triangle(m: &FaceMesh, p: DVec3) -> Option<usize> {
+    let dist = |t: &[u32; 3]| {
+        let [a, b, c] = t.map(|i| m.vertices[i as usize]);
+        triangle_distance(p, a, b, c)
+    };
+    (0..m.triangles.len()).min_by(|&i, &j| dist(&m.triangles[i]).total_cmp(&dist(&m.triangles[j])))
+}
+
+/// Distance from `p` to the triangle's plane region (by barycentric clamping to edges).
+fn triangle_distance(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
+    let n = (b - a).cross(c - a);
+    let inside = [(a, b), (b, c), (c, a)].iter().all(|&(u, v)| (v - u).cross(p - u).dot(n) >= 0.0);
+    if inside {
+        return (p - a).dot(n).abs() / n.length().max(f64::MIN_POSITIVE);
+    }
+    [(a, b), (b, c), (c, a)]
+        .iter()
+        .map(|&(u, v)| {
+            let w = v - u;
+            let s = ((p - u).dot(w) / w.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+            (u + w * s).distance(p)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The constraints of each face: the arcs' segments on their receivers (shadow
+/// boundaries) and the given contact segments (§6.2 i-edges).
+#[must_use]
+pub fn face_constraints(
+    graph: &Graph,
+    scene: &crate::scene::Scene,
+    contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>,
+) -> BTreeMap<FaceId, Vec<Constraint>> {
+    let mut out: BTreeMap<FaceId, Vec<Constraint>> = BTreeMap::new();
+    for arc in &graph.arcs {
+        if let Some((f, [a, b])) = arc_segment(scene, graph.light, arc) {
+            out.entry(f).or_default().push(Constraint {
+                a,
+                b,
+                kind: ConstraintKind::Shadow,
+            });
+        }
+    }
+    for (f, segs) in contacts {
+        let list = out.entry(*f).or_default();
+        list.extend(segs.iter().map(|&[a, b]| Constraint {
+            a,
+            b,
+            kind: ConstraintKind::Contact,
+        }));
+    }
+    out
+}
+
+/// Runs the sharp-shadow pipeline for `light` at `eps` over the scene of `hits`, with
+/// the contact segments of each face (the i-mesh, §6.2).
+pub fn sharp_shadows<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: Light,
+    eps: f64,
+    contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>,
+    progress: &dyn Progress,
+) -> ShadowRun {
+    let scene = hits.scene();
+    let (graph, stats) = skeleton(k, hits, light, eps, progress);
+    let start = Instant::now();
+    let constraints = face_constraints(&graph, scene, contacts);
+    progress.phase("mesh", scene.face_count() as u64);
+    let empty = Vec::new();
+    let faces: Vec<FaceId> = scene.face_ids().collect();
+    let (meshes, shades): (Vec<FaceMesh>, Vec<Vec<Shade>>) = faces
+        .par_iter()
+        .map(|&f| {
+            progress.tick(1);
+            let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
+            let s = m.regions.iter().map(|r| point_shade(k, scene, hits, light, f, r.sample, eps)).collect();
+            (m, s)
+        })
+        .unzip();
+    ShadowRun {
+        graph,
+        stats,
+        meshes,
+        shades,
+        meshing: start.elapsed(),
+    }
+}

@@ -1,0 +1,137 @@
+//! Swath partitioning and validation (§5.2, fig. 6.4 "swath"): the ESLs lying on the
+//! swath of the light and a silhouette edge, sorted along the edge, taken pairwise;
+//! each sub-swath validated by casting its midline.
+
+use std::collections::BTreeMap;
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use super::shadow_enumerate::was_met;
+use super::shadow_graph::{Arc, Node};
+use crate::casting::{CastMode, HitSource, cast_esl};
+use crate::kernel::Kernel;
+use crate::lines::Line;
+use crate::scene::{EdgeId, Scene};
+use crate::stabbing::{Generator, Light};
+
+/// The nodes on each generator: a node lies on the swath of edge `e` when it met `e`
+/// or one of its endpoints, or has one of them as a native generator.
+#[must_use]
+pub fn nodes_by_generator(nodes: &[Node]) -> BTreeMap<Generator, Vec<usize>> {
+    let mut map: BTreeMap<Generator, Vec<usize>> = BTreeMap::new();
+    for (i, n) in nodes.iter().enumerate() {
+        for g in n.generators.iter().chain(&n.met) {
+            map.entry(*g).or_default().push(i);
+        }
+    }
+    for list in map.values_mut() {
+        list.sort_unstable();
+        list.dedup();
+    }
+    map
+}
+
+/// The parameter along `[a, b]` (0 at `a`) of the segment's point nearest `line`.
+#[must_use]
+pub fn edge_parameter(line: Line, a: DVec3, b: DVec3) -> f64 {
+    let (d, w) = (line.dir(), b - a);
+    let n = d.cross(w);
+    let nn = n.length_squared();
+    if nn <= f64::MIN_POSITIVE {
+        return 0.0;
+    }
+    // The connecting vector a + s w − o − t d is parallel to n = d × w; its dot product
+    // with n × d (orthogonal to d and n) vanishes: s = n·((a − o) × d) / n·n.
+    let s = (a - line.origin).cross(d).dot(n) / nn;
+    s.clamp(0.0, 1.0)
+}
+
+/// Every validated sub-swath of the silhouette edges, in edge order, then along each.
+pub fn sub_swaths<K, H>(k: &K, scene: &Scene, hits: &H, light: Light, nodes: &[Node], edges: &[EdgeId], eps: f64) -> Vec<Arc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + Sync + ?Sized,
+{
+    let on = nodes_by_generator(nodes);
+    let per_edge: Vec<Vec<Arc>> = edges
+        .par_iter()
+        .map(|&e| edge_sub_swaths(k, scene, hits, light, nodes, &on, e, eps))
+        .collect();
+    per_edge.into_iter().flatten().collect()
+}
+
+/// The nodes on the swath of `e`, sorted along it (ties by node order).
+fn sorted_on_edge(scene: &Scene, nodes: &[Node], on: &BTreeMap<Generator, Vec<usize>>, e: EdgeId) -> Vec<(f64, usize)> {
+    let [va, vb] = scene.edge_vertices(e);
+    let [a, b] = scene.edge_points(e);
+    let mut list: Vec<usize> = [Generator::Edge(e), Generator::Vertex(va), Generator::Vertex(vb)]
+        .iter()
+        .filter_map(|g| on.get(g))
+        .flatten()
+        .copied()
+        .collect();
+    list.sort_unstable();
+    list.dedup();
+    let mut placed: Vec<(f64, usize)> = list
+        .into_iter()
+        .map(|i| {
+            let s = match nodes[i].generators.as_slice() {
+                [Generator::Vertex(v)] if *v == va => 0.0,
+                [Generator::Vertex(v)] if *v == vb => 1.0,
+                _ => edge_parameter(nodes[i].line, a, b),
+            };
+            (s, i)
+        })
+        .collect();
+    placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    placed
+}
+
+#[allow(clippy::too_many_arguments)]
+fn edge_sub_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: Light,
+    nodes: &[Node],
+    on: &BTreeMap<Generator, Vec<usize>>,
+    e: EdgeId,
+    eps: f64,
+) -> Vec<Arc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let placed = sorted_on_edge(scene, nodes, on, e);
+    let [a, b] = scene.edge_points(e);
+    let mut arcs = Vec::new();
+    for pair in placed.windows(2) {
+        let ((s0, i0), (s1, i1)) = (pair[0], pair[1]);
+        let mid = a + (b - a) * (0.5 * (s0 + s1));
+        let midline = light.ray_to(scene, mid);
+        if !midline.is_valid() {
+            continue;
+        }
+        let cast = cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon);
+        let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
+            continue;
+        };
+        let mut generators = vec![Generator::Edge(e)];
+        generators.extend(cast.generators.iter().copied().filter(|g| {
+            *g != Generator::Edge(e) && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))
+        }));
+        generators.sort_unstable();
+        generators.dedup();
+        arcs.push(Arc {
+            edge: e,
+            generators,
+            ends: [i0, i1],
+            span: [s0, s1],
+            receiver: blocker.element,
+            midline,
+            receiver_point: blocker.point,
+        });
+    }
+    arcs
+}

@@ -1,0 +1,193 @@
+//! Merging as ε grows (design.md "Merging as ε grows"): scenes with features around ε
+//! (slivers, tiny triangles, nearly coincident silhouettes, gaps) and the corpus scenes
+//! swept over several decades of ε. At every ε the graph is consistent (zero invariant
+//! violations). Across the sweep, every step where the count of nodes, arcs or loops
+//! grows is reported with its cause (the nodes that appear, by generator ids) and the
+//! generated scene is kept in `corpus/found/` (the report claims consistency, not
+//! strict monotonicity). The counts are printed as a table per scene.
+
+mod common;
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use common::shadow::corpus_shadow_scenes;
+use epsvis::{FilteredKernel, Generator, Graph, GridHits, Light, Scene, check_graph, skeleton};
+use glam::DVec3;
+
+/// ε as fractions of the scene diagonal: six decades.
+const SWEEP: [f64; 6] = [1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2];
+
+fn push_box(v: &mut Vec<DVec3>, f: &mut Vec<Vec<u32>>, lo: DVec3, hi: DVec3) {
+    let o = v.len() as u32;
+    for i in 0..8 {
+        let pick = |bit: u32, a: f64, b: f64| if i & bit == 0 { a } else { b };
+        v.push(DVec3::new(pick(1, lo.x, hi.x), pick(2, lo.y, hi.y), pick(4, lo.z, hi.z)));
+    }
+    for q in [[0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5], [0, 2, 3, 1], [4, 5, 7, 6]] {
+        f.push(q.iter().map(|i| o + i).collect());
+    }
+}
+
+fn floor(v: &mut Vec<DVec3>, f: &mut Vec<Vec<u32>>) {
+    let o = v.len() as u32;
+    v.extend([(-3.0, -3.0), (3.0, -3.0), (3.0, 3.0), (-3.0, 3.0)].map(|(x, z)| DVec3::new(x, 0.0, z)));
+    f.push(vec![o, o + 3, o + 2, o + 1]);
+}
+
+/// Generated scenes with one feature of size `s` (about 1e-5 to 1e-4 of the diagonal).
+fn feature_scenes() -> Vec<(String, Scene, Light)> {
+    let light = Light::Point(DVec3::new(0.3, 5.0, 0.2));
+    let mut out = Vec::new();
+    for s in [1e-4, 1e-3] {
+        let (mut v, mut f) = (Vec::new(), Vec::new());
+        floor(&mut v, &mut f);
+        let o = v.len() as u32;
+        v.extend([DVec3::new(-1.0, 1.0, 0.0), DVec3::new(1.0, 1.0, 0.0), DVec3::new(0.0, 1.0, s)]);
+        f.push(vec![o, o + 2, o + 1]);
+        out.push((format!("sliver-{s:e}"), Scene::from_faces(v, f).expect("valid"), light));
+
+        let (mut v, mut f) = (Vec::new(), Vec::new());
+        floor(&mut v, &mut f);
+        push_box(&mut v, &mut f, DVec3::new(-1.0, 1.0, -0.5), DVec3::new(0.0, 1.5, 0.5));
+        push_box(&mut v, &mut f, DVec3::new(s, 1.0, -0.5), DVec3::new(1.0, 1.5, 0.5));
+        out.push((format!("gap-{s:e}"), Scene::from_faces(v, f).expect("valid"), light));
+
+        let (mut v, mut f) = (Vec::new(), Vec::new());
+        floor(&mut v, &mut f);
+        push_box(&mut v, &mut f, DVec3::new(-0.5, 1.0, -0.5), DVec3::new(0.5, 1.5, 0.5));
+        push_box(&mut v, &mut f, DVec3::new(-0.5 + s, 1.6, -0.5 + s), DVec3::new(0.5 + s, 2.0, 0.5));
+        out.push((format!("coincident-silhouettes-{s:e}"), Scene::from_faces(v, f).expect("valid"), light));
+
+        let (mut v, mut f) = (Vec::new(), Vec::new());
+        floor(&mut v, &mut f);
+        let o = v.len() as u32;
+        v.extend([DVec3::new(0.0, 1.0, 0.0), DVec3::new(s, 1.0, 0.0), DVec3::new(0.0, 1.0, s)]);
+        f.push(vec![o, o + 2, o + 1]);
+        out.push((format!("tiny-triangle-{s:e}"), Scene::from_faces(v, f).expect("valid"), light));
+    }
+    out
+}
+
+/// The number of loops: connected components of the arcs (through shared nodes).
+fn loops(g: &Graph) -> usize {
+    let mut parent: Vec<usize> = (0..g.nodes.len()).collect();
+    fn find(p: &mut [usize], x: usize) -> usize {
+        let mut r = x;
+        while p[r] != r {
+            r = p[r];
+        }
+        p[x] = r;
+        r
+    }
+    for a in &g.arcs {
+        let (x, y) = (find(&mut parent, a.ends[0]), find(&mut parent, a.ends[1]));
+        parent[x] = y;
+    }
+    let used: BTreeSet<usize> = g.arcs.iter().flat_map(|a| a.ends).collect();
+    used.iter().map(|&n| find(&mut parent, n)).collect::<BTreeSet<_>>().len()
+}
+
+fn node_set(g: &Graph) -> BTreeSet<Vec<Generator>> {
+    g.nodes.iter().map(|n| n.generators.clone()).collect()
+}
+
+struct Step {
+    eps: f64,
+    counts: [usize; 3],
+    nodes: BTreeSet<Vec<Generator>>,
+}
+
+fn sweep(name: &str, scene: &Scene, light: Light, violations: &mut Vec<String>) -> Vec<String> {
+    let k = FilteredKernel::new();
+    let mut steps: Vec<Step> = Vec::new();
+    println!("{name}: eps/diag  nodes  arcs  loops  violations");
+    for frac in SWEEP {
+        let eps = frac * scene.diagonal();
+        let hits = GridHits::new(scene, &k, eps);
+        let (g, _) = skeleton(&k, &hits, light, eps, &());
+        let v = check_graph(scene, &g);
+        println!("  {frac:8.0e}  {:5}  {:4}  {:5}  {}", g.nodes.len(), g.arcs.len(), loops(&g), v.len());
+        if !v.is_empty() {
+            violations.push(format!("{name} at eps {frac:e}: {v:?}"));
+        }
+        steps.push(Step {
+            eps: frac,
+            counts: [g.nodes.len(), g.arcs.len(), loops(&g)],
+            nodes: node_set(&g),
+        });
+    }
+    growth_events(name, &steps)
+}
+
+/// Every step whose counts grow, with the nodes that appear there.
+fn growth_events(name: &str, steps: &[Step]) -> Vec<String> {
+    let mut out = Vec::new();
+    for w in steps.windows(2) {
+        let grew: Vec<&str> = ["nodes", "arcs", "loops"]
+            .iter()
+            .zip(w[0].counts.iter().zip(&w[1].counts))
+            .filter(|(_, (a, b))| b > a)
+            .map(|(n, _)| *n)
+            .collect();
+        if !grew.is_empty() {
+            let new: Vec<_> = w[1].nodes.difference(&w[0].nodes).take(4).collect();
+            out.push(format!(
+                "{name}: {} grow from eps {:e} to {:e} ({:?} -> {:?}); new nodes {new:?}",
+                grew.join(", "),
+                w[0].eps,
+                w[1].eps,
+                w[0].counts,
+                w[1].counts
+            ));
+        }
+    }
+    out
+}
+
+fn keep_case(name: &str, scene: &Scene, light: Light, events: &[String]) {
+    let path = common::corpus_dir().join("found").join(format!("eps-growth-{name}.obj"));
+    if path.exists() {
+        return;
+    }
+    let mut text = String::from("# check: eps-sweep-growth\n");
+    let l = match light {
+        Light::Point(p) => format!("point:{:?},{:?},{:?}", p.x, p.y, p.z),
+        Light::Directional(d) => format!("dir:{:?},{:?},{:?}", d.x, d.y, d.z),
+    };
+    text.push_str(&format!("# light {l}\n"));
+    for e in events {
+        text.push_str(&format!("# {e}\n"));
+    }
+    for p in scene.vertices() {
+        text.push_str(&format!("v {:?} {:?} {:?}\n", p.x, p.y, p.z));
+    }
+    for f in scene.face_ids() {
+        let idx: Vec<String> = scene.face(f).iter().map(|v| (v.0 + 1).to_string()).collect();
+        text.push_str(&format!("f {}\n", idx.join(" ")));
+    }
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, text).and_then(|()| std::fs::rename(&tmp, &path)).expect("corpus is writable");
+}
+
+#[test]
+fn graphs_stay_consistent_as_eps_grows() {
+    let mut violations = Vec::new();
+    let mut events: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for (name, scene, light) in feature_scenes() {
+        let e = sweep(&name, &scene, light, &mut violations);
+        if !e.is_empty() {
+            keep_case(&name, &scene, light, &e);
+        }
+        events.insert(name, e);
+    }
+    for s in corpus_shadow_scenes(200) {
+        let e = sweep(&s.name, &s.scene, s.light, &mut violations);
+        events.insert(s.name.clone(), e);
+    }
+    let total: usize = events.values().map(Vec::len).sum();
+    println!("{total} growth events:");
+    for e in events.values().flatten() {
+        println!("  {e}");
+    }
+    assert!(violations.is_empty(), "invariant violations in the sweep: {violations:?}");
+}
