@@ -51,6 +51,9 @@ pub use grid::{
     ray_sphere::{ClosestApproach, SphereHit, ray_point_closest, ray_sphere},
     scene_elements::{INFLATION_EPS_REL, INFLATION_SCENE_REL, SceneElements},
 };
+pub use imesh::{
+    IEdge, IEdgeKind, IMESH_DEGENERATE_FACE_REL, IMESH_GRID_EXTRA_BITS, IMesh, IMeshStats, IVertex, IVertexKind,
+};
 #[cfg(feature = "harness")]
 pub use kernel::ExactKernel;
 pub use kernel::{
@@ -59,10 +62,9 @@ pub use kernel::{
 };
 pub use meshing::{
     Constraint, ConstraintKind, FLAT_FACE_REL, FaceMesh, FaceMeshReport, InsertedConstraint, MAX_ARRANGEMENT_ROUNDS,
-    MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR, SNAP_SIZE_FLOOR_REL, Shade, mesh_face, mesh_faces,
-    snap_tolerance, write_mtl, write_obj, write_obj_with_mtllib,
+    MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR, SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, Shade,
+    mesh_face, mesh_faces, snap_tolerance, write_mtl, write_obj, write_obj_with_mtllib,
 };
-pub use imesh::{DEGENERATE_FACE_REL, IEdge, IEdgeKind, IMesh, IMeshStats, IVertex, IVertexKind};
 pub use lines::{Line, Plane, PluckerLine};
 pub use render::{
     AMBIENT, COORDINATE_DECIMALS, DEFAULT_FOV_Y_DEGREES, DEFAULT_HEIGHT, DEFAULT_WIDTH, FRAME_MARGIN, NEAR_FRACTION,

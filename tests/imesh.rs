@@ -55,9 +55,22 @@ fn floor() -> Desc {
 /// The closed unit cube [-0.5, 0.5]² × [z0, z0 + 1], faces counter-clockwise outside.
 fn cube(z0: f64) -> Desc {
     let points = (0..8)
-        .map(|i| DVec3::new(f64::from(i & 1) - 0.5, f64::from((i >> 1) & 1) - 0.5, f64::from(i >> 2) + z0))
+        .map(|i| {
+            DVec3::new(
+                f64::from(i & 1) - 0.5,
+                f64::from((i >> 1) & 1) - 0.5,
+                f64::from(i >> 2) + z0,
+            )
+        })
         .collect();
-    let faces = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+    let faces = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
     Desc {
         points,
         faces: faces.iter().map(|f| f.to_vec()).collect(),
@@ -365,7 +378,10 @@ fn tetrahedron_touching_at_a_vertex() {
         assert_eq!(mesh.vertices().len(), 1);
         let v = mesh.vertices()[0];
         assert_eq!(v.kind, IVertexKind::Contact);
-        assert_eq!(v.elements, [Element::Vertex(epsvis::VertexId(4)), Element::Face(FaceId(0))]);
+        assert_eq!(
+            v.elements,
+            [Element::Vertex(epsvis::VertexId(4)), Element::Face(FaceId(0))]
+        );
         assert_eq!(v.point, DVec3::new(0.0, 0.0, z));
         assert!(mesh.edges().is_empty());
         check_exact(&scene, &mesh);
@@ -394,6 +410,156 @@ fn bad_eps_gives_an_empty_mesh() {
         let mesh = IMesh::build(&scene, eps);
         assert!(mesh.vertices().is_empty() && mesh.edges().is_empty());
     }
+}
+
+/// A description moved by `offset` and rotated by `rotation` about the origin first.
+fn moved(desc: &Desc, rotation: glam::DQuat, offset: DVec3) -> Desc {
+    Desc {
+        points: desc.points.iter().map(|&p| rotation * p + offset).collect(),
+        faces: desc.faces.clone(),
+    }
+}
+
+#[test]
+fn cubes_side_by_side_touch_along_their_edges() {
+    let b = moved(&cube(0.0), glam::DQuat::IDENTITY, DVec3::X);
+    let scene = cube(0.0).with(&b).scene();
+    let mesh = IMesh::build(&scene, EPS);
+    summary("cubes side by side", &mesh);
+    let s = mesh.stats();
+    assert_eq!(s.contact_vertices, 4);
+    assert_eq!(s.contact_edges_along_edges, 4);
+    assert_eq!(
+        s.contact_edges_on_faces + s.intersection_edges + s.intersection_vertices,
+        0
+    );
+    assert!(
+        mesh.vertices()
+            .iter()
+            .all(|v| matches!(v.elements, [Element::Vertex(_), Element::Vertex(_)]))
+    );
+    assert!(scene.face_ids().all(|f| mesh.segments_on_face(f).is_empty()));
+    check_exact(&scene, &mesh);
+}
+
+#[test]
+fn cubes_offset_touch_over_part_of_a_face() {
+    let b = moved(&cube(0.0), glam::DQuat::IDENTITY, DVec3::new(1.0, 0.5, 0.0));
+    let scene = cube(0.0).with(&b).scene();
+    let mesh = IMesh::build(&scene, EPS);
+    summary("cubes offset", &mesh);
+    let s = mesh.stats();
+    assert_eq!(s.contact_vertices, 4);
+    assert_eq!(s.contact_edges_on_faces, 2);
+    assert_eq!(s.contact_edges_along_edges, 2);
+    assert_eq!(s.intersection_edges + s.intersection_vertices, 0);
+    // The right face of the first cube (face 5) holds the vertical edge of the second at
+    // y = 0, and the left face of the second (face 6 + 4) that of the first at y = 0.5.
+    let right = mesh.segments_on_face(FaceId(5));
+    let left = mesh.segments_on_face(FaceId(10));
+    assert_eq!(right, vec![[DVec3::new(0.5, 0.0, 0.0), DVec3::new(0.5, 0.0, 1.0)]]);
+    assert_eq!(left, vec![[DVec3::new(0.5, 0.5, 0.0), DVec3::new(0.5, 0.5, 1.0)]]);
+    assert!(
+        mesh.vertices()
+            .iter()
+            .all(|v| matches!(v.elements, [Element::Vertex(_), Element::Edge(_)]))
+    );
+    check_exact(&scene, &mesh);
+}
+
+#[test]
+fn tilted_cube_through_the_floor_closes_a_loop() {
+    for (k, angle) in [0.3f64, 0.7, 1.1, 2.0].into_iter().enumerate() {
+        let axis = DVec3::new(1.0, 2.0 + k as f64, 3.0).normalize();
+        let rotation = glam::DQuat::from_axis_angle(axis, angle);
+        let solid = moved(&cube(-0.5), rotation, DVec3::new(0.1, -0.2, 0.05));
+        let scene = floor().with(&solid).scene();
+        let mesh = IMesh::build(&scene, EPS);
+        summary(&format!("tilted cube {angle}"), &mesh);
+        let crossing_faces = solid
+            .faces
+            .iter()
+            .filter(|f| {
+                let z: Vec<f64> = f.iter().map(|&i| solid.points[i as usize].z).collect();
+                z.iter().any(|&h| h > EPS) && z.iter().any(|&h| h < -EPS)
+            })
+            .count();
+        let loop_edges = on_face(&mesh, FaceId(0), IEdgeKind::Intersection);
+        assert!(crossing_faces >= 3);
+        assert_eq!(loop_edges.len(), crossing_faces);
+        let mut uses = std::collections::BTreeMap::<u32, usize>::new();
+        for e in &loop_edges {
+            for &end in &e.ends {
+                *uses.entry(end).or_default() += 1;
+            }
+            let [_, Element::Face(g)] = e.elements else {
+                panic!("{e:?}")
+            };
+            assert!(mesh.edges_on_face(g).any(|x| x == e));
+        }
+        assert!(uses.values().all(|&n| n == 2), "a closed loop: {uses:?}");
+        assert_eq!(uses.len(), crossing_faces);
+        assert!(check_exact(&scene, &mesh) > 0);
+    }
+}
+
+/// A small deterministic generator (SplitMix64).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+}
+
+/// Triangles and quads with corners on a coarse lattice nudged by multiples of ε/4, so
+/// that coincident, coplanar, collinear and just-within / just-beyond ε configurations are
+/// frequent.
+fn lattice_soup(rng: &mut Rng, faces: usize) -> Desc {
+    let mut desc = Desc {
+        points: Vec::new(),
+        faces: Vec::new(),
+    };
+    let coordinate = |rng: &mut Rng| rng.below(5) as f64 / 4.0 + (rng.below(9) as f64 - 4.0) * EPS / 4.0;
+    while desc.faces.len() < faces {
+        let corners: Vec<DVec3> = (0..3)
+            .map(|_| DVec3::new(coordinate(rng), coordinate(rng), coordinate(rng)))
+            .collect();
+        if (corners[1] - corners[0]).cross(corners[2] - corners[0]).length() < 1e-3 {
+            continue;
+        }
+        let base = desc.points.len() as u32;
+        desc.points.extend_from_slice(&corners);
+        desc.faces.push(vec![base, base + 1, base + 2]);
+    }
+    desc
+}
+
+#[test]
+fn lattice_soups_are_exact_and_deterministic() {
+    let mut rng = Rng(2004);
+    let mut totals = [0usize; 6];
+    let mut unresolved = 0;
+    for _ in 0..150 {
+        let scene = lattice_soup(&mut rng, 10).scene();
+        let mesh = IMesh::build(&scene, EPS);
+        check_exact(&scene, &mesh);
+        assert_eq!(mesh, IMesh::build(&scene, EPS));
+        for (t, c) in totals.iter_mut().zip(counts(&mesh)) {
+            *t += c;
+        }
+        unresolved += mesh.stats().unresolved_ends;
+    }
+    println!("lattice soups: counts {totals:?}, {unresolved} unresolved ends");
+    assert!(totals[0] > 0 && totals[1] > 0 && totals[2] > 0 && totals[4] > 0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -440,13 +606,19 @@ fn cornell_box_blocks_stand_on_the_floor() {
         assert_eq!(ends, want);
     }
     let short = object_faces(&scene, "short_block");
-    let from_short = contacts.iter().filter(|(x, _)| short.contains(&scene.edge_faces(*x)[0])).count();
+    let from_short = contacts
+        .iter()
+        .filter(|(x, _)| short.contains(&scene.edge_faces(*x)[0]))
+        .count();
     assert_eq!(from_short, 4);
     // The light lies in the ceiling: its four edges are contacts on the ceiling.
     let ceiling = object_faces(&scene, "ceiling");
     let on_ceiling: usize = ceiling.iter().map(|&f| mesh.segments_on_face(f).len()).sum();
     assert_eq!(on_ceiling, 4);
-    println!("Cornell box: {} contact i-edges on the floor, {on_ceiling} on the ceiling", contacts.len());
+    println!(
+        "Cornell box: {} contact i-edges on the floor, {on_ceiling} on the ceiling",
+        contacts.len()
+    );
     assert_eq!(mesh.stats().intersection_edges, 0);
     assert_eq!(mesh.stats().unresolved_ends, 0);
     check_exact(&scene, &mesh);
@@ -606,7 +778,18 @@ fn bunny_build_time() {
     let mesh = IMesh::build(&scene, eps);
     let seconds = start.elapsed().as_secs_f64();
     summary("bunny", &mesh);
-    println!("bunny: {} faces, ε = {eps:.3e}, IMesh::build {seconds:.3} s", scene.face_count());
+    println!(
+        "bunny: {} faces, ε = {eps:.3e}, IMesh::build {seconds:.3} s",
+        scene.face_count()
+    );
     let again = IMesh::build(&scene, eps);
     assert_eq!(mesh, again);
+    for factor in [10.0, 100.0] {
+        let start = std::time::Instant::now();
+        let wide = IMesh::build(&scene, factor * eps);
+        let seconds = start.elapsed().as_secs_f64();
+        summary(&format!("bunny at {factor} ε"), &wide);
+        println!("bunny at {factor} ε: IMesh::build {seconds:.3} s");
+        check_exact(&scene, &wide);
+    }
 }

@@ -10,30 +10,30 @@ use epsvis::{
 use glam::{DVec2, DVec3};
 use proptest::prelude::*;
 
-/// Relative tolerance on areas: the triangles' total area against the face's. Each
-/// triangle's area is rounded to a few ulps of the face's squared size, and border points
-/// move by rounding only, so 10⁻⁹ is six orders of magnitude of slack over f64 noise yet
-/// far below the area of any triangle that could be missing or doubled.
+/// Relative tolerance on areas (against the face's area), on top of the slack for moving
+/// vertices by [`POSITION_REL_TOL`]: each triangle's area is rounded to a few ulps of the
+/// face's squared size, so 10⁻⁹ is six orders of magnitude over f64 noise, yet a missing
+/// or doubled triangle of a chord or crossing configuration is far larger.
 const AREA_REL_TOL: f64 = 1e-9;
 
 /// How far (in snapping tolerances) a point of an inserted constraint may be from the
 /// mesh's constraint and border edges: snapping moves an endpoint by at most one
-/// tolerance, splitting at a nearby vertex bends the chain by at most one, and a crossing
-/// found in a later round snaps by one more.
+/// tolerance and splitting at vertices within one tolerance bends the chain by at most
+/// one more (crossings found in later rounds are placed exactly); 4 leaves a factor 2.
 const COVER_TOL_FACTOR: f64 = 4.0;
 
 /// Position slack, relative to the largest coordinate magnitude of the face: lifting a
-/// point from the face plane to 3D rounds it by a few ulps of its coordinates (≈ 10⁻¹⁵);
-/// 10⁻¹² leaves a wide margin, and is still far below any ε the fuzz uses (10⁻⁹ of the
-/// face size, with coordinates at most ~100 face sizes).
-const POSITION_REL_TOL: f64 = 1e-12;
+/// point from the face plane to 3D rounds it by a few ulps of its coordinates (≈ 10⁻¹⁶
+/// each); 10⁻¹⁴ is about ninety ulps, and a tenth of the meshing's own smallest
+/// tolerance (`SNAP_MAGNITUDE_FLOOR_REL`), so the checks stay finer than the mesh.
+const POSITION_REL_TOL: f64 = 1e-14;
 
 /// Relative slack for "the sample is one inradius from each side of its triangle".
 const INRADIUS_REL_TOL: f64 = 1e-6;
 
 /// The number of fuzz cases: enough for every generator branch to occur many times, and
 /// the whole file runs in a few seconds.
-const FUZZ_CASES: u32 = 20000;
+const FUZZ_CASES: u32 = 60000;
 
 // ---------------------------------------------------------------------------------------
 // Helpers.
@@ -92,10 +92,28 @@ fn check_mesh(scene: &Scene, m: &FaceMesh) {
     assert_eq!(r.constraints_refused, r.refused.len());
     assert_eq!(m.inserted.len(), r.constraints_inserted);
     check_area_and_orientation(scene, m);
-    check_partition(m, face_vector_area(scene, m.face).length());
+    check_partition(scene, m);
     check_adjacency(m);
     check_samples(scene, m);
     check_coverage(m);
+}
+
+/// The position slack of a face: [`POSITION_REL_TOL`] of its largest coordinate.
+fn position_tolerance(scene: &Scene, f: FaceId) -> f64 {
+    POSITION_REL_TOL * scene.face_points(f).map(|p| p.abs().max_element()).fold(0.0, f64::max)
+}
+
+fn perimeter(m: &FaceMesh, t: [u32; 3]) -> f64 {
+    let [a, b, c] = t.map(|i| m.vertices[i as usize]);
+    a.distance(b) + b.distance(c) + c.distance(a)
+}
+
+/// The slack on a sum of triangle areas: [`AREA_REL_TOL`] of the face's area, plus the
+/// change of each triangle's area when its corners move by the position slack (at most
+/// that slack times its perimeter).
+fn area_slack<'a>(scene: &Scene, m: &FaceMesh, triangles: impl Iterator<Item = &'a [u32; 3]>) -> f64 {
+    let pos = position_tolerance(scene, m.face);
+    AREA_REL_TOL * face_vector_area(scene, m.face).length() + pos * triangles.map(|&t| perimeter(m, t)).sum::<f64>()
 }
 
 /// The triangles tile the face: same total area, all oriented like the face.
@@ -103,7 +121,7 @@ fn check_area_and_orientation(scene: &Scene, m: &FaceMesh) {
     let face = face_vector_area(scene, m.face);
     let total: f64 = m.triangles.iter().map(|&t| triangle_vector_area(m, t).length()).sum();
     let signed: DVec3 = m.triangles.iter().map(|&t| triangle_vector_area(m, t)).sum();
-    let tol = AREA_REL_TOL * face.length();
+    let tol = area_slack(scene, m, m.triangles.iter());
     assert!((total - face.length()).abs() <= tol, "area {total} vs face {}", face.length());
     assert!((signed - face).length() <= tol, "vector area {signed} vs face {face}");
     let n = face.normalize();
@@ -113,7 +131,7 @@ fn check_area_and_orientation(scene: &Scene, m: &FaceMesh) {
 }
 
 /// The regions partition the triangles; their counts and areas match the labels.
-fn check_partition(m: &FaceMesh, face_area: f64) {
+fn check_partition(scene: &Scene, m: &FaceMesh) {
     assert_eq!(m.triangle_region.len(), m.triangles.len());
     assert!(!m.regions.is_empty());
     let mut counts = vec![0usize; m.regions.len()];
@@ -125,7 +143,9 @@ fn check_partition(m: &FaceMesh, face_area: f64) {
         assert!(counts[i] > 0, "region {i} is empty");
         assert_eq!(counts[i], region.triangles, "region {i} count");
         let (got, want) = (region.area, areas[i]);
-        assert!((got - want).abs() <= AREA_REL_TOL * face_area, "region {i} area {got} vs triangles {want}");
+        let mine = m.triangles.iter().zip(&m.triangle_region).filter(|(_, r)| **r as usize == i);
+        let tol = area_slack(scene, m, mine.map(|(t, _)| t));
+        assert!((got - want).abs() <= tol, "region {i} area {got} vs triangles {want}");
     }
     assert_eq!(counts.iter().sum::<usize>(), m.triangles.len());
 }
@@ -170,8 +190,7 @@ fn check_adjacency(m: &FaceMesh) {
 fn check_samples(scene: &Scene, m: &FaceMesh) {
     let corners: Vec<DVec3> = scene.face_points(m.face).collect();
     let n = face_vector_area(scene, m.face).normalize();
-    let magnitude = corners.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
-    let pos_tol = POSITION_REL_TOL * magnitude;
+    let pos_tol = position_tolerance(scene, m.face);
     // Signed distance of `s` to the line `pq`, positive on the face's inner side.
     let side = |p: DVec3, q: DVec3, s: DVec3| (q - p).cross(s - p).dot(n) / (q - p).length();
     for (r, region) in m.regions.iter().enumerate() {
@@ -436,45 +455,47 @@ fn spec() -> impl Strategy<Value = Spec> {
     let offsets = prop::sample::select(vec![0.0, 0.1, 0.5, 0.99, 1.01, 2.0, 10.0, -0.1, -10.0]);
     prop_oneof![
         4 => (point(), point()).prop_map(|(a, b)| Spec::Chord(a, b)),
-        3 => (0usize..16, -0.3f64..1.3, -0.3f64..1.3, offsets, prop::sample::select(vec![0.0, 0.0, 1e-9, 1e-4]))
+        3 => (0usize..16, -0.3f64..1.3, -0.3f64..1.3, offsets, prop::sample::select(vec![0.0, 0.0, 1e-15, 1e-12, 1e-9, 1e-4]))
             .prop_map(|(of, t0, t1, offset, turn)| Spec::Copy { of, t0, t1, offset, turn }),
         1 => (0usize..4, point()).prop_map(|(c, p)| Spec::Corner(c, p)),
         1 => (0usize..4, -0.2f64..1.2, -0.2f64..1.2).prop_map(|(s, a, b)| Spec::Side(s, a, b)),
         1 => (point(), prop::sample::select(vec![0.0, 0.3, 0.9])).prop_map(|(p, l)| Spec::Dot(p, l)),
-        3 => (0.0f64..std::f64::consts::PI, 0.0f64..2.0, 0.0f64..2.0)
+        6 => (0.0f64..std::f64::consts::PI, 0.0f64..2.0, 0.0f64..2.0)
             .prop_map(|(angle, l0, l1)| Spec::Through { angle, l0, l1 }),
     ]
 }
 
 fn case() -> impl Strategy<Value = Case> {
-    let corners = (3usize..=4, prop::collection::vec(0.0f64..1.0, 4), 0.2f64..2.0, 0.2f64..2.0).prop_filter_map(
-        "corners too close",
-        |(n, mut cuts, a, b)| {
-            cuts.truncate(n);
-            cuts.sort_by(f64::total_cmp);
-            let gaps = (0..n).map(|i| (cuts[(i + 1) % n] - cuts[i]).rem_euclid(1.0));
-            if gaps.clone().any(|g| g < 0.08) || gaps.clone().any(|g| g > 0.5) {
-                return None;
-            }
+    // Corners on an ellipse at increasing angles (so the polygon is convex), each gap a
+    // share of the turn between 1/(1 + 2.5 (n − 1)) and 2.5/(2.5 + n − 1).
+    let corners = (3usize..=4, prop::collection::vec(1.0f64..2.5, 4), 0.0f64..1.0, 0.2f64..2.0, 0.2f64..2.0).prop_map(
+        |(n, weights, start, a, b)| {
+            let total: f64 = weights[..n].iter().sum();
             let tau = std::f64::consts::TAU;
-            Some(cuts.iter().map(|&c| DVec2::new(a * (tau * c).cos(), b * (tau * c).sin())).collect::<Vec<_>>())
+            let mut at = start;
+            let mut out = Vec::with_capacity(n);
+            for w in &weights[..n] {
+                out.push(DVec2::new(a * (tau * at).cos(), b * (tau * at).sin()));
+                at += w / total;
+            }
+            out
         },
     );
     let v3 = || (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0).prop_map(|(x, y, z)| DVec3::new(x, y, z));
     let frame = (v3(), v3()).prop_filter_map("degenerate frame", |(a, b)| {
         let u = a.try_normalize()?;
-        let v = (b - u * b.dot(u)).try_normalize()?;
-        (b.length() > 0.2).then_some((u, v))
+        let w = b - u * b.dot(u);
+        (a.length() > 0.2 && w.length() > 0.2).then(|| (u, w.normalize()))
     });
-    let origin = (-100.0f64..100.0, -100.0f64..100.0, -100.0f64..100.0).prop_map(|(x, y, z)| DVec3::new(x, y, z));
+    let origin = (-1e5f64..1e5, -1e5f64..1e5, -1e5f64..1e5).prop_map(|(x, y, z)| DVec3::new(x, y, z));
     (
         corners,
         origin,
         frame,
         -3i32..=3,
-        -9i32..=-2,
-        (-0.5f64..0.5, -0.5f64..0.5),
-        prop::collection::vec((spec(), -2.0f64..2.0), 0..20),
+        -15i32..=-1,
+        (-0.9f64..0.9, -0.9f64..0.9),
+        prop::collection::vec((spec(), -2.0f64..2.0), 0..32),
     )
         .prop_map(|(corners, origin, axes, s, e, hub, specs)| Case {
             corners,
@@ -594,7 +615,8 @@ fn record(m: &FaceMesh) {
     t.rounds += r.arrangement_rounds;
     t.regions += m.regions.len();
     t.triangles += m.triangles.len();
-    if t.cases % 128 == 0 {
+    if t.cases % 1000 == 0 {
         println!("fuzz after {} cases: {t:?}", t.cases);
     }
 }
+

@@ -83,6 +83,12 @@ fn symmetric_scenes_give_isomorphic_graphs() {
             let g = run(&scene, map_light(&sym, s.light), sym.scale_eps(eps)).graph;
             compared += 1;
             if node_ids(&g) != node_ids(&base) || arc_ids(&g) != arc_ids(&base) {
+                let (a, b) = (node_ids(&base), node_ids(&g));
+                let only_a: Vec<_> = a.iter().filter(|x| !b.contains(x)).collect();
+                let only_b: Vec<_> = b.iter().filter(|x| !a.contains(x)).collect();
+                let (x, y) = (arc_ids(&base), arc_ids(&g));
+                println!("{}: nodes only before {only_a:?}\n   only after {only_b:?}", s.name);
+                println!("   arcs only before {:?}\n   only after {:?}", x.difference(&y).collect::<Vec<_>>(), y.difference(&x).collect::<Vec<_>>());
                 differences.push(format!(
                     "{} under {sym:?}: nodes {} vs {}, arcs {} vs {}",
                     s.name,

@@ -21,7 +21,7 @@ impl IMesh {
     /// its elements sorted by their element pairs.
     ///
     /// Vertices used by no face take no part. A negative or non-finite `eps` gives an
-    /// empty mesh. Builds layers 2 and 3 of the scene.
+    /// empty mesh. Builds layer 2 of the scene (the edges).
     #[must_use]
     pub fn build(scene: &Scene, eps: f64) -> IMesh {
         if !(eps.is_finite() && eps >= 0.0) {

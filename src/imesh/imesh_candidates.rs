@@ -1,15 +1,25 @@
 //! Candidate face pairs (report §6.2: "using an acceleration structure ... to only test
 //! elements which can be at distance below ε"): the faces, inflated by ε, go into the
-//! sparse uniform grid of §7.1 ([`Grid`]); two faces sharing a cell whose inflated boxes
-//! overlap are a candidate pair.
+//! sparse uniform grid of §7.1 ([`Grid`]); each face then meets the faces stored in the
+//! cells of its inflated box, and those whose inflated boxes overlap its own are its
+//! candidates.
+//!
+//! Two faces within ε of each other are always found: a point of the one within ε of the
+//! other lies in the other's inflated box, and the cell holding that point holds the
+//! first face.
 
 use super::imesh_geometry::{FaceTable, boxes_overlap};
 use crate::grid::bounder::Bounder;
 use crate::grid::box_overlap::polygon_overlaps_box;
-use crate::grid::grid_build::Grid;
+use crate::grid::grid_build::{CELL_RANGE_SLACK, Grid};
 use crate::grid::grid_sizing::GridSizing;
 use glam::DVec3;
 use rayon::prelude::*;
+
+/// The grid has `2^(⌈log₂ n⌉ + IMESH_GRID_EXTRA_BITS)` cells for `n` faces, about two cells
+/// per face: on the bunny the 18 bits that the default sizing of §7.1 picks after its
+/// search, found here at once.
+pub const IMESH_GRID_EXTRA_BITS: u32 = 1;
 
 /// The faces of a [`FaceTable`] seen by the grid, each inflated by its radius (ε plus the
 /// rounding slack and its non-planarity).
@@ -30,30 +40,44 @@ impl Bounder for FaceBoxes<'_> {
     }
 }
 
-/// Every pair `(f, g)`, `f < g`, of faces sharing a grid cell with overlapping inflated
-/// boxes, sorted and without repeats.
+/// Every pair `(f, g)`, `f < g`, of faces with overlapping inflated boxes that share a
+/// grid cell, sorted and without repeats.
 pub(super) fn candidate_pairs(faces: &FaceTable) -> Vec<(u32, u32)> {
-    if faces.len() < 2 {
+    let n = faces.len();
+    if n < 2 {
         return Vec::new();
     }
-    let grid = Grid::build(&FaceBoxes(faces), GridSizing::default());
-    let codes = grid.cells.codes();
-    let mut pairs: Vec<(u32, u32)> = codes
-        .par_iter()
-        .flat_map_iter(|&code| {
-            let cell = grid.cells.cell(code);
-            let mut here = Vec::new();
-            for (k, &f) in cell.iter().enumerate() {
-                for &g in &cell[k + 1..] {
-                    if boxes_overlap(faces.bbox(f as usize), faces.bbox(g as usize)) {
-                        here.push((f.min(g), f.max(g)));
-                    }
-                }
+    let bits = usize::BITS - (n - 1).leading_zeros() + IMESH_GRID_EXTRA_BITS;
+    let grid = Grid::build(&FaceBoxes(faces), GridSizing::Bits(bits));
+    (0..n as u32)
+        .into_par_iter()
+        .flat_map_iter(|f| partners(faces, &grid, f).into_iter().map(move |g| (f, g)))
+        .collect()
+}
+
+/// The faces `g > f` sharing a cell of `f`'s box range, with overlapping boxes, sorted.
+fn partners(faces: &FaceTable, grid: &Grid, f: u32) -> Vec<u32> {
+    let (lo, hi) = faces.bbox(f as usize);
+    let (a, b) = cell_range(grid, lo, hi);
+    let mut out = Vec::new();
+    for z in a[2]..=b[2] {
+        for y in a[1]..=b[1] {
+            for x in a[0]..=b[0] {
+                out.extend(grid.cell_elements([x, y, z]).iter().filter(|&&g| g > f));
             }
-            here
-        })
-        .collect();
-    pairs.par_sort_unstable();
-    pairs.dedup();
-    pairs
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out.retain(|&g| boxes_overlap(faces.bbox(f as usize), faces.bbox(g as usize)));
+    out
+}
+
+/// The cells of the grid that a box overlaps, widened by [`CELL_RANGE_SLACK`] as the
+/// grid does when it inserts the faces.
+fn cell_range(grid: &Grid, lo: DVec3, hi: DVec3) -> ([u64; 3], [u64; 3]) {
+    let f0 = (lo - grid.lo) * grid.inv_cell - DVec3::splat(CELL_RANGE_SLACK);
+    let f1 = (hi - grid.lo) * grid.inv_cell + DVec3::splat(CELL_RANGE_SLACK);
+    let clamp = |x: f64, a: usize| (x.floor() as i64).clamp(0, grid.dims[a] - 1) as u64;
+    ([0, 1, 2].map(|a| clamp(f0[a], a)), [0, 1, 2].map(|a| clamp(f1[a], a)))
 }

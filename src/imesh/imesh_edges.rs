@@ -54,7 +54,7 @@ fn along(ctx: &Ctx<'_>, lo: &EdgeRef, hi: &EdgeRef, out: &mut Found) {
     let [a, b] = hi.points;
     let ab = b - a;
     let ll = ab.length_squared();
-    if !(ll > 0.0) {
+    if ll <= 0.0 {
         return;
     }
     let [p, q] = lo.points;
@@ -77,7 +77,7 @@ fn along(ctx: &Ctx<'_>, lo: &EdgeRef, hi: &EdgeRef, out: &mut Found) {
             }
         }
     }
-    if !(t0 < t1) {
+    if t0 >= t1 {
         return;
     }
     let key_at = |own: usize, bound: Option<usize>| match bound {

@@ -41,8 +41,16 @@ pub(super) fn face_face(ctx: &Ctx<'_>, a: &FaceView<'_>, b: &FaceView<'_>, sa: &
     let (Some(ca), Some(cb)) = (chord(a, b, &sa.sign, dir), chord(b, a, &sb.sign, dir)) else {
         return;
     };
-    let lower = if ca[0].s >= cb[0].s { (a, b, ca[0]) } else { (b, a, cb[0]) };
-    let upper = if ca[1].s <= cb[1].s { (a, b, ca[1]) } else { (b, a, cb[1]) };
+    let lower = if ca[0].s >= cb[0].s {
+        (a, b, ca[0])
+    } else {
+        (b, a, cb[0])
+    };
+    let upper = if ca[1].s <= cb[1].s {
+        (a, b, ca[1])
+    } else {
+        (b, a, cb[1])
+    };
     if lower.2.s > upper.2.s {
         return;
     }

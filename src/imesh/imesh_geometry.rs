@@ -11,7 +11,7 @@ use glam::DVec3;
 /// A face whose Newell normal (twice its area) is below this fraction of its box
 /// diagonal squared has no reliable plane: it takes part in the i-mesh through its
 /// vertices and edges only (2⁻⁴⁰ ≈ 9e-13, some 4000 ulps of a unit square).
-pub const DEGENERATE_FACE_REL: f64 = 1.0 / (1u64 << 40) as f64;
+pub const IMESH_DEGENERATE_FACE_REL: f64 = 1.0 / (1u64 << 40) as f64;
 
 /// The faces of a scene with their planes, in flat tables.
 #[derive(Debug)]
@@ -152,8 +152,10 @@ impl FaceView<'_> {
         self.normal.dot(p - self.origin)
     }
 
-    /// The exact side of `p` relative to the plane of the reference triple, and whether
-    /// the filter had to go exact.
+    /// The exact side of `p` relative to the plane of the reference triple (the orient3d
+    /// of [`FilteredKernel`](crate::FilteredKernel): its f64 filter and exact fallback,
+    /// counted by the caller rather than in shared counters), and whether the filter had
+    /// to go exact.
     #[inline]
     pub(super) fn exact_side(&self, p: DVec3) -> (Sign, bool) {
         let [a, b, c] = self.triple;
@@ -216,9 +218,10 @@ impl FaceView<'_> {
 
 /// The index and value of the smallest item (first on ties; `(0, ∞)` when empty).
 fn nearest(values: impl Iterator<Item = f64>) -> (usize, f64) {
-    values
-        .enumerate()
-        .fold((0, f64::INFINITY), |best, (i, d)| if d < best.1 { (i, d) } else { best })
+    values.enumerate().fold(
+        (0, f64::INFINITY),
+        |best, (i, d)| if d < best.1 { (i, d) } else { best },
+    )
 }
 
 /// Unit Newell normal (zero if degenerate), centroid, and the largest distance of a
@@ -230,7 +233,7 @@ fn plane_of(pts: &[DVec3]) -> (DVec3, DVec3, f64) {
     });
     let (lo, hi) = bounds(pts);
     let size2 = (hi - lo).length_squared();
-    if !(n.length() > DEGENERATE_FACE_REL * size2) {
+    if n.length() <= IMESH_DEGENERATE_FACE_REL * size2 {
         return (DVec3::ZERO, c, 0.0);
     }
     let n = n.normalize();
@@ -246,8 +249,9 @@ fn best_triple(pts: &[DVec3]) -> [DVec3; 3] {
 
 /// The bounding box of a non-empty point set.
 pub(super) fn bounds(pts: &[DVec3]) -> (DVec3, DVec3) {
-    pts.iter()
-        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)))
+    pts.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+        (lo.min(p), hi.max(p))
+    })
 }
 
 /// Whether two closed boxes overlap.

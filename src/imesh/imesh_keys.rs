@@ -7,7 +7,7 @@
 //! specific element it is within ε of: a vertex, else an edge, else the face itself.
 
 use super::imesh_geometry::{FaceTable, FaceView, point_segment_dist2, segment_segment};
-use super::imesh_types::{IVertexKind, IEdgeKind};
+use super::imesh_types::{IEdgeKind, IVertexKind};
 use crate::scene::{EdgeId, Element, Scene, VertexId};
 use glam::DVec3;
 
@@ -100,10 +100,12 @@ pub(super) fn edge_point_key(
     boundary: Option<usize>,
 ) -> Option<Key> {
     let k = e.nearer_end(x);
-    if (x - e.points[k]).length_squared() <= ctx.eps2 {
-        if let Some(key) = vertex_contact(ctx, e.ends[k], e.points[k], g) {
-            return Some(key);
-        }
+    let near_end = (x - e.points[k]).length_squared() <= ctx.eps2;
+    if let Some(key) = near_end
+        .then(|| vertex_contact(ctx, e.ends[k], e.points[k], g))
+        .flatten()
+    {
+        return Some(key);
     }
     let (i, d2) = g.nearest_corner(x);
     if d2 <= ctx.eps2 {

@@ -133,11 +133,11 @@ pub(super) fn process_pair(ctx: &Ctx<'_>, f: FaceId, g: FaceId, out: &mut Found)
 fn directed(ctx: &Ctx<'_>, a: &FaceView<'_>, b: &FaceView<'_>, sides: &Sides, out: &mut Found) {
     let n = a.points.len();
     for i in 0..n {
-        if !sides.plane || sides.on[i] {
-            if let Some(key) = vertex_contact(ctx, a.vertices[i], a.points[i], b) {
-                out.vertices.push(key);
-            }
-        }
+        let near = !sides.plane || sides.on[i];
+        out.vertices.extend(
+            near.then(|| vertex_contact(ctx, a.vertices[i], a.points[i], b))
+                .flatten(),
+        );
     }
     if !sides.plane {
         return;
@@ -188,7 +188,7 @@ fn lying(ctx: &Ctx<'_>, e: &EdgeRef, b: &FaceView<'_>, out: &mut Found) {
             }
         }
     }
-    if !(t0 < t1) {
+    if t0 >= t1 {
         return;
     }
     let (x0, x1) = (lerp(p, q, t0), lerp(p, q, t1));

@@ -60,9 +60,11 @@ pub struct IEdge {
     /// intersection i-vertices or contact i-vertices"): indices into
     /// [`IMesh::vertices`].
     pub ends: [u32; 2],
-    /// The segment itself, as computed on the elements (on the edge for a contact, on
-    /// the intersection line for an intersection); each end lies within about ε of the
-    /// i-vertex it stands for.
+    /// The segment itself, as computed on the elements: on the edge for a contact, on the
+    /// intersection line of the two planes for an intersection. Both ends lie within ε of
+    /// both elements; each stands for the i-vertex of `ends` at the same end (it is that
+    /// i-vertex's point for an edge crossing a face, and lies within ε of the elements
+    /// that i-vertex joins otherwise).
     pub points: [DVec3; 2],
 }
 

@@ -24,5 +24,6 @@ mod imesh_keys;
 mod imesh_pair;
 mod imesh_types;
 
-pub use imesh_geometry::DEGENERATE_FACE_REL;
+pub use imesh_candidates::IMESH_GRID_EXTRA_BITS;
+pub use imesh_geometry::IMESH_DEGENERATE_FACE_REL;
 pub use imesh_types::{IEdge, IEdgeKind, IMesh, IMeshStats, IVertex, IVertexKind};

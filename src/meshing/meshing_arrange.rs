@@ -19,6 +19,11 @@ use std::collections::{BTreeMap, HashMap};
 /// and counted.
 pub const MAX_ARRANGEMENT_ROUNDS: usize = 6;
 
+/// In the exact rounds, a vertex this close to a piece lies on it (scaled units, the face
+/// being of size 1 to 2): about a hundred ulps of the coordinates, the rounding of a
+/// computed crossing point, and below the smallest snapping tolerance (10⁻¹²).
+const EXACT_NEAR: f64 = 1e-14;
+
 /// How crossings and nearby vertices are resolved. The first pass applies the ε rule
 /// (merge within the tolerance); the later rounds, which only fix crossings created by
 /// that merging, place each crossing exactly and split only there, so that they cannot
@@ -27,7 +32,8 @@ pub const MAX_ARRANGEMENT_ROUNDS: usize = 6;
 enum Snapping {
     /// Snap to vertices within the tolerance; split segments at vertices within it.
     Eps,
-    /// A new vertex at each crossing; split segments only at their crossings.
+    /// A new vertex at each crossing; split segments at their crossings and at vertices
+    /// within rounding distance ([`EXACT_NEAR`]).
     Exact,
 }
 
@@ -349,10 +355,11 @@ impl Arrangement {
         by_x.sort_by(|&i, &j| self.points[i as usize].x.total_cmp(&self.points[j as usize].x).then(i.cmp(&j)));
         let mut pieces: BTreeMap<(u32, u32), Piece> = BTreeMap::new();
         for s in segs {
-            let chain = match snapping {
-                Snapping::Eps => self.chain(s, &by_x),
-                Snapping::Exact => self.forced_chain(s),
+            let near = match snapping {
+                Snapping::Eps => self.tol,
+                Snapping::Exact => EXACT_NEAR.min(self.tol),
             };
+            let chain = self.chain(s, &by_x, near);
             for w in chain.windows(2) {
                 if w[0] == w[1] {
                     continue;
@@ -369,17 +376,11 @@ impl Arrangement {
         pieces
     }
 
-    /// The vertices a segment must pass through, in order from `a` to `b`.
-    fn forced_chain(&self, s: &Segment) -> Vec<u32> {
+    /// The vertices a segment passes through, in order from `a` to `b`: its forced
+    /// vertices and those within `near` of it.
+    fn chain(&self, s: &Segment, by_x: &[u32], near: f64) -> Vec<u32> {
         let (a, b) = (self.points[s.a as usize], self.points[s.b as usize]);
-        let inner = s.forced.iter().copied().filter(|&v| v != s.a && v != s.b);
-        self.ordered_chain(s, a, b, inner)
-    }
-
-    /// The vertices a segment passes through, in order from `a` to `b`.
-    fn chain(&self, s: &Segment, by_x: &[u32]) -> Vec<u32> {
-        let (a, b) = (self.points[s.a as usize], self.points[s.b as usize]);
-        let (lo, hi) = (a.x.min(b.x) - self.tol, a.x.max(b.x) + self.tol);
+        let (lo, hi) = (a.x.min(b.x) - near, a.x.max(b.x) + near);
         let start = by_x.partition_point(|&v| self.points[v as usize].x < lo);
         let near = by_x[start..]
             .iter()
@@ -392,16 +393,18 @@ impl Arrangement {
             })
             .filter(|&v| {
                 let (t, q) = closest_on_segment(self.points[v as usize], a, b);
-                t > 0.0 && t < 1.0 && q.distance(self.points[v as usize]) <= self.tol
+                t > 0.0 && t < 1.0 && q.distance(self.points[v as usize]) <= near
             });
         let inner = near.chain(s.forced.iter().copied()).filter(|&v| v != s.a && v != s.b);
         self.ordered_chain(s, a, b, inner)
     }
 
-    /// `a`, the inner vertices sorted along `ab`, `b`.
+    /// `a`, the inner vertices sorted along `ab`, `b`. A vertex whose projection falls on
+    /// an endpoint or beyond is left out: passing through it would fold the chain back.
     fn ordered_chain(&self, s: &Segment, a: DVec2, b: DVec2, inner: impl Iterator<Item = u32>) -> Vec<u32> {
         let mut inner: Vec<(f64, u32)> = inner
             .map(|v| (closest_on_segment(self.points[v as usize], a, b).0, v))
+            .filter(|&(t, _)| t > 0.0 && t < 1.0)
             .collect();
         inner.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
         inner.dedup_by_key(|x| x.1);
@@ -497,11 +500,19 @@ fn opposite(x: f64, y: f64) -> bool {
     (x > 0.0 && y < 0.0) || (x < 0.0 && y > 0.0)
 }
 
-/// The crossing point of two properly crossing segments: `a + (b − a)·o₃/(o₃ − o₄)` with
-/// the orientations of `a` and `b` against `cd`, which have opposite signs, so the
-/// denominator does not cancel.
+/// The crossing point of two properly crossing segments. On `ab` it is
+/// `a + (b − a)·o₃/(o₃ − o₄)` with the orientations of `a` and `b` against `cd`, which
+/// have opposite signs, so the denominator does not cancel; likewise on `cd`. When the
+/// segments cross at a grazing angle the position along them is ill-conditioned and the
+/// two estimates differ; the one closer to the other segment is kept, so that the point
+/// lies within both segments' extents.
 fn crossing_point(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> DVec2 {
-    let (o3, o4) = (orient(c, d, a), orient(c, d, b));
-    let t = (o3 / (o3 - o4)).clamp(0.0, 1.0);
-    if t.is_finite() { a + (b - a) * t } else { (a + b) * 0.5 }
+    let on = |a: DVec2, b: DVec2, c: DVec2, d: DVec2| {
+        let (o3, o4) = (orient(c, d, a), orient(c, d, b));
+        let t = (o3 / (o3 - o4)).clamp(0.0, 1.0);
+        if t.is_finite() { a + (b - a) * t } else { (a + b) * 0.5 }
+    };
+    let (x, y) = (on(a, b, c, d), on(c, d, a, b));
+    let miss = |p: DVec2, a: DVec2, b: DVec2| closest_on_segment(p, a, b).1.distance(p);
+    if miss(y, a, b) < miss(x, c, d) { y } else { x }
 }

@@ -30,6 +30,14 @@ pub const SNAP_EPS_FACTOR: f64 = 1.0;
 /// up to rounding are merged even when ε is zero or far below the face's precision.
 pub const SNAP_SIZE_FLOOR_REL: f64 = 1e-12;
 
+/// The smallest snapping tolerance, relative to the largest coordinate magnitude of the
+/// face's corners. A face far from the origin has its points (and its constraints') given
+/// to an ulp of their magnitude (1.1·10⁻¹⁶ relative), and lifting a point back to 3D
+/// rounds it to that ulp again; 10⁻¹³ is about 450 such ulps, so that two points distinct
+/// only through that rounding are merged, and two distinct mesh vertices stay distinct
+/// once written in 3D.
+pub const SNAP_MAGNITUDE_FLOOR_REL: f64 = 1e-13;
+
 /// A constraint endpoint farther from the face's plane than this many snapping
 /// tolerances (plus the face's own deviation from its best-fit plane) does not lie on the
 /// face: the constraint is rejected. Constraints are computed on the face's plane, so
@@ -179,14 +187,16 @@ pub struct FaceMesh {
     pub report: FaceMeshReport,
 }
 
-/// The snapping tolerance for a face of diameter `face_size` at this ε:
-/// `max(SNAP_EPS_FACTOR·ε, SNAP_SIZE_FLOOR_REL·face_size)` (a non-finite or negative ε
-/// counts as zero).
+/// The snapping tolerance at this ε for a face of diameter `face_size` whose corners have
+/// coordinates of magnitude up to `magnitude`: `max(SNAP_EPS_FACTOR·ε,
+/// SNAP_SIZE_FLOOR_REL·face_size, SNAP_MAGNITUDE_FLOOR_REL·magnitude)` (a non-finite or
+/// negative argument counts as zero).
 #[must_use]
-pub fn snap_tolerance(eps: f64, face_size: f64) -> f64 {
-    let eps = if eps.is_finite() && eps > 0.0 { eps } else { 0.0 };
-    let floor = if face_size.is_finite() { SNAP_SIZE_FLOOR_REL * face_size } else { 0.0 };
-    let tol = (SNAP_EPS_FACTOR * eps).max(floor);
+pub fn snap_tolerance(eps: f64, face_size: f64, magnitude: f64) -> f64 {
+    let clean = |x: f64| if x.is_finite() && x > 0.0 { x } else { 0.0 };
+    let tol = (SNAP_EPS_FACTOR * clean(eps))
+        .max(SNAP_SIZE_FLOOR_REL * clean(face_size))
+        .max(SNAP_MAGNITUDE_FLOOR_REL * clean(magnitude));
     if tol > 0.0 { tol } else { f64::MIN_POSITIVE }
 }
 
@@ -205,7 +215,7 @@ pub fn mesh_face(scene: &Scene, f: FaceId, constraints: &[Constraint], eps: f64)
     let plane = FacePlane::new(corners);
     let mut report = FaceMeshReport {
         face: f,
-        snap_tolerance: snap_tolerance(eps, plane.diameter),
+        snap_tolerance: snap_tolerance(eps, plane.diameter, plane.magnitude),
         constraints_given: constraints.len(),
         ..FaceMeshReport::default()
     };

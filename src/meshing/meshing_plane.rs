@@ -37,6 +37,8 @@ pub(crate) struct FacePlane {
     pub deviation: f64,
     /// The diameter of the corners (3D units).
     pub diameter: f64,
+    /// The largest absolute coordinate of the corners.
+    pub magnitude: f64,
     /// Whether the face has no area at f64 precision ([`FLAT_FACE_REL`]).
     pub flat: bool,
 }
@@ -50,6 +52,7 @@ impl FacePlane {
         let normal = newell.normalize_or_zero();
         let (u, v) = plane_axes(&corners3, normal);
         let diameter = diameter(&corners3);
+        let magnitude = corners3.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
         let scale = power_of_two_scale(diameter);
         let corners2: Vec<DVec2> = corners3
             .iter()
@@ -72,6 +75,7 @@ impl FacePlane {
             corners2,
             deviation,
             diameter,
+            magnitude,
             flat,
         }
     }

@@ -17,7 +17,7 @@ mod meshing_triangulate;
 pub use meshing_arrange::MAX_ARRANGEMENT_ROUNDS;
 pub use meshing_cdt::{
     Constraint, ConstraintKind, FaceMesh, FaceMeshReport, InsertedConstraint, OFF_PLANE_FACTOR, Region,
-    SNAP_EPS_FACTOR, SNAP_SIZE_FLOOR_REL, mesh_face, mesh_faces, snap_tolerance,
+    SNAP_EPS_FACTOR, SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, mesh_face, mesh_faces, snap_tolerance,
 };
 pub use meshing_obj::{MeshSummary, write_mtl, write_obj, write_obj_with_mtllib};
 pub use meshing_plane::FLAT_FACE_REL;

@@ -39,6 +39,10 @@ pub const AMBIENT: f64 = 0.6;
 /// level of a cosine of exactly 1/2 (a horizontal floor seen from 30° up) is not a tie.
 pub const SHADING_LEVELS: usize = 25;
 
+/// Triangles whose corner angle has a smaller sine are collinear up to rounding and
+/// are not drawn.
+const DEGENERATE_SINE: f64 = 1e-12;
+
 /// How far beyond the picture, in picture sizes, polygons and lines are kept before
 /// being clipped: far enough not to show, close enough to keep numbers short.
 const GUARD_BAND: f64 = 1.0;
@@ -77,8 +81,9 @@ struct Painted {
 
 /// The SVG picture of the triangles, seen through `view`, with the lines over them.
 ///
-/// * Triangles with a non-finite or collinear corner are skipped; those entirely in
-///   front of the near plane ([`View::near`]) or behind the eye are culled; those
+/// * Triangles with a non-finite corner, or collinear corners (the sine of the angle at
+///   the first corner at most `1e-12`), are skipped; those entirely nearer than the
+///   near plane ([`View::near`]), which includes all behind the eye, are culled; those
 ///   crossing it are clipped to it; those entirely outside the picture are dropped.
 /// * Painter's algorithm: the triangles are drawn by decreasing depth of their
 ///   centroid along the viewing direction (farthest first), ties in input order.
@@ -130,15 +135,17 @@ fn paint_triangles(camera: &Camera, size: DVec2, triangles: &[([DVec3; 3], Shade
         if !c.iter().all(|p| p.is_finite()) {
             continue;
         }
-        let normal = (c[1] - c[0]).cross(c[2] - c[0]).normalize_or_zero();
-        if normal == DVec3::ZERO || c.iter().all(|p| p.z < camera.near) {
+        let Some(normal) = unit_normal(corners) else {
+            continue;
+        };
+        if c.iter().all(|p| p.z < camera.near) {
             continue;
         }
         if !scratch.outline(camera, size, &c) {
             continue;
         }
         let centroid = (c[0] + c[1] + c[2]) / 3.0;
-        let cosine = normal.z.abs();
+        let cosine = normal.dot(camera.forward()).abs();
         let start = outlines.len();
         outlines.extend(scratch.flat.iter().map(|&p| to_units(p)));
         painted.push(Painted {
@@ -151,6 +158,17 @@ fn paint_triangles(camera: &Camera, size: DVec2, triangles: &[([DVec3; 3], Shade
         });
     }
     (painted, outlines)
+}
+
+/// The unit normal of a triangle, unless it is degenerate: the sine of its angle at
+/// the first corner is at most [`DEGENERATE_SINE`] (or not finite).
+fn unit_normal([a, b, c]: &[DVec3; 3]) -> Option<DVec3> {
+    let (u, v) = (*b - *a, *c - *a);
+    let n = u.cross(v);
+    let sine = n.length() / (u.length() * v.length());
+    (sine > DEGENERATE_SINE)
+        .then(|| n.normalize_or_zero())
+        .filter(|n| *n != DVec3::ZERO)
 }
 
 /// Reused buffers for clipping one polygon.

@@ -274,6 +274,11 @@ impl Camera {
         DVec3::new(d.dot(self.right), d.dot(self.up), d.dot(self.forward))
     }
 
+    /// The unit viewing direction, in scene coordinates.
+    pub fn forward(&self) -> DVec3 {
+        self.forward
+    }
+
     /// The picture position of a camera-space point in front of the near plane.
     pub fn picture_space(&self, c: DVec3) -> DVec2 {
         let (x, y) = if self.perspective {

@@ -62,7 +62,13 @@ where
 }
 
 /// The nodes on the swath of `e`, sorted along it (ties by node order).
-fn sorted_on_edge(scene: &Scene, nodes: &[Node], on: &BTreeMap<Generator, Vec<usize>>, e: EdgeId) -> Vec<(f64, usize)> {
+fn sorted_on_edge(
+    scene: &Scene,
+    nodes: &[Node],
+    on: &BTreeMap<Generator, Vec<usize>>,
+    e: EdgeId,
+    eps: f64,
+) -> Vec<(f64, usize)> {
     let [va, vb] = scene.edge_vertices(e);
     let [a, b] = scene.edge_points(e);
     let mut list: Vec<usize> = [Generator::Edge(e), Generator::Vertex(va), Generator::Vertex(vb)]
@@ -85,7 +91,29 @@ fn sorted_on_edge(scene: &Scene, nodes: &[Node], on: &BTreeMap<Generator, Vec<us
         })
         .collect();
     placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    order_coincident(&mut placed, eps / (b - a).length().max(f64::MIN_POSITIVE));
     placed
+}
+
+/// Nodes closer than ε along the edge are one event at this ε: within each run of
+/// such nodes (consecutive gaps at most `tol` in edge parameter), order them by node
+/// key instead of by their rounded positions, so that rounding (which differs under
+/// exact symmetries of the scene) does not reorder them.
+fn order_coincident(placed: &mut [(f64, usize)], tol: f64) {
+    let mut start = 0;
+    while start < placed.len() {
+        let mut end = start + 1;
+        while end < placed.len() && placed[end].0 - placed[end - 1].0 <= tol {
+            end += 1;
+        }
+        let run = &mut placed[start..end];
+        let s0 = run[0].0;
+        run.sort_by_key(|x| x.1);
+        for x in run.iter_mut() {
+            x.0 = s0;
+        }
+        start = end;
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -103,7 +131,7 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let placed = sorted_on_edge(scene, nodes, on, e);
+    let placed = sorted_on_edge(scene, nodes, on, e, eps);
     let [a, b] = scene.edge_points(e);
     let mut arcs = Vec::new();
     for pair in placed.windows(2) {

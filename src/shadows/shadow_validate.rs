@@ -4,9 +4,13 @@
 //! receiver, the boundaries form closed loops or end on the receiver's border, on
 //! another boundary, or at a contact.
 
-use super::shadow_graph::{Graph, Node};
-use super::shadow_receiver::face_plane;
-use crate::kernel::EPS_TEST_ETA;
+use std::collections::BTreeMap;
+
+use glam::DVec3;
+
+use super::shadow_graph::{Arc, Graph, Node};
+use super::shadow_receiver::{face_plane, line_plane, swath_line};
+use crate::kernel::{EPS_TEST_ETA, FilteredKernel, Kernel};
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use crate::stabbing::Generator;
 
@@ -119,25 +123,59 @@ fn same_within_eps(scene: &Scene, a: &Node, b: &Node, eps: f64) -> bool {
     })
 }
 
-/// Arc ends on a receiver face not closed by another arc on that face, the face's
-/// border, or a contact.
+/// Arc ends on a receiver face not closed by another boundary on that face, the face's
+/// border, or a contact. An arc enriched with several silhouette edges stands for that
+/// many boundaries merged within ε (a sliver's two sides), so it counts once per
+/// silhouette edge among its generators.
 fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
-    let mut ends: Vec<(FaceId, usize, usize)> = Vec::new();
+    let mut degree: BTreeMap<(FaceId, usize), (usize, usize, bool)> = BTreeMap::new();
     for (i, a) in graph.arcs.iter().enumerate() {
-        if let Element::Face(f) = a.receiver {
-            ends.extend(a.ends.iter().map(|&n| (f, n, i)));
+        let Element::Face(f) = a.receiver else { continue };
+        let merged = a
+            .generators
+            .iter()
+            .filter(|g| matches!(g, Generator::Edge(e) if graph.silhouettes.binary_search(e).is_ok()))
+            .count()
+            .max(1);
+        for (end, &n) in a.ends.iter().enumerate() {
+            let leaves = leaves_face(scene, graph, a, end, f);
+            let entry = degree.entry((f, n)).or_insert((0, i, false));
+            entry.0 += merged;
+            entry.2 |= leaves;
         }
     }
-    ends.sort_unstable();
-    let mut out = Vec::new();
-    for (idx, &(f, n, arc)) in ends.iter().enumerate() {
-        let shared = (idx > 0 && ends[idx - 1].0 == f && ends[idx - 1].1 == n)
-            || (idx + 1 < ends.len() && ends[idx + 1].0 == f && ends[idx + 1].1 == n);
-        if !shared && !on_border(scene, &graph.nodes[n], f) && !at_contact(scene, &graph.nodes[n], f, graph.eps) {
-            out.push(Violation::OpenEnd { arc, node: n, face: f });
-        }
-    }
-    out
+    degree
+        .into_iter()
+        .filter(|&((f, n), (d, _, leaves))| {
+            let node = &graph.nodes[n];
+            d < 2
+                && !leaves
+                && !on_border(scene, node, f)
+                && !line_meets_border(scene, node, f, graph.eps)
+                && !at_contact(scene, node, f, graph.eps)
+        })
+        .map(|((f, n), (_, arc, _))| Violation::OpenEnd { arc, node: n, face: f })
+        .collect()
+}
+
+/// Whether the arc's segment on face `f` reaches the face's border at end `end`: its
+/// endpoint (the swath line there crossed with the face's plane) lies outside the face
+/// or within ε(1 + η) of its border, so the boundary leaves the receiver there.
+fn leaves_face(scene: &Scene, graph: &Graph, arc: &Arc, end: usize, f: FaceId) -> bool {
+    let plane = face_plane(scene, f);
+    let line = swath_line(scene, graph.light, arc, arc.span[end]);
+    let Some(p) = line_plane(line, plane) else {
+        return true;
+    };
+    let pts: Vec<DVec3> = scene.face_points(f).collect();
+    let n = plane.1;
+    let wide = graph.eps * (1.0 + EPS_TEST_ETA);
+    (0..pts.len()).any(|i| {
+        let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+        let outward = (b - a).cross(n);
+        let len = outward.length();
+        len > 0.0 && (p - a).dot(outward) / len >= -wide
+    })
 }
 
 /// Whether the node meets the border of face `f`: one of its generators, met
@@ -157,6 +195,17 @@ fn on_border(scene: &Scene, node: &Node, f: FaceId) -> bool {
         Element::Edge(e) => edge_of_f(e),
         Element::Face(_) => false,
     })
+}
+
+/// Whether the node's line ε-hits the border of face `f` (one of its edges, within
+/// ε(1 + η)): the boundary ends on the receiver's border at this ε even where the
+/// walk did not record that edge (an edge met through its endpoint, or one that
+/// blocked).
+fn line_meets_border(scene: &Scene, node: &Node, f: FaceId, eps: f64) -> bool {
+    let k = FilteredKernel::new();
+    let pts: Vec<_> = scene.face_points(f).collect();
+    let wide = eps * (1.0 + EPS_TEST_ETA);
+    (0..pts.len()).any(|i| k.edge_hit(pts[i], pts[(i + 1) % pts.len()], node.line, wide))
 }
 
 /// Whether the node passes through a vertex lying on face `f`'s plane within

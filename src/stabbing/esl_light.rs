@@ -42,15 +42,23 @@ const DIRECTIONAL_SOURCE_DIAGONALS: f64 = 2.0;
 
 impl Light {
     /// The ray of this light that reaches `p`: from the point light, or, for a
-    /// directional light, from a point [`DIRECTIONAL_SOURCE_DIAGONALS`] scene
-    /// diagonals before `p` along the light's direction (outside the scene).
+    /// directional light, from the point `p − 2^m d`, with `2^m` the smallest power of
+    /// two putting it at least [`DIRECTIONAL_SOURCE_DIAGONALS`] scene diagonals before
+    /// `p` (outside the scene). The offset is a power-of-two multiple of `d`, so the
+    /// construction commutes exactly with axis permutations, sign flips and
+    /// power-of-two scalings of the scene and the light.
     #[must_use]
     pub fn ray_to(self, scene: &Scene, p: DVec3) -> Line {
         match self {
             Light::Point(l) => Line::new(l, p),
             Light::Directional(d) => {
-                let back = d.normalize_or_zero() * DIRECTIONAL_SOURCE_DIAGONALS * scene.diagonal().max(1.0);
-                Line::new(p - back, p)
+                let reach = DIRECTIONAL_SOURCE_DIAGONALS * scene.diagonal().max(f64::MIN_POSITIVE);
+                let m = d.abs().max_element();
+                if !(m > 0.0 && m.is_finite()) {
+                    return Line::new(p, p);
+                }
+                let scale = 2f64.powi((reach / m).log2().ceil().clamp(-1000.0, 1000.0) as i32);
+                Line::new(p - d * scale, p)
             }
         }
     }
