@@ -60,12 +60,12 @@ pub use kernel::{
     Direction, EPS_TEST_ETA, EPS_TEST_MIN_RELATIVE_EPS, FilterStats, FilteredKernel, Kernel, PlainKernel,
     PredicateFamily, Resolution, Sign,
 };
+pub use lines::{Line, Plane, PluckerLine};
 pub use meshing::{
     Constraint, ConstraintKind, FLAT_FACE_REL, FaceMesh, FaceMeshReport, InsertedConstraint, MAX_ARRANGEMENT_ROUNDS,
     MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR, SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, Shade,
     mesh_face, mesh_faces, snap_tolerance, write_mtl, write_obj, write_obj_with_mtllib,
 };
-pub use lines::{Line, Plane, PluckerLine};
 pub use render::{
     AMBIENT, COORDINATE_DECIMALS, DEFAULT_FOV_Y_DEGREES, DEFAULT_HEIGHT, DEFAULT_WIDTH, FRAME_MARGIN, NEAR_FRACTION,
     Projection, SHADING_LEVELS, Stroke, VIEW_AZIMUTH_OFFSET_DEGREES, VIEW_ELEVATION_DEGREES, View, render_svg,
@@ -78,11 +78,12 @@ pub use scene::{
     SceneObject, TJunction, VertexId, floor_quad, spheres_over_floor, torus, uv_sphere, with_floor,
 };
 pub use shadows::{
-    Arc, ArcKey, Candidate, Graph, Node, NodeKey, Outcome, PhaseTimes, Progress, SkeletonStats, cast_candidate,
-    edge_pair_candidates, edge_parameter, nodes_by_generator, silhouette_edges, silhouette_vertices, skeleton,
-    sub_swaths, swath_edges, vertex_candidates, viewer_of, was_met, COORDINATE_ROUNDING_EPS, Violation, arc_segment,
-    assert_well_formed, check_graph, element_name, face_plane, generator_name, line_plane, readable, rounded_point,
-    swath_line, to_json, ShadowRun, face_constraints, sharp_shadows, SHADE_END_MARGIN_EPS, faces_away, point_shade,
+    Arc, ArcKey, COORDINATE_ROUNDING_EPS, Candidate, Graph, Node, NodeKey, Outcome, PhaseTimes, Progress,
+    SHADE_END_MARGIN_EPS, ShadowRun, SkeletonStats, Violation, arc_segment, assert_well_formed, cast_candidate,
+    check_graph, edge_pair_candidates, edge_parameter, element_name, face_constraints, face_plane, faces_away,
+    generator_name, line_plane, nodes_by_generator, point_shade, readable, rounded_point, sharp_shadows,
+    silhouette_edges, silhouette_vertices, skeleton, sub_swaths, swath_edges, swath_line, to_json, vertex_candidates,
+    viewer_of, was_met,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

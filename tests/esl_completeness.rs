@@ -65,17 +65,23 @@ fn near(p: DVec3, l: Line, b: &Rational) -> bool {
     oracle::point_line_dist2(p.to_array(), ol).is_ok_and(|d| d <= *b)
 }
 
-/// The oracle's valid SV/SEE (DV/DEE) events, with their f64 lines from the light.
-fn exact_events(scene: &Scene, mesh: &oracle::Mesh, light: Light, eps: f64) -> BTreeMap<Key, Line> {
+/// The oracle's valid SV/SEE (DV/DEE) events, with their f64 lines from the light, and
+/// the generator sets it found exactly degenerate (no isolated line), by key.
+fn exact_events(scene: &Scene, mesh: &oracle::Mesh, light: Light, eps: f64) -> (BTreeMap<Key, Line>, Vec<Key>) {
     let mut out = BTreeMap::new();
     let kind = match light {
         Light::Point(l) => oracle::LightKind::Point(l.to_array()),
         Light::Directional(d) => oracle::LightKind::Directional(oracle::Dir::Vector(d.to_array())),
     };
     let Ok(en) = oracle::enumerate_candidates(mesh, Some(kind)) else {
-        return out;
+        return (out, Vec::new());
     };
     let edges = oracle::mesh_edges(mesh).unwrap_or_default();
+    let degenerate = en
+        .degenerate
+        .iter()
+        .map(|d| exact_key(&format!("{:?}", d.kind), &d.generators, &edges))
+        .collect();
     for c in &en.candidates {
         let (p, q) = c.esl.line.to_f64_points();
         let (p, q) = (DVec3::from(p), DVec3::from(q));
@@ -105,7 +111,21 @@ fn exact_events(scene: &Scene, mesh: &oracle::Mesh, light: Light, eps: f64) -> B
             out.insert((format!("{:?}", c.kind), ids), line);
         }
     }
-    out
+    (out, degenerate)
+}
+
+/// The key of an oracle generator set.
+fn exact_key(kind: &str, generators: &[oracle::Generator], edges: &[(u32, u32)]) -> Key {
+    let mut ids: Vec<(u32, u32)> = generators
+        .iter()
+        .filter_map(|g| match *g {
+            oracle::Generator::Vertex(v) => Some((v, u32::MAX)),
+            oracle::Generator::Edge(e) => edges.get(e as usize).copied(),
+            oracle::Generator::Light => None,
+        })
+        .collect();
+    ids.sort();
+    (kind.to_owned(), ids)
 }
 
 /// The points where an event's line touches its generators: the vertex itself, or the
@@ -222,7 +242,7 @@ fn check(t: &mut Tally, desc: &generators::SceneDesc, light: Light, eps: f64) {
         }
         engine.insert(key, esl.line);
     }
-    let exact = exact_events(&scene, &mesh, light, eps);
+    let (exact, degenerate) = exact_events(&scene, &mesh, light, eps);
     for (side, mine, theirs) in [("engine", &engine, &exact), ("oracle", &exact, &engine)] {
         for (key, &line) in mine {
             let ol = oracle::Line::new(line.origin.to_array(), line.through.to_array());
@@ -232,6 +252,11 @@ fn check(t: &mut Tally, desc: &generators::SceneDesc, light: Light, eps: f64) {
                 // already counted: its exact cast is decided by a tie or a distance
                 // within η·ε of ε
             } else if side == "oracle" && engine_line_invalid_too(&scene, &mesh, key, light, eps) {
+                t.rounding += 1;
+            } else if side == "engine" && degenerate.contains(key) {
+                // Exactly, these generators define no isolated line (a family: the
+                // light's direction in both edges' planes); the engine's rounded line,
+                // certified above by exact casting, is one line of that family.
                 t.rounding += 1;
             } else if merged(&scene, key, line, theirs, eps) {
                 t.merged += 1;

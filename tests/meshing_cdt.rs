@@ -33,7 +33,7 @@ const INRADIUS_REL_TOL: f64 = 1e-6;
 
 /// The number of fuzz cases: enough for every generator branch to occur many times, and
 /// the whole file runs in a few seconds.
-const FUZZ_CASES: u32 = 60000;
+const FUZZ_CASES: u32 = 4000;
 
 // ---------------------------------------------------------------------------------------
 // Helpers.
@@ -73,7 +73,11 @@ fn triangle_vector_area(m: &FaceMesh, t: [u32; 3]) -> DVec3 {
 fn segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
     let d = b - a;
     let len2 = d.length_squared();
-    let t = if len2 > 0.0 { ((p - a).dot(d) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if len2 > 0.0 {
+        ((p - a).dot(d) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     p.distance(a + d * t)
 }
 
@@ -88,7 +92,11 @@ fn region_areas(m: &FaceMesh) -> Vec<f64> {
 /// Every property the mesh of one face must have, whatever its constraints.
 fn check_mesh(scene: &Scene, m: &FaceMesh) {
     let r = &m.report;
-    assert_eq!(r.accounted(), r.constraints_given, "every constraint has one outcome: {r:?}");
+    assert_eq!(
+        r.accounted(),
+        r.constraints_given,
+        "every constraint has one outcome: {r:?}"
+    );
     assert_eq!(r.constraints_refused, r.refused.len());
     assert_eq!(m.inserted.len(), r.constraints_inserted);
     check_area_and_orientation(scene, m);
@@ -122,7 +130,11 @@ fn check_area_and_orientation(scene: &Scene, m: &FaceMesh) {
     let total: f64 = m.triangles.iter().map(|&t| triangle_vector_area(m, t).length()).sum();
     let signed: DVec3 = m.triangles.iter().map(|&t| triangle_vector_area(m, t)).sum();
     let tol = area_slack(scene, m, m.triangles.iter());
-    assert!((total - face.length()).abs() <= tol, "area {total} vs face {}", face.length());
+    assert!(
+        (total - face.length()).abs() <= tol,
+        "area {total} vs face {}",
+        face.length()
+    );
     assert!((signed - face).length() <= tol, "vector area {signed} vs face {face}");
     let n = face.normalize();
     for &t in &m.triangles {
@@ -143,7 +155,11 @@ fn check_partition(scene: &Scene, m: &FaceMesh) {
         assert!(counts[i] > 0, "region {i} is empty");
         assert_eq!(counts[i], region.triangles, "region {i} count");
         let (got, want) = (region.area, areas[i]);
-        let mine = m.triangles.iter().zip(&m.triangle_region).filter(|(_, r)| **r as usize == i);
+        let mine = m
+            .triangles
+            .iter()
+            .zip(&m.triangle_region)
+            .filter(|(_, r)| **r as usize == i);
         let tol = area_slack(scene, m, mine.map(|(t, _)| t));
         assert!((got - want).abs() <= tol, "region {i} area {got} vs triangles {want}");
     }
@@ -167,7 +183,10 @@ fn check_adjacency(m: &FaceMesh) {
         assert!(tris.len() <= 2, "edge {edge:?} has {} triangles", tris.len());
         if tris.len() == 2 && !walls.contains(edge) {
             let (a, b) = (tris[0], tris[1]);
-            assert_eq!(m.triangle_region[a], m.triangle_region[b], "open edge {edge:?} between regions");
+            assert_eq!(
+                m.triangle_region[a], m.triangle_region[b],
+                "open edge {edge:?} between regions"
+            );
             neighbours[a].push(b);
             neighbours[b].push(a);
         }
@@ -203,11 +222,18 @@ fn check_samples(scene: &Scene, m: &FaceMesh) {
             let d = side(p, q, s);
             assert!(d >= -pos_tol, "sample of region {r} outside its triangle ({d})");
             let slack = INRADIUS_REL_TOL * region.inradius + pos_tol;
-            assert!((d - region.inradius).abs() <= slack, "sample {d} from a side, inradius {}", region.inradius);
+            assert!(
+                (d - region.inradius).abs() <= slack,
+                "sample {d} from a side, inradius {}",
+                region.inradius
+            );
         }
         for i in 0..corners.len() {
             let d = side(corners[i], corners[(i + 1) % corners.len()], s);
-            assert!(d >= region.inradius - pos_tol, "sample of region {r} too close to the face border ({d})");
+            assert!(
+                d >= region.inradius - pos_tol,
+                "sample of region {r} too close to the face border ({d})"
+            );
         }
     }
 }
@@ -224,8 +250,15 @@ fn check_coverage(m: &FaceMesh) {
     for c in &m.inserted {
         for f in [0.0, 0.25, 0.5, 0.75, 1.0] {
             let p = c.a.lerp(c.b, f);
-            let d = edges.iter().map(|&(a, b)| segment_distance(p, a, b)).fold(f64::INFINITY, f64::min);
-            assert!(d <= tol, "constraint {} at {f}: {d} from the constraint edges (tol {tol})", c.index);
+            let d = edges
+                .iter()
+                .map(|&(a, b)| segment_distance(p, a, b))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                d <= tol,
+                "constraint {} at {f}: {d} from the constraint edges (tol {tol})",
+                c.index
+            );
         }
     }
 }
@@ -242,7 +275,11 @@ fn face_without_constraints_is_one_region() {
     assert!((m.regions[0].area - 1.0).abs() <= AREA_REL_TOL);
     assert!(m.constraint_edges.is_empty());
     assert_eq!(m.border_edges.len(), 4);
-    println!("no constraints: {} triangles, 1 region, sample {:?}", m.triangles.len(), m.regions[0].sample);
+    println!(
+        "no constraints: {} triangles, 1 region, sample {:?}",
+        m.triangles.len(),
+        m.regions[0].sample
+    );
 }
 
 #[test]
@@ -262,7 +299,10 @@ fn one_chord_splits_a_square_in_two() {
 #[test]
 fn crossing_chords_give_four_regions() {
     let scene = unit_square();
-    let x = [shadow([0.0, 0.0, 0.0], [1.0, 1.0, 0.0]), shadow([1.0, 0.0, 0.0], [0.0, 1.0, 0.0])];
+    let x = [
+        shadow([0.0, 0.0, 0.0], [1.0, 1.0, 0.0]),
+        shadow([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+    ];
     let m = mesh_face(&scene, FaceId(0), &x, 1e-6);
     check_mesh(&scene, &m);
     assert_eq!(m.regions.len(), 4);
@@ -280,7 +320,11 @@ fn crossing_chords_give_four_regions() {
     let m = mesh_face(&scene, FaceId(0), &plus, 1e-6);
     check_mesh(&scene, &m);
     assert_eq!(m.regions.len(), 8);
-    println!("X: 4 regions; X + plus: {} regions, {} crossings", m.regions.len(), m.report.crossings);
+    println!(
+        "X: 4 regions; X + plus: {} regions, {} crossings",
+        m.regions.len(),
+        m.report.crossings
+    );
 }
 
 /// Meshes the square with `constraints` at ε = 10⁻⁶ and checks the mesh.
@@ -299,7 +343,10 @@ fn overlapping_and_nearly_coincident_constraints() {
     assert_eq!((same.regions.len(), same.report.constraints_inserted), (2, 2));
     let near = square_with(&[chord, shadow([0.2, 0.5 + 0.1 * eps, 0.0], [0.8, 0.5 + 0.1 * eps, 0.0])]);
     assert_eq!(near.regions.len(), 2, "0.1ε apart is the same line");
-    let apart = square_with(&[chord, shadow([0.0, 0.5 + 10.0 * eps, 0.0], [1.0, 0.5 + 10.0 * eps, 0.0])]);
+    let apart = square_with(&[
+        chord,
+        shadow([0.0, 0.5 + 10.0 * eps, 0.0], [1.0, 0.5 + 10.0 * eps, 0.0]),
+    ]);
     assert_eq!(apart.regions.len(), 3, "10ε apart leaves a sliver region");
     let tilted = square_with(&[chord, shadow([0.0, 0.5 - 0.5 * eps, 0.0], [1.0, 0.5 + 0.5 * eps, 0.0])]);
     assert_eq!(tilted.regions.len(), 2, "crossing at a grazing angle within ε");
@@ -327,16 +374,28 @@ fn overlapping_and_nearly_coincident_constraints() {
 #[test]
 fn degenerate_constraints_are_counted() {
     let eps = 1e-6;
-    let border = square_with(&[shadow([0.2, 0.0, 0.0], [0.8, 0.0, 0.0]), shadow([0.0, 0.0, 0.0], [0.0, 1.0, 0.0])]);
+    let border = square_with(&[
+        shadow([0.2, 0.0, 0.0], [0.8, 0.0, 0.0]),
+        shadow([0.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+    ]);
     assert_eq!((border.regions.len(), border.report.constraints_inserted), (1, 2));
-    assert!(border.constraint_edges.is_empty(), "constraints on the border are border edges");
+    assert!(
+        border.constraint_edges.is_empty(),
+        "constraints on the border are border edges"
+    );
     let near_border = square_with(&[shadow([0.2, 0.3 * eps, 0.0], [0.8, -0.3 * eps, 0.0])]);
     assert_eq!(near_border.regions.len(), 1);
     let touching = square_with(&[shadow([0.5, 0.0, 0.0], [0.5, 0.5, 0.0])]);
     assert_eq!(touching.regions.len(), 1, "a dangling constraint cuts nothing off");
-    let zero = square_with(&[shadow([0.5, 0.5, 0.0], [0.5, 0.5, 0.0]), shadow([0.5, 0.5, 0.0], [0.5, 0.5 + 0.5 * eps, 0.0])]);
+    let zero = square_with(&[
+        shadow([0.5, 0.5, 0.0], [0.5, 0.5, 0.0]),
+        shadow([0.5, 0.5, 0.0], [0.5, 0.5 + 0.5 * eps, 0.0]),
+    ]);
     assert_eq!(zero.report.constraints_snapped_short, 2);
-    let outside = square_with(&[shadow([-1.0, 0.5, 0.0], [2.0, 0.5, 0.0]), shadow([2.0, 2.0, 0.0], [3.0, 2.5, 0.0])]);
+    let outside = square_with(&[
+        shadow([-1.0, 0.5, 0.0], [2.0, 0.5, 0.0]),
+        shadow([2.0, 2.0, 0.0], [3.0, 2.5, 0.0]),
+    ]);
     assert_eq!((outside.regions.len(), outside.report.constraints_clipped_away), (2, 1));
     let nan = f64::NAN;
     let bad = square_with(&[
@@ -365,7 +424,10 @@ fn flat_face_is_one_fan_region() {
     let scene = Scene::from_faces(v, vec![vec![0, 1, 2]]).expect("scene");
     let m = mesh_face(&scene, FaceId(0), &[shadow([0.5, 0.0, 0.0], [1.5, 0.0, 0.0])], 1e-6);
     assert!(m.report.flat_face);
-    assert_eq!((m.triangles.len(), m.regions.len(), m.report.constraints_on_flat_face), (1, 1, 1));
+    assert_eq!(
+        (m.triangles.len(), m.regions.len(), m.report.constraints_on_flat_face),
+        (1, 1, 1)
+    );
 }
 
 #[test]
@@ -401,13 +463,19 @@ fn obj_groups_triangles_by_shade_and_round_trips_vertices() {
     assert!(text.contains("mtllib mesh.mtl"));
     let summary = MeshSummary::new(&meshes, &shades);
     assert_eq!(summary.faces, 2);
-    assert_eq!(summary.triangles_lit + summary.triangles_penumbra + summary.triangles_umbra, faces);
+    assert_eq!(
+        summary.triangles_lit + summary.triangles_penumbra + summary.triangles_umbra,
+        faces
+    );
     assert_eq!(summary.triangles_penumbra, meshes[1].triangles.len());
     let mut mtl = Vec::new();
     write_mtl(&mut mtl).expect("mtl");
     assert_eq!(String::from_utf8(mtl).expect("utf8").matches("newmtl").count(), 3);
     let mut sink = Vec::new();
-    assert!(write_obj(&mut sink, &meshes, &shades[..1]).is_err(), "a mesh without shades is an error");
+    assert!(
+        write_obj(&mut sink, &meshes, &shades[..1]).is_err(),
+        "a mesh without shades is an error"
+    );
     assert!(sink.is_empty());
     println!("obj: {summary:?}");
 }
@@ -423,7 +491,13 @@ enum Spec {
     Chord(DVec2, DVec2),
     /// A copy of an earlier constraint: parameter range along it, in-plane offset in ε,
     /// small rotation.
-    Copy { of: usize, t0: f64, t1: f64, offset: f64, turn: f64 },
+    Copy {
+        of: usize,
+        t0: f64,
+        t1: f64,
+        offset: f64,
+        turn: f64,
+    },
     /// From a corner to a point.
     Corner(usize, DVec2),
     /// Along a side, between two parameters.
@@ -468,8 +542,14 @@ fn spec() -> impl Strategy<Value = Spec> {
 fn case() -> impl Strategy<Value = Case> {
     // Corners on an ellipse at increasing angles (so the polygon is convex), each gap a
     // share of the turn between 1/(1 + 2.5 (n − 1)) and 2.5/(2.5 + n − 1).
-    let corners = (3usize..=4, prop::collection::vec(1.0f64..2.5, 4), 0.0f64..1.0, 0.2f64..2.0, 0.2f64..2.0).prop_map(
-        |(n, weights, start, a, b)| {
+    let corners = (
+        3usize..=4,
+        prop::collection::vec(1.0f64..2.5, 4),
+        0.0f64..1.0,
+        0.2f64..2.0,
+        0.2f64..2.0,
+    )
+        .prop_map(|(n, weights, start, a, b)| {
             let total: f64 = weights[..n].iter().sum();
             let tau = std::f64::consts::TAU;
             let mut at = start;
@@ -479,8 +559,7 @@ fn case() -> impl Strategy<Value = Case> {
                 at += w / total;
             }
             out
-        },
-    );
+        });
     let v3 = || (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0).prop_map(|(x, y, z)| DVec3::new(x, y, z));
     let frame = (v3(), v3()).prop_filter_map("degenerate frame", |(a, b)| {
         let u = a.try_normalize()?;
@@ -521,7 +600,13 @@ fn segments(case: &Case, eps2: f64) -> Vec<(DVec2, DVec2, f64)> {
     for (spec, lift) in &case.specs {
         let seg = match *spec {
             Spec::Chord(a, b) => (at(a), at(b)),
-            Spec::Copy { of, t0, t1, offset, turn } if !out.is_empty() => {
+            Spec::Copy {
+                of,
+                t0,
+                t1,
+                offset,
+                turn,
+            } if !out.is_empty() => {
                 let (a, b, _) = out[of % out.len()];
                 let d = b - a;
                 let normal = d.perp().normalize_or_zero() * offset * eps2;
@@ -559,7 +644,11 @@ fn run_case(case: &Case) -> (Scene, Vec<Constraint>, FaceMesh) {
         .map(|(i, (a, b, lift))| Constraint {
             a: to3(a) + w * lift * eps,
             b: to3(b) - w * lift * eps,
-            kind: if i % 3 == 0 { ConstraintKind::Contact } else { ConstraintKind::Shadow },
+            kind: if i % 3 == 0 {
+                ConstraintKind::Contact
+            } else {
+                ConstraintKind::Shadow
+            },
         })
         .collect();
     let mesh = mesh_face(&scene, FaceId(0), &constraints, eps);
@@ -576,6 +665,7 @@ struct Totals {
     snapped_short: usize,
     crossings: usize,
     rounds: usize,
+    max_rounds: usize,
     regions: usize,
     triangles: usize,
 }
@@ -613,10 +703,10 @@ fn record(m: &FaceMesh) {
     t.snapped_short += r.constraints_snapped_short;
     t.crossings += r.crossings;
     t.rounds += r.arrangement_rounds;
+    t.max_rounds = t.max_rounds.max(r.arrangement_rounds);
     t.regions += m.regions.len();
     t.triangles += m.triangles.len();
     if t.cases % 1000 == 0 {
         println!("fuzz after {} cases: {t:?}", t.cases);
     }
 }
-

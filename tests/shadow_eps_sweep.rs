@@ -21,9 +21,20 @@ fn push_box(v: &mut Vec<DVec3>, f: &mut Vec<Vec<u32>>, lo: DVec3, hi: DVec3) {
     let o = v.len() as u32;
     for i in 0..8 {
         let pick = |bit: u32, a: f64, b: f64| if i & bit == 0 { a } else { b };
-        v.push(DVec3::new(pick(1, lo.x, hi.x), pick(2, lo.y, hi.y), pick(4, lo.z, hi.z)));
+        v.push(DVec3::new(
+            pick(1, lo.x, hi.x),
+            pick(2, lo.y, hi.y),
+            pick(4, lo.z, hi.z),
+        ));
     }
-    for q in [[0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5], [0, 2, 3, 1], [4, 5, 7, 6]] {
+    for q in [
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+    ] {
         f.push(q.iter().map(|i| o + i).collect());
     }
 }
@@ -42,7 +53,11 @@ fn feature_scenes() -> Vec<(String, Scene, Light)> {
         let (mut v, mut f) = (Vec::new(), Vec::new());
         floor(&mut v, &mut f);
         let o = v.len() as u32;
-        v.extend([DVec3::new(-1.0, 1.0, 0.0), DVec3::new(1.0, 1.0, 0.0), DVec3::new(0.0, 1.0, s)]);
+        v.extend([
+            DVec3::new(-1.0, 1.0, 0.0),
+            DVec3::new(1.0, 1.0, 0.0),
+            DVec3::new(0.0, 1.0, s),
+        ]);
         f.push(vec![o, o + 2, o + 1]);
         out.push((format!("sliver-{s:e}"), Scene::from_faces(v, f).expect("valid"), light));
 
@@ -55,15 +70,32 @@ fn feature_scenes() -> Vec<(String, Scene, Light)> {
         let (mut v, mut f) = (Vec::new(), Vec::new());
         floor(&mut v, &mut f);
         push_box(&mut v, &mut f, DVec3::new(-0.5, 1.0, -0.5), DVec3::new(0.5, 1.5, 0.5));
-        push_box(&mut v, &mut f, DVec3::new(-0.5 + s, 1.6, -0.5 + s), DVec3::new(0.5 + s, 2.0, 0.5));
-        out.push((format!("coincident-silhouettes-{s:e}"), Scene::from_faces(v, f).expect("valid"), light));
+        push_box(
+            &mut v,
+            &mut f,
+            DVec3::new(-0.5 + s, 1.6, -0.5 + s),
+            DVec3::new(0.5 + s, 2.0, 0.5),
+        );
+        out.push((
+            format!("coincident-silhouettes-{s:e}"),
+            Scene::from_faces(v, f).expect("valid"),
+            light,
+        ));
 
         let (mut v, mut f) = (Vec::new(), Vec::new());
         floor(&mut v, &mut f);
         let o = v.len() as u32;
-        v.extend([DVec3::new(0.0, 1.0, 0.0), DVec3::new(s, 1.0, 0.0), DVec3::new(0.0, 1.0, s)]);
+        v.extend([
+            DVec3::new(0.0, 1.0, 0.0),
+            DVec3::new(s, 1.0, 0.0),
+            DVec3::new(0.0, 1.0, s),
+        ]);
         f.push(vec![o, o + 2, o + 1]);
-        out.push((format!("tiny-triangle-{s:e}"), Scene::from_faces(v, f).expect("valid"), light));
+        out.push((
+            format!("tiny-triangle-{s:e}"),
+            Scene::from_faces(v, f).expect("valid"),
+            light,
+        ));
     }
     out
 }
@@ -84,7 +116,10 @@ fn loops(g: &Graph) -> usize {
         parent[x] = y;
     }
     let used: BTreeSet<usize> = g.arcs.iter().flat_map(|a| a.ends).collect();
-    used.iter().map(|&n| find(&mut parent, n)).collect::<BTreeSet<_>>().len()
+    used.iter()
+        .map(|&n| find(&mut parent, n))
+        .collect::<BTreeSet<_>>()
+        .len()
 }
 
 fn node_set(g: &Graph) -> BTreeSet<Vec<Generator>> {
@@ -106,7 +141,13 @@ fn sweep(name: &str, scene: &Scene, light: Light, violations: &mut Vec<(String, 
         let hits = GridHits::new(scene, &k, eps);
         let (g, _) = skeleton(&k, &hits, light, eps, &());
         let v = check_graph(scene, &g);
-        println!("  {frac:8.0e}  {:5}  {:4}  {:5}  {}", g.nodes.len(), g.arcs.len(), loops(&g), v.len());
+        println!(
+            "  {frac:8.0e}  {:5}  {:4}  {:5}  {}",
+            g.nodes.len(),
+            g.arcs.len(),
+            loops(&g),
+            v.len()
+        );
         if !v.is_empty() {
             violations.push((format!("{name} @ {frac:e}"), format!("{v:?}")));
         }
@@ -145,7 +186,9 @@ fn growth_events(name: &str, steps: &[Step]) -> Vec<String> {
 }
 
 fn keep_case(name: &str, scene: &Scene, light: Light, events: &[String]) {
-    let path = common::corpus_dir().join("found").join(format!("eps-growth-{name}.obj"));
+    let path = common::corpus_dir()
+        .join("found")
+        .join(format!("eps-growth-{name}.obj"));
     if path.exists() {
         return;
     }
@@ -166,7 +209,9 @@ fn keep_case(name: &str, scene: &Scene, light: Light, events: &[String]) {
         text.push_str(&format!("f {}\n", idx.join(" ")));
     }
     let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text).and_then(|()| std::fs::rename(&tmp, &path)).expect("corpus is writable");
+    std::fs::write(&tmp, text)
+        .and_then(|()| std::fs::rename(&tmp, &path))
+        .expect("corpus is writable");
 }
 
 #[test]
@@ -193,9 +238,19 @@ fn graphs_stay_consistent_as_eps_grows() {
     let failing: BTreeMap<String, String> = violations.into_iter().collect();
     let unlisted: Vec<_> = failing.iter().filter(|(k, _)| !known.contains_key(*k)).collect();
     let fixed: Vec<_> = known.keys().filter(|k| !failing.contains_key(*k)).collect();
-    println!("{} (scene, ε) pairs with violations, {} of them listed as known", failing.len(), failing.len() - unlisted.len());
-    assert!(unlisted.is_empty(), "invariant violations not in {KNOWN}: {unlisted:#?}");
-    assert!(fixed.is_empty(), "listed in {KNOWN} but consistent now (take them off): {fixed:?}");
+    println!(
+        "{} (scene, ε) pairs with violations, {} of them listed as known",
+        failing.len(),
+        failing.len() - unlisted.len()
+    );
+    assert!(
+        unlisted.is_empty(),
+        "invariant violations not in {KNOWN}: {unlisted:#?}"
+    );
+    assert!(
+        fixed.is_empty(),
+        "listed in {KNOWN} but consistent now (take them off): {fixed:?}"
+    );
 }
 
 /// The (scene, ε) pairs whose graphs are known to break an invariant, with the reason.

@@ -61,9 +61,10 @@ fn near_feature(scene: &Scene, o: DVec3, p: DVec3, eps: f64) -> bool {
     let margin = 2.0 * wide / r.length();
     let in_range = |t: f64| (-margin..=1.0 + margin).contains(&t);
     let param = |q: DVec3| (q - o).dot(r) / r.length_squared();
-    let vertex = scene.vertices().iter().any(|&q| {
-        in_range(param(q)) && oracle::vertex_hit(q.to_array(), line, wide).unwrap_or(true)
-    });
+    let vertex = scene
+        .vertices()
+        .iter()
+        .any(|&q| in_range(param(q)) && oracle::vertex_hit(q.to_array(), line, wide).unwrap_or(true));
     vertex
         || scene.edge_ids().any(|e| {
             let [a, b] = scene.edge_points(e);
@@ -96,7 +97,9 @@ fn judge(s: &ShadowScene, tally: &mut Tally) {
             if faces_away(&s.scene, f, s.light, eps) {
                 tally.away += 1;
                 if run.shade_at(f, p) != Some(Shade::Umbra) {
-                    tally.mismatches.push(format!("{}: f{} at {p} faces away but is not umbra", s.name, f.0));
+                    tally
+                        .mismatches
+                        .push(format!("{}: f{} at {p} faces away but is not umbra", s.name, f.0));
                 }
                 continue;
             }
@@ -109,7 +112,9 @@ fn judge(s: &ShadowScene, tally: &mut Tally) {
             let truth = if blocked { Shade::Umbra } else { Shade::Lit };
             let got = run.shade_at(f, p);
             if got != Some(truth) {
-                tally.mismatches.push(format!("{}: f{} at {p}: mesh {got:?}, oracle {truth:?}", s.name, f.0));
+                tally
+                    .mismatches
+                    .push(format!("{}: f{} at {p}: mesh {got:?}, oracle {truth:?}", s.name, f.0));
             }
         }
     }
@@ -137,7 +142,11 @@ fn mesh_shades_agree_with_exact_casting() {
             t.judged,
             t.mismatches.len()
         );
-        assert!(t.samples >= MIN_SAMPLES_PER_SCENE, "{}: at least a few hundred samples", s.name);
+        assert!(
+            t.samples >= MIN_SAMPLES_PER_SCENE,
+            "{}: at least a few hundred samples",
+            s.name
+        );
         total.samples += t.samples;
         total.excluded += t.excluded;
         total.judged += t.judged;
@@ -154,5 +163,9 @@ fn mesh_shades_agree_with_exact_casting() {
     for m in total.mismatches.iter().take(20) {
         println!("  {m}");
     }
-    assert!(total.mismatches.is_empty(), "{} mismatches with the oracle", total.mismatches.len());
+    assert!(
+        total.mismatches.is_empty(),
+        "{} mismatches with the oracle",
+        total.mismatches.len()
+    );
 }

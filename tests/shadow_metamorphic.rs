@@ -58,9 +58,14 @@ fn symmetries() -> Vec<Symmetry> {
 fn map_scene(sym: &Symmetry, scene: &Scene) -> Scene {
     let desc = epsvis_generators::SceneDesc {
         vertices: scene.vertices().iter().map(|p| p.to_array()).collect(),
-        faces: scene.face_ids().map(|f| scene.face(f).iter().map(|v| v.0).collect()).collect(),
+        faces: scene
+            .face_ids()
+            .map(|f| scene.face(f).iter().map(|v| v.0).collect())
+            .collect(),
     };
-    let out = sym.apply_scene_exact(&desc).expect("the symmetry is exact on the corpus");
+    let out = sym
+        .apply_scene_exact(&desc)
+        .expect("the symmetry is exact on the corpus");
     Scene::from_faces(out.vertices.iter().map(|p| DVec3::from_array(*p)).collect(), out.faces).expect("a valid scene")
 }
 
@@ -88,7 +93,11 @@ fn symmetric_scenes_give_isomorphic_graphs() {
                 let only_b: Vec<_> = b.iter().filter(|x| !a.contains(x)).collect();
                 let (x, y) = (arc_ids(&base), arc_ids(&g));
                 println!("{}: nodes only before {only_a:?}\n   only after {only_b:?}", s.name);
-                println!("   arcs only before {:?}\n   only after {:?}", x.difference(&y).collect::<Vec<_>>(), y.difference(&x).collect::<Vec<_>>());
+                println!(
+                    "   arcs only before {:?}\n   only after {:?}",
+                    x.difference(&y).collect::<Vec<_>>(),
+                    y.difference(&x).collect::<Vec<_>>()
+                );
                 differences.push(format!(
                     "{} under {sym:?}: nodes {} vs {}, arcs {} vs {}",
                     s.name,

@@ -36,7 +36,10 @@ fn same_output_for_one_and_two_threads() {
     for s in corpus_shadow_scenes(MAX_SNAPSHOT_FACES) {
         let eps = s.scene.default_eps();
         let json = |threads: usize| {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool");
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a thread pool");
             pool.install(|| {
                 let r = run(&s.scene, s.light, eps);
                 assert!(check_graph(&s.scene, &r.graph).is_empty(), "{}", s.name);

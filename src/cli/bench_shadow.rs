@@ -140,7 +140,11 @@ fn scaling(args: &ShadowArgs) -> Result<(), CliError> {
         row(&mut out, &format!("{} triangles", scene.face_count()), 1, &t);
         points.push((scene.face_count() as f64, t.total.as_secs_f64()));
     }
-    let _ = writeln!(out, "exponent of total time against triangle count: {:.2}", fit_exponent(&points));
+    let _ = writeln!(
+        out,
+        "exponent of total time against triangle count: {:.2}",
+        fit_exponent(&points)
+    );
     emit(&out)
 }
 
@@ -150,8 +154,8 @@ fn fit_exponent(points: &[(f64, f64)]) -> f64 {
     let m = logs.len() as f64;
     let (sx, sy) = logs.iter().fold((0.0, 0.0), |(a, b), &(x, y)| (a + x, b + y));
     let (mx, my) = (sx / m, sy / m);
-    let (num, den) = logs
-        .iter()
-        .fold((0.0, 0.0), |(n, d), &(x, y)| (n + (x - mx) * (y - my), d + (x - mx) * (x - mx)));
+    let (num, den) = logs.iter().fold((0.0, 0.0), |(n, d), &(x, y)| {
+        (n + (x - mx) * (y - my), d + (x - mx) * (x - mx))
+    });
     if den == 0.0 { f64::NAN } else { num / den }
 }

@@ -80,7 +80,10 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let start = Instant::now();
     let (scene, _load) = Scene::load_obj(&args.scene, &LoadOptions::default())?;
     if scene.face_count() == 0 {
-        return Err(CliError::Invalid(format!("{}: the scene has no faces", args.scene.display())));
+        return Err(CliError::Invalid(format!(
+            "{}: the scene has no faces",
+            args.scene.display()
+        )));
     }
     if let Light::Point(p) = args.light {
         check_point_light(&scene, p)?;
@@ -106,7 +109,15 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         output,
         total: start.elapsed(),
     };
-    emit(&summary(args, &scene, eps, &run, violations, imesh.stats().contact_edges_on_faces + imesh.stats().intersection_edges, times))
+    emit(&summary(
+        args,
+        &scene,
+        eps,
+        &run,
+        violations,
+        imesh.stats().contact_edges_on_faces + imesh.stats().intersection_edges,
+        times,
+    ))
 }
 
 fn check_point_light(scene: &Scene, p: DVec3) -> Result<(), CliError> {
@@ -195,7 +206,15 @@ fn ms(d: Duration) -> String {
     format!("{:.1} ms", d.as_secs_f64() * 1e3)
 }
 
-fn summary(args: &Args, scene: &Scene, eps: f64, run: &ShadowRun, violations: usize, iedges: usize, t: Times) -> String {
+fn summary(
+    args: &Args,
+    scene: &Scene,
+    eps: f64,
+    run: &ShadowRun,
+    violations: usize,
+    iedges: usize,
+    t: Times,
+) -> String {
     let st = &run.stats;
     let mut lit = 0;
     let mut umbra = 0;
@@ -207,7 +226,11 @@ fn summary(args: &Args, scene: &Scene, eps: f64, run: &ShadowRun, violations: us
             }
         }
     }
-    let eps_source = if args.eps.is_some() { "--eps".to_owned() } else { format!("default, {DEFAULT_EPS_FRACTION:e} x diagonal") };
+    let eps_source = if args.eps.is_some() {
+        "--eps".to_owned()
+    } else {
+        format!("default, {DEFAULT_EPS_FRACTION:e} x diagonal")
+    };
     let d = args.out.display();
     format!(
         "{}: {} faces, {} edges; eps = {eps:.3e} ({eps_source}). {} silhouette edges, {} SV and {} SEE candidates cast; \

@@ -59,7 +59,9 @@ impl Grid {
         if !one_brick {
             return false;
         }
-        let b: u64 = (0..3).map(|a| (lo[a] >> self.brick_shift[a]) * self.brick_strides[a]).sum();
+        let b: u64 = (0..3)
+            .map(|a| (lo[a] >> self.brick_shift[a]) * self.brick_strides[a])
+            .sum();
         self.bricks[(b >> 6) as usize] & (1u64 << (b & 63)) == 0
     }
 }

@@ -12,16 +12,18 @@
 use glam::DVec2;
 use std::collections::{BTreeMap, HashMap};
 
-/// How many times crossings between pieces are looked for and resolved. Snapping moves a
-/// vertex by at most the tolerance, which can create a new crossing only between pieces
-/// that pass within the tolerance of each other; in practice the second round finds none.
-/// The bound keeps adversarial input finite: what is left is refused by the triangulation
-/// and counted.
+/// How many extra rounds look for crossings between pieces after the first, ε-snapped,
+/// split. Snapping bends a piece by at most the tolerance, which can create a new
+/// crossing only between pieces passing within the tolerance of each other; the extra
+/// rounds place such crossings exactly, so each round can only create crossings within
+/// rounding distance of its new vertices; one round sufficed in every fuzzed case (one
+/// face in ~85 needs it at all). The bound keeps adversarial input finite: what is left is
+/// refused by the triangulation and counted.
 pub const MAX_ARRANGEMENT_ROUNDS: usize = 6;
 
 /// In the exact rounds, a vertex this close to a piece lies on it (scaled units, the face
-/// being of size 1 to 2): about a hundred ulps of the coordinates, the rounding of a
-/// computed crossing point, and below the smallest snapping tolerance (10⁻¹²).
+/// being of size 1 to 2): a few dozen ulps of the coordinates, the rounding of a computed
+/// crossing point, and below the smallest snapping tolerance (10⁻¹²).
 const EXACT_NEAR: f64 = 1e-14;
 
 /// How crossings and nearby vertices are resolved. The first pass applies the ε rule
@@ -352,7 +354,12 @@ impl Arrangement {
     /// side: the border is not moved), merging pieces that join the same two vertices.
     fn split_all(&self, segs: &[Segment], snapping: Snapping) -> BTreeMap<(u32, u32), Piece> {
         let mut by_x: Vec<u32> = (0..self.points.len() as u32).collect();
-        by_x.sort_by(|&i, &j| self.points[i as usize].x.total_cmp(&self.points[j as usize].x).then(i.cmp(&j)));
+        by_x.sort_by(|&i, &j| {
+            self.points[i as usize]
+                .x
+                .total_cmp(&self.points[j as usize].x)
+                .then(i.cmp(&j))
+        });
         let mut pieces: BTreeMap<(u32, u32), Piece> = BTreeMap::new();
         for s in segs {
             let near = match snapping {
@@ -447,7 +454,7 @@ pub(crate) fn clip_to_polygon(polygon: &[DVec2], p: DVec2, q: DVec2, tol: f64) -
         let (a, b) = (polygon[i], polygon[(i + 1) % n]);
         let side = b - a;
         let len = side.length();
-        if !(len > 0.0) {
+        if len.is_nan() || len <= 0.0 {
             continue;
         }
         let outward = DVec2::new(side.y, -side.x) / len;
@@ -474,7 +481,7 @@ pub(crate) fn clip_to_polygon(polygon: &[DVec2], p: DVec2, q: DVec2, tol: f64) -
 pub(crate) fn closest_on_segment(p: DVec2, a: DVec2, b: DVec2) -> (f64, DVec2) {
     let d = b - a;
     let len2 = d.length_squared();
-    if !(len2 > 0.0) {
+    if len2.is_nan() || len2 <= 0.0 {
         return (0.0, a);
     }
     let t = ((p - a).dot(d) / len2).clamp(0.0, 1.0);

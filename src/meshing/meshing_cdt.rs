@@ -332,20 +332,13 @@ fn assemble(
         .collect();
     refused.sort_unstable();
     refused.dedup();
-    let mut inserted = Vec::new();
-    for (&(index, _, _), fate) in segments.iter().zip(fates) {
-        match fate {
-            None => report.constraints_snapped_short += 1,
-            Some(_) if refused.binary_search(&index).is_ok() => report.constraints_refused += 1,
-            Some((a, b)) => {
-                report.constraints_inserted += 1;
-                let (a, b) = (lift_vertex(plane, arr, *a), lift_vertex(plane, arr, *b));
-                inserted.push(InsertedConstraint { index, a, b });
-            }
-        }
-    }
     report.refused = refused;
-    let vertices = tri.vertex_of_handle.iter().map(|&id| lift_vertex(plane, arr, id)).collect();
+    let inserted = settle(plane, arr, segments, fates, &mut report);
+    let vertices = tri
+        .vertex_of_handle
+        .iter()
+        .map(|&id| lift_vertex(plane, arr, id))
+        .collect();
     FaceMesh {
         face: report.face,
         normal: plane.normal,
@@ -359,6 +352,30 @@ fn assemble(
         inserted,
         report,
     }
+}
+
+/// Counts each clipped constraint as snapped short, refused (listed in
+/// `report.refused`, sorted) or inserted, and returns the inserted ones as inserted.
+fn settle(
+    plane: &FacePlane,
+    arr: &Arrangement,
+    segments: &[(usize, DVec2, DVec2)],
+    fates: &[Option<(u32, u32)>],
+    report: &mut FaceMeshReport,
+) -> Vec<InsertedConstraint> {
+    let mut inserted = Vec::new();
+    for (&(index, _, _), fate) in segments.iter().zip(fates) {
+        match fate {
+            None => report.constraints_snapped_short += 1,
+            Some(_) if report.refused.binary_search(&index).is_ok() => report.constraints_refused += 1,
+            Some((a, b)) => {
+                report.constraints_inserted += 1;
+                let (a, b) = (lift_vertex(plane, arr, *a), lift_vertex(plane, arr, *b));
+                inserted.push(InsertedConstraint { index, a, b });
+            }
+        }
+    }
+    inserted
 }
 
 /// Meshes every face of the scene (§6.5); `constraints[i]` are the constraints of face

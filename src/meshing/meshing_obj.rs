@@ -39,7 +39,11 @@ pub fn write_obj_with_mtllib(
     let vertices: usize = meshes.iter().map(|m| m.vertices.len()).sum();
     let triangles: usize = meshes.iter().map(|m| m.triangles.len()).sum();
     writeln!(w, "# epsvis subdivided mesh (report section 6.5)")?;
-    writeln!(w, "# {} faces, {vertices} vertices, {triangles} triangles", meshes.len())?;
+    writeln!(
+        w,
+        "# {} faces, {vertices} vertices, {triangles} triangles",
+        meshes.len()
+    )?;
     if let Some(name) = mtllib {
         writeln!(w, "mtllib {name}")?;
     }
@@ -92,15 +96,28 @@ fn check_obj_input(meshes: &[FaceMesh], shades: &[Vec<Shade>]) -> io::Result<()>
     for (mesh, mesh_shades) in meshes.iter().zip(shades) {
         let f = mesh.face;
         if mesh.triangle_region.len() != mesh.triangles.len() {
-            return invalid(format!("face {f}: {} triangles, {} labels", mesh.triangles.len(), mesh.triangle_region.len()));
+            return invalid(format!(
+                "face {f}: {} triangles, {} labels",
+                mesh.triangles.len(),
+                mesh.triangle_region.len()
+            ));
         }
         if mesh_shades.len() < mesh.regions.len() {
-            return invalid(format!("face {f}: {} regions, {} shades", mesh.regions.len(), mesh_shades.len()));
+            return invalid(format!(
+                "face {f}: {} regions, {} shades",
+                mesh.regions.len(),
+                mesh_shades.len()
+            ));
         }
         if mesh.triangle_region.iter().any(|&r| r as usize >= mesh.regions.len()) {
             return invalid(format!("face {f}: a triangle names a missing region"));
         }
-        if mesh.triangles.iter().flatten().any(|&i| i as usize >= mesh.vertices.len()) {
+        if mesh
+            .triangles
+            .iter()
+            .flatten()
+            .any(|&i| i as usize >= mesh.vertices.len())
+        {
             return invalid(format!("face {f}: a triangle names a missing vertex"));
         }
         if !mesh.vertices.iter().all(|v| v.is_finite()) {
@@ -180,7 +197,9 @@ impl MeshSummary {
             s.constraints_given += r.constraints_given;
             s.constraints_inserted += r.constraints_inserted;
             s.constraints_refused += r.constraints_refused;
-            s.constraints_dropped += r.accounted() - r.constraints_inserted - r.constraints_refused;
+            s.constraints_dropped += r
+                .accounted()
+                .saturating_sub(r.constraints_inserted + r.constraints_refused);
             s.crossings += r.crossings;
             if r.constraints_refused > 0 {
                 s.faces_with_refusals.push(mesh.face);

@@ -64,7 +64,10 @@ impl FacePlane {
             .fold(0.0, f64::max);
         let area2 = polygon_area2(&corners2);
         let finite = corners2.iter().all(|p| p.is_finite()) && diameter.is_finite();
-        let flat = !finite || normal == DVec3::ZERO || corners3.len() < 3 || area2 <= FLAT_FACE_REL * (diameter * scale).powi(2);
+        let flat = !finite
+            || normal == DVec3::ZERO
+            || corners3.len() < 3
+            || area2 <= FLAT_FACE_REL * (diameter * scale).powi(2);
         FacePlane {
             origin,
             u,
@@ -114,11 +117,7 @@ pub(crate) fn newell_normal(points: &[DVec3]) -> DVec3 {
     let Some(&p0) = points.first() else {
         return DVec3::ZERO;
     };
-    points
-        .windows(2)
-        .skip(1)
-        .map(|w| (w[0] - p0).cross(w[1] - p0))
-        .sum()
+    points.windows(2).skip(1).map(|w| (w[0] - p0).cross(w[1] - p0)).sum()
 }
 
 /// Twice the signed area of a 2D polygon (positive when counter-clockwise).
@@ -133,12 +132,19 @@ pub(crate) fn polygon_area2(points: &[DVec2]) -> f64 {
 /// direction available), `v = normal × u`.
 fn plane_axes(points: &[DVec3], normal: DVec3) -> (DVec3, DVec3) {
     let p0 = points.first().copied().unwrap_or(DVec3::ZERO);
-    let far = points
-        .iter()
-        .map(|&p| p - p0)
-        .fold(DVec3::ZERO, |best, d| if d.length_squared() > best.length_squared() { d } else { best });
+    let far = points.iter().map(|&p| p - p0).fold(DVec3::ZERO, |best, d| {
+        if d.length_squared() > best.length_squared() {
+            d
+        } else {
+            best
+        }
+    });
     let u = (far - normal * far.dot(normal)).normalize_or_zero();
-    let u = if u == DVec3::ZERO { normal.any_orthonormal_vector() } else { u };
+    let u = if u == DVec3::ZERO {
+        normal.any_orthonormal_vector()
+    } else {
+        u
+    };
     let u = if u.is_finite() { u } else { DVec3::X };
     (u, normal.cross(u))
 }

@@ -57,7 +57,11 @@ pub(crate) struct RegionsBuilt {
 /// constraint edges); when a border piece was refused (`by_position`), a triangle is
 /// inside if its centroid is inside the face polygon instead.
 pub(crate) fn regions_of(cdt: &Cdt, arr: &Arrangement, by_position: bool) -> RegionsBuilt {
-    let inside = if by_position { inside_by_position(cdt, arr) } else { inside_by_flood(cdt) };
+    let inside = if by_position {
+        inside_by_position(cdt, arr)
+    } else {
+        inside_by_flood(cdt)
+    };
     let mut out = RegionsBuilt::default();
     let mut triangle_of_face = vec![u32::MAX; cdt.num_all_faces()];
     for face in cdt.inner_faces().filter(|f| inside[f.fix().index()]) {
@@ -68,7 +72,13 @@ pub(crate) fn regions_of(cdt: &Cdt, arr: &Arrangement, by_position: bool) -> Reg
     for face in cdt.inner_faces() {
         let t = triangle_of_face[face.fix().index()];
         if t != u32::MAX && out.triangle_region[t as usize] == u32::MAX {
-            let region = flood_region(cdt, face.fix(), &triangle_of_face, &mut out.triangle_region, out.regions.len());
+            let region = flood_region(
+                cdt,
+                face.fix(),
+                &triangle_of_face,
+                &mut out.triangle_region,
+                out.regions.len(),
+            );
             out.regions.push(region);
         }
     }

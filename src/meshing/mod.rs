@@ -3,6 +3,7 @@
 //!
 //! * [`mesh_face`]: one face and its [`Constraint`]s → a [`FaceMesh`] (triangles,
 //!   regions with sample points, constraint edges) and its [`FaceMeshReport`];
+//!   [`mesh_faces`] does every face of a scene;
 //! * [`write_obj`] / [`write_mtl`]: the meshes with one [`Shade`] per region as OBJ, one
 //!   material per shade; [`MeshSummary`] adds up the reports.
 

@@ -18,9 +18,9 @@ pub use shadow_enumerate::{
     vertex_candidates, viewer_of, was_met,
 };
 pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
-pub use shadow_swath::{edge_parameter, nodes_by_generator, sub_swaths};
+pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
 pub use shadow_receiver::{arc_segment, face_plane, line_plane, swath_line};
 pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name, readable, rounded_point, to_json};
-pub use shadow_validate::{Violation, assert_well_formed, check_graph};
-pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
 pub use shadow_shade::{SHADE_END_MARGIN_EPS, faces_away, point_shade};
+pub use shadow_swath::{edge_parameter, nodes_by_generator, sub_swaths};
+pub use shadow_validate::{Violation, assert_well_formed, check_graph};

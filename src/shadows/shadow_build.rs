@@ -5,8 +5,7 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use super::shadow_enumerate::{
-    Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices,
-    vertex_candidates,
+    Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, vertex_candidates,
 };
 use super::shadow_graph::{Graph, Node};
 use super::shadow_swath::sub_swaths;

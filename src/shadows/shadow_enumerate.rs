@@ -93,16 +93,17 @@ pub fn swath_edges<K: Kernel + ?Sized>(hits: &GridHits<'_, K>, light: Light, e: 
     let ends = scene.edge_vertices(e);
     let elements = hits.elements();
     let mut out = Vec::new();
-    hits.grid().visit_region(&|lo, hi| wedge.meets_box(lo, hi), &mut |cell| {
-        for &i in cell {
-            if let Element::Edge(x) = elements.element_of(i as usize) {
-                let vs = scene.edge_vertices(x);
-                if x != e && !vs.iter().any(|v| ends.contains(v)) {
-                    out.push(x);
+    hits.grid()
+        .visit_region(&|lo, hi| wedge.meets_box(lo, hi), &mut |cell| {
+            for &i in cell {
+                if let Element::Edge(x) = elements.element_of(i as usize) {
+                    let vs = scene.edge_vertices(x);
+                    if x != e && !vs.iter().any(|v| ends.contains(v)) {
+                        out.push(x);
+                    }
                 }
             }
-        }
-    });
+        });
     out.sort_unstable();
     out.dedup();
     out
@@ -247,7 +248,11 @@ where
 pub fn was_met(scene: &Scene, met: &[Generator], g: Generator) -> bool {
     match g {
         Generator::Edge(e) => {
-            met.contains(&g) || scene.edge_vertices(e).iter().any(|&v| met.contains(&Generator::Vertex(v)))
+            met.contains(&g)
+                || scene
+                    .edge_vertices(e)
+                    .iter()
+                    .any(|&v| met.contains(&Generator::Vertex(v)))
         }
         _ => met.contains(&g),
     }

@@ -63,7 +63,9 @@ fn nearest_triangle(m: &FaceMesh, p: DVec3) -> Option<usize> {
 /// Distance from `p` to the triangle's plane region (by barycentric clamping to edges).
 fn triangle_distance(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let n = (b - a).cross(c - a);
-    let inside = [(a, b), (b, c), (c, a)].iter().all(|&(u, v)| (v - u).cross(p - u).dot(n) >= 0.0);
+    let inside = [(a, b), (b, c), (c, a)]
+        .iter()
+        .all(|&(u, v)| (v - u).cross(p - u).dot(n) >= 0.0);
     if inside {
         return (p - a).dot(n).abs() / n.length().max(f64::MIN_POSITIVE);
     }
@@ -128,7 +130,11 @@ pub fn sharp_shadows<K: Kernel + ?Sized>(
         .map(|&f| {
             progress.tick(1);
             let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
-            let s = m.regions.iter().map(|r| point_shade(k, scene, hits, light, f, r.sample, eps)).collect();
+            let s = m
+                .regions
+                .iter()
+                .map(|r| point_shade(k, scene, hits, light, f, r.sample, eps))
+                .collect();
             (m, s)
         })
         .unzip();

@@ -52,7 +52,11 @@ where
     };
     let len = line.dir().length();
     let before = (1.0 - b.t) * len > SHADE_END_MARGIN_EPS * eps;
-    if before && !part_of(scene, b.element, f) { Shade::Umbra } else { Shade::Lit }
+    if before && !part_of(scene, b.element, f) {
+        Shade::Umbra
+    } else {
+        Shade::Lit
+    }
 }
 
 /// Whether element `e` is face `f` or one of its edges or vertices.

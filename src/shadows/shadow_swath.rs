@@ -48,7 +48,15 @@ pub fn edge_parameter(line: Line, a: DVec3, b: DVec3) -> f64 {
 }
 
 /// Every validated sub-swath of the silhouette edges, in edge order, then along each.
-pub fn sub_swaths<K, H>(k: &K, scene: &Scene, hits: &H, light: Light, nodes: &[Node], edges: &[EdgeId], eps: f64) -> Vec<Arc>
+pub fn sub_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: Light,
+    nodes: &[Node],
+    edges: &[EdgeId],
+    eps: f64,
+) -> Vec<Arc>
 where
     K: Kernel + ?Sized,
     H: HitSource + Sync + ?Sized,
@@ -146,9 +154,12 @@ where
             continue;
         };
         let mut generators = vec![Generator::Edge(e)];
-        generators.extend(cast.generators.iter().copied().filter(|g| {
-            *g != Generator::Edge(e) && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))
-        }));
+        generators.extend(
+            cast.generators
+                .iter()
+                .copied()
+                .filter(|g| *g != Generator::Edge(e) && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
+        );
         generators.sort_unstable();
         generators.dedup();
         arcs.push(Arc {

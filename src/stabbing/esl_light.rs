@@ -43,8 +43,10 @@ const DIRECTIONAL_SOURCE_DIAGONALS: f64 = 2.0;
 impl Light {
     /// The ray of this light that reaches `p`: from the point light, or, for a
     /// directional light, from the point `p − 2^m d`, with `2^m` the smallest power of
-    /// two putting it at least [`DIRECTIONAL_SOURCE_DIAGONALS`] scene diagonals before
-    /// `p` (outside the scene). The offset is a power-of-two multiple of `d`, so the
+    /// two putting it at least [`DIRECTIONAL_SOURCE_DIAGONALS`] scene sizes before `p`
+    /// (outside the scene; the size is the larger of the diagonal and the largest
+    /// coordinate, so that the rounding of the source point stays relative to the
+    /// offset and the direction is exact to about one ulp). The offset is a power-of-two multiple of `d`, so the
     /// construction commutes exactly with axis permutations, sign flips and
     /// power-of-two scalings of the scene and the light.
     #[must_use]
@@ -52,7 +54,9 @@ impl Light {
         match self {
             Light::Point(l) => Line::new(l, p),
             Light::Directional(d) => {
-                let reach = DIRECTIONAL_SOURCE_DIAGONALS * scene.diagonal().max(f64::MIN_POSITIVE);
+                let (lo, hi) = scene.bbox();
+                let size = scene.diagonal().max(lo.abs().max(hi.abs()).max_element());
+                let reach = DIRECTIONAL_SOURCE_DIAGONALS * size.max(f64::MIN_POSITIVE);
                 let m = d.abs().max_element();
                 if !(m > 0.0 && m.is_finite()) {
                     return Line::new(p, p);
