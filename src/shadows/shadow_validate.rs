@@ -130,18 +130,19 @@ fn same_within_eps(scene: &Scene, a: &Node, b: &Node, eps: f64) -> bool {
 fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
     let mut degree: BTreeMap<(FaceId, usize), (usize, usize, bool)> = BTreeMap::new();
     for (i, a) in graph.arcs.iter().enumerate() {
-        let Element::Face(f) = a.receiver else { continue };
         let merged = a
             .generators
             .iter()
             .filter(|g| matches!(g, Generator::Edge(e) if graph.silhouettes.binary_search(e).is_ok()))
             .count()
             .max(1);
-        for (end, &n) in a.ends.iter().enumerate() {
-            let leaves = leaves_face(scene, graph, a, end, f);
-            let entry = degree.entry((f, n)).or_insert((0, i, false));
-            entry.0 += merged;
-            entry.2 |= leaves;
+        for (f, along_border) in receiver_faces(scene, a.receiver) {
+            for (end, &n) in a.ends.iter().enumerate() {
+                let leaves = along_border || leaves_face(scene, graph, a, end, f);
+                let entry = degree.entry((f, n)).or_insert((0, i, false));
+                entry.0 += merged;
+                entry.2 |= leaves;
+            }
         }
     }
     degree
@@ -156,6 +157,16 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
         })
         .map(|((f, n), (_, arc, _))| Violation::OpenEnd { arc, node: n, face: f })
         .collect()
+}
+
+/// The faces an arc lands on: its receiver face; or, for a midline blocked by an edge
+/// or a vertex, the faces around it, along whose border the boundary then runs.
+fn receiver_faces(scene: &Scene, receiver: Element) -> Vec<(FaceId, bool)> {
+    match receiver {
+        Element::Face(f) => vec![(f, false)],
+        Element::Edge(e) => scene.edge_faces(e).iter().map(|&f| (f, true)).collect(),
+        Element::Vertex(v) => scene.vertex_faces(v).iter().map(|&f| (f, true)).collect(),
+    }
 }
 
 /// Whether the arc's segment on face `f` reaches the face's border at end `end`: its
