@@ -30,6 +30,9 @@ fn writes_graph_mesh_and_picture() {
         serde_json::from_str(&std::fs::read_to_string(out.join("graph.json")).unwrap()).expect("graph.json is JSON");
     assert!(!graph["nodes"].as_array().unwrap().is_empty());
     assert!(!graph["arcs"].as_array().unwrap().is_empty());
+    // The box standing on the floor: its four bottom edges are contact i-edges (D0).
+    let contacts = graph["i_edges"].as_array().unwrap();
+    assert_eq!(contacts.iter().filter(|e| e["kind"] == "Contact").count(), 4, "{contacts:?}");
     let mesh = std::fs::read_to_string(out.join("mesh.obj")).unwrap();
     assert!(mesh.contains("usemtl lit") && mesh.contains("usemtl umbra"));
     assert!(mesh.starts_with("mtllib mesh.mtl"));

@@ -13,7 +13,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use super::{CliError, emit, positive_number};
 use epsvis::{
     DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Progress, Scene, Shade,
-    ShadowRun, Stroke, View, arc_segment, check_graph, render_svg, sharp_shadows, to_json, write_mtl, write_obj,
+    ShadowRun, Stroke, View, arc_segment, check_graph, element_name, render_svg, rounded_point, sharp_shadows, to_json,
+    write_mtl, write_obj,
 };
 
 /// The options of `shadow`.
@@ -101,7 +102,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let run = sharp_shadows(&k, &hits, args.light, eps, &contacts, &progress);
     progress.0.finish_and_clear();
     let t = Instant::now();
-    write_outputs(&args.out, &scene, &run, &contacts)?;
+    write_outputs(&args.out, &scene, &run, &imesh, &contacts)?;
     let output = t.elapsed();
     let violations = check_graph(&scene, &run.graph).len();
     let times = Times {
@@ -149,13 +150,36 @@ fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
         .map_err(|e| CliError::Invalid(format!("cannot write {}: {e}", path.display())))
 }
 
+/// The graph as JSON, with the i-edges of contacts and intersections (§6.2, the D0
+/// discontinuities) beside it.
+fn graph_json(run: &ShadowRun, imesh: &IMesh) -> String {
+    let eps = run.graph.eps;
+    let mut json = to_json(&run.graph);
+    let iedges: Vec<serde_json::Value> = imesh
+        .edges()
+        .iter()
+        .map(|e| {
+            serde_json::json!({
+                "kind": format!("{:?}", e.kind),
+                "elements": e.elements.map(element_name),
+                "points": e.points.map(|p| rounded_point(p, eps)),
+            })
+        })
+        .collect();
+    if let Some(map) = json.as_object_mut() {
+        map.insert("i_edges".into(), serde_json::Value::Array(iedges));
+    }
+    serde_json::to_string_pretty(&json).unwrap_or_default()
+}
+
 fn write_outputs(
     dir: &Path,
     scene: &Scene,
     run: &ShadowRun,
+    imesh: &IMesh,
     contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>,
 ) -> Result<(), CliError> {
-    let json = serde_json::to_string_pretty(&to_json(&run.graph)).unwrap_or_default();
+    let json = graph_json(run, imesh);
     write_file(&dir.join("graph.json"), json.as_bytes())?;
     let mut obj = b"mtllib mesh.mtl\n".to_vec();
     write_obj(&mut obj, &run.meshes, &run.shades)

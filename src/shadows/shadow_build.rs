@@ -8,10 +8,13 @@ use super::shadow_enumerate::{
     Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, vertex_candidates,
 };
 use super::shadow_graph::{Graph, Node};
-use super::shadow_swath::sub_swaths;
+use super::shadow_enumerate::viewer_of;
+use super::shadow_swath::{edge_parameter, sub_swaths};
+use crate::predicates::{EdgeClass, edge_silhouette};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
-use crate::stabbing::Light;
+use crate::scene::EdgeId;
+use crate::stabbing::{Generator, Light};
 
 /// Reports progress of long phases (a progress bar, or nothing).
 pub trait Progress: Sync {
@@ -46,6 +49,9 @@ pub struct SkeletonStats {
     pub vertex_candidates: usize,
     /// SEE/DEE candidates cast.
     pub edge_pair_candidates: usize,
+    /// SEE/DEE candidates not cast: their non-silhouette edge comes first along the line
+    /// and blocks it before the silhouette edge (definition 15).
+    pub edge_pairs_blocked_in_front: usize,
     /// Valid ESLs (nodes not crossing a receiver edge).
     pub valid: usize,
     /// Receiver-crossing nodes.
@@ -82,7 +88,14 @@ pub fn skeleton<K: Kernel + ?Sized>(
             edge_pair_candidates(k, hits, light, e, eps)
         })
         .collect();
-    candidates.extend(unique_pairs(pairs.into_iter().flatten().collect()));
+    let pairs = unique_pairs(pairs.into_iter().flatten().collect());
+    let before = pairs.len();
+    let pairs: Vec<Candidate> = pairs
+        .into_par_iter()
+        .filter(|c| !blocked_in_front(k, scene, &silhouettes, (light, c), eps))
+        .collect();
+    stats.edge_pairs_blocked_in_front = before - pairs.len();
+    candidates.extend(pairs);
     stats.edge_pair_candidates = candidates.len() - stats.vertex_candidates;
     stats.times.enumeration = start.elapsed();
 
@@ -122,6 +135,49 @@ pub fn skeleton<K: Kernel + ?Sized>(
     stats.times.swaths = start.elapsed();
     (graph, stats)
 }
+
+/// Whether an edge-pair candidate is certainly invalid without casting: one of its edges
+/// is `Block` as seen from the light (fig. 4.9; the line passes through the light, so it
+/// finds the same class, and such an edge blocks by itself, definition 15), neither of that edge's
+/// endpoints is within ε of the line (an endpoint would stand for it), and it comes
+/// before the other edge along the line by more than the depth pad. Such a line is
+/// blocked before its other native generator, so it is neither valid nor crossing.
+fn blocked_in_front<K: Kernel + ?Sized>(
+    k: &K,
+    scene: &crate::scene::Scene,
+    silhouettes: &[EdgeId],
+    (light, c): (Light, &Candidate),
+    eps: f64,
+) -> bool {
+    let [Generator::Edge(a), Generator::Edge(b)] = c.generators[..] else {
+        return false;
+    };
+    let (sa, sb) = (silhouettes.binary_search(&a).is_ok(), silhouettes.binary_search(&b).is_ok());
+    let (front, back) = match (sa, sb) {
+        (true, false) => (b, a),
+        (false, true) => (a, b),
+        _ => return false,
+    };
+    if edge_silhouette(k, scene, front, viewer_of(light)) != EdgeClass::Block {
+        return false;
+    }
+    let [p, q] = scene.edge_points(front);
+    if k.vertex_hit(p, c.line, eps) || k.vertex_hit(q, c.line, eps) {
+        return false;
+    }
+    let depth = |e: EdgeId| {
+        let [u, v] = scene.edge_points(e);
+        let s = edge_parameter(c.line, u, v);
+        let x = u + (v - u) * s;
+        (x - c.line.origin).dot(c.line.dir()) / c.line.dir().length_squared()
+    };
+    let pad = BLOCKED_IN_FRONT_PADS * eps / c.line.dir().length();
+    depth(front) + pad < depth(back)
+}
+
+/// The depth margin of [`blocked_in_front`], in depth pads (definition 14): depths
+/// closer than this are left to the cast, whose tie rules decide them.
+const BLOCKED_IN_FRONT_PADS: f64 = 4.0;
 
 /// The edge-pair candidates, each generator set and root once (a pair of silhouette
 /// edges is found from both swaths), in key order.
