@@ -13,7 +13,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use super::{CliError, emit, positive_number};
 use epsvis::{
     DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Progress, Scene, Shade,
-    ShadowRun, Stroke, View, arc_segment, check_graph, element_name, render_svg, rounded_point, sharp_shadows, to_json,
+    ShadowRun, Stroke, View, arc_pieces, check_graph, element_name, render_svg, rounded_point, sharp_shadows, to_json,
     write_mtl, write_obj,
 };
 
@@ -206,8 +206,8 @@ fn picture(scene: &Scene, run: &ShadowRun, contacts: &BTreeMap<FaceId, Vec<[DVec
         .graph
         .arcs
         .iter()
-        .filter_map(|a| arc_segment(scene, run.graph.light, a))
-        .map(|(_, s)| (s, Stroke::ShadowBoundary))
+        .flat_map(|a| arc_pieces(scene, run.graph.light, a, run.graph.eps, &run.graph.silhouettes))
+        .map(|p| (p.points, Stroke::ShadowBoundary))
         .collect();
     lines.extend(contacts.values().flatten().map(|s| (*s, Stroke::Contact)));
     let (lo, hi) = scene.bbox();

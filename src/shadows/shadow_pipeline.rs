@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::shadow_build::{Progress, SkeletonStats, skeleton};
 use super::shadow_graph::Graph;
-use super::shadow_receiver::arc_segment;
+use super::shadow_receiver::arc_pieces;
 use super::shadow_shade::point_shade;
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
@@ -79,8 +79,8 @@ fn triangle_distance(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The constraints of each face: the arcs' segments on their receivers (shadow
-/// boundaries) and the given contact segments (§6.2 i-edges).
+/// The constraints of each face: the arcs' pieces on the receiver surface (shadow
+/// boundaries, [`arc_pieces`]) and the given contact segments (§6.2 i-edges).
 #[must_use]
 pub fn face_constraints(
     graph: &Graph,
@@ -89,10 +89,10 @@ pub fn face_constraints(
 ) -> BTreeMap<FaceId, Vec<Constraint>> {
     let mut out: BTreeMap<FaceId, Vec<Constraint>> = BTreeMap::new();
     for arc in &graph.arcs {
-        if let Some((f, [a, b])) = arc_segment(scene, graph.light, arc) {
-            out.entry(f).or_default().push(Constraint {
-                a,
-                b,
+        for p in arc_pieces(scene, graph.light, arc, graph.eps, &graph.silhouettes) {
+            out.entry(p.face).or_default().push(Constraint {
+                a: p.points[0],
+                b: p.points[1],
                 kind: ConstraintKind::Shadow,
             });
         }

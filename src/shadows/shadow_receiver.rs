@@ -6,7 +6,7 @@ use glam::DVec3;
 
 use super::shadow_graph::Arc;
 use crate::lines::Line;
-use crate::scene::{Element, FaceId, Scene};
+use crate::scene::{EdgeId, Element, FaceId, Scene};
 use crate::stabbing::Light;
 
 /// The plane of a face: its first vertex and its Newell normal (computed relative to
@@ -53,4 +53,152 @@ pub fn arc_segment(scene: &Scene, light: Light, arc: &Arc) -> Option<(FaceId, [D
     let p = line_plane(swath_line(scene, light, arc, arc.span[0]), plane)?;
     let q = line_plane(swath_line(scene, light, arc, arc.span[1]), plane)?;
     Some((f, [p, q]))
+}
+
+/// One face an arc lands on, with the part of the arc's span there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Piece {
+    /// The face.
+    pub face: FaceId,
+    /// The range of the swath's edge parameter landing on it, in the arc's order.
+    pub span: [f64; 2],
+    /// The segment on the face's plane.
+    pub points: [DVec3; 2],
+}
+
+/// An arc crosses at most this many faces from its receiver before it is cut (the walk
+/// only bridges receiver edges that no crossing node marks, a few faces at most).
+pub const MAX_PIECE_FACES: usize = 64;
+
+/// Where an arc lands on the receiver surface (§6.5 "swath-face intersections"): its
+/// receiver face, and, where the swath leaves that face before one of the arc's ends
+/// without a node marking the change of receiver (the crossing lies within ε of a
+/// vertex at the occluder, where the fat ray touches the vertex's other edges), the
+/// faces beyond, across edges that are not silhouettes seen from the light, while they
+/// face it. A midline blocked by an edge or a vertex starts on the light-facing faces
+/// around it. Pieces are in order along the arc; an end that no piece reaches leaves the
+/// receiver surface at a border.
+#[must_use]
+pub fn arc_pieces(scene: &Scene, light: Light, arc: &Arc, eps: f64, silhouettes: &[EdgeId]) -> Vec<Piece> {
+    let starts: Vec<FaceId> = match arc.receiver {
+        Element::Face(f) => vec![f],
+        Element::Edge(e) => scene.edge_faces(e).to_vec(),
+        Element::Vertex(v) => scene.vertex_faces(v).to_vec(),
+    };
+    let starts: Vec<FaceId> = starts
+        .into_iter()
+        .filter(|&f| !super::shadow_shade::faces_away(scene, f, light, eps))
+        .collect();
+    let mid = 0.5 * (arc.span[0] + arc.span[1]);
+    let half = |to: f64| {
+        let walks = starts.iter().map(|&f| walk(scene, light, (f, mid, to), arc, eps, silhouettes));
+        let mut best = Vec::new();
+        for w in walks {
+            let progress = w.first().is_some_and(|p| p.span[1] != p.span[0]);
+            if progress || best.is_empty() {
+                best = w;
+            }
+            if progress {
+                break;
+            }
+        }
+        best
+    };
+    let mut back = half(arc.span[0]);
+    let front = half(arc.span[1]);
+    back.reverse();
+    for p in &mut back {
+        p.span.reverse();
+        p.points.reverse();
+    }
+    let mut out = back;
+    let mut front = front.into_iter();
+    match (out.last_mut(), front.next()) {
+        (Some(b), Some(f)) if b.face == f.face => {
+            b.span[1] = f.span[1];
+            b.points[1] = f.points[1];
+        }
+        (_, Some(f)) => out.push(f),
+        (_, None) => {}
+    }
+    out.extend(front);
+    out
+}
+
+/// The pieces from parameter `from` towards `to`, starting on face `f`.
+fn walk(
+    scene: &Scene,
+    light: Light,
+    (mut f, mut from, to): (FaceId, f64, f64),
+    arc: &Arc,
+    eps: f64,
+    silhouettes: &[EdgeId],
+) -> Vec<Piece> {
+    let mut out = Vec::new();
+    let mut visited = vec![f];
+    while out.len() < MAX_PIECE_FACES {
+        let Some((reach, exit, points)) = clip_on_face(scene, light, arc, f, [from, to], eps) else {
+            break;
+        };
+        out.push(Piece {
+            face: f,
+            span: [from, reach],
+            points,
+        });
+        let Some(e) = exit else { break };
+        let next = scene
+            .edge_faces(e)
+            .iter()
+            .copied()
+            .find(|g| !visited.contains(g) && !super::shadow_shade::faces_away(scene, *g, light, eps));
+        let Some(g) = next else { break };
+        if silhouettes.binary_search(&e).is_ok() {
+            break;
+        }
+        visited.push(g);
+        (f, from) = (g, reach);
+    }
+    out
+}
+
+/// The part of `[s0, s1]` (from `s0`) whose swath lines land inside face `f`: the
+/// parameter reached, the edge of `f` the swath leaves through before `s1` (if any),
+/// and the segment on `f`'s plane.
+fn clip_on_face(
+    scene: &Scene,
+    light: Light,
+    arc: &Arc,
+    f: FaceId,
+    [s0, s1]: [f64; 2],
+    eps: f64,
+) -> Option<(f64, Option<EdgeId>, [DVec3; 2])> {
+    let plane = face_plane(scene, f);
+    let p = line_plane(swath_line(scene, light, arc, s0), plane)?;
+    let q = line_plane(swath_line(scene, light, arc, s1), plane)?;
+    let pts: Vec<DVec3> = scene.face_points(f).collect();
+    let ids = scene.face(f);
+    let mut exit = (1.0, None);
+    for i in 0..pts.len() {
+        let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+        let m = (b - a).cross(plane.1);
+        let len = m.length();
+        if len == 0.0 {
+            continue;
+        }
+        let (g0, g1) = ((p - a).dot(m) / len, (q - a).dot(m) / len);
+        if g1 > eps && g1 > g0 {
+            let u = ((eps.max(g0) - g0) / (g1 - g0)).clamp(0.0, 1.0);
+            if u < exit.0 {
+                exit = (u, scene.edge_between(ids[i], ids[(i + 1) % ids.len()]));
+            }
+        }
+    }
+    if exit.1.is_none() {
+        return Some((s1, None, [p, q]));
+    }
+    let x = p + (q - p) * exit.0;
+    let [a, b] = scene.edge_points(arc.edge);
+    let reach = super::shadow_swath::edge_parameter(light.ray_to(scene, x), a, b);
+    let reach = if (s1 - s0) * (reach - s0) < 0.0 { s0 } else { reach };
+    Some((reach, exit.1, [p, x]))
 }

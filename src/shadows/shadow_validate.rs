@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use glam::DVec3;
 
 use super::shadow_graph::{Arc, Graph, Node};
-use super::shadow_receiver::{face_plane, line_plane, swath_line};
+use super::shadow_receiver::{arc_pieces, face_plane, line_plane, swath_line};
 use crate::kernel::{EPS_TEST_ETA, FilteredKernel, Kernel};
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use crate::stabbing::Generator;
@@ -136,13 +136,13 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
             .filter(|g| matches!(g, Generator::Edge(e) if graph.silhouettes.binary_search(e).is_ok()))
             .count()
             .max(1);
-        for (f, along_border) in receiver_faces(scene, a.receiver) {
-            for (end, &n) in a.ends.iter().enumerate() {
-                let leaves = along_border || leaves_face(scene, graph, a, end, f);
-                let entry = degree.entry((f, n)).or_insert((0, i, false));
-                entry.0 += merged;
-                entry.2 |= leaves;
-            }
+        for (end, f, along_border) in end_faces(scene, graph, a) {
+            let n = a.ends[end];
+            let leaves = along_border || leaves_face(scene, graph, a, end, f);
+            let _ = along_border;
+            let entry = degree.entry((f, n)).or_insert((0, i, false));
+            entry.0 += merged;
+            entry.2 |= leaves;
         }
     }
     degree
@@ -159,14 +159,20 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
         .collect()
 }
 
-/// The faces an arc lands on: its receiver face; or, for a midline blocked by an edge
-/// or a vertex, the faces around it, along whose border the boundary then runs.
-fn receiver_faces(scene: &Scene, receiver: Element) -> Vec<(FaceId, bool)> {
-    match receiver {
-        Element::Face(f) => vec![(f, false)],
-        Element::Edge(e) => scene.edge_faces(e).iter().map(|&f| (f, true)).collect(),
-        Element::Vertex(v) => scene.vertex_faces(v).iter().map(|&f| (f, true)).collect(),
+/// The face each end of an arc lands on (end index, face, whether the arc runs along
+/// the face's border): for a receiver face, the faces of its pieces at the arc's two
+/// ends ([`arc_pieces`]; an end no piece reaches leaves the receiver surface at a border
+/// and has no face).
+fn end_faces(scene: &Scene, graph: &Graph, a: &Arc) -> Vec<(usize, FaceId, bool)> {
+    let pieces = arc_pieces(scene, graph.light, a, graph.eps, &graph.silhouettes);
+    let mut out = Vec::new();
+    if let Some(p) = pieces.first().filter(|p| p.span[0] == a.span[0]) {
+        out.push((0, p.face, false));
     }
+    if let Some(p) = pieces.last().filter(|p| p.span[1] == a.span[1]) {
+        out.push((1, p.face, false));
+    }
+    out
 }
 
 /// Whether the arc's segment on face `f` reaches the face's border at end `end`: its
