@@ -211,12 +211,51 @@ fn picture(scene: &Scene, run: &ShadowRun, contacts: &BTreeMap<FaceId, Vec<[DVec
         .collect();
     lines.extend(contacts.values().flatten().map(|s| (*s, Stroke::Contact)));
     let (lo, hi) = scene.bbox();
-    let light = match run.graph.light {
-        Light::Point(p) => Some(p),
-        Light::Directional(d) => Some(0.5 * (lo + hi) - d.normalize_or_zero() * scene.diagonal()),
+    let view = best_view(lo, hi, &triangles);
+    let facing: Vec<([DVec3; 3], Shade)> = triangles.into_iter().filter(|(t, _)| faces_eye(t, view.eye)).collect();
+    render_svg(&view, &facing, &lines, "epsvis: sharp shadows")
+}
+
+/// The candidate views of [`best_view`]: this many azimuths around the scene...
+const VIEW_AZIMUTHS: usize = 8;
+
+/// ... at this elevation (degrees).
+const VIEW_ELEVATION: f64 = 35.0;
+
+/// In the choice of the view, a lit triangle counts this much of its area, an umbra one
+/// all of it: the picture is about the shadows.
+const LIT_WEIGHT: f64 = 0.5;
+
+/// Whether the triangle's front (its vertex order) faces the eye; the picture culls back
+/// faces, so that one-sided walls (the Cornell box) do not hide what they enclose.
+fn faces_eye(t: &[DVec3; 3], eye: DVec3) -> bool {
+    let n = (t[1] - t[0]).cross(t[2] - t[0]);
+    n.dot(eye - (t[0] + t[1] + t[2]) / 3.0) > 0.0
+}
+
+/// The view, among [`VIEW_AZIMUTHS`] around the scene, that sees the most shaded area
+/// from the front (umbra counted fully, lit by [`LIT_WEIGHT`]); the first on ties.
+fn best_view(lo: DVec3, hi: DVec3, triangles: &[([DVec3; 3], Shade)]) -> View {
+    let score = |v: &View| {
+        triangles
+            .iter()
+            .filter(|(t, _)| faces_eye(t, v.eye))
+            .map(|(t, s)| {
+                let area = 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).length();
+                if *s == Shade::Lit { LIT_WEIGHT * area } else { area }
+            })
+            .sum::<f64>()
     };
-    let view = View::looking_at_scene(lo, hi, light);
-    render_svg(&view, &triangles, &lines, "epsvis: sharp shadows")
+    let mut best: Option<(f64, View)> = None;
+    for i in 0..VIEW_AZIMUTHS {
+        let azimuth = std::f64::consts::TAU * (i as f64 + 0.5) / VIEW_AZIMUTHS as f64;
+        let v = View::orbit(lo, hi, azimuth, VIEW_ELEVATION.to_radians());
+        let s = score(&v);
+        if best.as_ref().is_none_or(|(b, _)| s > *b) {
+            best = Some((s, v));
+        }
+    }
+    best.map_or_else(|| View::looking_at_scene(lo, hi, None), |(_, v)| v)
 }
 
 /// Wall-clock times outside the pipeline's phases.

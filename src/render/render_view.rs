@@ -118,6 +118,15 @@ impl View {
         };
         let azimuth = azimuth + VIEW_AZIMUTH_OFFSET_DEGREES.to_radians();
         let elevation = VIEW_ELEVATION_DEGREES.to_radians() * if to_light.y < 0.0 { -1.0 } else { 1.0 };
+        View::orbit(bbox_min, bbox_max, azimuth, elevation)
+    }
+
+    /// A perspective view of the whole box from the direction of `azimuth` (radians,
+    /// from +x towards +z) and `elevation` (radians above the horizontal plane through
+    /// the centre), framed as in [`View::looking_at_scene`].
+    #[must_use]
+    pub fn orbit(bbox_min: DVec3, bbox_max: DVec3, azimuth: f64, elevation: f64) -> View {
+        let (center, radius) = bounding_sphere(bbox_min, bbox_max);
         let direction = DVec3::new(
             elevation.cos() * azimuth.cos(),
             elevation.sin(),
