@@ -31,12 +31,7 @@ fn obj_files(dir: &Path, out: &mut Vec<PathBuf>) {
 }
 
 fn known_failures() -> BTreeMap<String, String> {
-    let text = std::fs::read_to_string(common::corpus_dir().join("known_failures.txt")).unwrap_or_default();
-    text.lines()
-        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
-        .filter_map(|l| l.split_once('|'))
-        .map(|(p, r)| (p.trim().to_string(), r.trim().to_string()))
-        .collect()
+    common::known_list("known_failures.txt")
 }
 
 /// The `v` and `f` statements of a file written by the harness, without welding: the

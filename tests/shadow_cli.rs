@@ -5,7 +5,10 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn epsvis(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_epsvis")).args(args).output().expect("the binary runs")
+    Command::new(env!("CARGO_BIN_EXE_epsvis"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -21,18 +24,32 @@ fn scene(name: &str) -> String {
 #[test]
 fn writes_graph_mesh_and_picture() {
     let out = scratch("good");
-    let o = epsvis(&["shadow", &scene("two-boxes"), "--light", "point:-1.3,6,0.2", "--out", out.to_str().unwrap()]);
+    let o = epsvis(&[
+        "shadow",
+        &scene("two-boxes"),
+        "--light",
+        "point:-1.3,6,0.2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let summary = String::from_utf8_lossy(&o.stdout);
     assert!(summary.contains("0 invariant violation(s)"), "{summary}");
-    assert!(summary.contains("shadows.svg"), "the summary says what to open: {summary}");
+    assert!(
+        summary.contains("shadows.svg"),
+        "the summary says what to open: {summary}"
+    );
     let graph: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("graph.json")).unwrap()).expect("graph.json is JSON");
     assert!(!graph["nodes"].as_array().unwrap().is_empty());
     assert!(!graph["arcs"].as_array().unwrap().is_empty());
     // The box standing on the floor: its four bottom edges are contact i-edges (D0).
     let contacts = graph["i_edges"].as_array().unwrap();
-    assert_eq!(contacts.iter().filter(|e| e["kind"] == "Contact").count(), 4, "{contacts:?}");
+    assert_eq!(
+        contacts.iter().filter(|e| e["kind"] == "Contact").count(),
+        4,
+        "{contacts:?}"
+    );
     let mesh = std::fs::read_to_string(out.join("mesh.obj")).unwrap();
     assert!(mesh.contains("usemtl lit") && mesh.contains("usemtl umbra"));
     assert!(mesh.starts_with("mtllib mesh.mtl"));
@@ -65,12 +82,39 @@ fn bad_input_gets_a_message_and_exit_code_2() {
     let out = scratch("bad");
     let o = out.to_str().unwrap();
     let cases: [(&[&str], &str); 6] = [
-        (&["shadow", &scene("two-boxes"), "--light", "spot:1,2,3", "--out", o], "unknown light kind"),
-        (&["shadow", &scene("two-boxes"), "--light", "point:1,2", "--out", o], "three finite numbers"),
-        (&["shadow", &scene("two-boxes"), "--light", "dir:0,0,0", "--out", o], "non-zero direction"),
-        (&["shadow", &scene("two-boxes"), "--light", "point:1,nan,3", "--out", o], "three finite numbers"),
-        (&["shadow", &scene("two-boxes"), "--light", "point:0,5,0", "--eps", "-1", "--out", o], "eps"),
-        (&["shadow", "/nonexistent/scene.obj", "--light", "point:0,5,0", "--out", o], "nonexistent"),
+        (
+            &["shadow", &scene("two-boxes"), "--light", "spot:1,2,3", "--out", o],
+            "unknown light kind",
+        ),
+        (
+            &["shadow", &scene("two-boxes"), "--light", "point:1,2", "--out", o],
+            "three finite numbers",
+        ),
+        (
+            &["shadow", &scene("two-boxes"), "--light", "dir:0,0,0", "--out", o],
+            "non-zero direction",
+        ),
+        (
+            &["shadow", &scene("two-boxes"), "--light", "point:1,nan,3", "--out", o],
+            "three finite numbers",
+        ),
+        (
+            &[
+                "shadow",
+                &scene("two-boxes"),
+                "--light",
+                "point:0,5,0",
+                "--eps",
+                "-1",
+                "--out",
+                o,
+            ],
+            "eps",
+        ),
+        (
+            &["shadow", "/nonexistent/scene.obj", "--light", "point:0,5,0", "--out", o],
+            "nonexistent",
+        ),
     ];
     for (args, needle) in cases {
         let r = epsvis(args);

@@ -257,10 +257,5 @@ fn graphs_stay_consistent_as_eps_grows() {
 const KNOWN: &str = "corpus/known_sweep_failures.txt";
 
 fn known_failures() -> BTreeMap<String, String> {
-    let text = std::fs::read_to_string(common::corpus_dir().join("known_sweep_failures.txt")).unwrap_or_default();
-    text.lines()
-        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
-        .filter_map(|l| l.split_once('|'))
-        .map(|(k, r)| (k.trim().to_owned(), r.trim().to_owned()))
-        .collect()
+    common::known_list("known_sweep_failures.txt")
 }

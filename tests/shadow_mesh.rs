@@ -25,14 +25,36 @@ fn every_face_appears_subdivided_and_shaded() {
             let got: f64 = m
                 .triangles
                 .iter()
-                .map(|t| area(m.vertices[t[0] as usize], m.vertices[t[1] as usize], m.vertices[t[2] as usize]))
+                .map(|t| {
+                    area(
+                        m.vertices[t[0] as usize],
+                        m.vertices[t[1] as usize],
+                        m.vertices[t[2] as usize],
+                    )
+                })
                 .sum();
-            assert!(!m.triangles.is_empty(), "{}: face {} has no triangles", s.name, m.face.0);
-            assert!((got - face).abs() <= AREA_REL_TOL * face.max(f64::MIN_POSITIVE), "{}: face {}", s.name, m.face.0);
+            assert!(
+                !m.triangles.is_empty(),
+                "{}: face {} has no triangles",
+                s.name,
+                m.face.0
+            );
+            assert!(
+                (got - face).abs() <= AREA_REL_TOL * face.max(f64::MIN_POSITIVE),
+                "{}: face {}",
+                s.name,
+                m.face.0
+            );
             assert_eq!(shades.len(), m.regions.len(), "{}", s.name);
             triangles += m.triangles.len();
         }
-        println!("{:32} faces {:4} triangles {:5} refused {}", s.name, r.meshes.len(), triangles, r.constraints_refused());
+        println!(
+            "{:32} faces {:4} triangles {:5} refused {}",
+            s.name,
+            r.meshes.len(),
+            triangles,
+            r.constraints_refused()
+        );
         assert_eq!(r.constraints_refused(), 0, "{}", s.name);
     }
 }

@@ -3,7 +3,6 @@
 //! over the spheres-over-a-floor family from 1k to 100k triangles, with the exponent
 //! of time against triangle count.
 
-use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -58,11 +57,7 @@ fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize) -> Result<Tim
         let k = FilteredKernel::new();
         let hits = GridHits::new(scene, &k, eps);
         let imesh = IMesh::build(scene, eps);
-        let contacts: BTreeMap<_, _> = scene
-            .face_ids()
-            .map(|f| (f, imesh.segments_on_face(f)))
-            .filter(|(_, s)| !s.is_empty())
-            .collect();
+        let contacts = imesh.segments_by_face();
         let setup = start.elapsed();
         let run = sharp_shadows(&k, &hits, light, eps, &contacts, &());
         Timing {

@@ -97,7 +97,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let hits = GridHits::new(&scene, &k, eps);
     let imesh = IMesh::build(&scene, eps);
     let setup = t.elapsed();
-    let contacts = contact_segments(&scene, &imesh);
+    let contacts = imesh.segments_by_face();
     let progress = bar();
     let run = sharp_shadows(&k, &hits, args.light, eps, &contacts, &progress);
     progress.0.finish_and_clear();
@@ -130,17 +130,6 @@ fn check_point_light(scene: &Scene, p: DVec3) -> Result<(), CliError> {
         )));
     }
     Ok(())
-}
-
-/// The i-edges of each face (§6.2), as segments.
-fn contact_segments(scene: &Scene, imesh: &IMesh) -> BTreeMap<FaceId, Vec<[DVec3; 2]>> {
-    scene
-        .face_ids()
-        .filter_map(|f| {
-            let segs = imesh.segments_on_face(f);
-            (!segs.is_empty()).then_some((f, segs))
-        })
-        .collect()
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {

@@ -168,6 +168,16 @@ impl IMesh {
         faces.dedup();
         faces
     }
+
+    /// [`IMesh::segments_on_face`] for every face that has any, by face: the contact
+    /// segments the shadow pipeline inserts into the receivers.
+    #[must_use]
+    pub fn segments_by_face(&self) -> std::collections::BTreeMap<FaceId, Vec<[DVec3; 2]>> {
+        self.faces_with_edges()
+            .into_iter()
+            .map(|f| (f, self.segments_on_face(f)))
+            .collect()
+    }
 }
 
 /// The faces an i-edge lies on, for the per-face index: the face of a contact on a face,

@@ -181,21 +181,31 @@ fn merge_objects(parts: Vec<(String, Mesh)>) -> (Vec<DVec3>, Vec<Vec<u32>>, Vec<
     let mut vertices = Vec::new();
     let mut faces = Vec::new();
     let mut objects = Vec::with_capacity(parts.len());
-    for (name, (points, part_faces)) in parts {
-        let base = vertices.len() as u32;
-        let start = faces.len() as u32;
-        vertices.extend(points);
-        faces.extend(
-            part_faces
-                .into_iter()
-                .map(|f| f.into_iter().map(|v| v + base).collect::<Vec<_>>()),
-        );
-        objects.push(SceneObject {
-            name,
-            faces: start..faces.len() as u32,
-        });
+    for (name, part) in parts {
+        append_object((&mut vertices, &mut faces, &mut objects), name, part);
     }
     (vertices, faces, objects)
+}
+
+/// Appends one named object (its points and faces, indices local to it) to a scene
+/// description.
+fn append_object(
+    (vertices, faces, objects): (&mut Vec<DVec3>, &mut Vec<Vec<u32>>, &mut Vec<SceneObject>),
+    name: String,
+    (points, part_faces): Mesh,
+) {
+    let base = vertices.len() as u32;
+    let start = faces.len() as u32;
+    vertices.extend(points);
+    faces.extend(
+        part_faces
+            .into_iter()
+            .map(|f| f.into_iter().map(|v| v.saturating_add(base)).collect::<Vec<_>>()),
+    );
+    objects.push(SceneObject {
+        name,
+        faces: start..faces.len() as u32,
+    });
 }
 
 /// The scene with one more object, [`FLOOR_OBJECT`]: an upward-facing quad in the plane
@@ -224,17 +234,10 @@ pub fn with_floor(scene: &Scene, margin: f64) -> Result<Scene, SceneError> {
         .map(|f| scene.face(f).iter().map(|v| v.0).collect())
         .collect();
     let mut objects = scene.objects().to_vec();
-    let base = vertices.len() as u32;
-    let start = faces.len() as u32;
-    vertices.extend(floor_vertices);
-    faces.extend(
-        floor_faces
-            .into_iter()
-            .map(|f| f.into_iter().map(|v| v.saturating_add(base)).collect()),
+    append_object(
+        (&mut vertices, &mut faces, &mut objects),
+        FLOOR_OBJECT.to_owned(),
+        (floor_vertices, floor_faces),
     );
-    objects.push(SceneObject {
-        name: FLOOR_OBJECT.to_owned(),
-        faces: start..faces.len() as u32,
-    });
     Scene::from_objects(vertices, faces, objects)
 }

@@ -4,15 +4,15 @@ use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
+use super::shadow_enumerate::viewer_of;
 use super::shadow_enumerate::{
     Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, vertex_candidates,
 };
 use super::shadow_graph::{Graph, Node};
-use super::shadow_enumerate::viewer_of;
 use super::shadow_swath::{edge_parameter, sub_swaths};
-use crate::predicates::{EdgeClass, edge_silhouette};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
+use crate::predicates::{EdgeClass, edge_silhouette};
 use crate::scene::EdgeId;
 use crate::stabbing::{Generator, Light};
 
@@ -152,7 +152,10 @@ fn blocked_in_front<K: Kernel + ?Sized>(
     let [Generator::Edge(a), Generator::Edge(b)] = c.generators[..] else {
         return false;
     };
-    let (sa, sb) = (silhouettes.binary_search(&a).is_ok(), silhouettes.binary_search(&b).is_ok());
+    let (sa, sb) = (
+        silhouettes.binary_search(&a).is_ok(),
+        silhouettes.binary_search(&b).is_ok(),
+    );
     let (front, back) = match (sa, sb) {
         (true, false) => (b, a),
         (false, true) => (a, b),

@@ -91,7 +91,9 @@ pub fn arc_pieces(scene: &Scene, light: Light, arc: &Arc, eps: f64, silhouettes:
         .collect();
     let mid = 0.5 * (arc.span[0] + arc.span[1]);
     let half = |to: f64| {
-        let walks = starts.iter().map(|&f| walk(scene, light, (f, mid, to), arc, eps, silhouettes));
+        let walks = starts
+            .iter()
+            .map(|&f| walk(scene, light, (f, mid, to), arc, eps, silhouettes));
         let mut best = Vec::new();
         for w in walks {
             let progress = w.first().is_some_and(|p| p.span[1] != p.span[0]);

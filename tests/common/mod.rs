@@ -359,3 +359,14 @@ pub fn wedges_around(vs: &[[f64; 3]], fs: &[Vec<u32>], apex: u32) -> Vec<(DVec3,
         })
         .collect()
 }
+
+/// A known-failures list of the corpus (`<key> | <reason>` lines, `#` comments): key to
+/// reason.
+pub fn known_list(file: &str) -> std::collections::BTreeMap<String, String> {
+    let text = std::fs::read_to_string(corpus_dir().join(file)).unwrap_or_default();
+    text.lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .filter_map(|l| l.split_once('|'))
+        .map(|(k, r)| (k.trim().to_owned(), r.trim().to_owned()))
+        .collect()
+}

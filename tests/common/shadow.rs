@@ -78,14 +78,7 @@ fn default_light(stem: &str, scene: &Scene) -> Light {
 
 /// The i-edges of each face, as the shadow pipeline takes them.
 pub fn contacts(scene: &Scene, eps: f64) -> BTreeMap<FaceId, Vec<[DVec3; 2]>> {
-    let imesh = IMesh::build(scene, eps);
-    scene
-        .face_ids()
-        .filter_map(|f| {
-            let s = imesh.segments_on_face(f);
-            (!s.is_empty()).then_some((f, s))
-        })
-        .collect()
+    IMesh::build(scene, eps).segments_by_face()
 }
 
 /// The sharp shadows of `light` at `eps`, with the production kernel and the grid.
