@@ -332,34 +332,55 @@ fn brick_bitmap(pairs: &[(u64, u32)], layout: &Layout, bits: [u32; 3]) -> (Vec<u
 }
 
 /// [`GridSizing::TargetPerCell`]: the largest `k` whose mean references per occupied
-/// cell, counting every cell of each element's box range, is at least `target`.
+/// cell, counting every cell of each element's box range, is at least `target` (the
+/// first `k` that falls below it, less one). The scan starts near the estimate
+/// `log2(n / target)` and walks up or down from there, so that it evaluates a few sizes
+/// instead of every one from 1; it gives the linear scan's answer where the mean falls
+/// monotonically with `k`, as it does for boxes of similar size.
 fn target_bits(boxes: &[(DVec3, DVec3)], lo: DVec3, extent: DVec3, target: f64) -> u32 {
+    let guess = ((boxes.len().max(1) as f64 / target.max(1.0)).log2().floor() as i64)
+        .saturating_sub(TARGET_SIZING_GUESS_BELOW)
+        .clamp(1, i64::from(MAX_GRID_BITS)) as u32;
+    if meets_target(boxes, lo, extent, target, guess) {
+        let mut k = guess;
+        while k < MAX_GRID_BITS && meets_target(boxes, lo, extent, target, k + 1) {
+            k += 1;
+        }
+        k
+    } else {
+        let mut k = guess - 1;
+        while k > 0 && !meets_target(boxes, lo, extent, target, k) {
+            k -= 1;
+        }
+        k
+    }
+}
+
+/// How many bits below the estimate `log2(n / target)` [`target_bits`] starts: the
+/// estimate ignores that boxes span several cells, which makes the answer larger.
+const TARGET_SIZING_GUESS_BELOW: i64 = 1;
+
+/// Whether `k` bits keep the mean references per occupied cell at `target` or above,
+/// within the reference budget.
+fn meets_target(boxes: &[(DVec3, DVec3)], lo: DVec3, extent: DVec3, target: f64, k: u32) -> bool {
     let budget = TARGET_SIZING_MAX_REFS_PER_ELEMENT * boxes.len().max(1);
-    let mut best = 0;
+    let layout = Layout::new(lo, extent, distribute_bits(k, extent));
     let mut codes = Vec::new();
-    for k in 1..=MAX_GRID_BITS {
-        let layout = Layout::new(lo, extent, distribute_bits(k, extent));
-        codes.clear();
-        for &(blo, bhi) in boxes {
-            let (a, b) = layout.range(blo, bhi);
-            for z in a[2]..=b[2] {
-                for y in a[1]..=b[1] {
-                    for x in a[0]..=b[0] {
-                        codes.push(layout.code([x, y, z]));
-                    }
+    for &(blo, bhi) in boxes {
+        let (a, b) = layout.range(blo, bhi);
+        for z in a[2]..=b[2] {
+            for y in a[1]..=b[1] {
+                for x in a[0]..=b[0] {
+                    codes.push(layout.code([x, y, z]));
                 }
             }
-            if codes.len() > budget {
-                return best;
-            }
         }
-        let refs = codes.len();
-        codes.sort_unstable();
-        codes.dedup();
-        if (refs as f64) < target * codes.len() as f64 {
-            return best;
+        if codes.len() > budget {
+            return false;
         }
-        best = k;
     }
-    best
+    let refs = codes.len();
+    codes.sort_unstable();
+    codes.dedup();
+    refs as f64 >= target * codes.len() as f64
 }
