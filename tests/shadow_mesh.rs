@@ -1,6 +1,7 @@
 //! The subdivided mesh of every small corpus scene (§6.5): every face of the scene
-//! appears, its triangles cover exactly its area, every region has a shade, and no
-//! constraint is refused by the triangulation.
+//! appears, its triangles cover exactly its area, every region has a shade, no
+//! constraint is refused by the triangulation, and no region leaks (its probes at
+//! several triangles agree: the boundaries around it are closed).
 
 mod common;
 

@@ -195,7 +195,7 @@ fn picture(scene: &Scene, run: &ShadowRun, contacts: &BTreeMap<FaceId, Vec<[DVec
         .graph
         .arcs
         .iter()
-        .flat_map(|a| arc_pieces(scene, run.graph.light, a, run.graph.eps, &run.graph.silhouettes))
+        .flat_map(|a| arc_pieces(scene, &run.graph, a))
         .map(|p| (p.points, Stroke::ShadowBoundary))
         .collect();
     lines.extend(contacts.values().flatten().map(|s| (*s, Stroke::Contact)));
@@ -288,7 +288,7 @@ fn summary(
         "{}: {} faces, {} edges; eps = {eps:.3e} ({eps_source}). {} silhouette edges, {} SV and {} SEE candidates cast; \
          graph of {} nodes ({} crossing a receiver edge) and {} arcs, {} invariant violation(s); {} i-edges of contacts \
          and intersections; mesh of {} triangles ({lit} lit, {umbra} umbra), {} constraint(s) refused by the \
-         triangulation. Time: setup {}, enumeration {}, casting {}, swaths {}, meshing and shading {}, output {}, \
+         triangulation, {} region(s) leaking through a gap in their boundary. Time: setup {}, enumeration {}, casting {}, swaths {}, meshing and shading {}, output {}, \
          total {}. Open {d}/shadows.svg for the picture, {d}/mesh.obj (MeshLab, Blender) for the subdivided scene, \
          {d}/graph.json for the graph.\n",
         args.scene.display(),
@@ -304,6 +304,7 @@ fn summary(
         iedges,
         lit + umbra,
         run.constraints_refused(),
+        run.leaking_regions,
         ms(t.setup),
         ms(st.times.enumeration),
         ms(st.times.casting),

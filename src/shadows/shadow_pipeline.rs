@@ -11,7 +11,7 @@ use rayon::prelude::*;
 use super::shadow_build::{Progress, SkeletonStats, skeleton};
 use super::shadow_graph::Graph;
 use super::shadow_receiver::arc_pieces;
-use super::shadow_shade::point_shade;
+use super::shadow_regions::shade_regions;
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
@@ -31,6 +31,9 @@ pub struct ShadowRun {
     pub shades: Vec<Vec<Shade>>,
     /// Time spent meshing and shading.
     pub meshing: Duration,
+    /// Regions whose probes disagreed: a boundary around them has a gap
+    /// ([`shade_regions`]).
+    pub leaking_regions: usize,
 }
 
 impl ShadowRun {
@@ -89,7 +92,7 @@ pub fn face_constraints(
 ) -> BTreeMap<FaceId, Vec<Constraint>> {
     let mut out: BTreeMap<FaceId, Vec<Constraint>> = BTreeMap::new();
     for arc in &graph.arcs {
-        for p in arc_pieces(scene, graph.light, arc, graph.eps, &graph.silhouettes) {
+        for p in arc_pieces(scene, graph, arc) {
             out.entry(p.face).or_default().push(Constraint {
                 a: p.points[0],
                 b: p.points[1],
@@ -125,24 +128,23 @@ pub fn sharp_shadows<K: Kernel + ?Sized>(
     progress.phase("mesh", scene.face_count() as u64);
     let empty = Vec::new();
     let faces: Vec<FaceId> = scene.face_ids().collect();
-    let (meshes, shades): (Vec<FaceMesh>, Vec<Vec<Shade>>) = faces
+    let (meshes, shades): (Vec<FaceMesh>, Vec<(Vec<Shade>, usize)>) = faces
         .par_iter()
         .map(|&f| {
             progress.tick(1);
             let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
-            let s = m
-                .regions
-                .iter()
-                .map(|r| point_shade(k, scene, hits, light, f, r.sample, eps))
-                .collect();
-            (m, s)
+            let shaded = shade_regions(k, scene, hits, light, &m, eps);
+            (m, shaded)
         })
         .unzip();
+    let leaking_regions = shades.iter().map(|(_, l)| l).sum();
+    let shades = shades.into_iter().map(|(s, _)| s).collect();
     ShadowRun {
         graph,
         stats,
         meshes,
         shades,
         meshing: start.elapsed(),
+        leaking_regions,
     }
 }

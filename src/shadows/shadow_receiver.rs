@@ -4,7 +4,7 @@
 
 use glam::DVec3;
 
-use super::shadow_graph::Arc;
+use super::shadow_graph::{Arc, Graph};
 use crate::lines::Line;
 use crate::scene::{EdgeId, Element, FaceId, Scene};
 use crate::stabbing::Light;
@@ -79,7 +79,8 @@ pub const MAX_PIECE_FACES: usize = 64;
 /// around it. Pieces are in order along the arc; an end that no piece reaches leaves the
 /// receiver surface at a border.
 #[must_use]
-pub fn arc_pieces(scene: &Scene, light: Light, arc: &Arc, eps: f64, silhouettes: &[EdgeId]) -> Vec<Piece> {
+pub fn arc_pieces(scene: &Scene, graph: &Graph, arc: &Arc) -> Vec<Piece> {
+    let (light, eps, silhouettes) = (graph.light, graph.eps, graph.silhouettes.as_slice());
     let starts: Vec<FaceId> = match arc.receiver {
         Element::Face(f) => vec![f],
         Element::Edge(e) => scene.edge_faces(e).to_vec(),
@@ -124,7 +125,28 @@ pub fn arc_pieces(scene: &Scene, light: Light, arc: &Arc, eps: f64, silhouettes:
         (_, None) => {}
     }
     out.extend(front);
+    at_nodes(scene, graph, arc, &mut out);
     out
+}
+
+/// Where a piece reaches one of the arc's end nodes, its end is the node's own line
+/// crossed with the face's plane, so that every boundary ending at that node on that
+/// face ends at the same point.
+fn at_nodes(scene: &Scene, graph: &Graph, arc: &Arc, pieces: &mut [Piece]) {
+    let node_point = |end: usize, f: FaceId| {
+        let node = graph.nodes.get(arc.ends[end])?;
+        line_plane(node.line, face_plane(scene, f))
+    };
+    if let Some(p) = pieces.first_mut().filter(|p| p.span[0] == arc.span[0]) {
+        if let Some(x) = node_point(0, p.face) {
+            p.points[0] = x;
+        }
+    }
+    if let Some(p) = pieces.last_mut().filter(|p| p.span[1] == arc.span[1]) {
+        if let Some(x) = node_point(1, p.face) {
+            p.points[1] = x;
+        }
+    }
 }
 
 /// The pieces from parameter `from` towards `to`, starting on face `f`.

@@ -164,7 +164,7 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
 /// ends ([`arc_pieces`]; an end no piece reaches leaves the receiver surface at a border
 /// and has no face).
 fn end_faces(scene: &Scene, graph: &Graph, a: &Arc) -> Vec<(usize, FaceId, bool)> {
-    let pieces = arc_pieces(scene, graph.light, a, graph.eps, &graph.silhouettes);
+    let pieces = arc_pieces(scene, graph, a);
     let mut out = Vec::new();
     if let Some(p) = pieces.first().filter(|p| p.span[0] == a.span[0]) {
         out.push((0, p.face, false));
