@@ -137,15 +137,15 @@ fn at_nodes(scene: &Scene, graph: &Graph, arc: &Arc, pieces: &mut [Piece]) {
         let node = graph.nodes.get(arc.ends[end])?;
         line_plane(node.line, face_plane(scene, f))
     };
-    if let Some(p) = pieces.first_mut().filter(|p| p.span[0] == arc.span[0]) {
-        if let Some(x) = node_point(0, p.face) {
-            p.points[0] = x;
-        }
+    if let Some(p) = pieces.first_mut().filter(|p| p.span[0] == arc.span[0])
+        && let Some(x) = node_point(0, p.face)
+    {
+        p.points[0] = x;
     }
-    if let Some(p) = pieces.last_mut().filter(|p| p.span[1] == arc.span[1]) {
-        if let Some(x) = node_point(1, p.face) {
-            p.points[1] = x;
-        }
+    if let Some(p) = pieces.last_mut().filter(|p| p.span[1] == arc.span[1])
+        && let Some(x) = node_point(1, p.face)
+    {
+        p.points[1] = x;
     }
 }
 
