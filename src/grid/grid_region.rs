@@ -12,11 +12,35 @@ impl Grid {
     /// region (it may accept more); a box it rejects is skipped with all its cells.
     /// An element stored in several accepted cells is visited once per cell.
     pub fn visit_region(&self, keep: &dyn Fn(DVec3, DVec3) -> bool, visit: &mut dyn FnMut(&[u32])) {
+        self.visit_region_within((self.bounds.0, self.bounds.1), keep, visit);
+    }
+
+    /// [`Grid::visit_region`] for a region known to lie inside the box `within`: the
+    /// cells outside it are not looked at.
+    pub fn visit_region_within(
+        &self,
+        within: (DVec3, DVec3),
+        keep: &dyn Fn(DVec3, DVec3) -> bool,
+        visit: &mut dyn FnMut(&[u32]),
+    ) {
         if self.count == 0 {
             return;
         }
-        let hi = self.dims.map(|d| d as u64);
-        self.visit_range([0; 3], hi, keep, visit);
+        let dims = self.dims.map(|d| d as u64);
+        let cell_of = |x: f64, a: usize| {
+            let q = ((x - self.lo[a]) * self.inv_cell[a]).floor();
+            if q.is_nan() {
+                0
+            } else {
+                q.clamp(0.0, (dims[a] - 1) as f64) as u64
+            }
+        };
+        let lo = [0, 1, 2].map(|a| cell_of(within.0[a], a));
+        let hi = [0, 1, 2].map(|a| cell_of(within.1[a], a) + 1);
+        if (0..3).any(|a| within.0[a] > self.bounds.1[a] || within.1[a] < self.bounds.0[a]) {
+            return;
+        }
+        self.visit_range(lo, hi, keep, visit);
     }
 
     fn visit_range(

@@ -61,6 +61,9 @@ pub struct SceneElements<'s> {
     face_starts: Vec<u32>,
     face_points: Vec<DVec3>,
     bounds: (DVec3, DVec3),
+    /// Every element's inflated box, in index order (computed once: the casting tests
+    /// it for every candidate the grid proposes).
+    boxes: Vec<(DVec3, DVec3)>,
 }
 
 impl<'s> SceneElements<'s> {
@@ -116,7 +119,9 @@ impl<'s> SceneElements<'s> {
             face_starts,
             face_points,
             bounds: (lo, hi),
+            boxes: Vec::new(),
         };
+        elements.boxes = (0..elements.order.len()).map(|i| elements.compute_bbox(i)).collect();
         elements.bounds = elements.union_of_boxes();
         elements
     }
@@ -181,6 +186,16 @@ impl<'s> SceneElements<'s> {
 
     /// The geometry of element `i`.
     #[inline]
+    /// The inflated box of element `i`, from its geometry.
+    fn compute_bbox(&self, i: usize) -> (DVec3, DVec3) {
+        let grow = |(lo, hi): (DVec3, DVec3), r: f64| (lo - DVec3::splat(r), hi + DVec3::splat(r));
+        match self.geometry(i) {
+            Geometry::Point(p) => grow((p, p), self.rho),
+            Geometry::Segment(a, b) => grow((a.min(b), a.max(b)), self.rho),
+            Geometry::Polygon(pts, _) => grow(points_bbox(pts), self.rho_face),
+        }
+    }
+
     fn geometry(&self, i: usize) -> Geometry<'_> {
         let i = i as u32;
         if i < self.first_edge {
@@ -276,12 +291,7 @@ impl Bounder for SceneElements<'_> {
     }
 
     fn bbox(&self, i: usize) -> (DVec3, DVec3) {
-        let grow = |(lo, hi): (DVec3, DVec3), r: f64| (lo - DVec3::splat(r), hi + DVec3::splat(r));
-        match self.geometry(i) {
-            Geometry::Point(p) => grow((p, p), self.rho),
-            Geometry::Segment(a, b) => grow((a.min(b), a.max(b)), self.rho),
-            Geometry::Polygon(pts, _) => grow(points_bbox(pts), self.rho_face),
-        }
+        self.boxes.get(i).copied().unwrap_or_else(|| self.compute_bbox(i))
     }
 
     fn intersects_box(&self, i: usize, lo: DVec3, hi: DVec3) -> bool {

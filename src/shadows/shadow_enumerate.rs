@@ -81,8 +81,8 @@ pub fn vertex_candidates(scene: &Scene, light: Light, vertices: &[VertexId]) -> 
 }
 
 /// The edges near the swath of the light and edge `e` (fig. 6.3): every edge stored
-/// in a grid cell that meets the swath's plane π between the planes πa and πb, not
-/// sharing a vertex with `e`, increasing.
+/// in a grid cell that meets the swath's plane π between the planes πa and πb, that
+/// itself comes within ε of π, and that shares no vertex with `e`, increasing.
 #[must_use]
 pub fn swath_edges<K: Kernel + ?Sized>(hits: &GridHits<'_, K>, light: Light, e: EdgeId) -> Vec<EdgeId> {
     let scene = hits.scene();
@@ -92,13 +92,16 @@ pub fn swath_edges<K: Kernel + ?Sized>(hits: &GridHits<'_, K>, light: Light, e: 
     };
     let ends = scene.edge_vertices(e);
     let elements = hits.elements();
+    let reach = hits.elements().eps() + wedge.slack;
     let mut out = Vec::new();
+    let within = wedge.bounds(hits.grid().bounds());
     hits.grid()
-        .visit_region(&|lo, hi| wedge.meets_box(lo, hi), &mut |cell| {
+        .visit_region_within(within, &|lo, hi| wedge.meets_box(lo, hi), &mut |cell| {
             for &i in cell {
                 if let Element::Edge(x) = elements.element_of(i as usize) {
                     let vs = scene.edge_vertices(x);
-                    if x != e && !vs.iter().any(|v| ends.contains(v)) {
+                    if x != e && !vs.iter().any(|v| ends.contains(v)) && wedge.plane_meets(scene.edge_points(x), reach)
+                    {
                         out.push(x);
                     }
                 }
@@ -116,6 +119,10 @@ struct Wedge {
     normal: DVec3,
     sides: [(DVec3, DVec3); 2],
     slack: f64,
+    /// The light, for the bounding box: `Some(source point)` for a point light.
+    apex: Option<DVec3>,
+    /// The edge's endpoints, and the directions the swath extends along from them.
+    ends: [(DVec3, DVec3); 2],
 }
 
 impl Wedge {
@@ -136,12 +143,66 @@ impl Wedge {
         let (lo, hi) = scene.bbox();
         let scale = lo.abs().max(hi.abs()).max_element().max(scene.diagonal());
         let slack = SWATH_BOX_SLACK_REL * scale;
+        let apex = match light {
+            Light::Point(s) => Some(s),
+            Light::Directional(_) => None,
+        };
         Some(Wedge {
             origin,
             normal,
             sides: [(a, na), (b, nb)],
             slack,
+            apex,
+            ends: [(a, da), (b, db)],
         })
+    }
+
+    /// A box holding the part of the swath inside the box `grid`: for a point light, the
+    /// triangle from the light through both endpoints out to the farthest corner of
+    /// `grid` (a point of the swath at distance R from the light lies at most R / d
+    /// along its ray, d the edge's distance to the light); for a directional light, the
+    /// strip through the endpoints, both ways, as far as the grid's diagonal; clipped
+    /// to `grid`, grown by the slack.
+    fn bounds(&self, grid: (DVec3, DVec3)) -> (DVec3, DVec3) {
+        let diag = (grid.1 - grid.0).length();
+        let mut lo = DVec3::INFINITY;
+        let mut hi = DVec3::NEG_INFINITY;
+        let mut add = |p: DVec3| {
+            lo = lo.min(p);
+            hi = hi.max(p);
+        };
+        match self.apex {
+            Some(s) => {
+                let far = [grid.0, grid.1]
+                    .iter()
+                    .map(|c| (*c - s).abs())
+                    .fold(DVec3::ZERO, DVec3::max)
+                    .length();
+                let [(a, _), (b, _)] = self.ends;
+                let near = point_segment_distance(s, a, b).max(f64::MIN_POSITIVE);
+                let t = (far / near).max(1.0);
+                add(s);
+                for (p, _) in self.ends {
+                    add(s + (p - s) * t);
+                }
+            }
+            None => {
+                for (p, d) in self.ends {
+                    let step = d * (diag / d.length().max(f64::MIN_POSITIVE));
+                    add(p - step);
+                    add(p + step);
+                }
+            }
+        }
+        let grow = DVec3::splat(self.slack);
+        ((lo - grow).max(grid.0), (hi + grow).min(grid.1))
+    }
+
+    /// Whether the segment comes within `reach` of the plane π (every line of the swath
+    /// lies in π, so an edge within ε of one of them does).
+    fn plane_meets(&self, [p, q]: [DVec3; 2], reach: f64) -> bool {
+        let (dp, dq) = (self.normal.dot(p - self.origin), self.normal.dot(q - self.origin));
+        dp.min(dq) <= reach && dp.max(dq) >= -reach
     }
 
     /// Whether the box may meet the swath: it straddles π and is not wholly outside
@@ -155,6 +216,13 @@ impl Wedge {
         }
         self.sides.iter().all(|&(p, n)| n.dot(c - p) >= -reach(n))
     }
+}
+
+/// The distance from `p` to the segment `[a, b]`.
+fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
+    let w = b - a;
+    let s = ((p - a).dot(w) / w.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+    (a + w * s).distance(p)
 }
 
 /// The SEE (DEE) candidates from the silhouette edge `e` and the edges near its swath.
