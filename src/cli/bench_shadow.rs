@@ -33,6 +33,26 @@ pub struct ShadowArgs {
     /// ε, in scene units [default: 1e-5 × the bounding-box diagonal].
     #[arg(long, value_name = "E", value_parser = positive_number, allow_negative_numbers = true)]
     pub eps: Option<f64>,
+    /// Runs per configuration; the one with the fastest graph is reported (the machine
+    /// may be shared: the fastest run is the least disturbed one).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_REPEAT)]
+    pub repeat: usize,
+}
+
+/// The default of `--repeat`.
+const DEFAULT_REPEAT: usize = 3;
+
+/// The run with the fastest graph among `repeat` runs.
+fn best_run(scene: &Scene, light: Light, eps: f64, threads: usize, repeat: usize) -> Result<Timing, CliError> {
+    let mut best: Option<Timing> = None;
+    for _ in 0..repeat.max(1) {
+        let t = time_run(scene, light, eps, threads)?;
+        let graph = |t: &Timing| t.enumeration + t.casting + t.swaths;
+        if best.as_ref().is_none_or(|b| graph(&t) < graph(b)) {
+            best = Some(t);
+        }
+    }
+    best.ok_or_else(|| CliError::Invalid("no run".into()))
 }
 
 /// Times of one run.
@@ -111,14 +131,15 @@ pub fn run(args: &ShadowArgs) -> Result<(), CliError> {
     let eps = args.eps.unwrap_or_else(|| scene.default_eps());
     let light = Light::Point(light_above(&scene));
     let mut out = format!(
-        "{}{}: {} faces, eps {eps:.3e}, point light above at {}\n",
+        "{}{}: {} faces, eps {eps:.3e}, point light above at {}; the fastest of {} runs each\n",
         path.display(),
         if args.floor { " on a floor" } else { "" },
         scene.face_count(),
-        light_above(&scene)
+        light_above(&scene),
+        args.repeat.max(1)
     );
     for threads in [1, 2] {
-        let t = time_run(&scene, light, eps, threads)?;
+        let t = best_run(&scene, light, eps, threads, args.repeat)?;
         row(&mut out, "sharp shadows", threads, &t);
     }
     emit(&out)
@@ -131,7 +152,7 @@ fn scaling(args: &ShadowArgs) -> Result<(), CliError> {
         let scene = spheres_over_floor(n);
         let eps = args.eps.unwrap_or_else(|| scene.default_eps());
         let light = Light::Point(light_above(&scene));
-        let t = time_run(&scene, light, eps, 1)?;
+        let t = best_run(&scene, light, eps, 1, args.repeat)?;
         row(&mut out, &format!("{} triangles", scene.face_count()), 1, &t);
         points.push((scene.face_count() as f64, t.total.as_secs_f64()));
     }

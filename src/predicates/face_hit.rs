@@ -72,6 +72,18 @@ pub fn face_hit_points<K: Kernel + ?Sized>(k: &K, poly: &[DVec3], line: Line, ep
 /// Fig. 4.6 on a face of the scene.
 #[must_use]
 pub fn face_hit<K: Kernel + ?Sized>(k: &K, scene: &Scene, f: FaceId, line: Line, eps: f64) -> FaceHit {
+    let ids = scene.face(f);
+    let mut stack = [DVec3::ZERO; STACK_POLYGON];
+    if ids.len() <= STACK_POLYGON {
+        for (slot, v) in stack.iter_mut().zip(ids) {
+            *slot = scene.vertex(*v);
+        }
+        return face_hit_points(k, &stack[..ids.len()], line, eps);
+    }
     let poly: Vec<DVec3> = scene.face_points(f).collect();
     face_hit_points(k, &poly, line, eps)
 }
+
+/// Faces of up to this many corners are tested from a stack buffer (the casting
+/// decides face hits for every candidate face, mostly triangles and quads).
+const STACK_POLYGON: usize = 16;
