@@ -77,26 +77,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
     let mut stats = SkeletonStats::default();
     let start = Instant::now();
     let silhouettes = silhouette_edges(k, scene, light);
-    let vertices = silhouette_vertices(scene, &silhouettes);
-    let mut candidates = vertex_candidates(scene, light, &vertices);
-    stats.vertex_candidates = candidates.len();
-    progress.phase("enumerate", silhouettes.len() as u64);
-    let pairs: Vec<Vec<Candidate>> = silhouettes
-        .par_iter()
-        .map(|&e| {
-            progress.tick(1);
-            edge_pair_candidates(k, hits, light, e, eps)
-        })
-        .collect();
-    let pairs = unique_pairs(pairs.into_iter().flatten().collect());
-    let before = pairs.len();
-    let pairs: Vec<Candidate> = pairs
-        .into_par_iter()
-        .filter(|c| !blocked_in_front(k, scene, &silhouettes, (light, c), eps))
-        .collect();
-    stats.edge_pairs_blocked_in_front = before - pairs.len();
-    candidates.extend(pairs);
-    stats.edge_pair_candidates = candidates.len() - stats.vertex_candidates;
+    let candidates = enumerate(k, hits, light, &silhouettes, eps, progress, &mut stats);
     stats.times.enumeration = start.elapsed();
 
     let start = Instant::now();
@@ -131,9 +112,45 @@ pub fn skeleton<K: Kernel + ?Sized>(
     graph.arcs = arcs;
     stats.arcs = graph.arcs.len();
     stats.silhouette_edges = graph.silhouettes.len();
-    stats.silhouette_vertices = vertices.len();
     stats.times.swaths = start.elapsed();
     (graph, stats)
+}
+
+/// The candidates of fig. 6.4: SV (DV) for the silhouette vertices, then the SEE (DEE)
+/// of each silhouette edge's swath, each generator set once, without those certainly
+/// blocked in front ([`blocked_in_front`]).
+fn enumerate<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: Light,
+    silhouettes: &[EdgeId],
+    eps: f64,
+    progress: &dyn Progress,
+    stats: &mut SkeletonStats,
+) -> Vec<Candidate> {
+    let scene = hits.scene();
+    let vertices = silhouette_vertices(scene, silhouettes);
+    stats.silhouette_vertices = vertices.len();
+    let mut candidates = vertex_candidates(scene, light, &vertices);
+    stats.vertex_candidates = candidates.len();
+    progress.phase("enumerate", silhouettes.len() as u64);
+    let pairs: Vec<Vec<Candidate>> = silhouettes
+        .par_iter()
+        .map(|&e| {
+            progress.tick(1);
+            edge_pair_candidates(k, hits, light, e, eps)
+        })
+        .collect();
+    let pairs = unique_pairs(pairs.into_iter().flatten().collect());
+    let before = pairs.len();
+    let pairs: Vec<Candidate> = pairs
+        .into_par_iter()
+        .filter(|c| !blocked_in_front(k, scene, silhouettes, (light, c), eps))
+        .collect();
+    stats.edge_pairs_blocked_in_front = before - pairs.len();
+    stats.edge_pair_candidates = pairs.len();
+    candidates.extend(pairs);
+    candidates
 }
 
 /// Whether an edge-pair candidate is certainly invalid without casting: one of its edges

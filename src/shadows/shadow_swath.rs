@@ -140,37 +140,52 @@ where
     H: HitSource + ?Sized,
 {
     let placed = sorted_on_edge(scene, nodes, on, e, eps);
+    placed
+        .windows(2)
+        .filter_map(|pair| validate(k, scene, hits, (light, e, eps), nodes, [pair[0], pair[1]]))
+        .collect()
+}
+
+/// The sub-swath of `e` between two consecutive nodes (position along the edge, node
+/// index), if its midline is valid (§5.2): its generators (the edge, enriched with the
+/// generators the midline and both end nodes meet) and receiver.
+fn validate<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, e, eps): (Light, EdgeId, f64),
+    nodes: &[Node],
+    [(s0, i0), (s1, i1)]: [(f64, usize); 2],
+) -> Option<Arc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
     let [a, b] = scene.edge_points(e);
-    let mut arcs = Vec::new();
-    for pair in placed.windows(2) {
-        let ((s0, i0), (s1, i1)) = (pair[0], pair[1]);
-        let mid = a + (b - a) * (0.5 * (s0 + s1));
-        let midline = light.ray_to(scene, mid);
-        if !midline.is_valid() {
-            continue;
-        }
-        let cast = cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon);
-        let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
-            continue;
-        };
-        let mut generators = vec![Generator::Edge(e)];
-        generators.extend(
-            cast.generators
-                .iter()
-                .copied()
-                .filter(|g| *g != Generator::Edge(e) && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
-        );
-        generators.sort_unstable();
-        generators.dedup();
-        arcs.push(Arc {
-            edge: e,
-            generators,
-            ends: [i0, i1],
-            span: [s0, s1],
-            receiver: blocker.element,
-            midline,
-            receiver_point: blocker.point,
-        });
+    let midline = light.ray_to(scene, a + (b - a) * (0.5 * (s0 + s1)));
+    if !midline.is_valid() {
+        return None;
     }
-    arcs
+    let cast = cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon);
+    let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
+        return None;
+    };
+    let mut generators = vec![Generator::Edge(e)];
+    generators.extend(
+        cast.generators
+            .iter()
+            .copied()
+            .filter(|g| *g != Generator::Edge(e) && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
+    );
+    generators.sort_unstable();
+    generators.dedup();
+    Some(Arc {
+        edge: e,
+        generators,
+        ends: [i0, i1],
+        span: [s0, s1],
+        receiver: blocker.element,
+        midline,
+        receiver_point: blocker.point,
+    })
 }
