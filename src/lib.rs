@@ -23,6 +23,7 @@ mod render;
 mod scene;
 mod shadows;
 mod stabbing;
+mod stability;
 
 pub use casting::{
     Blocker, BlockerFan, BruteHits, CastMode, EslCast, GridHits, Hit, HitSource, Slice, cast_esl, hit_of,
@@ -87,4 +88,10 @@ pub use shadows::{
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,
+};
+pub use stability::{
+    COLOUR_BLOCKED, COLOUR_FALSE_BLOCK, COLOUR_GENERATOR, COLOUR_LEAK, COLOUR_PASSES, COLOUR_UNDECIDED,
+    EPS_MAP_HALF_WIDTH, Panel, PanelCounts, PerturbationUnit, RayOutcome, STABILITY_EPS, STABILITY_SIZES,
+    StabilityConfig, StabilityMap, StabilityMethod, Verdict, stability_configs, stability_csv, stability_map,
+    stability_map_with, stability_png, stability_table, step_ulps,
 };

@@ -67,6 +67,8 @@ pub fn cast(mesh: &Mesh, line: Line, natives: &[Gen], eps: f64) -> Result<ExactC
             Gen::Edge(a, b) => {
                 query.em.check_vertex(a)?;
                 query.em.check_vertex(b)?;
+                query.native_edges.push((a.min(b), a.max(b)));
+                query.native_ends.extend([a, b]);
             }
         }
     }
@@ -205,7 +207,9 @@ fn vertex_effect(query: &Query<'_>, v: u32) -> Effect {
 }
 
 /// An edge: nothing with an ε-hit endpoint; else its class (definition 10)
-/// decides; a generator gets one half-turn per face of side σ ≠ 0.
+/// decides — a `Block` edge blocks, unless it shares an endpoint with one of the
+/// candidate's native edges (then nothing); a generator gets one half-turn per face of
+/// side σ ≠ 0.
 fn edge_effect(query: &Query<'_>, a: u32, b: u32) -> Effect {
     let em = &query.em;
     let (pa, pb) = (em.point(a), em.point(b));
@@ -215,6 +219,12 @@ fn edge_effect(query: &Query<'_>, a: u32, b: u32) -> Effect {
     }
     let sigmas = edge_sigmas(query, a, b);
     if classify(&sigmas) == EdgeClass::Block {
+        let native = query.native_edges.contains(&(a.min(b), a.max(b)));
+        if !native && (query.native_ends.contains(&a) || query.native_ends.contains(&b)) {
+            // It shares an endpoint with a native edge: within ε of the line, the two
+            // are one silhouette at this ε and it does not block.
+            return Effect::Nothing;
+        }
         return Effect::Blocks;
     }
     let ab = sub(pb, pa);

@@ -97,6 +97,10 @@ pub(crate) struct Query<'m> {
     pub(crate) line: ExactLine,
     pub(crate) eps2: Rational,
     classes: BTreeMap<(u32, u32), EdgeClass>,
+    /// The candidate's native edges (smaller id first) and their endpoints: a `Block`
+    /// edge sharing an endpoint with a native edge does not block (definition 15).
+    pub(crate) native_edges: Vec<(u32, u32)>,
+    pub(crate) native_ends: Vec<u32>,
 }
 
 impl<'m> Query<'m> {
@@ -106,6 +110,8 @@ impl<'m> Query<'m> {
             line: ExactLine::new(l)?,
             eps2: eps_squared(eps)?,
             classes: BTreeMap::new(),
+            native_edges: Vec::new(),
+            native_ends: Vec::new(),
         })
     }
 

@@ -76,6 +76,7 @@ where
         fan: BlockerFan::new(),
         met: Vec::new(),
         blocker: None,
+        natives,
     };
     hits.for_each_hit(line, eps, &mut |h| walk.visit(h));
     let valid = natives.iter().all(|g| walk.is_met(*g));
@@ -96,6 +97,7 @@ struct Walk<'a, K: Kernel + ?Sized> {
     fan: BlockerFan,
     met: Vec<Generator>,
     blocker: Option<Blocker>,
+    natives: &'a [Generator],
 }
 
 /// What one element does to the ray.
@@ -168,6 +170,11 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
             return Effect::Pass; // the hit vertex stands for the edge (fig. 4.6)
         }
         if edge_silhouette(self.k, self.scene, e, Viewer::Dir(self.r)) == EdgeClass::Block {
+            if self.beside_native(e) {
+                // Within ε of the line and sharing an endpoint with a native edge, the
+                // two are one silhouette at this ε (definition 15): no effect.
+                return Effect::Pass;
+            }
             return Effect::Blocks(vec![Element::Edge(e)]);
         }
         Effect::Generates(
@@ -175,6 +182,15 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
             self.edge_sectors(e, a, b),
             vec![Element::Edge(e)],
         )
+    }
+
+    /// Whether `e` is not a native edge but shares an endpoint with one.
+    fn beside_native(&self, e: EdgeId) -> bool {
+        let ends = self.scene.edge_vertices(e);
+        self.natives.iter().any(|g| match *g {
+            Generator::Edge(n) => n != e && self.scene.edge_vertices(n).iter().any(|v| ends.contains(v)),
+            _ => false,
+        })
     }
 
     /// The half-pie on the side of each adjacent face (fig. 5.3): from `b − a`

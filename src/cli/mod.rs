@@ -6,6 +6,7 @@ pub mod bench;
 pub mod bench_shadow;
 pub mod inspect;
 pub mod shadow;
+pub mod stability;
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
@@ -28,6 +29,8 @@ pub enum Command {
     Bench(bench::Args),
     /// Sharp shadows of a point or directional light: graph.json, mesh.obj, shadows.svg.
     Shadow(shadow::Args),
+    /// Stability maps: PNGs of casting outcomes over perturbations of degenerate rays.
+    Stability(stability::Args),
 }
 
 /// Why a subcommand failed (reported on one line, exit code 2).
@@ -47,6 +50,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         Command::Inspect(args) => inspect::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Shadow(args) => shadow::run(args),
+        Command::Stability(args) => stability::run(args),
     }
 }
 
