@@ -156,7 +156,7 @@ fn zz_timing() {
                 let c = cast_esl(&PlainKernel, s, &BruteHits { scene: s, kernel: &PlainKernel }, l, &[], 0.0, CastMode::Naive);
                 if !c.blocker.is_some_and(|b| b.t <= cfg.t_end) { leaks += 1; }
             }}
-            if leaks > 0 { println!("edge {e} frac {frac}: {leaks} leaks"); }
+            let [va, vb] = s.edge_vertices(EdgeId(e)); if va.0 != 0 && vb.0 != 0 && va.0 != 29 && vb.0 != 29 && (va.0 - 1) % 7 != 0 && (vb.0 - 1) % 7 != 0 { println!("edge {e} {}-{} frac {frac}: {leaks} leaks", va.0, vb.0); }
         }
     }
     let _ = VertexId(0);
