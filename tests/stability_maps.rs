@@ -3,13 +3,17 @@
 //! the oracle's exact ε-casting, while the naive method (ε = 0, plain f64, no
 //! multiface, no BlockerFan) leaks light somewhere; the pictures are deterministic
 //! PNGs; the CLI rejects a bad size.
+#![cfg(feature = "harness")]
 
 use epsvis::{
-    PerturbationUnit, StabilityConfig, StabilityMap, StabilityMethod, stability_configs, stability_csv, stability_map,
-    stability_png,
+    PerturbationUnit, RayOutcome, StabilityConfig, StabilityMap, StabilityMethod, stability_configs, stability_csv,
+    stability_map, stability_png,
 };
+use epsvis_oracle as oracle;
 use std::process::Command;
 use std::sync::OnceLock;
+
+mod common;
 
 /// The side of the test grids: small, so the exact panel stays fast.
 const SIZE: usize = 24;
@@ -51,7 +55,14 @@ fn five_configurations_two_units() {
         for p in &m.panels {
             let c = p.counts;
             assert_eq!(c.passes + c.blocked + c.generator + c.undecided, SIZE * SIZE);
-            assert_eq!(c.undecided, 0, "{} {:?} {}: undecided rays", m.config, m.unit, p.method.name());
+            assert_eq!(
+                c.undecided,
+                0,
+                "{} {:?} {}: undecided rays",
+                m.config,
+                m.unit,
+                p.method.name()
+            );
         }
     }
 }
@@ -81,11 +92,44 @@ fn naive_f64_leaks_light() {
         leaks > 0,
         "the naive method never leaked: the configurations are not hard"
     );
-    let exact_blocked: usize = maps()
-        .iter()
-        .map(|m| counts(m, StabilityMethod::Exact).blocked)
-        .sum();
+    let exact_blocked: usize = maps().iter().map(|m| counts(m, StabilityMethod::Exact).blocked).sum();
     assert!(exact_blocked > 0, "the oracle blocks the degenerate rays");
+}
+
+/// Every how many pixels the exact panel is checked against the oracle on the whole
+/// scene (the panel casts on the faces near the ray only).
+const WHOLE_SCENE_STRIDE: usize = 7;
+
+/// The oracle's outcome on the whole scene, up to the configuration's target.
+fn whole_scene_outcome(cfg: &StabilityConfig, mesh: &oracle::Mesh, line: epsvis::Line) -> RayOutcome {
+    let ol = oracle::Line::new(line.origin.to_array(), line.through.to_array());
+    let cast = oracle::cast(mesh, ol, &[], cfg.eps).expect("valid input");
+    if cast.blocker.is_some_and(|b| b.contact.to_f64() <= cfg.t_end) {
+        return RayOutcome::Blocked;
+    }
+    let before_target = |e: oracle::Elem| cast.walked.iter().any(|(w, lo)| *w == e && lo.to_f64() <= cfg.t_end);
+    let generator = cast.generators.iter().any(|g| match *g {
+        oracle::Gen::Vertex(v) => before_target(oracle::Elem::Vertex(v)),
+        oracle::Gen::Edge(a, b) => before_target(oracle::Elem::Edge(a, b)),
+    });
+    if generator {
+        RayOutcome::Generator
+    } else {
+        RayOutcome::Passes
+    }
+}
+
+#[test]
+fn exact_panel_is_the_oracle_on_the_whole_scene() {
+    for (cfg, m) in configs().iter().flat_map(|c| std::iter::repeat_n(c, 2)).zip(maps()) {
+        let mesh = common::mesh_of(&cfg.scene);
+        let panel = m.panel(StabilityMethod::Exact).expect("exact panel");
+        for idx in (0..SIZE * SIZE).step_by(WHOLE_SCENE_STRIDE) {
+            let line = cfg.perturbed(m.unit, SIZE, idx % SIZE, idx / SIZE);
+            let want = whole_scene_outcome(cfg, &mesh, line);
+            assert_eq!(panel.outcomes[idx], want, "{} {} pixel {idx}", m.config, m.unit.name());
+        }
+    }
 }
 
 #[test]
@@ -131,33 +175,4 @@ fn cli_rejects_a_tiny_size_with_exit_code_2() {
     assert_eq!(err.lines().count(), 1, "one line: {err}");
     assert!(err.contains("size"), "{err}");
     assert!(!dir.exists(), "nothing written on a bad option");
-}
-
-#[test]
-#[ignore]
-fn zz_timing() {
-    use epsvis::{BruteHits, CastMode, PlainKernel, cast_esl, EdgeId, VertexId};
-    use glam::DVec3;
-    let base = configs()[1].clone();
-    let s = &base.scene;
-    for e in 0..s.edge_count() as u32 {
-        let [a, b] = s.edge_points(EdgeId(e));
-        for &frac in &[0.3, 0.5, 0.6, 0.7] {
-            let mut cfg = base.clone();
-            cfg.through = a + frac * (b - a);
-            cfg.origin = (a + b) * 3.0 + DVec3::new(0.31, -0.23, 0.17);
-            let r = cfg.through - cfg.origin;
-            cfg.t_end = (-cfg.origin).dot(r) / r.length_squared();
-            let d = r.abs();
-            cfg.axes = if d.x >= d.y && d.x >= d.z { [1, 2] } else if d.y >= d.z { [0, 2] } else { [0, 1] };
-            let mut leaks = 0;
-            for j in 0..64 { for i in 0..64 {
-                let l = cfg.perturbed(PerturbationUnit::Ulps, 64, i, j);
-                let c = cast_esl(&PlainKernel, s, &BruteHits { scene: s, kernel: &PlainKernel }, l, &[], 0.0, CastMode::Naive);
-                if !c.blocker.is_some_and(|b| b.t <= cfg.t_end) { leaks += 1; }
-            }}
-            let [va, vb] = s.edge_vertices(EdgeId(e)); if va.0 != 0 && vb.0 != 0 && va.0 != 29 && vb.0 != 29 && (va.0 - 1) % 7 != 0 && (vb.0 - 1) % 7 != 0 { println!("edge {e} {}-{} frac {frac}: {leaks} leaks", va.0, vb.0); }
-        }
-    }
-    let _ = VertexId(0);
 }

@@ -271,9 +271,11 @@ pub fn edge_pair_candidates<K: Kernel + ?Sized>(
 pub enum Outcome {
     /// Every native generator met before the first blocker (§5.1).
     Valid(EslCast),
-    /// All natives met but one edge, which is the blocker itself (the edge, or one of its
-    /// endpoints): the shadow of the other edge crosses the receiver's edge there (a VEE
-    /// with a non-silhouette edge, §6.3 "Silhouette Elements").
+    /// All natives met but one, which is the blocker itself: for an edge pair, the edge
+    /// (or one of its endpoints) — the shadow of the other edge crosses the receiver's
+    /// edge there (a VEE with a non-silhouette edge, §6.3 "Silhouette Elements"); for a
+    /// vertex, the vertex itself — the line through it ends on it, bounding the swaths
+    /// of its silhouette edges.
     Crossing(EslCast),
     /// Not an event.
     Invalid,
@@ -290,12 +292,18 @@ where
     if cast.valid {
         return Outcome::Valid(cast);
     }
-    if c.generators.len() != 2 {
-        return Outcome::Invalid;
-    }
     let Some(blocker) = &cast.blocker else {
         return Outcome::Invalid;
     };
+    if let [Generator::Vertex(v)] = c.generators[..] {
+        // The vertex blocks the line through it by itself (its faces cover the angle
+        // around it, definition 12) while its silhouette edges' lines pass up to it:
+        // the line still bounds their swaths, ending on the vertex.
+        return if blocker.element == Element::Vertex(v) { Outcome::Crossing(cast) } else { Outcome::Invalid };
+    }
+    if c.generators.len() != 2 {
+        return Outcome::Invalid;
+    }
     for (i, g) in c.generators.iter().enumerate() {
         let Generator::Edge(x) = *g else { continue };
         let other = c.generators[1 - i];

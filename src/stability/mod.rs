@@ -12,8 +12,7 @@ mod stability_configs;
 mod stability_map;
 
 pub use stability_configs::{
-    EPS_MAP_HALF_WIDTH, PerturbationUnit, STABILITY_EPS, STABILITY_SIZES, StabilityConfig, stability_configs,
-    step_ulps,
+    EPS_MAP_HALF_WIDTH, PerturbationUnit, STABILITY_EPS, STABILITY_SIZES, StabilityConfig, stability_configs, step_ulps,
 };
 pub use stability_map::{
     Panel, PanelCounts, RayOutcome, StabilityMap, StabilityMethod, Verdict, stability_csv, stability_map,
@@ -49,16 +48,17 @@ const PANEL_GAP: usize = 12;
 const MIN_PANEL_SIDE: usize = 240;
 /// The length of the ticks that mark the degenerate ray's row and column, in pixels.
 const TICK: usize = 5;
-/// The glyph scale of the text (the font is 5×7 pixels).
+/// The glyph scale of the text (the font is 5×8 pixels).
 const TEXT_SCALE: usize = 2;
 /// The horizontal advance of one character: the glyph and one blank column.
 const CHAR_ADVANCE: usize = 6 * TEXT_SCALE;
-/// The height of a line of text: the glyph and two blank rows.
+/// The height of a line of text: the glyph and one blank row.
 const LINE_HEIGHT: usize = 9 * TEXT_SCALE;
 /// The side of a legend swatch, in pixels.
 const SWATCH: usize = 7 * TEXT_SCALE;
 
-/// The glyphs of ASCII 32..=126, 5 columns of 7 bits each (bit 0 at the top).
+/// The glyphs of ASCII 32..=126, 5 columns of 8 bits each (bit 0 at the top, bit 7
+/// for the descenders of g, j, p, q, y).
 const FONT: [[u8; 5]; 95] = [
     [0x00, 0x00, 0x00, 0x00, 0x00],
     [0x00, 0x00, 0x5F, 0x00, 0x00],
@@ -131,17 +131,17 @@ const FONT: [[u8; 5]; 95] = [
     [0x38, 0x44, 0x44, 0x48, 0x7F],
     [0x38, 0x54, 0x54, 0x54, 0x18],
     [0x08, 0x7E, 0x09, 0x01, 0x02],
-    [0x0C, 0x52, 0x52, 0x52, 0x3E],
+    [0x10, 0x28, 0xA8, 0xA8, 0x78],
     [0x7F, 0x08, 0x04, 0x04, 0x78],
     [0x00, 0x44, 0x7D, 0x40, 0x00],
-    [0x20, 0x40, 0x44, 0x3D, 0x00],
+    [0x40, 0x80, 0x88, 0x7A, 0x00],
     [0x7F, 0x10, 0x28, 0x44, 0x00],
     [0x00, 0x41, 0x7F, 0x40, 0x00],
     [0x7C, 0x04, 0x18, 0x04, 0x78],
     [0x7C, 0x08, 0x04, 0x04, 0x78],
     [0x38, 0x44, 0x44, 0x44, 0x38],
-    [0x7C, 0x14, 0x14, 0x14, 0x08],
-    [0x08, 0x14, 0x14, 0x18, 0x7C],
+    [0xF8, 0x28, 0x28, 0x28, 0x10],
+    [0x10, 0x28, 0x28, 0x30, 0xF8],
     [0x7C, 0x08, 0x04, 0x04, 0x08],
     [0x48, 0x54, 0x54, 0x54, 0x20],
     [0x04, 0x3F, 0x44, 0x40, 0x20],
@@ -149,7 +149,7 @@ const FONT: [[u8; 5]; 95] = [
     [0x1C, 0x20, 0x40, 0x20, 0x1C],
     [0x3C, 0x40, 0x30, 0x40, 0x3C],
     [0x44, 0x28, 0x10, 0x28, 0x44],
-    [0x0C, 0x50, 0x50, 0x50, 0x3C],
+    [0x18, 0xA0, 0xA0, 0xA0, 0x78],
     [0x44, 0x64, 0x54, 0x4C, 0x44],
     [0x00, 0x08, 0x36, 0x41, 0x00],
     [0x00, 0x00, 0x7F, 0x00, 0x00],
@@ -189,7 +189,7 @@ impl Canvas {
                 .unwrap_or(&FONT[usize::from(b'?' - 32)]);
             let gx = x + k * CHAR_ADVANCE;
             for (col, bits) in glyph.iter().enumerate() {
-                for row in 0..7 {
+                for row in 0..8 {
                     if bits >> row & 1 == 1 {
                         let (px, py) = (gx + col * TEXT_SCALE, y + row * TEXT_SCALE);
                         self.rect(px, py, TEXT_SCALE, TEXT_SCALE, COLOUR_INK);
@@ -235,15 +235,17 @@ fn title(map: &StabilityMap) -> String {
     )
 }
 
-/// The legend entries.
-fn legend(judged: bool) -> Vec<(Rgb, &'static str)> {
+/// The legend entries (`undecided` only when some ray is).
+fn legend(map: &StabilityMap) -> Vec<(Rgb, &'static str)> {
     let mut items = vec![
         (COLOUR_PASSES, "passes"),
         (COLOUR_BLOCKED, "blocked"),
         (COLOUR_GENERATOR, "passes at a generator"),
-        (COLOUR_UNDECIDED, "undecided"),
     ];
-    if judged {
+    if map.panels.iter().any(|p| p.counts.undecided > 0) {
+        items.push((COLOUR_UNDECIDED, "undecided"));
+    }
+    if map.judged {
         items.push((COLOUR_LEAK, "leak: passes where exact blocks"));
         items.push((COLOUR_FALSE_BLOCK, "blocks where exact passes"));
     }
@@ -286,7 +288,10 @@ fn panel_notes(map: &StabilityMap, panel: &Panel) -> [String; 2] {
     } else if panel.method.is_reference() {
         ["reference".to_owned(), String::new()]
     } else {
-        [format!("leaks: {}", c.leaks), format!("false blocks: {}", c.false_blocks)]
+        [
+            format!("leaks: {}", c.leaks),
+            format!("false blocks: {}", c.false_blocks),
+        ]
     }
 }
 
@@ -311,9 +316,7 @@ fn layout(map: &StabilityMap) -> Layout {
     let title = wrap(&title(map), inner / CHAR_ADVANCE);
     let panels_top = MARGIN + title.len() * LINE_HEIGHT + MARGIN + LINE_HEIGHT + TICK;
     let legend_top = panels_top + side + TICK + 2 * LINE_HEIGHT + MARGIN;
-    let rows = legend_layout(&legend(map.judged), inner)
-        .last()
-        .map_or(0, |&(_, r)| r + 1);
+    let rows = legend_layout(&legend(map), inner).last().map_or(0, |&(_, r)| r + 1);
     let height = legend_top + rows * LINE_HEIGHT + MARGIN;
     Layout {
         cell,
@@ -364,7 +367,7 @@ pub fn stability_png(map: &StabilityMap) -> Result<Vec<u8>, String> {
     for (k, panel) in map.panels.iter().enumerate() {
         draw_panel(&mut canvas, map, panel, &l, MARGIN + k * (l.side + PANEL_GAP));
     }
-    let items = legend(map.judged);
+    let items = legend(map);
     for ((colour, label), (x, row)) in items.iter().zip(legend_layout(&items, l.width - 2 * MARGIN)) {
         let (x, y) = (MARGIN + x, l.legend_top + row * LINE_HEIGHT);
         canvas.rect(x, y, SWATCH, SWATCH, COLOUR_INK);

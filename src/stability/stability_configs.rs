@@ -33,11 +33,12 @@ const SPHERE_SECTORS: u32 = 7;
 /// The sphere vertex the shared-vertex ray goes through: ring 2, sector 3, whose three
 /// coordinates are all far from zero.
 const SPHERE_VERTEX: u32 = 1 + SPHERE_SECTORS + 3;
-/// The second endpoint of the shared edge: ring 3, sector 3, below [`SPHERE_VERTEX`].
-const SPHERE_EDGE_END: u32 = 1 + 2 * SPHERE_SECTORS + 3;
+/// The second endpoint of the shared edge: ring 2, sector 4, beside [`SPHERE_VERTEX`]
+/// on the same latitude.
+const SPHERE_EDGE_END: u32 = SPHERE_VERTEX + 1;
 /// Where along the shared edge the ray enters (the point is rounded to f64, so it
 /// lies only nearly on the edge).
-const EDGE_ENTRY_FRACTION: f64 = 0.6;
+const EDGE_ENTRY_FRACTION: f64 = 0.7;
 /// The offset of the ray sources from the radial direction: the rays are not radial,
 /// so no symmetry of the sphere helps any method.
 const SOURCE_OFFSET: DVec3 = DVec3::new(0.31, -0.23, 0.17);
@@ -197,7 +198,14 @@ fn shared_vertex(sphere: Scene) -> StabilityConfig {
     let p = sphere.vertex(VertexId(SPHERE_VERTEX));
     let origin = p * 5.0 + SOURCE_OFFSET;
     let t_end = nearest_parameter(origin, p, DVec3::ZERO);
-    config("vertex", "ray through a shared vertex of a closed mesh", sphere, origin, p, t_end)
+    config(
+        "vertex",
+        "ray through a shared vertex of a closed mesh",
+        sphere,
+        origin,
+        p,
+        t_end,
+    )
 }
 
 /// A ray from outside through a rounded point of an edge shared by two faces of the
@@ -208,7 +216,14 @@ fn shared_edge(sphere: Scene) -> StabilityConfig {
     let p = a + EDGE_ENTRY_FRACTION * (b - a);
     let origin = (a + b) * 3.0 + SOURCE_OFFSET;
     let t_end = nearest_parameter(origin, p, DVec3::ZERO);
-    config("edge", "ray along an edge shared by two faces", sphere, origin, p, t_end)
+    config(
+        "edge",
+        "ray along an edge shared by two faces",
+        sphere,
+        origin,
+        p,
+        t_end,
+    )
 }
 
 /// A closed square pyramid whose base is split along its diagonal by a vertex a hair
@@ -238,7 +253,14 @@ fn sliver() -> Result<StabilityConfig, SceneError> {
     let p = DVec3::new(-1., -1., 0.) + SLIVER_ENTRY_FRACTION * DVec3::new(2., 2., 0.);
     let origin = DVec3::new(0.1, 0.05, -FLOOR_SOURCE_HEIGHT);
     let t_end = 1.0 + SLIVER_TARGET_HEIGHT / FLOOR_SOURCE_HEIGHT;
-    Ok(config("sliver", "ray grazing a sliver thinner than eps", scene, origin, p, t_end))
+    Ok(config(
+        "sliver",
+        "ray grazing a sliver thinner than eps",
+        scene,
+        origin,
+        p,
+        t_end,
+    ))
 }
 
 /// A floor of one big triangle and three small ones whose shared vertex lies on the
@@ -313,7 +335,11 @@ pub fn step_ulps(x: f64, n: i64) -> f64 {
     let magnitude = i64::try_from(bits & !SIGN).unwrap_or(max_key).min(max_key);
     let key = if bits & SIGN == 0 { magnitude } else { -magnitude };
     let k = key.saturating_add(n).clamp(-max_key, max_key);
-    let out = if k < 0 { SIGN | k.unsigned_abs() } else { k.unsigned_abs() };
+    let out = if k < 0 {
+        SIGN | k.unsigned_abs()
+    } else {
+        k.unsigned_abs()
+    };
     f64::from_bits(out)
 }
 
@@ -386,5 +412,4 @@ impl StabilityConfig {
         const NAMES: [&str; 3] = ["x", "y", "z"];
         self.axes.map(|a| NAMES.get(a).copied().unwrap_or("?"))
     }
-
 }
