@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use super::{CliError, emit, positive_number};
 use epsvis::{
-    FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, light_above, sharp_shadows, spheres_over_floor,
+    FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, check_graph, light_above, sharp_shadows, spheres_over_floor,
     with_floor,
 };
 
@@ -65,6 +65,8 @@ struct Timing {
     total: Duration,
     nodes: usize,
     arcs: usize,
+    violations: usize,
+    leaking: usize,
 }
 
 fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize) -> Result<Timing, CliError> {
@@ -89,6 +91,8 @@ fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize) -> Result<Tim
             total: start.elapsed(),
             nodes: run.graph.nodes.len(),
             arcs: run.graph.arcs.len(),
+            violations: check_graph(scene, &run.graph).len(),
+            leaking: run.leaking_regions,
         }
     }))
 }
@@ -102,7 +106,8 @@ fn row(out: &mut String, label: &str, threads: usize, t: &Timing) {
     let _ = writeln!(
         out,
         "{label:24} threads {threads}  setup {:8.1} ms  enumeration {:8.1} ms  casting {:8.1} ms  swaths {:8.1} ms  \
-         graph {:8.1} ms  meshing {:8.1} ms  total {:8.1} ms  nodes {} arcs {}",
+         graph {:8.1} ms  meshing {:8.1} ms  total {:8.1} ms  nodes {} arcs {} invariant violations {} \
+         leaking regions {}",
         ms(t.setup),
         ms(t.enumeration),
         ms(t.casting),
@@ -111,7 +116,9 @@ fn row(out: &mut String, label: &str, threads: usize, t: &Timing) {
         ms(t.meshing),
         ms(t.total),
         t.nodes,
-        t.arcs
+        t.arcs,
+        t.violations,
+        t.leaking
     );
 }
 
