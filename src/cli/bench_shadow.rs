@@ -9,8 +9,8 @@ use std::time::{Duration, Instant};
 
 use super::{CliError, emit, positive_number};
 use epsvis::{
-    FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, check_graph, light_above, sharp_shadows, spheres_over_floor,
-    with_floor,
+    FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, check_graph, light_above, sharp_shadows,
+    spheres_over_floor, with_floor,
 };
 
 /// The floor added by `--floor` extends this many scene diagonals around the scene.

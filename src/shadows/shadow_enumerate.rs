@@ -299,7 +299,11 @@ where
         // The vertex blocks the line through it by itself (its faces cover the angle
         // around it, definition 12) while its silhouette edges' lines pass up to it:
         // the line still bounds their swaths, ending on the vertex.
-        return if blocker.element == Element::Vertex(v) { Outcome::Crossing(cast) } else { Outcome::Invalid };
+        return if blocker.element == Element::Vertex(v) {
+            Outcome::Crossing(cast)
+        } else {
+            Outcome::Invalid
+        };
     }
     if c.generators.len() != 2 {
         return Outcome::Invalid;

@@ -48,6 +48,8 @@ const PANEL_GAP: usize = 12;
 const MIN_PANEL_SIDE: usize = 240;
 /// The length of the ticks that mark the degenerate ray's row and column, in pixels.
 const TICK: usize = 5;
+/// The smallest width of a tick, in pixels: a one-pixel cell still gets a visible tick.
+const TICK_MIN_WIDTH: usize = 3;
 /// The glyph scale of the text (the font is 5×8 pixels).
 const TEXT_SCALE: usize = 2;
 /// The horizontal advance of one character: the glyph and one blank column.
@@ -331,7 +333,7 @@ fn layout(map: &StabilityMap) -> Layout {
 
 /// Draws one panel with its name above, its ticks and its notes below.
 fn draw_panel(canvas: &mut Canvas, map: &StabilityMap, panel: &Panel, l: &Layout, left: usize) {
-    let n = map.size;
+    let n = map.size.max(1);
     let top = l.panels_top;
     canvas.text(left, top - TICK - LINE_HEIGHT, panel.method.name());
     for (idx, (o, v)) in panel.outcomes.iter().zip(&panel.verdicts).enumerate() {
@@ -339,13 +341,13 @@ fn draw_panel(canvas: &mut Canvas, map: &StabilityMap, panel: &Panel, l: &Layout
         canvas.rect(left + i * l.cell, top + j * l.cell, l.cell, l.cell, cell_colour(*o, *v));
     }
     let (ci, cj) = (n / 2, n.saturating_sub(1) - n / 2);
-    let (cx, cy) = (left + ci * l.cell, top + cj * l.cell);
-    canvas.rect(cx, top - TICK, l.cell, TICK - 1, COLOUR_INK);
-    canvas.rect(cx, top + l.side + 1, l.cell, TICK - 1, COLOUR_INK);
-    if left >= TICK {
-        canvas.rect(left - TICK, cy, TICK - 1, l.cell, COLOUR_INK);
-    }
-    canvas.rect(left + l.side + 1, cy, TICK - 1, l.cell, COLOUR_INK);
+    let w = l.cell.max(TICK_MIN_WIDTH);
+    let centred = |start: usize| (start + l.cell / 2).saturating_sub(w / 2);
+    let (cx, cy) = (centred(left + ci * l.cell), centred(top + cj * l.cell));
+    canvas.rect(cx, top - TICK, w, TICK - 1, COLOUR_INK);
+    canvas.rect(cx, top + l.side + 1, w, TICK - 1, COLOUR_INK);
+    canvas.rect(left.saturating_sub(TICK), cy, TICK - 1, w, COLOUR_INK);
+    canvas.rect(left + l.side + 1, cy, TICK - 1, w, COLOUR_INK);
     for (k, note) in panel_notes(map, panel).iter().enumerate() {
         canvas.text(left, top + l.side + TICK + 2 + k * LINE_HEIGHT, note);
     }

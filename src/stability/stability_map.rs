@@ -224,6 +224,10 @@ mod exact {
     /// target may pass for the face to stay in the exact panel's mesh: far more than ε
     /// plus the largest perturbation at the target (a few ε), far less than a face.
     const LOCAL_MARGIN: f64 = 1e-3;
+    /// The reach in units of ε·max(1, t_end) that the margin never falls below, for
+    /// configurations with a large ε: the fat ray's ε plus the ±2ε (times √2 on the
+    /// diagonal) of the ε maps at the target, with room to spare.
+    const LOCAL_EPS_REACH: f64 = 16.0;
 
     /// The distance from `p` to the segment `[a, b]`.
     fn segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
@@ -238,7 +242,7 @@ mod exact {
 
     /// The oracle's mesh of the faces a perturbed ray can meet before its target:
     /// those whose bounding sphere (about the vertex mean) comes within
-    /// [`LOCAL_MARGIN`] of the segment from the source to the target, with only the
+    /// [`LOCAL_MARGIN`] (or [`LOCAL_EPS_REACH`] ε) of the segment from the source to the target, with only the
     /// vertices they use. Every element within ε of a ray before its target, and every
     /// face around such an element (the vertex wedges, the edge classes, the
     /// multiface), belongs to a kept face; the other faces can only be met past the
@@ -246,11 +250,12 @@ mod exact {
     pub(super) fn local_mesh(cfg: &StabilityConfig) -> oracle::Mesh {
         let scene = &cfg.scene;
         let (a, b) = (cfg.origin, cfg.origin + cfg.t_end * (cfg.through - cfg.origin));
+        let margin = LOCAL_MARGIN.max(LOCAL_EPS_REACH * cfg.eps * cfg.t_end.abs().max(1.0));
         let near = |f: FaceId| {
             let pts: Vec<DVec3> = scene.face_points(f).collect();
             let centre = pts.iter().copied().sum::<DVec3>() / pts.len().max(1) as f64;
             let radius = pts.iter().map(|p| (*p - centre).length()).fold(0.0, f64::max);
-            segment_distance(centre, a, b) <= radius + LOCAL_MARGIN
+            segment_distance(centre, a, b) <= radius + margin
         };
         let mut index: BTreeMap<u32, u32> = BTreeMap::new();
         let mut mesh = oracle::Mesh::default();
@@ -303,6 +308,16 @@ struct Casters<'a> {
 }
 
 impl Casters<'_> {
+    /// Every method's outcome on each ray of row `j` of a map of side `n`.
+    fn row(&self, unit: PerturbationUnit, n: usize, j: usize) -> Vec<Vec<RayOutcome>> {
+        (0..n)
+            .map(|i| {
+                let line = self.cfg.perturbed(unit, n, i, j);
+                StabilityMethod::ALL.iter().map(|&m| self.cast(m, line)).collect()
+            })
+            .collect()
+    }
+
     fn cast(&self, method: StabilityMethod, line: Line) -> RayOutcome {
         let cfg = self.cfg;
         match method {
@@ -345,12 +360,7 @@ pub fn stability_map_with(
                 #[cfg(feature = "harness")]
                 mesh: &mesh,
             };
-            let row = (0..n)
-                .map(|i| {
-                    let line = cfg.perturbed(unit, n, i, j);
-                    methods.iter().map(|&m| casters.cast(m, line)).collect()
-                })
-                .collect();
+            let row = casters.row(unit, n, j);
             row_done();
             row
         })
