@@ -8,7 +8,7 @@ mod common;
 
 use common::Rng;
 use common::shadow::{ShadowScene, corpus_shadow_scenes, run};
-use epsvis::{EPS_TEST_ETA, FaceId, Light, Scene, Shade, faces_away};
+use epsvis::{FaceId, Light, Scene, Shade, faces_away};
 use epsvis_oracle as oracle;
 use glam::DVec3;
 
@@ -49,32 +49,6 @@ fn samples(scene: &Scene, f: FaceId, n: usize, rng: &mut Rng) -> Vec<DVec3> {
     out
 }
 
-/// Whether the segment `[o, p]` passes within ε(1+η) of a vertex or an edge of the
-/// scene, exactly (the parameter range along the segment is taken with a margin).
-fn near_feature(scene: &Scene, o: DVec3, p: DVec3, eps: f64) -> bool {
-    let line = oracle::Line {
-        origin: o.to_array(),
-        through: p.to_array(),
-    };
-    let wide = eps * (1.0 + EPS_TEST_ETA);
-    let r = p - o;
-    let margin = 2.0 * wide / r.length();
-    let in_range = |t: f64| (-margin..=1.0 + margin).contains(&t);
-    let param = |q: DVec3| (q - o).dot(r) / r.length_squared();
-    let vertex = scene
-        .vertices()
-        .iter()
-        .any(|&q| in_range(param(q)) && oracle::vertex_hit(q.to_array(), line, wide).unwrap_or(true));
-    vertex
-        || scene.edge_ids().any(|e| {
-            let [a, b] = scene.edge_points(e);
-            let (ta, tb) = (param(a), param(b));
-            ta.min(tb) <= 1.0 + margin
-                && ta.max(tb) >= -margin
-                && oracle::edge_hit(a.to_array(), b.to_array(), line, wide).unwrap_or(true)
-        })
-}
-
 #[derive(Default, Debug)]
 struct Tally {
     samples: usize,
@@ -103,7 +77,7 @@ fn judge(s: &ShadowScene, tally: &mut Tally) {
                 }
                 continue;
             }
-            if near_feature(&s.scene, o, p, eps) {
+            if common::shadow::near_feature(&s.scene, o, p, eps) {
                 tally.excluded += 1;
                 continue;
             }

@@ -11,7 +11,7 @@ mod common;
 
 use common::Rng;
 use common::shadow::run;
-use epsvis::{EPS_TEST_ETA, FaceId, Light, LoadOptions, Scene, Shade, faces_away, light_above, with_floor};
+use epsvis::{FaceId, Light, LoadOptions, Scene, Shade, faces_away, light_above, with_floor};
 use epsvis_oracle as oracle;
 use glam::DVec3;
 
@@ -69,30 +69,6 @@ fn half_line_meets_box(o: DVec3, d: DVec3, lo: DVec3, hi: DVec3) -> bool {
     t0 <= t1
 }
 
-/// Whether the segment passes within ε(1+η) of a vertex or an edge of `scene`, exactly.
-fn near_feature(scene: &Scene, o: DVec3, p: DVec3, eps: f64) -> bool {
-    let line = oracle::Line {
-        origin: o.to_array(),
-        through: p.to_array(),
-    };
-    let wide = eps * (1.0 + EPS_TEST_ETA);
-    let r = p - o;
-    let margin = 2.0 * wide / r.length();
-    let param = |q: DVec3| (q - o).dot(r) / r.length_squared();
-    let in_range = |t: f64| (-margin..=1.0 + margin).contains(&t);
-    scene
-        .vertices()
-        .iter()
-        .any(|&q| in_range(param(q)) && oracle::vertex_hit(q.to_array(), line, wide).unwrap_or(true))
-        || scene.edge_ids().any(|e| {
-            let [a, b] = scene.edge_points(e);
-            let (ta, tb) = (param(a), param(b));
-            ta.min(tb) <= 1.0 + margin
-                && ta.max(tb) >= -margin
-                && oracle::edge_hit(a.to_array(), b.to_array(), line, wide).unwrap_or(true)
-        })
-}
-
 fn point_on(scene: &Scene, f: FaceId, rng: &mut Rng) -> DVec3 {
     let pts: Vec<DVec3> = scene.face_points(f).collect();
     let i = 1 + (rng.next_u64() as usize) % (pts.len() - 2);
@@ -128,7 +104,7 @@ fn bunny_on_a_floor_agrees_with_exact_casting() {
         let Some((mesh, sub)) = near_mesh(&scene, o, p, 2.0 * eps) else {
             continue;
         };
-        if near_feature(&sub, o, p, eps) {
+        if common::shadow::near_feature(&sub, o, p, eps) {
             excluded += 1;
             continue;
         }
