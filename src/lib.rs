@@ -80,7 +80,7 @@ pub use scene::{
 };
 pub use shadows::{
     Arc, ArcKey, COORDINATE_ROUNDING_EPS, Candidate, Graph, LEAK_PROBES, MAX_PIECE_FACES, Node, NodeKey, Outcome,
-    PhaseTimes, Piece, Progress, SHADE_END_MARGIN_EPS, ShadowRun, SkeletonStats, Violation, arc_pieces, arc_segment,
+    PhaseTimes, Piece, Progress, SHADE_END_MARGIN_EPS, ShadowRun, SkeletonStats, Violation, arc_pieces,
     assert_well_formed, cast_candidate, check_graph, edge_pair_candidates, edge_parameter, element_name,
     face_constraints, face_plane, faces_away, generator_name, line_plane, nodes_by_generator, point_shade, readable,
     rounded_point, shade_regions, sharp_shadows, silhouette_edges, silhouette_vertices, skeleton, sub_swaths,
@@ -92,6 +92,6 @@ pub use stabbing::{
 pub use stability::{
     COLOUR_BLOCKED, COLOUR_FALSE_BLOCK, COLOUR_GENERATOR, COLOUR_LEAK, COLOUR_PASSES, COLOUR_UNDECIDED,
     EPS_MAP_HALF_WIDTH, Panel, PanelCounts, PerturbationUnit, RayOutcome, STABILITY_EPS, STABILITY_SIZES,
-    StabilityConfig, StabilityMap, StabilityMethod, Verdict, stability_configs, stability_csv, stability_map,
-    stability_map_with, stability_png, stability_table, step_ulps,
+    StabilityConfig, StabilityMap, StabilityMethod, Verdict, lat_long_sphere, sliver_pyramid, stability_configs,
+    stability_csv, stability_map, stability_map_with, stability_png, stability_table, step_ulps,
 };

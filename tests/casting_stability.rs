@@ -16,29 +16,9 @@ use common::Rng;
 
 const EPS: f64 = 1e-6;
 
-/// A closed latitude–longitude sphere of radius 1, outward faces (triangles).
+/// A closed latitude–longitude sphere of radius 1, poles on z (triangles).
 fn sphere(bands: u32, sectors: u32) -> Scene {
-    let mut v = vec![DVec3::Z];
-    for i in 1..bands {
-        let th = std::f64::consts::PI * i as f64 / bands as f64;
-        for j in 0..sectors {
-            let ph = std::f64::consts::TAU * j as f64 / sectors as f64;
-            v.push(DVec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()));
-        }
-    }
-    v.push(-DVec3::Z);
-    let ring = |i: u32, j: u32| 1 + (i - 1) * sectors + j % sectors;
-    let south = v.len() as u32 - 1;
-    let mut f = Vec::new();
-    for j in 0..sectors {
-        f.push(vec![0, ring(1, j), ring(1, j + 1)]);
-        f.push(vec![south, ring(bands - 1, j + 1), ring(bands - 1, j)]);
-        for i in 1..bands - 1 {
-            f.push(vec![ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)]);
-            f.push(vec![ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)]);
-        }
-    }
-    Scene::from_faces(v, f).unwrap()
+    epsvis::lat_long_sphere(bands, sectors).expect("a valid sphere")
 }
 
 /// Whether casting from `origin` through the surface point `entry` finds a blocker
@@ -177,26 +157,7 @@ fn rays_through_a_gap_narrower_than_eps() {
 fn rays_grazing_a_sliver() {
     // Square pyramid, base split along its diagonal with a vertex pushed a hair off
     // the diagonal: the two base triangles become a sliver and its complement.
-    let h = 0.1 * EPS;
-    let v = vec![
-        DVec3::new(-1., -1., 0.),
-        DVec3::new(1., -1., 0.),
-        DVec3::new(1., 1., 0.),
-        DVec3::new(-1., 1., 0.),
-        DVec3::new(0., 0., 1.),
-        DVec3::new(h, -h, 0.), // a hair off the diagonal (0, 2)
-    ];
-    let f = vec![
-        vec![0, 1, 4],
-        vec![1, 2, 4],
-        vec![2, 3, 4],
-        vec![3, 0, 4],
-        vec![0, 5, 1],
-        vec![1, 5, 2],
-        vec![0, 3, 2],
-        vec![0, 2, 5], // the sliver
-    ];
-    let s = Scene::from_faces(v, f).unwrap();
+    let s = epsvis::sliver_pyramid(0.1 * EPS).expect("a valid pyramid");
     s.assert_well_formed();
     let mut rng = Rng(19);
     let rays: Vec<(DVec3, DVec3)> = (0..64)

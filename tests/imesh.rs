@@ -765,31 +765,18 @@ fn builds_are_deterministic() {
 // ---------------------------------------------------------------------------------------
 // The bunny
 
-/// Time of the build on the Stanford bunny (69k triangles); run with
-/// `cargo test --release --test imesh -- --ignored --nocapture`.
+/// The Stanford bunny (69k triangles): the build is deterministic, and at 10ε and 100ε
+/// (where its nearly touching parts give i-vertices) every i-element is exact. Its time
+/// is part of the setup phase of `epsvis bench shadow`.
 #[test]
-#[ignore = "timing, run in release"]
-fn bunny_build_time() {
+fn bunny_contacts_are_exact_and_deterministic() {
     let text = corpus("stanford-bunny.obj");
     let (scene, _) = Scene::parse_obj(&text, "stanford-bunny.obj", &LoadOptions::default()).expect("the bunny loads");
-    scene.build_layers();
     let eps = scene.default_eps();
-    let start = std::time::Instant::now();
-    let mesh = IMesh::build(&scene, eps);
-    let seconds = start.elapsed().as_secs_f64();
-    summary("bunny", &mesh);
-    println!(
-        "bunny: {} faces, ε = {eps:.3e}, IMesh::build {seconds:.3} s",
-        scene.face_count()
-    );
-    let again = IMesh::build(&scene, eps);
-    assert_eq!(mesh, again);
+    assert_eq!(IMesh::build(&scene, eps), IMesh::build(&scene, eps));
     for factor in [10.0, 100.0] {
-        let start = std::time::Instant::now();
         let wide = IMesh::build(&scene, factor * eps);
-        let seconds = start.elapsed().as_secs_f64();
         summary(&format!("bunny at {factor} ε"), &wide);
-        println!("bunny at {factor} ε: IMesh::build {seconds:.3} s");
         check_exact(&scene, &wide);
     }
 }

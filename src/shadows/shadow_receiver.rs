@@ -42,19 +42,6 @@ pub fn swath_line(scene: &Scene, light: Light, arc: &Arc, s: f64) -> Line {
     light.ray_to(scene, a + (b - a) * s)
 }
 
-/// The segment of `arc` on its receiver face: the two ends' swath lines crossed with
-/// the face's plane. `None` when the receiver is not a face or a line is parallel to it.
-#[must_use]
-pub fn arc_segment(scene: &Scene, light: Light, arc: &Arc) -> Option<(FaceId, [DVec3; 2])> {
-    let Element::Face(f) = arc.receiver else {
-        return None;
-    };
-    let plane = face_plane(scene, f);
-    let p = line_plane(swath_line(scene, light, arc, arc.span[0]), plane)?;
-    let q = line_plane(swath_line(scene, light, arc, arc.span[1]), plane)?;
-    Some((f, [p, q]))
-}
-
 /// One face an arc lands on, with the part of the arc's span there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Piece {

@@ -136,10 +136,9 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
             .filter(|g| matches!(g, Generator::Edge(e) if graph.silhouettes.binary_search(e).is_ok()))
             .count()
             .max(1);
-        for (end, f, along_border) in end_faces(scene, graph, a) {
+        for (end, f) in end_faces(scene, graph, a) {
             let n = a.ends[end];
-            let leaves = along_border || leaves_face(scene, graph, a, end, f);
-            let _ = along_border;
+            let leaves = leaves_face(scene, graph, a, end, f);
             let entry = degree.entry((f, n)).or_insert((0, i, false));
             entry.0 += merged;
             entry.2 |= leaves;
@@ -159,18 +158,17 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
         .collect()
 }
 
-/// The face each end of an arc lands on (end index, face, whether the arc runs along
-/// the face's border): for a receiver face, the faces of its pieces at the arc's two
+/// The face each end of an arc lands on (end index, face): for a receiver face, the faces of its pieces at the arc's two
 /// ends ([`arc_pieces`]; an end no piece reaches leaves the receiver surface at a border
 /// and has no face).
-fn end_faces(scene: &Scene, graph: &Graph, a: &Arc) -> Vec<(usize, FaceId, bool)> {
+fn end_faces(scene: &Scene, graph: &Graph, a: &Arc) -> Vec<(usize, FaceId)> {
     let pieces = arc_pieces(scene, graph, a);
     let mut out = Vec::new();
     if let Some(p) = pieces.first().filter(|p| p.span[0] == a.span[0]) {
-        out.push((0, p.face, false));
+        out.push((0, p.face));
     }
     if let Some(p) = pieces.last().filter(|p| p.span[1] == a.span[1]) {
-        out.push((1, p.face, false));
+        out.push((1, p.face));
     }
     out
 }

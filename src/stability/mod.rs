@@ -12,7 +12,8 @@ mod stability_configs;
 mod stability_map;
 
 pub use stability_configs::{
-    EPS_MAP_HALF_WIDTH, PerturbationUnit, STABILITY_EPS, STABILITY_SIZES, StabilityConfig, stability_configs, step_ulps,
+    EPS_MAP_HALF_WIDTH, PerturbationUnit, STABILITY_EPS, STABILITY_SIZES, StabilityConfig, lat_long_sphere,
+    sliver_pyramid, stability_configs, step_ulps,
 };
 pub use stability_map::{
     Panel, PanelCounts, RayOutcome, StabilityMap, StabilityMethod, Verdict, stability_csv, stability_map,

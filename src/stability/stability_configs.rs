@@ -123,30 +123,14 @@ pub fn stability_configs() -> Result<Vec<StabilityConfig>, SceneError> {
     ])
 }
 
-/// A closed latitude–longitude sphere of radius 1 centred at the origin, outward
-/// triangles.
-fn lat_long_sphere(bands: u32, sectors: u32) -> Result<Scene, SceneError> {
-    let mut v = vec![DVec3::Z];
-    for i in 1..bands {
-        let th = std::f64::consts::PI * f64::from(i) / f64::from(bands);
-        for j in 0..sectors {
-            let ph = std::f64::consts::TAU * f64::from(j) / f64::from(sectors);
-            v.push(DVec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()));
-        }
-    }
-    v.push(-DVec3::Z);
-    let ring = |i: u32, j: u32| 1 + (i - 1) * sectors + j % sectors;
-    let south = ring(bands - 1, sectors - 1) + 1;
-    let mut f = Vec::new();
-    for j in 0..sectors {
-        f.push(vec![0, ring(1, j), ring(1, j + 1)]);
-        f.push(vec![south, ring(bands - 1, j + 1), ring(bands - 1, j)]);
-        for i in 1..bands - 1 {
-            f.push(vec![ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)]);
-            f.push(vec![ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)]);
-        }
-    }
-    Scene::from_faces(v, f)
+/// A closed latitude–longitude sphere of radius 1 centred at the origin, its poles on
+/// the z axis: [`uv_sphere`](crate::uv_sphere) (poles on y) with y and z swapped, so
+/// vertex 0 is the north pole and ring `i` (from 1) holds vertices
+/// `1 + (i − 1)·sectors ..`. The degenerate configurations of the stability maps and
+/// of the casting-stability tests are placed on it.
+pub fn lat_long_sphere(bands: u32, sectors: u32) -> Result<Scene, SceneError> {
+    let (v, f) = crate::scene::uv_sphere(DVec3::ZERO, 1.0, bands, sectors);
+    Scene::from_faces(v.into_iter().map(|p| DVec3::new(p.x, p.z, p.y)).collect(), f)
 }
 
 /// The line parameter of the point of the line `origin → through` nearest `c`.
@@ -226,18 +210,17 @@ fn shared_edge(sphere: Scene) -> StabilityConfig {
     )
 }
 
-/// A closed square pyramid whose base is split along its diagonal by a vertex a hair
-/// off the diagonal: a sliver thinner than ε and its complement. The ray enters the
-/// base from below at a rounded point of the diagonal.
-fn sliver() -> Result<StabilityConfig, SceneError> {
-    let h = SLIVER_HAIR;
+/// A closed square pyramid (base (±1, ±1, 0), apex (0, 0, 1)) whose base is split
+/// along its diagonal from vertex 0 to vertex 2 by vertex 5, `hair` off the diagonal:
+/// the last face is a sliver thinner than `hair` and the one before its complement.
+pub fn sliver_pyramid(hair: f64) -> Result<Scene, SceneError> {
     let v = vec![
         DVec3::new(-1., -1., 0.),
         DVec3::new(1., -1., 0.),
         DVec3::new(1., 1., 0.),
         DVec3::new(-1., 1., 0.),
         DVec3::new(0., 0., 1.),
-        DVec3::new(h, -h, 0.),
+        DVec3::new(hair, -hair, 0.),
     ];
     let f = vec![
         vec![0, 1, 4],
@@ -249,7 +232,13 @@ fn sliver() -> Result<StabilityConfig, SceneError> {
         vec![0, 3, 2],
         vec![0, 2, 5],
     ];
-    let scene = Scene::from_faces(v, f)?;
+    Scene::from_faces(v, f)
+}
+
+/// The sliver pyramid ([`sliver_pyramid`]); the ray enters the base from below at a
+/// rounded point of the diagonal.
+fn sliver() -> Result<StabilityConfig, SceneError> {
+    let scene = sliver_pyramid(SLIVER_HAIR)?;
     let p = DVec3::new(-1., -1., 0.) + SLIVER_ENTRY_FRACTION * DVec3::new(2., 2., 0.);
     let origin = DVec3::new(0.1, 0.05, -FLOOR_SOURCE_HEIGHT);
     let t_end = 1.0 + SLIVER_TARGET_HEIGHT / FLOOR_SOURCE_HEIGHT;
