@@ -3,6 +3,8 @@
 //! `run(&Args) -> Result<(), CliError>`.
 
 pub mod bench;
+#[cfg(feature = "harness")]
+pub mod campaign;
 pub mod bench_shadow;
 pub mod inspect;
 pub mod shadow;
@@ -31,6 +33,10 @@ pub enum Command {
     Shadow(shadow::Args),
     /// Stability maps: PNGs of casting outcomes over perturbations of degenerate rays.
     Stability(stability::Args),
+    /// A differential campaign: every generator family against every check, sharded,
+    /// failures minimized into corpus/found.
+    #[cfg(feature = "harness")]
+    Campaign(campaign::Args),
 }
 
 /// Why a subcommand failed (reported on one line, exit code 2).
@@ -42,6 +48,25 @@ pub enum CliError {
     /// An option has an unusable value.
     #[error("{0}")]
     Invalid(String),
+    /// A campaign found this many failures (exit code 1).
+    #[error("{0} failures found")]
+    Failed(usize),
+    /// A campaign was interrupted after this many cases (exit code 130).
+    #[error("interrupted after {0} cases")]
+    Interrupted(u64),
+}
+
+impl CliError {
+    /// The process exit code: 1 for failures found, 130 for an interruption, 2 for
+    /// everything else (bad options, unreadable or invalid input).
+    #[must_use]
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Failed(_) => 1,
+            CliError::Interrupted(_) => 130,
+            _ => 2,
+        }
+    }
 }
 
 /// Runs the chosen subcommand.
@@ -51,6 +76,8 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         Command::Bench(args) => bench::run(args),
         Command::Shadow(args) => shadow::run(args),
         Command::Stability(args) => stability::run(args),
+        #[cfg(feature = "harness")]
+        Command::Campaign(args) => campaign::run(args),
     }
 }
 
