@@ -2,6 +2,7 @@
 //! against the oracle, or be listed in `corpus/known_failures.txt` with its reason.
 //! A listed case that starts passing fails the replay, so the list stays true.
 //!
+//! - a campaign case (`# check: campaign-<check>`) re-runs that check on its case;
 //! - a counterexample of an exact sign (`# check: orient3d`, `orient_dir`, `proj_dot`)
 //!   re-evaluates that sign on its points;
 //! - a case with a query line (`# line:`) runs every face hit, vertex and multiface
@@ -37,25 +38,24 @@ fn known_failures() -> BTreeMap<String, String> {
 /// The `v` and `f` statements of a file written by the harness, without welding: the
 /// case's own connectivity, as generated.
 fn raw_faces(text: &str) -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
-    let (mut vs, mut fs) = (Vec::new(), Vec::new());
-    for l in text.lines() {
-        let mut it = l.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let x: Vec<f64> = it.filter_map(|t| t.parse().ok()).collect();
-                if x.len() == 3 {
-                    vs.push([x[0], x[1], x[2]]);
-                }
-            }
-            Some("f") => fs.push(
-                it.filter_map(|t| t.split('/').next()?.parse::<u32>().ok())
-                    .map(|i| i - 1)
-                    .collect(),
-            ),
-            _ => {}
-        }
+    let d = epsvis::raw_scene(text);
+    (d.vertices, d.faces)
+}
+
+/// Re-runs a campaign case's check (`# check: campaign-<check>`) on its case.
+fn replay_campaign(text: &str) -> Result<usize, String> {
+    let (check, case) = epsvis::read_found(text)?;
+    match check.run(&case) {
+        epsvis::CheckOutcome::Pass { judged, .. } => Ok(judged),
+        epsvis::CheckOutcome::Fail(f) => Err(format!(
+            "{}: {}: engine {}, oracle {}",
+            check.name(),
+            f.what,
+            f.engine,
+            f.oracle
+        )),
+        epsvis::CheckOutcome::Skipped(why) => Err(format!("{} no longer applies: {why}", check.name())),
     }
-    (vs, fs)
 }
 
 /// Re-evaluates a recorded exact sign.
@@ -237,6 +237,9 @@ fn replay(path: &Path) -> Result<usize, String> {
     let header = common::header(&text);
     let check = header.iter().find(|(k, _)| k == "check").map(|(_, v)| v.as_str());
     let (vs, fs) = raw_faces(&text);
+    if check.is_some_and(|c| c.starts_with(epsvis::CHECK_PREFIX)) {
+        return replay_campaign(&text);
+    }
     if let Some(c @ ("orient3d" | "orient_dir" | "proj_dot")) = check {
         return replay_sign(c, &vs).map(|()| 1);
     }

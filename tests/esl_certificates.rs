@@ -3,9 +3,8 @@
 //! f64 line is checked exactly by the oracle to pass within ε(1 + η) of each native
 //! generator.
 
-use epsvis::{BruteHits, EPS_TEST_ETA, FilteredKernel, Generator, Light, Scene, light_esls};
+use epsvis::{BruteHits, FilteredKernel, Light, Scene, esl_certified, light_esls};
 use epsvis_generators as generators;
-use epsvis_oracle::{self as oracle, Rational};
 use glam::DVec3;
 
 mod common;
@@ -25,21 +24,6 @@ fn lights(scene: &Scene, rng: &mut Rng) -> Vec<Light> {
         Light::Point(a + (b - a) * 4.0),                                // on edge 0's line (rounded)
         Light::Directional(DVec3::new(0.3 * rng.unit(), 0.2, -1.0)),
     ]
-}
-
-/// Whether the f64 line passes exactly within ε(1 + η) of the generator.
-fn certified(scene: &Scene, line: epsvis::Line, g: Generator, eps: f64) -> bool {
-    let ol = oracle::Line::new(line.origin.to_array(), line.through.to_array());
-    let d2 = match g {
-        Generator::Light => return true,
-        Generator::Vertex(v) => oracle::point_line_dist2(scene.vertex(v).to_array(), ol),
-        Generator::Edge(e) => {
-            let [a, b] = scene.edge_points(e);
-            oracle::segment_line_dist2(a.to_array(), b.to_array(), ol)
-        }
-    };
-    let bound = Rational::from_f64(eps).unwrap() * Rational::from_f64(1.0 + EPS_TEST_ETA).unwrap();
-    d2.is_ok_and(|d2| d2 <= bound.square())
 }
 
 #[test]
@@ -72,7 +56,7 @@ fn every_light_esl_is_within_eps_of_its_generators() {
                 esls += 1;
                 for &g in &esl.generators {
                     checked += 1;
-                    if !certified(&scene, esl.line, g, *eps) {
+                    if !esl_certified(&scene, esl.line, g, *eps) {
                         bad.push(format!("{:?} {:?} {g:?} eps {eps:?}", esl.kind, esl.line));
                     }
                 }

@@ -6,75 +6,8 @@
 
 mod common;
 
-use std::collections::BTreeSet;
-
 use common::shadow::{corpus_shadow_scenes, run};
-use epsvis::{Element, EslKind, Generator, Graph, Light, Scene};
-use epsvis_generators::Symmetry;
-use glam::DVec3;
-
-type NodeId = (EslKind, Vec<Generator>, bool, Option<Element>);
-
-fn node_ids(g: &Graph) -> Vec<NodeId> {
-    let mut v: Vec<NodeId> = g
-        .nodes
-        .iter()
-        .map(|n| (n.kind, n.generators.clone(), n.crossing, n.blocker))
-        .collect();
-    v.sort();
-    v
-}
-
-fn arc_ids(g: &Graph) -> BTreeSet<(Vec<Generator>, Vec<NodeId>, Element)> {
-    let id = |i: usize| {
-        let n = &g.nodes[i];
-        (n.kind, n.generators.clone(), n.crossing, n.blocker)
-    };
-    g.arcs
-        .iter()
-        .map(|a| {
-            let mut ends = vec![id(a.ends[0]), id(a.ends[1])];
-            ends.sort();
-            (a.generators.clone(), ends, a.receiver)
-        })
-        .collect()
-}
-
-fn symmetries() -> Vec<Symmetry> {
-    let s = |perm, flips, scale_exp| Symmetry {
-        perm,
-        flips,
-        scale_exp,
-        translate: [0.0; 3],
-    };
-    vec![
-        s([2, 0, 1], [false; 3], 0),
-        s([0, 1, 2], [true, false, false], 0),
-        s([1, 0, 2], [false, false, true], 3),
-        s([0, 2, 1], [true, true, true], -2),
-    ]
-}
-
-fn map_scene(sym: &Symmetry, scene: &Scene) -> Scene {
-    let desc = epsvis_generators::SceneDesc {
-        vertices: scene.vertices().iter().map(|p| p.to_array()).collect(),
-        faces: scene
-            .face_ids()
-            .map(|f| scene.face(f).iter().map(|v| v.0).collect())
-            .collect(),
-    };
-    let out = sym
-        .apply_scene_exact(&desc)
-        .expect("the symmetry is exact on the corpus");
-    Scene::from_faces(out.vertices.iter().map(|p| DVec3::from_array(*p)).collect(), out.faces).expect("a valid scene")
-}
-
-fn map_light(sym: &Symmetry, light: Light) -> Light {
-    match light {
-        Light::Point(p) => Light::Point(DVec3::from_array(sym.apply_exact(p.to_array()).expect("exact"))),
-        Light::Directional(d) => Light::Directional(DVec3::from_array(sym.apply_exact(d.to_array()).expect("exact"))),
-    }
-}
+use epsvis::{arc_ids, map_light_exact, map_scene_exact, metamorphic_symmetries, node_ids};
 
 #[test]
 fn symmetric_scenes_give_isomorphic_graphs() {
@@ -83,9 +16,10 @@ fn symmetric_scenes_give_isomorphic_graphs() {
     for s in corpus_shadow_scenes(200) {
         let eps = s.scene.default_eps();
         let base = run(&s.scene, s.light, eps).graph;
-        for sym in symmetries() {
-            let scene = map_scene(&sym, &s.scene);
-            let g = run(&scene, map_light(&sym, s.light), sym.scale_eps(eps)).graph;
+        for sym in metamorphic_symmetries() {
+            let scene = map_scene_exact(&sym, &s.scene).expect("the symmetry is exact on the corpus");
+            let light = map_light_exact(&sym, s.light).expect("exact");
+            let g = run(&scene, light, sym.scale_eps(eps)).graph;
             compared += 1;
             if node_ids(&g) != node_ids(&base) || arc_ids(&g) != arc_ids(&base) {
                 let (a, b) = (node_ids(&base), node_ids(&g));

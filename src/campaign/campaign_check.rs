@@ -10,7 +10,7 @@ use glam::DVec3;
 
 use super::campaign_family::CampaignCase;
 use super::campaign_judge::{
-    esl_certified, map_light_exact, map_scene_exact, metamorphic_symmetries, near_feature, node_ids, oracle_line,
+    ambiguous, arc_id, arc_ids, esl_certified, node_id, map_light_exact, map_scene_exact, metamorphic_symmetries, near_feature, node_ids, oracle_line,
     oracle_mesh, same_graph_ids, scene_line_agreement,
 };
 use crate::casting::GridHits;
@@ -395,16 +395,46 @@ fn ground_truth(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
     }
 }
 
+/// The lines of the nodes and arcs of `g` whose generator ids are not in `other`.
+fn lines_not_in(g: &Graph, other: &Graph) -> Vec<crate::lines::Line> {
+    let (nodes, arcs) = (node_ids(other), arc_ids(other));
+    let new_nodes = (0..g.nodes.len()).filter(|&i| !nodes.contains(&node_id(g, i))).map(|i| g.nodes[i].line);
+    let new_arcs = (0..g.arcs.len()).filter(|&i| !arcs.contains(&arc_id(g, i))).map(|i| g.arcs[i].midline);
+    new_nodes.chain(new_arcs).collect()
+}
+
+/// Whether some vertex or edge of the scene lies within η·ε of ε from the line: there
+/// the ε-tests may answer either way (the η contract), and so may the graph.
+fn eta_ambiguous(scene: &Scene, line: crate::lines::Line, eps: f64) -> bool {
+    let polys: Vec<Vec<[f64; 3]>> = scene.face_ids().map(|f| scene.face_points(f).map(|p| p.to_array()).collect()).collect();
+    ambiguous(&polys, oracle_line(line), eps)
+}
+
+/// Whether every difference between the graph of the scene and that of its image is
+/// admissible: each node or arc found on one side only has a line within η·ε of ε
+/// from some element of its scene.
+fn admissible_difference(scene: (&Scene, &Graph), image: (&Scene, &Graph), eps: (f64, f64)) -> bool {
+    lines_not_in(scene.1, image.1).into_iter().all(|l| eta_ambiguous(scene.0, l, eps.0))
+        && lines_not_in(image.1, scene.1).into_iter().all(|l| eta_ambiguous(image.0, l, eps.1))
+}
+
+/// Exact symmetries of the scene and the light give graphs isomorphic by generator
+/// ids, except where a line of the difference is within η·ε of ε from an element
+/// (counted as admissible, not judged).
 fn symmetries(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
     let k = FilteredKernel::new();
     let base = graph_at(&k, scene, case.light, case.eps);
-    let mut judged = 0;
+    let (mut judged, mut exact_maps) = (0, 0);
     for sym in metamorphic_symmetries() {
         let (Some(s), Some(l)) = (map_scene_exact(&sym, scene), map_light_exact(&sym, case.light)) else {
             continue;
         };
-        let g = graph_at(&k, &s, l, sym.scale_eps(case.eps));
-        if !same_graph_ids(&base, &g) {
+        exact_maps += 1;
+        let eps = sym.scale_eps(case.eps);
+        let g = graph_at(&k, &s, l, eps);
+        if same_graph_ids(&base, &g) {
+            judged += 1;
+        } else if !admissible_difference((scene, &base), (&s, &g), (case.eps, eps)) {
             let count = |g: &Graph| format!("{} nodes, {} arcs", g.nodes.len(), g.arcs.len());
             let only: Vec<_> = node_ids(&g).into_iter().filter(|n| !node_ids(&base).contains(n)).take(2).collect();
             return CheckOutcome::fail(
@@ -413,9 +443,8 @@ fn symmetries(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
                 format!("isomorphic to the original: {}", count(&base)),
             );
         }
-        judged += 1;
     }
-    if judged == 0 {
+    if exact_maps == 0 {
         return CheckOutcome::Skipped("no symmetry is exact on this scene".into());
     }
     CheckOutcome::Pass {

@@ -179,22 +179,26 @@ pub fn node_ids(g: &Graph) -> Vec<NodeIds> {
     v
 }
 
-fn node_id(g: &Graph, i: usize) -> NodeIds {
+/// Node `i` of a graph by generator ids.
+#[must_use]
+pub fn node_id(g: &Graph, i: usize) -> NodeIds {
     let n = &g.nodes[i];
     (n.kind, n.generators.clone(), n.crossing, n.blocker)
+}
+
+/// Arc `i` of a graph by generator ids.
+#[must_use]
+pub fn arc_id(g: &Graph, i: usize) -> ArcIds {
+    let a = &g.arcs[i];
+    let mut ends = vec![node_id(g, a.ends[0]), node_id(g, a.ends[1])];
+    ends.sort();
+    (a.generators.clone(), ends, a.receiver)
 }
 
 /// The arcs of a graph by generator ids.
 #[must_use]
 pub fn arc_ids(g: &Graph) -> BTreeSet<ArcIds> {
-    g.arcs
-        .iter()
-        .map(|a| {
-            let mut ends = vec![node_id(g, a.ends[0]), node_id(g, a.ends[1])];
-            ends.sort();
-            (a.generators.clone(), ends, a.receiver)
-        })
-        .collect()
+    (0..g.arcs.len()).map(|i| arc_id(g, i)).collect()
 }
 
 /// Whether two graphs are isomorphic by generator ids (same nodes, same arcs).

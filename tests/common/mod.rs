@@ -96,30 +96,13 @@ pub fn case_obj(case: &Case) -> String {
 /// is written once.
 pub fn write_case(case: &Case) -> std::io::Result<PathBuf> {
     let text = case_obj(case);
-    let dir = corpus_dir().join("found");
-    std::fs::create_dir_all(&dir)?;
-    let name = format!("{}-{:016x}.obj", case.check, fnv1a(text.as_bytes()));
-    let path = dir.join(name);
-    let tmp = path.with_extension("obj.tmp");
-    std::fs::write(&tmp, &text)?;
-    std::fs::rename(&tmp, &path)?;
-    Ok(path)
-}
-
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
+    let name = format!("{}-{:016x}.obj", case.check, epsvis::fnv1a(text.as_bytes()));
+    epsvis::write_atomic(&corpus_dir().join("found"), &name, &text)
 }
 
 /// The header fields of a corpus case (`# key: value` lines).
-pub fn header(text: &str) -> Vec<(String, String)> {
-    text.lines()
-        .take_while(|l| l.starts_with('#'))
-        .filter_map(|l| l.trim_start_matches('#').split_once(':'))
-        .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
-        .collect()
-}
+#[allow(unused_imports)]
+pub use epsvis::corpus_header as header;
 
 /// The query line of a case header.
 pub fn header_line(text: &str) -> Option<Line> {
@@ -165,33 +148,11 @@ pub fn ulps(x: f64, n: i64) -> f64 {
     epsvis_generators::ulps(x, n)
 }
 
-/// Whether any vertex or edge of the polygons lies within η·ε of ε from the line
-/// (exactly, by the oracle): there both answers of an ε-test are admissible.
-pub fn ambiguous(polys: &[Vec<[f64; 3]>], line: oracle::Line, eps: f64) -> bool {
-    let near = |d: oracle::Rational| oracle::within_band(&d, eps, epsvis::EPS_TEST_ETA);
-    polys.iter().any(|p| {
-        (0..p.len()).any(|i| {
-            let (a, b) = (p[i], p[(i + 1) % p.len()]);
-            oracle::point_line_dist2(a, line).is_ok_and(near) || oracle::segment_line_dist2(a, b, line).is_ok_and(near)
-        })
-    })
-}
+#[allow(unused_imports)]
+pub use epsvis::{Agreement as Outcome, ambiguous};
 
-/// The outcome of checking one scene and line against the oracle.
-#[derive(Default)]
-pub struct Outcome {
-    /// Predicate answers compared and judged.
-    pub judged: usize,
-    /// Disagreements where a distance lies within η·ε of ε (admissible).
-    pub admissible: usize,
-    /// Judged disagreements: (what, engine, oracle).
-    pub failures: Vec<(String, String, String)>,
-}
-
-/// Every face hit (definition 9), the multiface block/generate of every special-hit
-/// face (13) and the vertex block/generate of every ε-hit vertex (12), by the
-/// production kernel and by the oracle. `faces` limits the faces looked at (all when
-/// `None`); vertices are those of the faces looked at.
+/// Every face hit, multiface and vertex block/generate of the scene on the line, by
+/// the production kernel and by the oracle ([`epsvis::scene_line_agreement`]).
 pub fn check_scene_line(
     scene: &epsvis::Scene,
     mesh: &oracle::Mesh,
@@ -199,85 +160,12 @@ pub fn check_scene_line(
     eps: f64,
     faces: Option<&[u32]>,
 ) -> Outcome {
-    use epsvis::predicates::{FaceHit, face_hit, multiface_block, vertex_block};
-    use epsvis::{FaceId, VertexId};
-    let k = epsvis::FilteredKernel::new();
-    let ol = oracle::Line::new(line.origin.to_array(), line.through.to_array());
-    let all: Vec<u32> = (0..scene.face_count() as u32).collect();
-    let faces = faces.unwrap_or(&all);
-    let poly = |f: u32| -> Vec<[f64; 3]> {
-        mesh.faces[f as usize]
-            .iter()
-            .map(|&i| mesh.vertices[i as usize])
-            .collect()
-    };
-    let polys: Vec<Vec<[f64; 3]>> = faces.iter().map(|&f| poly(f)).collect();
-    let amb = ambiguous(&polys, ol, eps);
-    let mut out = Outcome::default();
-    let mut judge = |agree: bool, what: String, got: String, want: String| {
-        if agree {
-            out.judged += 1;
-        } else if amb {
-            out.admissible += 1;
-        } else {
-            out.judged += 1;
-            out.failures.push((what, got, want));
-        }
-    };
-    let mut vertices = std::collections::BTreeSet::new();
-    for &f in faces {
-        vertices.extend(mesh.faces[f as usize].iter().copied());
-        let got = face_hit(&k, scene, FaceId(f), line, eps);
-        let Ok(want) = oracle::face_hit(&poly(f), ol, eps) else {
-            continue;
-        };
-        judge(
-            format!("{got:?}") == format!("{want:?}"),
-            format!("face_hit {f}"),
-            format!("{got:?}"),
-            format!("{want:?}"),
-        );
-        if got == FaceHit::Special {
-            let got = multiface_block(&k, scene, FaceId(f), line, eps);
-            let Ok(want) = oracle::multiface_block(mesh, f, ol, eps) else {
-                continue;
-            };
-            judge(
-                format!("{got:?}") == format!("{want:?}"),
-                format!("multiface {f}"),
-                format!("{got:?}"),
-                format!("{want:?}"),
-            );
-        }
-    }
-    for i in vertices {
-        if !oracle::vertex_hit(mesh.vertices[i as usize], ol, eps).unwrap_or(false) {
-            continue;
-        }
-        let got = vertex_block(&k, scene, VertexId(i), line, eps);
-        let Ok(want) = oracle::vertex_block(mesh, i, ol, eps) else {
-            continue;
-        };
-        judge(
-            format!("{got:?}") == format!("{want:?}"),
-            format!("vertex_block {i}"),
-            format!("{got:?}"),
-            format!("{want:?}"),
-        );
-    }
-    out
+    epsvis::scene_line_agreement(&epsvis::FilteredKernel::new(), scene, mesh, line, eps, faces)
 }
 
 /// The oracle's mesh of a scene.
-pub fn mesh_of(scene: &epsvis::Scene) -> oracle::Mesh {
-    oracle::Mesh {
-        vertices: scene.vertices().iter().map(|p| p.to_array()).collect(),
-        faces: scene
-            .face_ids()
-            .map(|f| scene.face(f).iter().map(|v| v.0).collect())
-            .collect(),
-    }
-}
+#[allow(unused_imports)]
+pub use epsvis::oracle_mesh as mesh_of;
 
 /// `n` values of a strategy, deterministically (a fixed ChaCha seed per test).
 pub fn sample<S: proptest::strategy::Strategy>(s: S, n: usize, seed: u8) -> Vec<S::Value> {

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use epsvis::{
-    EPS_TEST_ETA, FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, ShadowRun, sharp_shadows,
+    FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, ShadowRun, sharp_shadows,
 };
 use glam::DVec3;
 
@@ -55,8 +55,9 @@ pub fn corpus_shadow_scenes(max_faces: usize) -> Vec<ShadowScene> {
                 return None;
             }
             let stem = path.file_stem()?.to_string_lossy().into_owned();
-            if stem.starts_with("eps-growth-") {
-                // Kept by the ε sweep, which replays its own scenes.
+            if stem.starts_with("eps-growth-") || stem.starts_with(epsvis::CHECK_PREFIX) {
+                // Kept by the ε sweep, which replays its own scenes, and by the
+                // campaigns, which the corpus replay runs by their check.
                 return None;
             }
             let folder = path.parent()?.file_name()?.to_string_lossy().into_owned();
@@ -90,29 +91,6 @@ pub fn run(scene: &Scene, light: Light, eps: f64) -> ShadowRun {
     sharp_shadows(&k, &hits, light, eps, &contacts(scene, eps), &())
 }
 
-/// Whether the segment `[o, p]` passes within ε(1+η) of a vertex or an edge of the
-/// scene, exactly (the oracle decides; the parameter range along the segment is taken
-/// with a margin): the ground truth's exclusion rule.
-pub fn near_feature(scene: &Scene, o: DVec3, p: DVec3, eps: f64) -> bool {
-    let line = epsvis_oracle::Line {
-        origin: o.to_array(),
-        through: p.to_array(),
-    };
-    let wide = eps * (1.0 + EPS_TEST_ETA);
-    let r = p - o;
-    let margin = 2.0 * wide / r.length();
-    let in_range = |t: f64| (-margin..=1.0 + margin).contains(&t);
-    let param = |q: DVec3| (q - o).dot(r) / r.length_squared();
-    let vertex = scene
-        .vertices()
-        .iter()
-        .any(|&q| in_range(param(q)) && epsvis_oracle::vertex_hit(q.to_array(), line, wide).unwrap_or(true));
-    vertex
-        || scene.edge_ids().any(|e| {
-            let [a, b] = scene.edge_points(e);
-            let (ta, tb) = (param(a), param(b));
-            ta.min(tb) <= 1.0 + margin
-                && ta.max(tb) >= -margin
-                && epsvis_oracle::edge_hit(a.to_array(), b.to_array(), line, wide).unwrap_or(true)
-        })
-}
+/// The ground truth's exclusion rule.
+#[allow(unused_imports)]
+pub use epsvis::near_feature;
