@@ -38,7 +38,10 @@ fn campaign_cases() -> u64 {
 }
 
 fn pool(threads: usize) -> rayon::ThreadPool {
-    rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool")
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a thread pool")
 }
 
 fn never() -> AtomicBool {
@@ -63,20 +66,14 @@ fn bounded_campaign_passes_every_check() {
     let mut unknown = Vec::new();
     for f in &s.failures {
         let rel = match &f.path {
-            Ok(Some(p)) => p.strip_prefix(common::corpus_dir()).unwrap_or(p).to_string_lossy().replace('\\', "/"),
+            Ok(Some(p)) => p
+                .strip_prefix(common::corpus_dir())
+                .unwrap_or(p)
+                .to_string_lossy()
+                .replace('\\', "/"),
             other => format!("{other:?}"),
         };
-        let line = format!(
-            "{} × {} case {} ({} → {} faces): {}: engine {}, oracle {} [{rel}]",
-            f.family.name(),
-            f.check.name(),
-            f.index,
-            f.faces.0,
-            f.faces.1,
-            f.failure.what,
-            f.failure.engine,
-            f.failure.oracle
-        );
+        let line = format!("{f} [{rel}]");
         match known.get(&rel) {
             Some(reason) => println!("known {line} [listed: {reason}]"),
             None => unknown.push(line),
@@ -115,7 +112,12 @@ fn the_same_seed_gives_the_same_cases_and_results() {
     for family in CampaignFamily::ALL {
         let a = campaign_case(7, family, 3).expect("drawn");
         assert_eq!(Some(&a), campaign_case(7, family, 3).as_ref(), "{}", family.name());
-        assert_ne!(Some(&a), campaign_case(8, family, 3).as_ref(), "{}: seeds differ", family.name());
+        assert_ne!(
+            Some(&a),
+            campaign_case(8, family, 3).as_ref(),
+            "{}: seeds differ",
+            family.name()
+        );
     }
     let mut opts = CampaignOptions::new(2, 11);
     opts.minimize = false;
@@ -150,7 +152,11 @@ fn planted_scene() -> CampaignCase {
     let mut rng = common::Rng(0x0bad_5eed);
     for k in 0..50u32 {
         let o = rng.point(10.0);
-        let size = if k == 37 { 1e-3 * (1.0 + 0.1 * rng.unit()) } else { 1.3 + 0.1 * rng.unit() };
+        let size = if k == 37 {
+            1e-3 * (1.0 + 0.1 * rng.unit())
+        } else {
+            1.3 + 0.1 * rng.unit()
+        };
         let a = DVec3::new(size, 0.1 * size * rng.unit(), 0.0);
         let b = DVec3::new(0.2 * size * rng.unit(), size, 0.1 * size);
         scene.vertices.extend([o, o + a, o + b].map(|p| p.to_array()));
@@ -174,7 +180,10 @@ fn triangle_area(s: &SceneDesc, f: &[u32]) -> f64 {
 /// The planted check: fails when some face is a real triangle (area above 0) of area
 /// below 1e-4.
 fn has_small_face(c: &CampaignCase) -> bool {
-    c.scene.faces.iter().any(|f| (1e-300..1e-4).contains(&triangle_area(&c.scene, f)))
+    c.scene
+        .faces
+        .iter()
+        .any(|f| (1e-300..1e-4).contains(&triangle_area(&c.scene, f)))
 }
 
 #[test]
@@ -185,9 +194,18 @@ fn the_minimizer_shrinks_a_planted_failure_to_one_snapped_face() {
     assert!(has_small_face(&small), "the minimized case still fails");
     assert_eq!(small.scene.faces.len(), 1, "one face left");
     assert_eq!(small.scene.vertices.len(), 3, "its vertices only");
-    let bits = small.scene.vertices.iter().flatten().map(|&x| significant_bits(x)).max();
+    let bits = small
+        .scene
+        .vertices
+        .iter()
+        .flatten()
+        .map(|&x| significant_bits(x))
+        .max();
     let before = case.scene.vertices.iter().flatten().map(|&x| significant_bits(x)).max();
-    println!("coordinates: {before:?} significant bits before, {bits:?} after: {:?}", small.scene.vertices);
+    println!(
+        "coordinates: {before:?} significant bits before, {bits:?} after: {:?}",
+        small.scene.vertices
+    );
     assert!(bits <= Some(24), "coordinates snapped to fewer bits: {bits:?}");
     assert!(bits < before);
 }
@@ -221,7 +239,13 @@ fn a_found_case_is_written_atomically_with_exact_bits() {
     let (check, back) = read_found(&text).expect("parsed");
     assert_eq!(check, CampaignCheck::Graph);
     assert_eq!(back, f.case, "the same f64 bits");
-    for key in ["seed: 3", "case: 9", "eps: 1e-6", "engine: 2 violations: second line", "oracle: no violation"] {
+    for key in [
+        "seed: 3",
+        "case: 9",
+        "eps: 1e-6",
+        "engine: 2 violations: second line",
+        "oracle: no violation",
+    ] {
         assert!(text.contains(key), "header has `{key}`");
     }
     // A rename onto a folder fails: the error is returned and no partial file is left.

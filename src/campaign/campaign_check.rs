@@ -10,8 +10,8 @@ use glam::DVec3;
 
 use super::campaign_family::CampaignCase;
 use super::campaign_judge::{
-    ambiguous, arc_id, arc_ids, esl_certified, node_id, map_light_exact, map_scene_exact, metamorphic_symmetries, near_feature, node_ids, oracle_line,
-    oracle_mesh, same_graph_ids, scene_line_agreement,
+    ambiguous, arc_id, arc_ids, esl_certified, map_light_exact, map_scene_exact, metamorphic_symmetries, near_feature,
+    node_id, node_ids, oracle_line, oracle_mesh, same_graph_ids, scene_line_agreement,
 };
 use crate::casting::GridHits;
 use crate::imesh::IMesh;
@@ -173,7 +173,11 @@ impl CampaignCheck {
 }
 
 /// Compares one sign; `None` when they agree or the oracle rejects the input.
-fn sign_differs(what: String, got: crate::kernel::Sign, want: Result<oracle::Sign, oracle::OracleError>) -> Option<CheckOutcome> {
+fn sign_differs(
+    what: String,
+    got: crate::kernel::Sign,
+    want: Result<oracle::Sign, oracle::OracleError>,
+) -> Option<CheckOutcome> {
     let want = want.ok()?;
     let (g, w) = (format!("{got:?}"), format!("{want:?}"));
     (g != w).then(|| CheckOutcome::fail(what, g, w))
@@ -202,7 +206,11 @@ fn exact_signs(case: &CampaignCase) -> CheckOutcome {
     let s = &case.scene;
     let mut judged = 0;
     for (fi, face) in s.faces.iter().enumerate() {
-        let pts: Option<Vec<[f64; 3]>> = face.iter().take(3).map(|&i| s.vertices.get(i as usize).copied()).collect();
+        let pts: Option<Vec<[f64; 3]>> = face
+            .iter()
+            .take(3)
+            .map(|&i| s.vertices.get(i as usize).copied())
+            .collect();
         let Some(&[a, b, c]) = pts.as_deref() else { continue };
         let (va, vb, vc) = (DVec3::from(a), DVec3::from(b), DVec3::from(c));
         for (vi, &d) in s.vertices.iter().enumerate() {
@@ -247,8 +255,12 @@ fn case_scale(case: &CampaignCase) -> f64 {
 /// Whether an elementary ε-test's f64 answer keeps the η contract: it is the exact
 /// answer, or ε is below the contract's range, or the distance lies within η·ε of ε.
 fn keeps_eta(engine: bool, d2: &oracle::Rational, eps: f64, scale: f64) -> bool {
-    let Some(e) = oracle::Rational::from_f64(eps) else { return true };
-    engine == (*d2 <= e.square()) || eps < EPS_TEST_MIN_RELATIVE_EPS * scale || oracle::within_band(d2, eps, EPS_TEST_ETA)
+    let Some(e) = oracle::Rational::from_f64(eps) else {
+        return true;
+    };
+    engine == (*d2 <= e.square())
+        || eps < EPS_TEST_MIN_RELATIVE_EPS * scale
+        || oracle::within_band(d2, eps, EPS_TEST_ETA)
 }
 
 /// The composite ε-predicates on the case's line, then the η contract of the
@@ -267,7 +279,9 @@ fn eps_predicates(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
     let (ol, scale) = (oracle_line(line), case_scale(case));
     let mut judged = agreement.judged;
     for (i, p) in scene.vertices().iter().enumerate() {
-        let Ok(d2) = oracle::point_line_dist2(p.to_array(), ol) else { continue };
+        let Ok(d2) = oracle::point_line_dist2(p.to_array(), ol) else {
+            continue;
+        };
         let got = k.vertex_hit(*p, line, eps);
         if !keeps_eta(got, &d2, eps, scale) {
             return CheckOutcome::fail(format!("vertex_hit v{i}"), got.to_string(), (!got).to_string());
@@ -276,7 +290,9 @@ fn eps_predicates(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
     }
     for e in scene.edge_ids() {
         let [a, b] = scene.edge_points(e);
-        let Ok(d2) = oracle::segment_line_dist2(a.to_array(), b.to_array(), ol) else { continue };
+        let Ok(d2) = oracle::segment_line_dist2(a.to_array(), b.to_array(), ol) else {
+            continue;
+        };
         let got = k.edge_hit(a, b, line, eps);
         if !keeps_eta(got, &d2, eps, scale) {
             return CheckOutcome::fail(format!("edge_hit e{}", e.0), got.to_string(), (!got).to_string());
@@ -301,7 +317,11 @@ fn esl_certificates(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
         for &g in &esl.generators {
             if !esl_certified(scene, esl.line, g, case.eps) {
                 let what = format!("{:?} {:?}", esl.kind, esl.generators);
-                return CheckOutcome::fail(what, format!("{:?} valid", esl.line), format!("{g:?} farther than ε(1+η)"));
+                return CheckOutcome::fail(
+                    what,
+                    format!("{:?} valid", esl.line),
+                    format!("{g:?} farther than ε(1+η)"),
+                );
             }
             judged += 1;
         }
@@ -385,7 +405,11 @@ fn ground_truth(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
             };
             judged += 1;
             if got != Some(truth) {
-                return CheckOutcome::fail(format!("shade of f{} at {p:?}", f.0), format!("{got:?}"), format!("{truth:?}"));
+                return CheckOutcome::fail(
+                    format!("shade of f{} at {p:?}", f.0),
+                    format!("{got:?}"),
+                    format!("{truth:?}"),
+                );
             }
         }
     }
@@ -398,15 +422,22 @@ fn ground_truth(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
 /// The lines of the nodes and arcs of `g` whose generator ids are not in `other`.
 fn lines_not_in(g: &Graph, other: &Graph) -> Vec<crate::lines::Line> {
     let (nodes, arcs) = (node_ids(other), arc_ids(other));
-    let new_nodes = (0..g.nodes.len()).filter(|&i| !nodes.contains(&node_id(g, i))).map(|i| g.nodes[i].line);
-    let new_arcs = (0..g.arcs.len()).filter(|&i| !arcs.contains(&arc_id(g, i))).map(|i| g.arcs[i].midline);
+    let new_nodes = (0..g.nodes.len())
+        .filter(|&i| !nodes.contains(&node_id(g, i)))
+        .map(|i| g.nodes[i].line);
+    let new_arcs = (0..g.arcs.len())
+        .filter(|&i| !arcs.contains(&arc_id(g, i)))
+        .map(|i| g.arcs[i].midline);
     new_nodes.chain(new_arcs).collect()
 }
 
 /// Whether some vertex or edge of the scene lies within η·ε of ε from the line: there
 /// the ε-tests may answer either way (the η contract), and so may the graph.
 fn eta_ambiguous(scene: &Scene, line: crate::lines::Line, eps: f64) -> bool {
-    let polys: Vec<Vec<[f64; 3]>> = scene.face_ids().map(|f| scene.face_points(f).map(|p| p.to_array()).collect()).collect();
+    let polys: Vec<Vec<[f64; 3]>> = scene
+        .face_ids()
+        .map(|f| scene.face_points(f).map(|p| p.to_array()).collect())
+        .collect();
     ambiguous(&polys, oracle_line(line), eps)
 }
 
@@ -414,8 +445,12 @@ fn eta_ambiguous(scene: &Scene, line: crate::lines::Line, eps: f64) -> bool {
 /// admissible: each node or arc found on one side only has a line within η·ε of ε
 /// from some element of its scene.
 fn admissible_difference(scene: (&Scene, &Graph), image: (&Scene, &Graph), eps: (f64, f64)) -> bool {
-    lines_not_in(scene.1, image.1).into_iter().all(|l| eta_ambiguous(scene.0, l, eps.0))
-        && lines_not_in(image.1, scene.1).into_iter().all(|l| eta_ambiguous(image.0, l, eps.1))
+    lines_not_in(scene.1, image.1)
+        .into_iter()
+        .all(|l| eta_ambiguous(scene.0, l, eps.0))
+        && lines_not_in(image.1, scene.1)
+            .into_iter()
+            .all(|l| eta_ambiguous(image.0, l, eps.1))
 }
 
 /// Exact symmetries of the scene and the light give graphs isomorphic by generator
@@ -436,7 +471,11 @@ fn symmetries(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
             judged += 1;
         } else if !admissible_difference((scene, &base), (&s, &g), (case.eps, eps)) {
             let count = |g: &Graph| format!("{} nodes, {} arcs", g.nodes.len(), g.arcs.len());
-            let only: Vec<_> = node_ids(&g).into_iter().filter(|n| !node_ids(&base).contains(n)).take(2).collect();
+            let only: Vec<_> = node_ids(&g)
+                .into_iter()
+                .filter(|n| !node_ids(&base).contains(n))
+                .take(2)
+                .collect();
             return CheckOutcome::fail(
                 format!("under {sym:?}"),
                 format!("{}; new nodes {only:?}", count(&g)),

@@ -66,7 +66,10 @@ pub fn found_text(found: &FoundCase) -> String {
     field("engine", found.failure.engine.clone());
     field("oracle", found.failure.oracle.clone());
     let [(f0, v0), (f1, v1)] = found.shrunk;
-    field("minimized", format!("{f0} faces, {v0} vertices -> {f1} faces, {v1} vertices"));
+    field(
+        "minimized",
+        format!("{f0} faces, {v0} vertices -> {f1} faces, {v1} vertices"),
+    );
     for p in &c.scene.vertices {
         let _ = writeln!(s, "v {:?} {:?} {:?}", p[0], p[1], p[2]);
     }

@@ -133,7 +133,6 @@ impl CampaignFamily {
     }
 
     /// The strategy of the family's cases.
-    #[must_use]
     pub fn strategy(self) -> BoxedStrategy<CampaignCase> {
         use CampaignFamily as F;
         let scene_case = |s: BoxedStrategy<SceneCase>| s.prop_map(from_scene_case).boxed();
@@ -147,7 +146,9 @@ impl CampaignFamily {
             F::ClosedPolyhedron => generators::closed_polyhedron()
                 .prop_map(|d| from_desc("closed_polyhedron", d))
                 .boxed(),
-            F::VertexFan => generators::vertex_fan().prop_map(|d| from_desc("vertex_fan", d)).boxed(),
+            F::VertexFan => generators::vertex_fan()
+                .prop_map(|d| from_desc("vertex_fan", d))
+                .boxed(),
             F::Orient => generators::orient_case().prop_map(|c| hinge(&c)).boxed(),
             F::Dir => generators::dir_case().prop_map(|c| dir_triangle(&c)).boxed(),
             F::PointLine => generators::point_line_case().prop_map(|c| point_triangle(&c)).boxed(),
@@ -182,9 +183,11 @@ fn v(p: [f64; 3]) -> DVec3 {
 
 /// A point light above the points (see [`LIGHT_ABOVE`]).
 fn light_above(points: &[[f64; 3]]) -> Light {
-    let (lo, hi) = points.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
-        (lo.min(v(p)), hi.max(v(p)))
-    });
+    let (lo, hi) = points
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+            (lo.min(v(p)), hi.max(v(p)))
+        });
     let d = bbox_diagonal(points).max(f64::MIN_POSITIVE);
     Light::Point(0.5 * (lo + hi) + v(LIGHT_ABOVE) * d)
 }

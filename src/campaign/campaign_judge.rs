@@ -75,7 +75,12 @@ pub fn scene_line_agreement(
     let ol = oracle_line(line);
     let all: Vec<u32> = (0..scene.face_count() as u32).collect();
     let faces = faces.unwrap_or(&all);
-    let poly = |f: u32| -> Vec<[f64; 3]> { mesh.faces[f as usize].iter().map(|&i| mesh.vertices[i as usize]).collect() };
+    let poly = |f: u32| -> Vec<[f64; 3]> {
+        mesh.faces[f as usize]
+            .iter()
+            .map(|&i| mesh.vertices[i as usize])
+            .collect()
+    };
     let polys: Vec<Vec<[f64; 3]>> = faces.iter().map(|&f| poly(f)).collect();
     let amb = ambiguous(&polys, ol, eps);
     let mut out = Agreement::default();
@@ -129,7 +134,10 @@ pub fn esl_certified(scene: &Scene, line: Line, g: Generator, eps: f64) -> bool 
             oracle::segment_line_dist2(a.to_array(), b.to_array(), ol)
         }
     };
-    let (Some(e), Some(s)) = (oracle::Rational::from_f64(eps), oracle::Rational::from_f64(1.0 + EPS_TEST_ETA)) else {
+    let (Some(e), Some(s)) = (
+        oracle::Rational::from_f64(eps),
+        oracle::Rational::from_f64(1.0 + EPS_TEST_ETA),
+    ) else {
         return false;
     };
     let bound = e * s;

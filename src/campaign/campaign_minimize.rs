@@ -31,7 +31,11 @@ pub fn snap_bits(x: f64, bits: u32) -> f64 {
     let half = 1u64 << (shift - 1);
     let mask = !((1u64 << shift) - 1);
     let r = f64::from_bits((u.wrapping_add(half)) & mask);
-    if x.is_sign_negative() == r.is_sign_negative() { r } else { x }
+    if x.is_sign_negative() == r.is_sign_negative() {
+        r
+    } else {
+        x
+    }
 }
 
 /// The number of significant bits of `x` (0 for zero).

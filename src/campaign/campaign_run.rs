@@ -151,6 +151,24 @@ pub struct CampaignFailure {
     pub path: Result<Option<PathBuf>, String>,
 }
 
+impl std::fmt::Display for CampaignFailure {
+    /// `family × check case i (a → b faces): what: engine …, oracle …`.
+    fn fmt(&self, out: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            out,
+            "{} × {} case {} ({} → {} faces): {}: engine {}, oracle {}",
+            self.family.name(),
+            self.check.name(),
+            self.index,
+            self.faces.0,
+            self.faces.1,
+            self.failure.what,
+            self.failure.engine,
+            self.failure.oracle
+        )
+    }
+}
+
 /// The summary of a campaign (or of the part of it run before a stop).
 #[derive(Clone, Debug, Default)]
 pub struct CampaignSummary {
@@ -223,8 +241,13 @@ pub trait CampaignProgress: Sync {
 impl CampaignProgress for () {}
 
 /// Minimizes a failure (while the same check still fails) and writes it.
-fn found_case(opts: &CampaignOptions, check: CampaignCheck, case: &CampaignCase, index: u64, failure: CheckFailure)
--> (FoundCase, Result<Option<PathBuf>, String>) {
+fn found_case(
+    opts: &CampaignOptions,
+    check: CampaignCheck,
+    case: &CampaignCase,
+    index: u64,
+    failure: CheckFailure,
+) -> (FoundCase, Result<Option<PathBuf>, String>) {
     let small = if opts.minimize {
         minimize(case, &|c| check.run(c).is_fail())
     } else {
@@ -244,7 +267,9 @@ fn found_case(opts: &CampaignOptions, check: CampaignCheck, case: &CampaignCase,
         case: small,
     };
     let path = match &opts.out {
-        Some(dir) => write_found(dir, &found).map(Some).map_err(|e| format!("cannot write to {}: {e}", dir.display())),
+        Some(dir) => write_found(dir, &found)
+            .map(Some)
+            .map_err(|e| format!("cannot write to {}: {e}", dir.display())),
         None => Ok(None),
     };
     (found, path)

@@ -24,8 +24,8 @@ pub use campaign_corpus::{
 };
 pub use campaign_family::{CampaignCase, CampaignFamily, DESC_EPS_REL, LIGHT_ABOVE};
 pub use campaign_judge::{
-    Agreement, ArcIds, NodeIds, ambiguous, arc_id, arc_ids, node_id, esl_certified, map_light_exact, map_scene_exact,
-    metamorphic_symmetries, near_feature, node_ids, oracle_line, oracle_mesh, same_graph_ids, scene_desc,
+    Agreement, ArcIds, NodeIds, ambiguous, arc_id, arc_ids, esl_certified, map_light_exact, map_scene_exact,
+    metamorphic_symmetries, near_feature, node_id, node_ids, oracle_line, oracle_mesh, same_graph_ids, scene_desc,
     scene_line_agreement,
 };
 pub use campaign_minimize::{MAX_MINIMIZE_STEPS, SNAP_BITS, drop_unreferenced, minimize, significant_bits, snap_bits};

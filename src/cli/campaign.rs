@@ -54,7 +54,10 @@ pub struct Args {
 fn parse_shard(text: &str) -> Result<(u64, u64), String> {
     let bad = || format!("`{text}` is not a shard I/N with 0 ≤ I < N");
     let (i, n) = text.split_once('/').ok_or_else(bad)?;
-    let (i, n): (u64, u64) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    let (i, n): (u64, u64) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
     (i < n).then_some((i, n)).ok_or_else(bad)
 }
 
@@ -91,10 +94,16 @@ fn options(args: &Args) -> Result<CampaignOptions, CliError> {
     let mut opts = CampaignOptions::new(args.cases, args.seed);
     opts.shard = args.shard.unwrap_or((0, 1));
     if !args.checks.is_empty() {
-        opts.checks = CampaignCheck::ALL.into_iter().filter(|c| args.checks.contains(c)).collect();
+        opts.checks = CampaignCheck::ALL
+            .into_iter()
+            .filter(|c| args.checks.contains(c))
+            .collect();
     }
     if !args.families.is_empty() {
-        opts.families = CampaignFamily::ALL.into_iter().filter(|f| args.families.contains(f)).collect();
+        opts.families = CampaignFamily::ALL
+            .into_iter()
+            .filter(|f| args.families.contains(f))
+            .collect();
     }
     opts.eps_rel = args.eps;
     opts.out = Some(args.out.clone());
@@ -133,17 +142,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             Ok(None) => "not written".into(),
             Err(e) => e.clone(),
         };
-        text.push_str(&format!(
-            "FAIL {} × {} case {} ({} → {} faces): {}: engine {}, oracle {} [{place}]\n",
-            f.family.name(),
-            f.check.name(),
-            f.index,
-            f.faces.0,
-            f.faces.1,
-            f.failure.what,
-            f.failure.engine,
-            f.failure.oracle
-        ));
+        text.push_str(&format!("FAIL {f} [{place}]\n"));
     }
     emit(&text)?;
     if summary.interrupted {

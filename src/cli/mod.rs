@@ -3,9 +3,9 @@
 //! `run(&Args) -> Result<(), CliError>`.
 
 pub mod bench;
+pub mod bench_shadow;
 #[cfg(feature = "harness")]
 pub mod campaign;
-pub mod bench_shadow;
 pub mod inspect;
 pub mod shadow;
 pub mod stability;

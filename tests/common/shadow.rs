@@ -3,9 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use epsvis::{
-    FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, ShadowRun, sharp_shadows,
-};
+use epsvis::{FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, ShadowRun, sharp_shadows};
 use glam::DVec3;
 
 /// The point light of the Cornell box for sharp shadows: below the centre of its lamp.
