@@ -256,3 +256,32 @@ fn a_found_case_is_written_atomically_with_exact_bits() {
     assert_eq!(left, 2, "the case and the folder, no temporary file");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+fn cli(args: &[&str]) -> (Option<i32>, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_epsvis"))
+        .arg("campaign")
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+#[test]
+fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
+    let dir = scratch("cli");
+    let out = dir.to_string_lossy().into_owned();
+    let (code, text) = cli(&["--cases", "2", "--families", "vertex_fan", "--checks", "exact,eps", "--out", &out]);
+    assert_eq!(code, Some(0), "{text}");
+    assert!(text.contains("vertex_fan") && text.contains("2 cases in"), "{text}");
+    // Case 17 of the orientation hinges fails the symmetry check under seed 0 (a known
+    // failure, `corpus/known_failures.txt`): exit 1, the minimized case on disk.
+    let (code, text) = cli(&["--cases", "18", "--families", "orient", "--checks", "symmetry", "--out", &out]);
+    assert_eq!(code, Some(1), "{text}");
+    let written: Vec<_> = std::fs::read_dir(&dir).expect("listed").flatten().collect();
+    assert!(text.contains("FAIL orient × symmetry case 17"), "{text}");
+    assert_eq!(written.len(), 1, "one case written");
+    for bad in [&["--shard", "2/2"][..], &["--checks", "nothing"], &["--cases", "0"]] {
+        assert_eq!(cli(bad).0, Some(2), "{bad:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -508,7 +508,7 @@ fn merging(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
         }
     }
     if judged == 0 {
-        return CheckOutcome::Skipped(format!("4 ε > {MERGE_MAX_REL:e} of the diagonal"));
+        return CheckOutcome::Skipped(format!("{} ε > {MERGE_MAX_REL:e} of the diagonal", MERGE_FACTORS[0]));
     }
     CheckOutcome::Pass {
         judged,
