@@ -270,12 +270,30 @@ fn cli(args: &[&str]) -> (Option<i32>, String) {
 fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     let dir = scratch("cli");
     let out = dir.to_string_lossy().into_owned();
-    let (code, text) = cli(&["--cases", "2", "--families", "vertex_fan", "--checks", "exact,eps", "--out", &out]);
+    let (code, text) = cli(&[
+        "--cases",
+        "2",
+        "--families",
+        "vertex_fan",
+        "--checks",
+        "exact,eps",
+        "--out",
+        &out,
+    ]);
     assert_eq!(code, Some(0), "{text}");
     assert!(text.contains("vertex_fan") && text.contains("2 cases in"), "{text}");
     // Case 17 of the orientation hinges fails the symmetry check under seed 0 (a known
     // failure, `corpus/known_failures.txt`): exit 1, the minimized case on disk.
-    let (code, text) = cli(&["--cases", "18", "--families", "orient", "--checks", "symmetry", "--out", &out]);
+    let (code, text) = cli(&[
+        "--cases",
+        "18",
+        "--families",
+        "orient",
+        "--checks",
+        "symmetry",
+        "--out",
+        &out,
+    ]);
     assert_eq!(code, Some(1), "{text}");
     let written: Vec<_> = std::fs::read_dir(&dir).expect("listed").flatten().collect();
     assert!(text.contains("FAIL orient × symmetry case 17"), "{text}");

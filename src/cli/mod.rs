@@ -49,9 +49,11 @@ pub enum CliError {
     #[error("{0}")]
     Invalid(String),
     /// A campaign found this many failures (exit code 1).
+    #[cfg_attr(not(feature = "harness"), allow(dead_code))]
     #[error("{0} failures found")]
     Failed(usize),
     /// A campaign was interrupted after this many cases (exit code 130).
+    #[cfg_attr(not(feature = "harness"), allow(dead_code))]
     #[error("interrupted after {0} cases")]
     Interrupted(u64),
 }
