@@ -210,6 +210,39 @@ fn the_minimizer_shrinks_a_planted_failure_to_one_snapped_face() {
     assert!(bits < before);
 }
 
+/// Ten hexagons; one vertex of the fifth is moved far out.
+fn planted_hexagons() -> CampaignCase {
+    let mut case = planted_scene();
+    case.scene = SceneDesc::default();
+    for k in 0..10u32 {
+        for i in 0..6 {
+            let a = f64::from(i) * std::f64::consts::FRAC_PI_3;
+            let x = if k == 4 && i == 2 {
+                200.0
+            } else {
+                3.0 * f64::from(k) + a.cos()
+            };
+            case.scene.vertices.push([x, a.sin(), 0.1 * f64::from(k)]);
+        }
+        case.scene.faces.push((6 * k..6 * k + 6).collect());
+    }
+    case
+}
+
+#[test]
+fn the_minimizer_removes_vertices_from_face_cycles() {
+    let far = |c: &CampaignCase| {
+        c.scene
+            .faces
+            .iter()
+            .any(|f| f.len() >= 3 && f.iter().any(|&i| c.scene.vertices[i as usize][0] > 100.0))
+    };
+    let small = minimize(&planted_hexagons(), &far);
+    assert!(far(&small));
+    assert_eq!(small.scene.faces, vec![vec![0, 1, 2]], "one triangle left");
+    assert_eq!(small.scene.vertices.len(), 3);
+}
+
 fn found(case: CampaignCase) -> FoundCase {
     FoundCase {
         check: CampaignCheck::Graph,

@@ -1,7 +1,9 @@
 //! Minimization of a failing case (issue 6, item 3): delta debugging over the faces
 //! (Zeller's ddmin, removing complements at growing granularity until no single face
-//! can go), then the vertices no face references, then every coordinate (vertices,
-//! line, light) snapped to the fewest significant bits for which the case still fails.
+//! can go), then over the vertices of each face's cycle (one at a time, keeping at
+//! least three), then the vertices no face references, then every coordinate
+//! (vertices, line, light) snapped to the fewest significant bits for which the case
+//! still fails.
 //! The predicate is supplied by the caller: for a campaign, "the same check still
 //! fails".
 
@@ -102,6 +104,24 @@ fn ddmin_faces(case: CampaignCase, budget: &mut Budget) -> CampaignCase {
     with_faces(&case, &keep)
 }
 
+/// Removes vertices from the faces' cycles (a face keeps at least three), one at a
+/// time, while the case still fails.
+fn shrink_cycles(mut case: CampaignCase, budget: &mut Budget) -> CampaignCase {
+    for f in 0..case.scene.faces.len() {
+        let mut i = 0;
+        while case.scene.faces[f].len() > 3 && i < case.scene.faces[f].len() {
+            let mut c = case.clone();
+            c.scene.faces[f].remove(i);
+            if budget.fails(&c) {
+                case = c;
+            } else {
+                i += 1;
+            }
+        }
+    }
+    case
+}
+
 /// The scene without the vertices no face references (faces re-indexed).
 #[must_use]
 pub fn drop_unreferenced(scene: &SceneDesc) -> SceneDesc {
@@ -147,12 +167,12 @@ fn snapped(case: &CampaignCase, bits: u32) -> CampaignCase {
     c
 }
 
-/// Shrinks a failing case until removing any face, or snapping to fewer bits, makes
-/// it pass (`fails` must hold on `case`; the result still fails). Vertices no face
+/// Shrinks a failing case until removing any face or any vertex of a face's cycle, or
+/// snapping to fewer bits, makes it pass (`fails` must hold on `case`; the result still fails). Vertices no face
 /// uses are dropped. Stops early after [`MAX_MINIMIZE_STEPS`] evaluations.
 pub fn minimize(case: &CampaignCase, fails: &dyn Fn(&CampaignCase) -> bool) -> CampaignCase {
     let mut budget = Budget { fails, steps: 0 };
-    let mut best = ddmin_faces(case.clone(), &mut budget);
+    let mut best = shrink_cycles(ddmin_faces(case.clone(), &mut budget), &mut budget);
     let compact = CampaignCase {
         scene: drop_unreferenced(&best.scene),
         ..best.clone()
