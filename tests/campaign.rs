@@ -336,3 +336,50 @@ fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn an_interrupted_campaign_keeps_what_it_found() {
+    let dir = scratch("interrupt");
+    let out = dir.to_string_lossy().into_owned();
+    let args = [
+        "campaign",
+        "--cases",
+        "1000000",
+        "--families",
+        "orient",
+        "--checks",
+        "symmetry",
+        "--out",
+        &out,
+    ];
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_epsvis"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    // Case 17 fails (a known failure): wait until it is on disk, then press Ctrl-C.
+    let start = std::time::Instant::now();
+    while std::fs::read_dir(&dir).expect("listed").count() == 0 && start.elapsed().as_secs() < 120 {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let status = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(status.success());
+    let done = child.wait_with_output().expect("the campaign stops");
+    let text = String::from_utf8_lossy(&done.stdout);
+    assert_eq!(done.status.code(), Some(130), "{text}");
+    assert!(text.contains("(interrupted)"), "{text}");
+    let files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("listed")
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    assert!(!files.is_empty(), "the case found before Ctrl-C is on disk");
+    for f in &files {
+        let text = std::fs::read_to_string(f).expect("read");
+        assert!(read_found(&text).is_ok(), "{} is complete", f.display());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
