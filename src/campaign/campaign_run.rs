@@ -14,7 +14,7 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -24,10 +24,6 @@ use super::campaign_check::{CampaignCheck, CheckFailure, CheckOutcome};
 use super::campaign_corpus::{FoundCase, write_found};
 use super::campaign_family::{CampaignCase, CampaignFamily};
 use super::campaign_minimize::minimize;
-
-/// Cases checked between two progress reports (and between two looks at the stop
-/// flag): the unit of parallel work.
-pub const CAMPAIGN_CHUNK: usize = 16;
 
 /// What a campaign runs.
 #[derive(Clone, Debug)]
@@ -232,7 +228,8 @@ impl CampaignSummary {
     }
 }
 
-/// Progress after each chunk: cases done, cases in this shard, failures so far.
+/// Progress after each case (called from the worker threads): cases done, cases in
+/// this shard, failures so far.
 pub trait CampaignProgress: Sync {
     /// `done` of `total` cases checked, `failures` failed checks so far.
     fn update(&self, _done: u64, _total: u64, _failures: u64) {}
@@ -299,27 +296,35 @@ fn run_case(opts: &CampaignOptions, index: u64, family: CampaignFamily) -> CaseR
     result
 }
 
-/// Runs a campaign on the current rayon pool. Each failure is minimized and written
-/// as soon as it is found; `stop` is looked at between chunks of [`CAMPAIGN_CHUNK`]
-/// cases (a stopped campaign returns the summary so far, `interrupted` set). The
-/// summary is the same for any thread count.
+/// Runs a campaign on the current rayon pool, the cases spread over its threads by
+/// work stealing (a case that minimizes a failure does not hold the others back).
+/// Each failure is minimized and written as soon as it is found; `stop` is looked at
+/// before each case (a stopped campaign returns the summary of the cases done,
+/// `interrupted` set). Results are reduced in campaign order, so a complete
+/// campaign's summary is the same for any thread count.
 pub fn run_campaign(opts: &CampaignOptions, progress: &dyn CampaignProgress, stop: &AtomicBool) -> CampaignSummary {
     let start = Instant::now();
     let indices = opts.indices();
     let total = indices.len() as u64;
+    let (done, failed) = (AtomicU64::new(0), AtomicU64::new(0));
+    let results: Vec<Option<CaseResult>> = indices
+        .par_iter()
+        .map(|&(i, f)| {
+            if stop.load(Ordering::Relaxed) {
+                return None;
+            }
+            let r = run_case(opts, i, f);
+            let f = failed.fetch_add(r.found.len() as u64, Ordering::Relaxed) + r.found.len() as u64;
+            progress.update(done.fetch_add(1, Ordering::Relaxed) + 1, total, f);
+            Some(r)
+        })
+        .collect();
     let mut summary = CampaignSummary::default();
-    let mut failed_checks = 0;
-    for chunk in indices.chunks(CAMPAIGN_CHUNK) {
-        if stop.load(Ordering::Relaxed) {
-            summary.interrupted = true;
-            break;
+    for r in results {
+        match r {
+            Some(r) => summary.add(r),
+            None => summary.interrupted = true,
         }
-        let results: Vec<CaseResult> = chunk.par_iter().map(|&(i, f)| run_case(opts, i, f)).collect();
-        for r in results {
-            failed_checks += r.found.len() as u64;
-            summary.add(r);
-        }
-        progress.update(summary.cases + summary.undrawn, total, failed_checks);
     }
     summary.elapsed = start.elapsed();
     summary

@@ -30,6 +30,6 @@ pub use campaign_judge::{
 };
 pub use campaign_minimize::{MAX_MINIMIZE_STEPS, SNAP_BITS, drop_unreferenced, minimize, significant_bits, snap_bits};
 pub use campaign_run::{
-    CAMPAIGN_CHUNK, CampaignFailure, CampaignOptions, CampaignProgress, CampaignSummary, CaseResult, PairCounts,
-    campaign_case, campaign_table, case_seed, run_campaign,
+    CampaignFailure, CampaignOptions, CampaignProgress, CampaignSummary, CaseResult, PairCounts, campaign_case,
+    campaign_table, case_seed, run_campaign,
 };
