@@ -299,6 +299,20 @@ fn cli(args: &[&str]) -> (Option<i32>, String) {
     (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
+/// The options of a campaign of the orientation hinges' symmetry check.
+fn orient_symmetry<'a>(cases: &'a str, out: &'a str) -> [&'a str; 8] {
+    [
+        "--cases",
+        cases,
+        "--families",
+        "orient",
+        "--checks",
+        "symmetry",
+        "--out",
+        out,
+    ]
+}
+
 #[test]
 fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     let dir = scratch("cli");
@@ -317,16 +331,7 @@ fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     assert!(text.contains("vertex_fan") && text.contains("2 cases in"), "{text}");
     // Case 17 of the orientation hinges fails the symmetry check under seed 0 (a known
     // failure, `corpus/known_failures.txt`): exit 1, the minimized case on disk.
-    let (code, text) = cli(&[
-        "--cases",
-        "18",
-        "--families",
-        "orient",
-        "--checks",
-        "symmetry",
-        "--out",
-        &out,
-    ]);
+    let (code, text) = cli(&orient_symmetry("18", &out));
     assert_eq!(code, Some(1), "{text}");
     let written: Vec<_> = std::fs::read_dir(&dir).expect("listed").flatten().collect();
     assert!(text.contains("FAIL orient × symmetry case 17"), "{text}");
@@ -341,19 +346,9 @@ fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
 fn an_interrupted_campaign_keeps_what_it_found() {
     let dir = scratch("interrupt");
     let out = dir.to_string_lossy().into_owned();
-    let args = [
-        "campaign",
-        "--cases",
-        "1000000",
-        "--families",
-        "orient",
-        "--checks",
-        "symmetry",
-        "--out",
-        &out,
-    ];
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_epsvis"))
-        .args(args)
+        .arg("campaign")
+        .args(orient_symmetry("1000000", &out))
         .stdout(std::process::Stdio::piped())
         .spawn()
         .expect("the binary runs");
