@@ -13,6 +13,8 @@
 #![warn(missing_docs)]
 
 mod casting;
+#[cfg(feature = "harness")]
+mod chart;
 mod grid;
 mod imesh;
 mod kernel;
@@ -27,6 +29,12 @@ mod stability;
 
 pub use casting::{
     Blocker, BlockerFan, BruteHits, CastMode, EslCast, GridHits, Hit, HitSource, Slice, cast_esl, hit_of,
+};
+#[cfg(feature = "harness")]
+pub use chart::{
+    Answer, CHART_EPS_FRACTIONS, CORNELL_LIGHT, ChartInput, ChartRow, ChartScene, ChartSize, InputKind,
+    LARGE_SCENE_FACES, Query, QueryKind, SOURCE_DISTANCE_DIAGONALS, TARGET_PAST_DIAGONALS, Tally, VERTEX_NUDGE_ULPS,
+    ZERO_RATE_FLOOR, chart_csv, chart_inputs, chart_rows, chart_svg, chart_table, pooled,
 };
 pub use grid::{
     bounder::{Bounder, CastEnd, FatElements, RayHit},

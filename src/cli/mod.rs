@@ -4,6 +4,8 @@
 
 pub mod bench;
 pub mod bench_shadow;
+#[cfg(feature = "harness")]
+pub mod chart;
 pub mod inspect;
 pub mod shadow;
 pub mod stability;
@@ -31,6 +33,9 @@ pub enum Command {
     Shadow(shadow::Args),
     /// Stability maps: PNGs of casting outcomes over perturbations of degenerate rays.
     Stability(stability::Args),
+    /// The speed–accuracy chart: every method's time and its accuracy against the oracle.
+    #[cfg(feature = "harness")]
+    Chart(chart::Args),
 }
 
 /// Why a subcommand failed (reported on one line, exit code 2).
@@ -51,6 +56,8 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         Command::Bench(args) => bench::run(args),
         Command::Shadow(args) => shadow::run(args),
         Command::Stability(args) => stability::run(args),
+        #[cfg(feature = "harness")]
+        Command::Chart(args) => chart::run(args),
     }
 }
 

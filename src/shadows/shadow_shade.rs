@@ -60,7 +60,7 @@ where
 }
 
 /// Whether element `e` is face `f` or one of its edges or vertices.
-fn part_of(scene: &Scene, e: Element, f: FaceId) -> bool {
+pub(crate) fn part_of(scene: &Scene, e: Element, f: FaceId) -> bool {
     let face = scene.face(f);
     match e {
         Element::Face(g) => g == f,

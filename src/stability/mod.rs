@@ -15,6 +15,9 @@ pub use stability_configs::{
     EPS_MAP_HALF_WIDTH, PerturbationUnit, STABILITY_EPS, STABILITY_SIZES, StabilityConfig, lat_long_sphere,
     sliver_pyramid, stability_configs, step_ulps,
 };
+pub(crate) use stability_map::UntilTarget;
+#[cfg(feature = "harness")]
+pub(crate) use stability_map::exact::{face_spheres, mesh_near_segment};
 pub use stability_map::{
     Panel, PanelCounts, RayOutcome, StabilityMap, StabilityMethod, Verdict, stability_csv, stability_map,
     stability_map_with, stability_table,

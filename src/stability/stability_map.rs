@@ -168,9 +168,11 @@ pub struct StabilityMap {
 
 /// A hit source that ends the walk at the ray's target: elements met past the line
 /// parameter `t_end` are not visited.
-struct UntilTarget<'a, H: HitSource + ?Sized> {
-    hits: &'a H,
-    t_end: f64,
+pub(crate) struct UntilTarget<'a, H: HitSource + ?Sized> {
+    /// The hit source walked.
+    pub(crate) hits: &'a H,
+    /// The line parameter of the target.
+    pub(crate) t_end: f64,
 }
 
 impl<H: HitSource + ?Sized> HitSource for UntilTarget<'_, H> {
@@ -183,7 +185,7 @@ impl<H: HitSource + ?Sized> HitSource for UntilTarget<'_, H> {
 }
 
 /// The outcome of a blocker at parameter `blocker` (if any) and of the generators met.
-fn outcome(blocker: Option<f64>, met_generator: bool, t_end: f64) -> RayOutcome {
+pub(crate) fn outcome(blocker: Option<f64>, met_generator: bool, t_end: f64) -> RayOutcome {
     if blocker.is_some_and(|t| t <= t_end) {
         RayOutcome::Blocked
     } else if met_generator {
@@ -208,7 +210,7 @@ fn engine_outcome<K: Kernel>(k: &K, cfg: &StabilityConfig, line: Line, eps: f64,
 }
 
 #[cfg(feature = "harness")]
-mod exact {
+pub(crate) mod exact {
     //! The oracle's exact ε-casting of the perturbed rays.
 
     use std::collections::BTreeMap;
@@ -217,7 +219,7 @@ mod exact {
 
     use super::{RayOutcome, StabilityConfig, outcome};
     use crate::lines::Line;
-    use crate::scene::FaceId;
+    use crate::scene::{FaceId, Scene};
     use epsvis_oracle as oracle;
 
     /// How far beyond a face's bounding sphere the segment from the source to the
@@ -240,26 +242,37 @@ mod exact {
         (a + s * ab - p).length()
     }
 
-    /// The oracle's mesh of the faces a perturbed ray can meet before its target:
-    /// those whose bounding sphere (about the vertex mean) comes within
-    /// [`LOCAL_MARGIN`] (or [`LOCAL_EPS_REACH`] ε) of the segment from the source to the target, with only the
-    /// vertices they use. Every element within ε of a ray before its target, and every
-    /// face around such an element (the vertex wedges, the edge classes, the
-    /// multiface), belongs to a kept face; the other faces can only be met past the
-    /// target, so the outcome before the target is that of the whole scene.
-    pub(super) fn local_mesh(cfg: &StabilityConfig) -> oracle::Mesh {
-        let scene = &cfg.scene;
-        let (a, b) = (cfg.origin, cfg.origin + cfg.t_end * (cfg.through - cfg.origin));
-        let margin = LOCAL_MARGIN.max(LOCAL_EPS_REACH * cfg.eps * cfg.t_end.abs().max(1.0));
-        let near = |f: FaceId| {
-            let pts: Vec<DVec3> = scene.face_points(f).collect();
-            let centre = pts.iter().copied().sum::<DVec3>() / pts.len().max(1) as f64;
-            let radius = pts.iter().map(|p| (*p - centre).length()).fold(0.0, f64::max);
-            segment_distance(centre, a, b) <= radius + margin
-        };
+    /// The bounding sphere of every face: the mean of its vertices and the largest
+    /// distance from it to a vertex.
+    pub(crate) fn face_spheres(scene: &Scene) -> Vec<(DVec3, f64)> {
+        scene
+            .face_ids()
+            .map(|f| {
+                let pts: Vec<DVec3> = scene.face_points(f).collect();
+                let centre = pts.iter().copied().sum::<DVec3>() / pts.len().max(1) as f64;
+                let radius = pts.iter().map(|p| (*p - centre).length()).fold(0.0, f64::max);
+                (centre, radius)
+            })
+            .collect()
+    }
+
+    /// The oracle's mesh of the faces whose bounding sphere (from [`face_spheres`])
+    /// comes within `margin` of the segment `[a, b]`, with only the vertices they use,
+    /// and the scene's id of each kept face (the mesh's face `i` is `kept[i]`).
+    pub(crate) fn mesh_near_segment(
+        scene: &Scene,
+        spheres: &[(DVec3, f64)],
+        a: DVec3,
+        b: DVec3,
+        margin: f64,
+    ) -> (oracle::Mesh, Vec<FaceId>) {
         let mut index: BTreeMap<u32, u32> = BTreeMap::new();
         let mut mesh = oracle::Mesh::default();
-        for f in scene.face_ids().filter(|&f| near(f)) {
+        let mut kept = Vec::new();
+        for (f, (centre, radius)) in scene.face_ids().zip(spheres) {
+            if segment_distance(*centre, a, b) > radius + margin {
+                continue;
+            }
             let cycle = scene
                 .face(f)
                 .iter()
@@ -271,8 +284,22 @@ mod exact {
                 })
                 .collect();
             mesh.faces.push(cycle);
+            kept.push(f);
         }
-        mesh
+        (mesh, kept)
+    }
+
+    /// The oracle's mesh of the faces a perturbed ray can meet before its target:
+    /// those whose bounding sphere (about the vertex mean) comes within
+    /// [`LOCAL_MARGIN`] (or [`LOCAL_EPS_REACH`] ε) of the segment from the source to the target, with only the
+    /// vertices they use. Every element within ε of a ray before its target, and every
+    /// face around such an element (the vertex wedges, the edge classes, the
+    /// multiface), belongs to a kept face; the other faces can only be met past the
+    /// target, so the outcome before the target is that of the whole scene.
+    pub(super) fn local_mesh(cfg: &StabilityConfig) -> oracle::Mesh {
+        let (a, b) = (cfg.origin, cfg.origin + cfg.t_end * (cfg.through - cfg.origin));
+        let margin = LOCAL_MARGIN.max(LOCAL_EPS_REACH * cfg.eps * cfg.t_end.abs().max(1.0));
+        mesh_near_segment(&cfg.scene, &face_spheres(&cfg.scene), a, b, margin).0
     }
 
     /// The element of the walk that a generator is.
