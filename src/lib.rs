@@ -34,7 +34,7 @@ pub use casting::{
 pub use chart::{
     Answer, CHART_EPS_FRACTIONS, CORNELL_LIGHT, ChartInput, ChartRow, ChartScene, ChartSize, InputKind,
     LARGE_SCENE_FACES, Query, QueryKind, SOURCE_DISTANCE_DIAGONALS, TARGET_PAST_DIAGONALS, Tally, VERTEX_NUDGE_ULPS,
-    ZERO_RATE_FLOOR, chart_csv, chart_inputs, chart_rows, chart_svg, chart_table, pooled,
+    ZERO_RATE_FLOOR, chart_csv, chart_inputs, chart_rows, chart_svg, chart_table, header_light, pooled,
 };
 pub use grid::{
     bounder::{Bounder, CastEnd, FatElements, RayHit},

@@ -139,7 +139,7 @@ impl ChartSize {
     pub const FULL: ChartSize = ChartSize {
         scenes_per_family: 6,
         per_kind_small: 24,
-        per_kind_large: 150,
+        per_kind_large: 40,
         large_scenes: true,
         repeats: 3,
     };
@@ -191,8 +191,10 @@ fn generated(n: usize) -> Vec<(&'static str, Vec<Scene>)> {
     ]
 }
 
-/// The light named by a `# light point:X,Y,Z` or `# light dir:X,Y,Z` header line.
-fn header_light(text: &str) -> Option<Light> {
+/// The light named by a `# light point:X,Y,Z` or `# light dir:X,Y,Z` header line of
+/// an OBJ text (the shadow scenes of the corpus name their light so).
+#[must_use]
+pub fn header_light(text: &str) -> Option<Light> {
     let line = text.lines().find_map(|l| l.strip_prefix("# light "))?;
     let (kind, rest) = line.trim().split_once(':')?;
     let v: Vec<f64> = rest.split(',').map(|c| c.trim().parse().ok()).collect::<Option<_>>()?;

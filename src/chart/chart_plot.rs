@@ -5,7 +5,7 @@ use plotters::prelude::*;
 
 use super::chart_inputs::InputKind;
 use super::chart_run::{ChartRow, Tally};
-use crate::stability::StabilityMethod;
+use crate::stability::{StabilityMethod, wrap};
 
 /// Where a zero rate is drawn on the logarithmic rate axis (with a hollow marker):
 /// below the smallest rate a run of this size can measure.
@@ -273,7 +273,7 @@ fn draw_panel(
     chart
         .draw_series(std::iter::once(Text::new(
             "rate 0: hollow circles, crosses",
-            (x0 * 1.15, ZERO_RATE_FLOOR * 1.25),
+            (x1 / 300.0, ZERO_RATE_FLOOR * 1.25),
             ("sans-serif", 12).into_font().color(&RGBColor(120, 120, 120)),
         )))
         .map_err(|e| e.to_string())?;
@@ -316,21 +316,6 @@ fn draw_legend(area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>) -> Re
         .map_err(|e| e.to_string())?;
     }
     Ok(())
-}
-
-/// `text` broken at spaces into lines of at most `width` characters.
-fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut lines: Vec<String> = Vec::new();
-    for word in text.split_whitespace() {
-        match lines.last_mut() {
-            Some(line) if line.len() + 1 + word.len() <= width => {
-                line.push(' ');
-                line.push_str(word);
-            }
-            _ => lines.push(word.to_owned()),
-        }
-    }
-    lines
 }
 
 /// The chart as SVG text: a title, four panels (disagreement with the oracle and

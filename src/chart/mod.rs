@@ -75,7 +75,7 @@ mod chart_run;
 
 pub use chart_inputs::{
     CORNELL_LIGHT, ChartInput, ChartScene, ChartSize, InputKind, LARGE_SCENE_FACES, Query, QueryKind,
-    SOURCE_DISTANCE_DIAGONALS, TARGET_PAST_DIAGONALS, VERTEX_NUDGE_ULPS, chart_inputs,
+    SOURCE_DISTANCE_DIAGONALS, TARGET_PAST_DIAGONALS, VERTEX_NUDGE_ULPS, chart_inputs, header_light,
 };
 pub use chart_plot::{ZERO_RATE_FLOOR, chart_csv, chart_svg, chart_table};
 pub use chart_run::{Answer, CHART_EPS_FRACTIONS, ChartRow, Tally, chart_rows, pooled};

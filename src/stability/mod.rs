@@ -208,7 +208,7 @@ impl Canvas {
 
 /// `text` broken at spaces into lines of at most `width` characters (a longer word
 /// stands alone on its line).
-fn wrap(text: &str, width: usize) -> Vec<String> {
+pub(crate) fn wrap(text: &str, width: usize) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     for word in text.split_whitespace() {
         match lines.last_mut() {

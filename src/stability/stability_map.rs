@@ -185,7 +185,7 @@ impl<H: HitSource + ?Sized> HitSource for UntilTarget<'_, H> {
 }
 
 /// The outcome of a blocker at parameter `blocker` (if any) and of the generators met.
-pub(crate) fn outcome(blocker: Option<f64>, met_generator: bool, t_end: f64) -> RayOutcome {
+fn outcome(blocker: Option<f64>, met_generator: bool, t_end: f64) -> RayOutcome {
     if blocker.is_some_and(|t| t <= t_end) {
         RayOutcome::Blocked
     } else if met_generator {

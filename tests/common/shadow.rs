@@ -21,18 +21,7 @@ pub struct ShadowScene {
     pub light: Light,
 }
 
-/// The light named by a `# light point:X,Y,Z` or `# light dir:X,Y,Z` header line.
-pub fn header_light(text: &str) -> Option<Light> {
-    let line = text.lines().find_map(|l| l.strip_prefix("# light "))?;
-    let (kind, rest) = line.trim().split_once(':')?;
-    let v: Vec<f64> = rest.split(',').map(|c| c.trim().parse().ok()).collect::<Option<_>>()?;
-    let p = DVec3::new(*v.first()?, *v.get(1)?, *v.get(2)?);
-    match kind {
-        "point" => Some(Light::Point(p)),
-        "dir" => Some(Light::Directional(p)),
-        _ => None,
-    }
-}
+pub use epsvis::header_light;
 
 /// Every corpus scene with faces and at most `max_faces` of them, with its light: the
 /// header's, the Cornell point light, or a point light above the scene.
