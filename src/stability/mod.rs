@@ -15,6 +15,7 @@ pub use stability_configs::{
     EPS_MAP_HALF_WIDTH, PerturbationUnit, STABILITY_EPS, STABILITY_SIZES, StabilityConfig, lat_long_sphere,
     sliver_pyramid, stability_configs, step_ulps,
 };
+#[cfg(feature = "harness")]
 pub(crate) use stability_map::UntilTarget;
 #[cfg(feature = "harness")]
 pub(crate) use stability_map::exact::{face_spheres, mesh_near_segment};
