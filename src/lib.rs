@@ -15,6 +15,8 @@
 #[cfg(feature = "harness")]
 mod campaign;
 mod casting;
+#[cfg(feature = "harness")]
+mod chart;
 mod grid;
 mod imesh;
 mod kernel;
@@ -40,6 +42,12 @@ pub use campaign::{
 };
 pub use casting::{
     Blocker, BlockerFan, BruteHits, CastMode, EslCast, GridHits, Hit, HitSource, Slice, cast_esl, hit_of,
+};
+#[cfg(feature = "harness")]
+pub use chart::{
+    Answer, CHART_EPS_FRACTIONS, CORNELL_LIGHT, ChartInput, ChartRow, ChartScene, ChartSize, InputKind,
+    LARGE_SCENE_FACES, Query, QueryKind, SOURCE_DISTANCE_DIAGONALS, TARGET_PAST_DIAGONALS, Tally, VERTEX_NUDGE_ULPS,
+    ZERO_RATE_FLOOR, chart_csv, chart_inputs, chart_rows, chart_svg, chart_table, header_light, pooled,
 };
 pub use grid::{
     bounder::{Bounder, CastEnd, FatElements, RayHit},

@@ -6,6 +6,7 @@ pub mod bench;
 pub mod bench_shadow;
 #[cfg(feature = "harness")]
 pub mod campaign;
+pub mod chart;
 pub mod inspect;
 pub mod shadow;
 pub mod stability;
@@ -37,6 +38,9 @@ pub enum Command {
     /// failures minimized into corpus/found.
     #[cfg(feature = "harness")]
     Campaign(campaign::Args),
+    /// The speed–accuracy chart: every method's time and its accuracy against the oracle.
+    #[cfg(feature = "harness")]
+    Chart(chart::Args),
 }
 
 /// Why a subcommand failed (reported on one line, exit code 2).
@@ -80,6 +84,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         Command::Stability(args) => stability::run(args),
         #[cfg(feature = "harness")]
         Command::Campaign(args) => campaign::run(args),
+        Command::Chart(args) => chart::run(args),
     }
 }
 

@@ -15,6 +15,10 @@ pub use stability_configs::{
     EPS_MAP_HALF_WIDTH, PerturbationUnit, STABILITY_EPS, STABILITY_SIZES, StabilityConfig, lat_long_sphere,
     sliver_pyramid, stability_configs, step_ulps,
 };
+#[cfg(feature = "harness")]
+pub(crate) use stability_map::UntilTarget;
+#[cfg(feature = "harness")]
+pub(crate) use stability_map::exact::{face_spheres, mesh_near_segment};
 pub use stability_map::{
     Panel, PanelCounts, RayOutcome, StabilityMap, StabilityMethod, Verdict, stability_csv, stability_map,
     stability_map_with, stability_table,
@@ -205,7 +209,7 @@ impl Canvas {
 
 /// `text` broken at spaces into lines of at most `width` characters (a longer word
 /// stands alone on its line).
-fn wrap(text: &str, width: usize) -> Vec<String> {
+pub(crate) fn wrap(text: &str, width: usize) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     for word in text.split_whitespace() {
         match lines.last_mut() {
