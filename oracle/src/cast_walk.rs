@@ -13,7 +13,7 @@ use crate::error::OracleError;
 use crate::exact_number::{P3, Sign, V3, sub};
 use crate::face_hit::{FaceHit, face_hit_exact};
 use crate::line::Line;
-use crate::mesh::{Mesh, use_follower};
+use crate::mesh::{Mesh, cycle_edges, use_follower};
 use crate::multiface::Query;
 use crate::silhouette::{EdgeClass, ExactViewer, classify, face_side};
 
@@ -63,7 +63,10 @@ pub fn cast(mesh: &Mesh, line: Line, natives: &[Gen], eps: f64) -> Result<ExactC
     let mut query = Query::new(mesh, line, eps)?;
     for g in natives {
         match *g {
-            Gen::Vertex(v) => query.em.check_vertex(v)?,
+            Gen::Vertex(v) => {
+                query.em.check_vertex(v)?;
+                query.native_vertices.push(v);
+            }
             Gen::Edge(a, b) => {
                 query.em.check_vertex(a)?;
                 query.em.check_vertex(b)?;
@@ -208,9 +211,10 @@ fn vertex_effect(query: &Query<'_>, v: u32) -> Effect {
 
 /// An edge: nothing with an ε-hit endpoint; else its class (definition 10)
 /// decides — a `Block` edge blocks, unless it shares an endpoint with one of the
-/// candidate's native edges (then nothing); a generator gets one half-turn per face of
+/// candidate's native edges or a multiface joins it to a native generator (then
+/// nothing); a generator gets one half-turn per face of
 /// side σ ≠ 0.
-fn edge_effect(query: &Query<'_>, a: u32, b: u32) -> Effect {
+fn edge_effect(query: &mut Query<'_>, a: u32, b: u32) -> Effect {
     let em = &query.em;
     let (pa, pb) = (em.point(a), em.point(b));
     let hit = |p: &V3| point_line_dist2_exact(p, &query.line) <= query.eps2;
@@ -223,6 +227,11 @@ fn edge_effect(query: &Query<'_>, a: u32, b: u32) -> Effect {
         if !native && (query.native_ends.contains(&a) || query.native_ends.contains(&b)) {
             // It shares an endpoint with a native edge: within ε of the line, the two
             // are one silhouette at this ε and it does not block.
+            return Effect::Nothing;
+        }
+        if !native && joins_native(query, a, b) {
+            // A multiface joins it to a face of a native generator: the strip of faces
+            // between them is within ε of the line, seen edge-on, and one silhouette.
             return Effect::Nothing;
         }
         return Effect::Blocks;
@@ -238,6 +247,23 @@ fn edge_effect(query: &Query<'_>, a: u32, b: u32) -> Effect {
         })
         .collect();
     Effect::Generates(Gen::Edge(a, b), sectors)
+}
+
+/// Whether the multiface grown from a face containing the edge `(a, b)` holds a face
+/// bounded by a native edge or containing a native vertex (definition 15).
+fn joins_native(query: &mut Query<'_>, a: u32, b: u32) -> bool {
+    if query.native_edges.is_empty() && query.native_vertices.is_empty() {
+        return false;
+    }
+    let faces: Vec<u32> = query.em.edge_uses(a.min(b), a.max(b)).iter().map(|u| u.face).collect();
+    faces.into_iter().any(|f| {
+        let mf = query.multiface(f);
+        mf.into_iter().any(|g| {
+            let cycle = &query.em.mesh.faces[g as usize];
+            cycle_edges(cycle).any(|e| query.native_edges.contains(&e))
+                || cycle.iter().any(|v| query.native_vertices.contains(v))
+        })
+    })
 }
 
 /// σF of every face containing the edge `(a, b)`, along the line direction.

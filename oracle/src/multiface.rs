@@ -101,6 +101,9 @@ pub(crate) struct Query<'m> {
     /// edge sharing an endpoint with a native edge does not block (definition 15).
     pub(crate) native_edges: Vec<(u32, u32)>,
     pub(crate) native_ends: Vec<u32>,
+    /// The candidate's native vertices: a `Block` edge joined to a face of a native
+    /// edge or vertex by a multiface does not block either (definition 15).
+    pub(crate) native_vertices: Vec<u32>,
 }
 
 impl<'m> Query<'m> {
@@ -112,6 +115,7 @@ impl<'m> Query<'m> {
             classes: BTreeMap::new(),
             native_edges: Vec::new(),
             native_ends: Vec::new(),
+            native_vertices: Vec::new(),
         })
     }
 

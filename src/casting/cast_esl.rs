@@ -7,8 +7,8 @@ use super::cast_hits::{Hit, HitSource};
 use crate::kernel::{Direction, Kernel, Sign};
 use crate::lines::Line;
 use crate::predicates::{
-    EdgeClass, FaceHit, Sector, Viewer, edge_silhouette, edge_third_points, face_hit, multiface_sectors, sectors_cover,
-    side_of, vertex_sectors,
+    EdgeClass, FaceHit, Sector, Viewer, edge_silhouette, edge_third_points, face_hit, multiface, multiface_sectors,
+    sectors_cover, side_of, vertex_sectors,
 };
 use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
 use crate::stabbing::Generator;
@@ -170,9 +170,10 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
             return Effect::Pass; // the hit vertex stands for the edge (fig. 4.6)
         }
         if edge_silhouette(self.k, self.scene, e, Viewer::Dir(self.r)) == EdgeClass::Block {
-            if self.beside_native(e) {
-                // Within ε of the line and sharing an endpoint with a native edge, the
-                // two are one silhouette at this ε (definition 15): no effect.
+            if self.beside_native(e) || self.joins_native(e) {
+                // Within ε of the line and sharing an endpoint with a native edge, or
+                // joined to one by a multiface, the two are one silhouette at this ε
+                // (definition 15): no effect.
                 return Effect::Pass;
             }
             return Effect::Blocks(vec![Element::Edge(e)]);
@@ -190,6 +191,28 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
         self.natives.iter().any(|g| match *g {
             Generator::Edge(n) => n != e && self.scene.edge_vertices(n).iter().any(|v| ends.contains(v)),
             _ => false,
+        })
+    }
+
+    /// Whether `e`, not a native edge, is an edge of a face of the multiface (definition
+    /// 13) grown from one of its faces, and that multiface holds a face bounded by a
+    /// native edge or incident to a native vertex: the strip of faces between them is
+    /// within ε of the line, seen edge-on.
+    fn joins_native(&self, e: EdgeId) -> bool {
+        if self.natives.contains(&Generator::Edge(e)) {
+            return false;
+        }
+        let touches_native = |g: FaceId| {
+            self.natives.iter().any(|n| match *n {
+                Generator::Edge(x) => self.scene.face_edges(g).any(|y| y == x),
+                Generator::Vertex(v) => self.scene.face(g).contains(&v),
+                Generator::Light => false,
+            })
+        };
+        self.scene.edge_faces(e).iter().any(|&f| {
+            multiface(self.k, self.scene, f, self.line, self.eps)
+                .into_iter()
+                .any(touches_native)
         })
     }
 
