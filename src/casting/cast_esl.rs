@@ -124,7 +124,10 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
                         sectors,
                         members,
                     };
-                    if let Some(closing) = self.fan.add(self.k, self.r, slice) {
+                    // A generator's sectors, or a non-blocking multiface's, do not
+                    // cover by themselves (tested in `effect`, or an edge's half-turns
+                    // all on one side).
+                    if let Some(closing) = self.fan.add_open(self.k, self.r, slice) {
                         // The element that closes the fan is the blocker, not a
                         // generator met before it (definition 17).
                         return self.stop(h.element, closing, t);

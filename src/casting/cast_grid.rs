@@ -8,7 +8,7 @@ use std::ops::ControlFlow;
 
 use super::cast_hits::{Hit, HitSource, hit_of};
 use crate::grid::bounder::{Bounder, FatElements};
-use crate::grid::box_overlap::ray_box_span;
+use crate::grid::box_overlap::ray_box_meets_inv;
 use crate::grid::fat_probe::ProbeRay;
 use crate::grid::grid_build::Grid;
 use crate::grid::grid_sizing::GridSizing;
@@ -121,7 +121,9 @@ impl<K: Kernel + ?Sized> FatElements for KernelProbe<'_, '_, K> {
         // grid radius, wider than ε by GRID_RADIUS_SLACK, far beyond the rounding of
         // the slab test.
         let (lo, hi) = self.hits.elements.bbox(i);
-        ray_box_span(ray.line.origin, ray.line.dir, lo, hi)?;
+        if !ray_box_meets_inv(ray.line.origin, ray.line.dir, ray.inv_dir, lo, hi) {
+            return None;
+        }
         let h = hit_of(self.hits.kernel, self.hits.scene, self.line, self.eps, self.element(i))?;
         self.found.borrow_mut().push((i as u32, h));
         Some((h.t + self.shift).clamp(0.0, ray.line.t_max))

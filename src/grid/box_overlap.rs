@@ -33,6 +33,28 @@ pub fn ray_box_span(origin: DVec3, dir: DVec3, lo: DVec3, hi: DVec3) -> Option<(
     (t0 <= t1).then_some((t0, t1))
 }
 
+/// [`ray_box_span`] with `inv = 1 / dir` given (component-wise, as `DVec3::ONE / dir`):
+/// the same answer, without the three divisions.
+#[inline]
+#[must_use]
+pub fn ray_box_meets_inv(origin: DVec3, dir: DVec3, inv: DVec3, lo: DVec3, hi: DVec3) -> bool {
+    let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+    for axis in 0..3 {
+        let o = origin[axis];
+        if dir[axis] == 0.0 {
+            if o < lo[axis] || o > hi[axis] {
+                return false;
+            }
+            continue;
+        }
+        let (a, b) = ((lo[axis] - o) * inv[axis], (hi[axis] - o) * inv[axis]);
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        t0 = t0.max(a);
+        t1 = t1.min(b);
+    }
+    t0 <= t1
+}
+
 /// Whether two closed boxes overlap.
 #[inline]
 #[must_use]

@@ -17,6 +17,9 @@ impl Kernel for PlainKernel {
     fn name(&self) -> &'static str {
         "plain"
     }
+    fn exact_signs(&self) -> bool {
+        false
+    }
     fn orient3d(&self, a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
         orient3d_plain(a, b, c, d)
     }

@@ -116,6 +116,12 @@ impl Direction {
 pub trait Kernel: Sync {
     /// A short name for reports (`plain`, `filtered`, `exact`).
     fn name(&self) -> &'static str;
+    /// Whether the signs are exact (filtered or exact arithmetic): a certified f64
+    /// pre-filter built on them then gives the same answers as the signs themselves.
+    /// `false` for plain f64 signs, whose rounding errors the filters must not mend.
+    fn exact_signs(&self) -> bool {
+        true
+    }
     /// Definition 1: `sign det[b − a; c − a; d − a]`.
     fn orient3d(&self, a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign;
     /// Definition 2 for three directions: `sign det[x; y; r]`.

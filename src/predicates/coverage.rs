@@ -8,6 +8,7 @@
 
 use glam::DVec3;
 use std::cmp::Ordering;
+use std::f64::consts::TAU;
 
 use crate::kernel::{Direction, Kernel, Sign};
 
@@ -55,7 +56,15 @@ pub fn sectors_cover<K: Kernel + ?Sized>(k: &K, sectors: &[Sector], r: Direction
     let Some(first) = sectors.first() else {
         return false;
     };
-    let reference = first.from;
+    if k.exact_signs() && surely_open(sectors, r) {
+        return false;
+    }
+    cover_by_signs(k, first.from, sectors, r)
+}
+
+/// Definition 11 decided from the signs alone: the directions sorted by angle from
+/// `reference`, and every elementary arc between consecutive ones in a sector.
+fn cover_by_signs<K: Kernel + ?Sized>(k: &K, reference: Direction, sectors: &[Sector], r: Direction) -> bool {
     let cmp = |x: &Direction, y: &Direction| angular_cmp(k, reference, *x, *y, r);
     let mut dirs: Vec<Direction> = sectors.iter().flat_map(|s| [s.from, s.to]).collect();
     dirs.sort_by(cmp);
@@ -78,17 +87,104 @@ pub fn sectors_cover<K: Kernel + ?Sized>(k: &K, sectors: &[Sector], r: Direction
     covered.iter().all(|&c| c)
 }
 
+/// The error bound of an f64 angle of a projected direction `d`, in units of
+/// `f64::EPSILON · |d| / |d projected|`: the rounding of `d` itself (one ulp per
+/// coordinate), of the two dot products with the basis (three ulps each) and of the
+/// basis (a few ulps off orthogonal to `r`) stay below 16 such units; 64 is a margin.
+const ANGLE_ERROR_UNITS: f64 = 64.0;
+
+/// An absolute error added to every angle bound (radians): the rounding of `atan2`
+/// and of the interval arithmetic on angles below 2π (a few ulps of 2π, 1e-15).
+const ANGLE_ERROR_FLOOR: f64 = 1e-12;
+
+/// Angle bounds above this (radians) give up the filter: the direction is too close
+/// to `r` for its f64 angle to mean anything.
+const ANGLE_ERROR_GIVE_UP: f64 = 1e-3;
+
+/// A certified f64 filter for [`sectors_cover`]: `true` when the sectors certainly
+/// leave an open arc of directions uncovered (each sector's f64 angles, widened by
+/// their error bounds, still leave a gap), so they do not cover; `false` when unsure.
+/// Coverage depends only on the cyclic order of the directions, which any fixed
+/// near-isometric projection preserves, so only each direction's own error counts.
+fn surely_open(sectors: &[Sector], r: Direction) -> bool {
+    let Some(angle) = AngleFrame::new(r) else {
+        return false;
+    };
+    let mut arcs: Vec<(f64, f64)> = Vec::with_capacity(2 * sectors.len());
+    for s in sectors {
+        let (Some((tf, ef)), Some((tt, et))) = (angle.of(s.from), angle.of(s.to)) else {
+            return false;
+        };
+        let opening = (tt - tf).rem_euclid(TAU);
+        let slack = ef + et;
+        if opening <= slack || opening + slack >= TAU {
+            return false; // the two ends are too close to tell the way round
+        }
+        let start = (tf - ef).rem_euclid(TAU);
+        let end = start + opening + slack;
+        if end > TAU {
+            arcs.push((start, TAU));
+            arcs.push((0.0, end - TAU));
+        } else {
+            arcs.push((start, end));
+        }
+    }
+    arcs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut reached = 0.0_f64;
+    for (start, end) in arcs {
+        if start > reached {
+            return true;
+        }
+        reached = reached.max(end);
+    }
+    reached < TAU
+}
+
+/// An orthonormal frame of the plane orthogonal to `r`, counter-clockwise seen along
+/// `r` (positive `orient_dirs`), in f64.
+struct AngleFrame {
+    u: DVec3,
+    v: DVec3,
+}
+
+impl AngleFrame {
+    fn new(r: Direction) -> Option<AngleFrame> {
+        let r = r.plain().try_normalize()?;
+        let u = r.any_orthonormal_vector();
+        Some(AngleFrame { u, v: r.cross(u) })
+    }
+
+    /// The f64 angle of `d` in the frame and its error bound, if meaningful.
+    fn of(&self, d: Direction) -> Option<(f64, f64)> {
+        let d = d.plain();
+        let (x, y) = (d.dot(self.u), d.dot(self.v));
+        let projected = x.hypot(y);
+        let err = ANGLE_ERROR_UNITS * f64::EPSILON * d.length() / projected + ANGLE_ERROR_FLOOR;
+        (projected > 0.0 && err.is_finite() && err < ANGLE_ERROR_GIVE_UP).then(|| (y.atan2(x), err))
+    }
+}
+
 /// The half of the circle, counter-clockwise from `reference`, that `x` lies in:
 /// 0 for angles in `[0, π)`, 1 for `[π, 2π)`.
 fn half<K: Kernel + ?Sized>(k: &K, reference: Direction, x: Direction, r: Direction) -> u8 {
     if x == reference {
         return 0;
     }
+    if reversed(x, reference) {
+        // `b − a` against `a − b`: exactly opposite (neither projects to zero), no
+        // predicate needed (an edge's half-turns, the edge between two hit vertices).
+        return 1;
+    }
     match k.orient_dirs(reference, x, r) {
         Sign::Positive => 0,
         Sign::Negative => 1,
         Sign::Zero => u8::from(k.proj_dot_dirs(reference, x, r) == Sign::Negative),
     }
+}
+
+/// Whether `x` is `y` with its two points swapped: the exactly opposite direction.
+fn reversed(x: Direction, y: Direction) -> bool {
+    matches!((x, y), (Direction::Points(a, b), Direction::Points(c, d)) if a == d && b == c)
 }
 
 /// The counter-clockwise angular order of projected directions, from `reference`.
@@ -104,4 +200,61 @@ fn angular_cmp<K: Kernel + ?Sized>(k: &K, reference: Direction, x: Direction, y:
         Sign::Negative => Ordering::Greater,
         Sign::Zero => Ordering::Equal,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::FilteredKernel;
+
+    /// A small deterministic generator (SplitMix64).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        }
+        fn point(&mut self) -> DVec3 {
+            DVec3::new(self.next(), self.next(), self.next()) * 2.0 - 1.0
+        }
+    }
+
+    /// Fans of wedges around a centre: closed fans (consecutive wedges sharing their
+    /// boundary points, which cover), fans with one wedge left out or nudged, and
+    /// random wedges. Whenever the f64 filter says "open", the signs agree.
+    #[test]
+    fn the_filter_never_contradicts_the_signs() {
+        let k = FilteredKernel::new();
+        let mut rng = Rng(7);
+        let (mut open, mut cases) = (0, 0);
+        for case in 0..3000 {
+            let c = rng.point();
+            let r = Direction::Points(c - rng.point() * 3.0, c);
+            let n = 3 + case % 7;
+            let ring: Vec<DVec3> = (0..n).map(|_| rng.point()).collect();
+            let mut wedges: Vec<(DVec3, DVec3)> = match case % 3 {
+                0 => (0..n).map(|i| (ring[i], ring[(i + 1) % n])).collect(),
+                1 => (1..n).map(|i| (ring[i], ring[(i + 1) % n])).collect(),
+                _ => (0..n).map(|i| (ring[i], rng.point())).collect(),
+            };
+            if case % 5 == 0 {
+                // A ring point nudged by an ulp: nearly touching, not sharing.
+                wedges[0].1 = DVec3::new(f64::from_bits(wedges[0].1.x.to_bits() + 1), wedges[0].1.y, wedges[0].1.z);
+            }
+            let sectors: Vec<Sector> = wedges
+                .iter()
+                .filter_map(|&(p, q)| Sector::of_wedge(&k, c, p, q, r))
+                .collect();
+            let Some(first) = sectors.first() else { continue };
+            cases += 1;
+            if surely_open(&sectors, r) {
+                open += 1;
+                assert!(!cover_by_signs(&k, first.from, &sectors, r), "case {case}");
+            }
+        }
+        assert!(open > cases / 4 && open < cases, "{open} of {cases}");
+    }
 }
