@@ -205,21 +205,12 @@ fn angular_cmp<K: Kernel + ?Sized>(k: &K, reference: Direction, x: Direction, y:
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grid::ray_sets::SplitMix64;
     use crate::kernel::FilteredKernel;
 
-    /// A small deterministic generator (SplitMix64).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn point(&mut self) -> DVec3 {
-            DVec3::new(self.next(), self.next(), self.next()) * 2.0 - 1.0
-        }
+    /// A point of the cube `[-1, 1]³`.
+    fn point(rng: &mut SplitMix64) -> DVec3 {
+        rng.in_box(DVec3::NEG_ONE, DVec3::ONE)
     }
 
     /// Fans of wedges around a centre: closed fans (consecutive wedges sharing their
@@ -228,21 +219,25 @@ mod tests {
     #[test]
     fn the_filter_never_contradicts_the_signs() {
         let k = FilteredKernel::new();
-        let mut rng = Rng(7);
+        let mut rng = SplitMix64(7);
         let (mut open, mut cases) = (0, 0);
         for case in 0..3000 {
-            let c = rng.point();
-            let r = Direction::Points(c - rng.point() * 3.0, c);
+            let c = point(&mut rng);
+            let r = Direction::Points(c - point(&mut rng) * 3.0, c);
             let n = 3 + case % 7;
-            let ring: Vec<DVec3> = (0..n).map(|_| rng.point()).collect();
+            let ring: Vec<DVec3> = (0..n).map(|_| point(&mut rng)).collect();
             let mut wedges: Vec<(DVec3, DVec3)> = match case % 3 {
                 0 => (0..n).map(|i| (ring[i], ring[(i + 1) % n])).collect(),
                 1 => (1..n).map(|i| (ring[i], ring[(i + 1) % n])).collect(),
-                _ => (0..n).map(|i| (ring[i], rng.point())).collect(),
+                _ => (0..n).map(|i| (ring[i], point(&mut rng))).collect(),
             };
             if case % 5 == 0 {
                 // A ring point nudged by an ulp: nearly touching, not sharing.
-                wedges[0].1 = DVec3::new(f64::from_bits(wedges[0].1.x.to_bits() + 1), wedges[0].1.y, wedges[0].1.z);
+                wedges[0].1 = DVec3::new(
+                    f64::from_bits(wedges[0].1.x.to_bits() + 1),
+                    wedges[0].1.y,
+                    wedges[0].1.z,
+                );
             }
             let sectors: Vec<Sector> = wedges
                 .iter()
