@@ -39,7 +39,8 @@ pub use campaign::{
     significant_bits, snap_bits, write_atomic, write_found,
 };
 pub use casting::{
-    Blocker, BlockerFan, BruteHits, CastMode, EslCast, GridHits, Hit, HitSource, Slice, cast_esl, hit_of,
+    Blocker, BlockerFan, BruteHits, CastMode, DEPTH_TIE_ULPS, EslCast, GridHits, Hit, HitSource, Slice, cast_esl,
+    hit_of,
 };
 pub use grid::{
     bounder::{Bounder, CastEnd, FatElements, RayHit},

@@ -299,15 +299,18 @@ fn cli(args: &[&str]) -> (Option<i32>, String) {
     (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// The options of a campaign of the orientation hinges' symmetry check.
-fn orient_symmetry<'a>(cases: &'a str, out: &'a str) -> [&'a str; 8] {
+/// The options of a campaign of the boxes in contact's graph check under seed 2, whose
+/// case 24 fails (an open boundary end, a known failure: `corpus/known_failures.txt`).
+fn box_contact_graph<'a>(cases: &'a str, out: &'a str) -> [&'a str; 10] {
     [
         "--cases",
         cases,
+        "--seed",
+        "2",
         "--families",
-        "orient",
+        "box_contact",
         "--checks",
-        "symmetry",
+        "graph",
         "--out",
         out,
     ]
@@ -329,12 +332,12 @@ fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     ]);
     assert_eq!(code, Some(0), "{text}");
     assert!(text.contains("vertex_fan") && text.contains("2 cases in"), "{text}");
-    // Case 17 of the orientation hinges fails the symmetry check under seed 0 (a known
-    // failure, `corpus/known_failures.txt`): exit 1, the minimized case on disk.
-    let (code, text) = cli(&orient_symmetry("18", &out));
+    // Case 24 of the boxes in contact fails the graph check under seed 2 (a known
+    // failure): exit 1, the minimized case on disk.
+    let (code, text) = cli(&box_contact_graph("25", &out));
     assert_eq!(code, Some(1), "{text}");
     let written: Vec<_> = std::fs::read_dir(&dir).expect("listed").flatten().collect();
-    assert!(text.contains("FAIL orient × symmetry case 17"), "{text}");
+    assert!(text.contains("FAIL box_contact × graph case 24"), "{text}");
     assert_eq!(written.len(), 1, "one case written");
     for bad in [&["--shard", "2/2"][..], &["--checks", "nothing"], &["--cases", "0"]] {
         assert_eq!(cli(bad).0, Some(2), "{bad:?}");
@@ -348,11 +351,11 @@ fn an_interrupted_campaign_keeps_what_it_found() {
     let out = dir.to_string_lossy().into_owned();
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_epsvis"))
         .arg("campaign")
-        .args(orient_symmetry("1000000", &out))
+        .args(box_contact_graph("1000000", &out))
         .stdout(std::process::Stdio::piped())
         .spawn()
         .expect("the binary runs");
-    // Case 17 fails (a known failure): wait until it is on disk, then press Ctrl-C.
+    // Case 24 fails (a known failure): wait until it is on disk, then press Ctrl-C.
     let start = std::time::Instant::now();
     while std::fs::read_dir(&dir).expect("listed").count() == 0 && start.elapsed().as_secs() < 120 {
         std::thread::sleep(std::time::Duration::from_millis(50));

@@ -78,12 +78,63 @@ where
         blocker: None,
         natives,
     };
-    hits.for_each_hit(line, eps, &mut |h| walk.visit(h));
+    let mut ties = TieRun::new();
+    hits.for_each_hit(line, eps, &mut |h| ties.push(h, &mut |h| walk.visit(h)));
+    let _ = ties.flush(&mut |h| walk.visit(h));
     let valid = natives.iter().all(|g| walk.is_met(*g));
     EslCast {
         valid,
         generators: walk.met,
         blocker: walk.blocker,
+    }
+}
+
+/// The depth-tie tolerance of the walk (definition 14), in units of f64 rounding: two
+/// start parameters closer than `DEPTH_TIE_ULPS · u · (|λ| + 1)` (`u` the unit
+/// roundoff) are one depth. The parameters are computed from differences of the input
+/// points, each rounded relative to itself, so this bounds, with a margin, their
+/// rounding for points that coincide exactly (a vertex on an edge, collinear edges),
+/// which differs between exactly symmetric scenes (the sums are grouped differently
+/// when the axes are permuted); such ties are then decided by the coordinate-free rule
+/// of definition 14 (vertices, edges, faces, then by id), as an exact tie is. Far
+/// below the pad `ε / |r|`: elements this close overlap in depth anyway.
+pub const DEPTH_TIE_ULPS: f64 = 256.0;
+
+/// Hits whose start parameters `lo` agree within the depth-tie tolerance
+/// ([`DEPTH_TIE_ULPS`]; consecutive gaps, in the order the source delivers them),
+/// held until the run ends and then walked in the order of definition 14's ties.
+struct TieRun {
+    run: Vec<Hit>,
+}
+
+impl TieRun {
+    fn new() -> TieRun {
+        TieRun { run: Vec::new() }
+    }
+
+    /// The tolerance at parameter `t`.
+    fn tolerance(t: f64) -> f64 {
+        DEPTH_TIE_ULPS * f64::EPSILON * (t.abs() + 1.0)
+    }
+
+    /// Adds `h`; walks the run before it first if `h` starts a new one.
+    fn push(&mut self, h: Hit, visit: &mut dyn FnMut(Hit) -> ControlFlow<()>) -> ControlFlow<()> {
+        if let Some(last) = self.run.last()
+            && h.lo - last.lo > TieRun::tolerance(h.lo)
+        {
+            self.flush(visit)?;
+        }
+        self.run.push(h);
+        ControlFlow::Continue(())
+    }
+
+    /// Walks the held run in tie order.
+    fn flush(&mut self, visit: &mut dyn FnMut(Hit) -> ControlFlow<()>) -> ControlFlow<()> {
+        self.run.sort_by(|a, b| a.element.cmp(&b.element));
+        for h in self.run.drain(..) {
+            visit(h)?;
+        }
+        ControlFlow::Continue(())
     }
 }
 

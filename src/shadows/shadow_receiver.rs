@@ -148,7 +148,13 @@ fn walk(
     let mut out = Vec::new();
     let mut visited = vec![f];
     while out.len() < MAX_PIECE_FACES {
-        let Some((reach, exit, points)) = clip_on_face(scene, light, arc, f, [from, to], eps) else {
+        let Some(Clip {
+            reach,
+            enter,
+            exit,
+            points,
+        }) = clip_on_face(scene, light, arc, f, [from, to], eps)
+        else {
             break;
         };
         out.push(Piece {
@@ -167,49 +173,78 @@ fn walk(
             break;
         }
         visited.push(g);
-        (f, from) = (g, reach);
+        (f, from) = (g, enter);
     }
     out
 }
 
+/// Where a swath's span meets one face ([`clip_on_face`]).
+struct Clip {
+    /// The parameter reached on the face: where the swath leaves it by more than ε.
+    reach: f64,
+    /// The parameter where the swath crosses the exit edge itself (at most `reach`):
+    /// the next face's piece starts there, at the shared edge, so that no gap opens
+    /// between the two pieces when the swath meets the next face's plane at a grazing
+    /// angle (where ε across the edge on one face is far more on the other).
+    enter: f64,
+    /// The edge the swath leaves through before the span's end, if any.
+    exit: Option<EdgeId>,
+    /// The segment on the face's plane.
+    points: [DVec3; 2],
+}
+
 /// The part of `[s0, s1]` (from `s0`) whose swath lines land inside face `f`: the
 /// parameter reached, the edge of `f` the swath leaves through before `s1` (if any),
-/// and the segment on `f`'s plane.
-fn clip_on_face(
-    scene: &Scene,
-    light: Light,
-    arc: &Arc,
-    f: FaceId,
-    [s0, s1]: [f64; 2],
-    eps: f64,
-) -> Option<(f64, Option<EdgeId>, [DVec3; 2])> {
+/// where it crosses that edge, and the segment on `f`'s plane.
+fn clip_on_face(scene: &Scene, light: Light, arc: &Arc, f: FaceId, [s0, s1]: [f64; 2], eps: f64) -> Option<Clip> {
     let plane = face_plane(scene, f);
     let p = line_plane(swath_line(scene, light, arc, s0), plane)?;
     let q = line_plane(swath_line(scene, light, arc, s1), plane)?;
+    let exit = first_exit(scene, f, plane.1, [p, q], eps);
+    if exit.2.is_none() {
+        return Some(Clip {
+            reach: s1,
+            enter: s1,
+            exit: None,
+            points: [p, q],
+        });
+    }
+    let [a, b] = scene.edge_points(arc.edge);
+    let param = |u: f64| {
+        let s = super::shadow_swath::edge_parameter(light.ray_to(scene, p + (q - p) * u), a, b);
+        if (s1 - s0) * (s - s0) < 0.0 { s0 } else { s }
+    };
+    Some(Clip {
+        reach: param(exit.0),
+        enter: param(exit.1),
+        exit: exit.2,
+        points: [p, p + (q - p) * exit.0],
+    })
+}
+
+/// The first edge of `f` that the segment `[p, q]` on its plane leaves through by more
+/// than ε: the fraction of the segment where it is ε outside, the fraction where it
+/// crosses the edge's line (0 if it starts outside it), and the edge (`None`, with
+/// fractions 1, if it stays within ε of the face).
+fn first_exit(scene: &Scene, f: FaceId, normal: DVec3, [p, q]: [DVec3; 2], eps: f64) -> (f64, f64, Option<EdgeId>) {
     let pts: Vec<DVec3> = scene.face_points(f).collect();
     let ids = scene.face(f);
-    let mut exit = (1.0, None);
+    let mut exit = (1.0, 1.0, None);
     for i in 0..pts.len() {
         let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
-        let m = (b - a).cross(plane.1);
+        let m = (b - a).cross(normal);
         let len = m.length();
         if len == 0.0 {
             continue;
         }
         let (g0, g1) = ((p - a).dot(m) / len, (q - a).dot(m) / len);
         if g1 > eps && g1 > g0 {
-            let u = ((eps.max(g0) - g0) / (g1 - g0)).clamp(0.0, 1.0);
+            let at = |g: f64| ((g.max(g0) - g0) / (g1 - g0)).clamp(0.0, 1.0);
+            let u = at(eps);
             if u < exit.0 {
-                exit = (u, scene.edge_between(ids[i], ids[(i + 1) % ids.len()]));
+                exit = (u, at(0.0), scene.edge_between(ids[i], ids[(i + 1) % ids.len()]));
             }
         }
     }
-    if exit.1.is_none() {
-        return Some((s1, None, [p, q]));
-    }
-    let x = p + (q - p) * exit.0;
-    let [a, b] = scene.edge_points(arc.edge);
-    let reach = super::shadow_swath::edge_parameter(light.ray_to(scene, x), a, b);
-    let reach = if (s1 - s0) * (reach - s0) < 0.0 { s0 } else { reach };
-    Some((reach, exit.1, [p, x]))
+    exit
 }
