@@ -130,7 +130,7 @@ impl TieRun {
 
     /// Walks the held run in tie order.
     fn flush(&mut self, visit: &mut dyn FnMut(Hit) -> ControlFlow<()>) -> ControlFlow<()> {
-        self.run.sort_by(|a, b| a.element.cmp(&b.element));
+        self.run.sort_by_key(|a| a.element);
         for h in self.run.drain(..) {
             visit(h)?;
         }
