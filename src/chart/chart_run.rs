@@ -12,20 +12,22 @@ use crate::kernel::{FilteredKernel, Kernel, PlainKernel};
 use crate::scene::Scene;
 use crate::shadows::{SHADE_END_MARGIN_EPS, part_of};
 use crate::stability::StabilityMethod;
-use crate::stability::{UntilTarget, face_spheres, mesh_near_segment};
+use crate::lines::Line;
+use crate::scene::FaceId;
+use crate::stability::{UntilTarget, face_spheres, mesh_of_faces};
 use epsvis_oracle as oracle;
 
 /// The values of ε of the two ε engines and of the oracle, as fractions of the
 /// scene's bounding-box diagonal.
 pub const CHART_EPS_FRACTIONS: [f64; 6] = [1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2];
 
-/// How far beyond ε from a query's segment (source to target) a face's bounding
-/// sphere may pass for the face to stay in the oracle's mesh, in units of ε: every
-/// element within ε of the segment, and every face around it, is kept.
+/// How far beyond ε from a query's line a face's bounding sphere may pass for the
+/// face to stay in the oracle's mesh, in units of ε: every face the line ε-hits is
+/// kept, with a margin for the rounding of the spheres.
 const ORACLE_MARGIN_EPS: f64 = 2.0;
 
 /// The part of the oracle's margin that does not scale with ε, in scene diagonals (it
-/// keeps the faces the segment passes within rounding of at ε = 0).
+/// keeps the faces the line passes within rounding of at ε = 0).
 const ORACLE_MARGIN_DIAGONALS: f64 = 1e-9;
 
 /// A method's answer to one query.
@@ -275,14 +277,42 @@ fn oracle_part_of(mesh: &oracle::Mesh, e: oracle::Elem, own: Option<usize>) -> b
     }
 }
 
-/// The oracle's exact ε-casting of `q`, on the faces near its segment.
+/// The faces of the oracle's mesh for a cast along `line` (the mesh's face `i` is
+/// `kept[i]`): every face whose bounding sphere comes within `margin` of the whole
+/// line, and every face sharing a vertex with one of them.
+///
+/// A segment's neighbourhood is not enough (§4.3, definition 13): the multiface of a
+/// face met before the target grows through every face the *line* ε-hits, past the
+/// target too, and whether it blocks depends on its whole boundary; the class of
+/// each of its edges (definition 10) depends on every face around the edge. The
+/// faces ε-hit by the line and their neighbours hold all of these, so the oracle's
+/// answer is that of the whole scene.
+pub(crate) fn mesh_near_line(
+    scene: &Scene,
+    spheres: &[(DVec3, f64)],
+    line: Line,
+    margin: f64,
+) -> (oracle::Mesh, Vec<FaceId>) {
+    let (o, r) = (line.origin, line.dir());
+    let rr = r.length_squared().max(f64::MIN_POSITIVE);
+    let near = scene.face_ids().zip(spheres).filter(|(_, (c, radius))| {
+        let w = *c - o;
+        (w - r * (w.dot(r) / rr)).length() <= radius + margin
+    });
+    let mut kept: Vec<FaceId> = near
+        .flat_map(|(f, _)| scene.face(f).iter().flat_map(|v| scene.vertex_faces(*v)))
+        .copied()
+        .collect();
+    kept.sort_unstable();
+    kept.dedup();
+    (mesh_of_faces(scene, &kept), kept)
+}
+
+/// The oracle's exact ε-casting of `q`, on the faces near its line
+/// ([`mesh_near_line`]).
 fn oracle_answer(scene: &Scene, spheres: &[(DVec3, f64)], q: &Query, eps: f64) -> Answer {
-    let (o, p) = (
-        q.line.origin,
-        q.line.origin + q.t_end * (q.line.through - q.line.origin),
-    );
     let margin = ORACLE_MARGIN_EPS * eps + ORACLE_MARGIN_DIAGONALS * scene.diagonal();
-    let (mesh, kept) = mesh_near_segment(scene, spheres, o, p, margin);
+    let (mesh, kept) = mesh_near_line(scene, spheres, q.line, margin);
     let own = q.own_face.and_then(|f| kept.iter().position(|k| *k == f));
     let line = oracle::Line::new(q.line.origin.to_array(), q.line.through.to_array());
     match oracle::cast(&mesh, line, &[], eps) {

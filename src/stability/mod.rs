@@ -18,7 +18,7 @@ pub use stability_configs::{
 #[cfg(feature = "harness")]
 pub(crate) use stability_map::UntilTarget;
 #[cfg(feature = "harness")]
-pub(crate) use stability_map::exact::{face_spheres, mesh_near_segment};
+pub(crate) use stability_map::exact::{face_spheres, mesh_of_faces};
 pub use stability_map::{
     Panel, PanelCounts, RayOutcome, StabilityMap, StabilityMethod, Verdict, stability_csv, stability_map,
     stability_map_with, stability_table,

@@ -266,13 +266,21 @@ pub(crate) mod exact {
         b: DVec3,
         margin: f64,
     ) -> (oracle::Mesh, Vec<FaceId>) {
+        let kept: Vec<FaceId> = scene
+            .face_ids()
+            .zip(spheres)
+            .filter(|(_, (centre, radius))| segment_distance(*centre, a, b) <= radius + margin)
+            .map(|(f, _)| f)
+            .collect();
+        (mesh_of_faces(scene, &kept), kept)
+    }
+
+    /// The oracle's mesh of the faces `kept` of `scene` (the mesh's face `i` is
+    /// `kept[i]`), with only the vertices they use.
+    pub(crate) fn mesh_of_faces(scene: &Scene, kept: &[FaceId]) -> oracle::Mesh {
         let mut index: BTreeMap<u32, u32> = BTreeMap::new();
         let mut mesh = oracle::Mesh::default();
-        let mut kept = Vec::new();
-        for (f, (centre, radius)) in scene.face_ids().zip(spheres) {
-            if segment_distance(*centre, a, b) > radius + margin {
-                continue;
-            }
+        for &f in kept {
             let cycle = scene
                 .face(f)
                 .iter()
@@ -284,9 +292,8 @@ pub(crate) mod exact {
                 })
                 .collect();
             mesh.faces.push(cycle);
-            kept.push(f);
         }
-        (mesh, kept)
+        mesh
     }
 
     /// The oracle's mesh of the faces a perturbed ray can meet before its target:
