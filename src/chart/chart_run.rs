@@ -189,7 +189,7 @@ fn engine_blocks(q: &Query, t: f64, own: bool, eps: f64) -> bool {
 }
 
 /// An engine method's answer to `q`.
-fn engine_answer<K: Kernel + ?Sized, H: HitSource>(
+pub(super) fn engine_answer<K: Kernel + ?Sized, H: HitSource>(
     k: &K,
     scene: &Scene,
     hits: &H,
@@ -310,7 +310,7 @@ pub(crate) fn mesh_near_line(
 
 /// The oracle's exact ε-casting of `q`, on the faces near its line
 /// ([`mesh_near_line`]).
-fn oracle_answer(scene: &Scene, spheres: &[(DVec3, f64)], q: &Query, eps: f64) -> Answer {
+pub(super) fn oracle_answer(scene: &Scene, spheres: &[(DVec3, f64)], q: &Query, eps: f64) -> Answer {
     let margin = ORACLE_MARGIN_EPS * eps + ORACLE_MARGIN_DIAGONALS * scene.diagonal();
     let (mesh, kept) = mesh_near_line(scene, spheres, q.line, margin);
     let own = q.own_face.and_then(|f| kept.iter().position(|k| *k == f));

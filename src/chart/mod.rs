@@ -35,8 +35,10 @@
 //!
 //! The engine methods cast through the sparse grid ([`GridHits`](crate::GridHits),
 //! built for their ε); the oracle casts on the faces whose bounding sphere comes
-//! within 2ε (plus 1e-9 of the diagonal) of the query's segment, which holds every
-//! element within ε of it and every face around such an element.
+//! within 2ε (plus 1e-9 of the diagonal) of the query's whole line, and every face
+//! sharing a vertex with one of them: every face the line ε-hits, so every multiface
+//! (§4.3) whole — it grows along the line past the target, and a multiface cut short
+//! at the target may stop blocking — and every face around its edges.
 //!
 //! # Rates
 //! - *Disagreement* ([`ChartRow::disagreement`]): over the ray queries, the fraction
@@ -71,6 +73,8 @@
 
 mod chart_inputs;
 mod chart_plot;
+#[cfg(test)]
+mod chart_regress;
 mod chart_run;
 
 pub use chart_inputs::{
