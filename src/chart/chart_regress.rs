@@ -328,7 +328,15 @@ fn the_engine_blocks_with_a_multiface_reaching_past_the_target() {
     let scene = cut_scene();
     let k = FilteredKernel::new();
     let q = query();
-    let cast = cast_esl(&k, &scene, &GridHits::new(&scene, &k, EPS), q.line, &[], EPS, CastMode::Epsilon);
+    let cast = cast_esl(
+        &k,
+        &scene,
+        &GridHits::new(&scene, &k, EPS),
+        q.line,
+        &[],
+        EPS,
+        CastMode::Epsilon,
+    );
     let b = cast.blocker.expect("the engine blocks");
     assert_eq!(b.element, Element::Face(FaceId(BLOCKER as u32)));
     assert!(b.t <= T_END);
@@ -338,7 +346,10 @@ fn the_engine_blocks_with_a_multiface_reaching_past_the_target() {
             .all(|p| (p - q.line.origin).dot(q.line.dir()) / q.line.dir().length_squared() > T_END),
         _ => false,
     };
-    assert!(b.closing.iter().any(past_target), "some multiface face lies past the target");
+    assert!(
+        b.closing.iter().any(past_target),
+        "some multiface face lies past the target"
+    );
 }
 
 #[test]

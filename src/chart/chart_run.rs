@@ -9,11 +9,11 @@ use glam::DVec3;
 use super::chart_inputs::{ChartInput, ChartScene, InputKind, Query, QueryKind};
 use crate::casting::{CastMode, GridHits, HitSource, cast_esl};
 use crate::kernel::{FilteredKernel, Kernel, PlainKernel};
+use crate::lines::Line;
+use crate::scene::FaceId;
 use crate::scene::Scene;
 use crate::shadows::{SHADE_END_MARGIN_EPS, part_of};
 use crate::stability::StabilityMethod;
-use crate::lines::Line;
-use crate::scene::FaceId;
 use crate::stability::{UntilTarget, face_spheres, mesh_of_faces};
 use epsvis_oracle as oracle;
 
