@@ -299,10 +299,12 @@ pub(crate) mod exact {
     /// The oracle's mesh of the faces a perturbed ray can meet before its target:
     /// those whose bounding sphere (about the vertex mean) comes within
     /// [`LOCAL_MARGIN`] (or [`LOCAL_EPS_REACH`] ε) of the segment from the source to the target, with only the
-    /// vertices they use. Every element within ε of a ray before its target, and every
-    /// face around such an element (the vertex wedges, the edge classes, the
-    /// multiface), belongs to a kept face; the other faces can only be met past the
-    /// target, so the outcome before the target is that of the whole scene.
+    /// vertices they use. Every element within ε of a ray before its target belongs to
+    /// a kept face, but not always every face of its multiface: a multiface grows
+    /// along the line through faces met only past the target, and cut short it may
+    /// stop blocking (the chart's oracle, `mesh_near_line` in `src/chart/`, keeps the
+    /// faces near the whole line for that reason). Whether this neighbourhood changes
+    /// any map is not checked.
     pub(super) fn local_mesh(cfg: &StabilityConfig) -> oracle::Mesh {
         let (a, b) = (cfg.origin, cfg.origin + cfg.t_end * (cfg.through - cfg.origin));
         let margin = LOCAL_MARGIN.max(LOCAL_EPS_REACH * cfg.eps * cfg.t_end.abs().max(1.0));
