@@ -24,7 +24,7 @@ fn elem(scene: &Scene, e: Element) -> oracle::Elem {
 
 fn gen_of(scene: &Scene, g: Generator) -> Option<oracle::Gen> {
     match g {
-        Generator::Light => None,
+        Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => None,
         Generator::Vertex(v) => Some(oracle::Gen::Vertex(v.0)),
         Generator::Edge(e) => {
             let [a, b] = scene.edge_vertices(e);
@@ -63,7 +63,7 @@ fn depth_tie(
         .filter_map(|g| match *g {
             Generator::Vertex(v) => Some(Element::Vertex(v)),
             Generator::Edge(e) => Some(Element::Edge(e)),
-            Generator::Light => None,
+            Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => None,
         })
         .collect();
     let engine_only = engine_elems

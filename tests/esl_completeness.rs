@@ -36,7 +36,7 @@ fn engine_key(scene: &Scene, kind: epsvis::EslKind, gens: &[Generator]) -> Key {
                 let [a, b] = scene.edge_vertices(e);
                 Some((a.0, b.0))
             }
-            Generator::Light => None,
+            Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => None,
         })
         .collect();
     ids.sort();
@@ -51,7 +51,7 @@ fn natives(scene: &Scene, gens: &[Generator]) -> Vec<oracle::Gen> {
                 let [a, b] = scene.edge_vertices(e);
                 Some(oracle::Gen::Edge(a.0, b.0))
             }
-            Generator::Light => None,
+            Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => None,
         })
         .collect()
 }
@@ -325,7 +325,7 @@ fn depth_tie(scene: &Scene, esl: &epsvis::Esl, x: &oracle::ExactCast, eps: f64) 
             let e = match *g {
                 Generator::Vertex(v) => epsvis::Element::Vertex(v),
                 Generator::Edge(e) => epsvis::Element::Edge(e),
-                Generator::Light => return true,
+                Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => return true,
             };
             epsvis::hit_of(&k, scene, esl.line, eps, e)
                 .is_some_and(|h| (h.lo + pad - last).abs() <= DEPTH_TIE * last.abs().max(1.0))

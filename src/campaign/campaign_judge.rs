@@ -122,12 +122,13 @@ pub fn scene_line_agreement(
 }
 
 /// Whether the f64 line passes exactly within ε(1 + η) of the generator (the
-/// certificate of an ESL, §3.2; the light itself is always met).
+/// certificate of an ESL, §3.2; the light itself is always met, and so are an area
+/// light's vertices and edges, which are not scene elements: the line starts on them).
 #[must_use]
 pub fn esl_certified(scene: &Scene, line: Line, g: Generator, eps: f64) -> bool {
     let ol = oracle_line(line);
     let d2 = match g {
-        Generator::Light => return true,
+        Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => return true,
         Generator::Vertex(v) => oracle::point_line_dist2(scene.vertex(v).to_array(), ol),
         Generator::Edge(e) => {
             let [a, b] = scene.edge_points(e);

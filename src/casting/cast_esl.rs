@@ -260,7 +260,7 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
             self.natives.iter().any(|n| match *n {
                 Generator::Edge(x) => self.scene.face_edges(g).any(|y| y == x),
                 Generator::Vertex(v) => self.scene.face(g).contains(&v),
-                Generator::Light => false,
+                Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => false,
             })
         };
         self.scene.edge_faces(e).iter().any(|&f| {
@@ -301,11 +301,12 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
         }
     }
 
-    /// Whether a native generator was met: the light is the source; an edge is also
-    /// met through one of its endpoints.
+    /// Whether a native generator was met: the light (or the area light's vertex or
+    /// edge the ray starts on) is the source; an edge is also met through one of its
+    /// endpoints.
     fn is_met(&self, g: Generator) -> bool {
         match g {
-            Generator::Light => true,
+            Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => true,
             Generator::Vertex(_) => self.met.contains(&g),
             Generator::Edge(e) => {
                 self.met.contains(&g) || {

@@ -37,11 +37,14 @@ pub fn rounded_point(p: DVec3, eps: f64) -> String {
     format!("({}, {}, {})", r(p.x), r(p.y), r(p.z))
 }
 
-/// The short name of a generator: `v12`, `e7`, `light`.
+/// The short name of a generator: `v12`, `e7`, `light`, and for an area light `lv2`
+/// (its vertex 2) and `le2` (its edge from vertex 2 to vertex 3).
 #[must_use]
 pub fn generator_name(g: Generator) -> String {
     match g {
         Generator::Light => "light".into(),
+        Generator::LightVertex(i) => format!("lv{i}"),
+        Generator::LightEdge(i) => format!("le{i}"),
         Generator::Vertex(v) => format!("v{}", v.0),
         Generator::Edge(e) => format!("e{}", e.0),
     }

@@ -202,7 +202,7 @@ fn on_border(scene: &Scene, node: &Node, f: FaceId) -> bool {
     let gens = node.generators.iter().chain(&node.met).map(|g| match *g {
         Generator::Vertex(v) => Some(Element::Vertex(v)),
         Generator::Edge(e) => Some(Element::Edge(e)),
-        Generator::Light => None,
+        Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => None,
     });
     let elements = gens.chain(node.closing.iter().map(|e| Some(*e))).chain([node.blocker]);
     elements.flatten().any(|e| match e {

@@ -6,8 +6,12 @@ use crate::scene::{EdgeId, VertexId};
 /// A scene element (or the light) that an extremal stabbing line is tangent to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
 pub enum Generator {
-    /// The point light, or the vertex of an area light.
+    /// The point (or directional) light.
     Light,
+    /// Vertex `i` of an area light (§6.4).
+    LightVertex(u32),
+    /// Edge `i` of an area light, from its vertex `i` to vertex `i + 1` (§6.4).
+    LightEdge(u32),
     /// A vertex of the scene.
     Vertex(VertexId),
     /// An edge of the scene.
@@ -32,6 +36,18 @@ pub enum EslKind {
     DV,
     /// Along a directional light's direction through two edges.
     DEE,
+    /// From a vertex of an area light through a scene vertex (§6.4).
+    VsV,
+    /// From a vertex of an area light through two scene edges (§6.4).
+    VsEE,
+    /// Through an edge of an area light, a scene vertex and a scene edge (§6.4).
+    EsVE,
+    /// Through an edge of an area light and three scene edges (§6.4).
+    EsEEE,
+    /// A pseudo-ESL (§5.2, fig. 5.9; §6.4): from the point where the plane of a face
+    /// around a scene vertex crosses an edge of an area light, through that vertex. Its
+    /// generators do not define it by themselves.
+    Pseudo,
 }
 
 /// Why a generator set defines no isolated line: a one-parameter family (or more) of
