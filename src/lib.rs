@@ -26,6 +26,7 @@ pub mod predicates;
 mod render;
 mod scene;
 mod shadows;
+mod soft;
 mod stabbing;
 mod stability;
 
@@ -107,6 +108,15 @@ pub use shadows::{
     face_constraints, face_plane, faces_away, generator_name, line_plane, nodes_by_generator, point_shade, readable,
     rounded_point, shade_regions, sharp_shadows, silhouette_edges, silhouette_vertices, skeleton, sub_swaths,
     swath_edges, swath_line, to_json, vertex_candidates, viewer_of, was_met,
+};
+pub use soft::{
+    AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, BOUNDARY_FRACTION_TOL,
+    BOUNDARY_PROBE_LIGHT_REL, Boundary, Discontinuity, LightHits, LightObject, POLYGON_BOX_SLACK_REL, SoftArc,
+    SoftArcKey, SoftCandidate, SoftGraph, SoftNode, SoftNodeKey, SoftStats, SwathKind, assert_soft_well_formed,
+    cast_soft_candidate, check_soft_graph, coplanar_edges, edge_vertex_candidates, light_edge_swaths,
+    light_vertex_candidates, light_vertex_swaths, may_be_silhouette, pseudo_candidates, receiver_faces,
+    soft_arc_pieces, soft_constraints, soft_readable, soft_skeleton, soft_to_json, support_faces, tag_boundaries,
+    vertex_light,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

@@ -26,5 +26,7 @@ pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name
 #[cfg(feature = "harness")]
 pub(crate) use shadow_shade::part_of;
 pub use shadow_shade::{SHADE_END_MARGIN_EPS, faces_away, point_shade};
+pub(crate) use shadow_enumerate::point_segment_distance;
+pub(crate) use shadow_swath::order_coincident;
 pub use shadow_swath::{edge_parameter, nodes_by_generator, sub_swaths};
 pub use shadow_validate::{Violation, assert_well_formed, check_graph};

@@ -219,7 +219,7 @@ impl Wedge {
 }
 
 /// The distance from `p` to the segment `[a, b]`.
-fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
+pub(crate) fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
     let w = b - a;
     let s = ((p - a).dot(w) / w.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
     (a + w * s).distance(p)

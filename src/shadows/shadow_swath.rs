@@ -107,7 +107,7 @@ fn sorted_on_edge(
 /// such nodes (consecutive gaps at most `tol` in edge parameter), order them by node
 /// key instead of by their rounded positions, so that rounding (which differs under
 /// exact symmetries of the scene) does not reorder them.
-fn order_coincident(placed: &mut [(f64, usize)], tol: f64) {
+pub(crate) fn order_coincident(placed: &mut [(f64, usize)], tol: f64) {
     let mut start = 0;
     while start < placed.len() {
         let mut end = start + 1;

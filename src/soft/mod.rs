@@ -1,0 +1,28 @@
+//! Soft shadows of convex polygonal area lights (§6.4): the light, the ESLs with a
+//! generator on it (VsV, VsEE, EsVE and the pseudo-ESLs of fig. 5.9), the planar VsE and
+//! EsV swaths partitioned and validated into the soft skeleton, its invariants,
+//! receivers and serialization.
+
+mod soft_build;
+mod soft_enumerate;
+mod soft_graph;
+mod soft_light;
+mod soft_receiver;
+mod soft_serialize;
+mod soft_swath;
+mod soft_validate;
+
+pub use soft_build::{BOUNDARY_FRACTION_TOL, BOUNDARY_PROBE_LIGHT_REL, SoftStats, soft_skeleton, tag_boundaries};
+pub use soft_enumerate::{
+    POLYGON_BOX_SLACK_REL, SoftCandidate, cast_soft_candidate, edge_vertex_candidates, light_vertex_candidates,
+    may_be_silhouette, pseudo_candidates, vertex_light,
+};
+pub use soft_graph::{Boundary, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind};
+pub use soft_light::{
+    AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, LightHits, LightObject,
+    support_faces,
+};
+pub use soft_receiver::{receiver_faces, soft_arc_pieces, soft_constraints};
+pub use soft_serialize::{soft_readable, soft_to_json};
+pub use soft_swath::{coplanar_edges, light_edge_swaths, light_vertex_swaths};
+pub use soft_validate::{assert_soft_well_formed, check_soft_graph};

@@ -1,0 +1,258 @@
+//! The soft-shadow skeleton of an area light (§6.4): its ESLs enumerated and cast, its
+//! swaths partitioned and validated, and the arcs tagged with the shadow boundary they
+//! are.
+
+use std::time::Instant;
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use super::soft_enumerate::{
+    SoftCandidate, cast_soft_candidate, edge_vertex_candidates, light_vertex_candidates, may_be_silhouette,
+    pseudo_candidates,
+};
+use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
+use super::soft_light::{AreaLight, LightHits, support_faces};
+use super::soft_swath::{light_edge_swaths, light_vertex_swaths};
+use crate::casting::GridHits;
+use crate::kernel::Kernel;
+use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
+use crate::shadows::{PhaseTimes, Progress, face_plane};
+
+/// Counts of one soft skeleton construction.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct SoftStats {
+    /// Faces supporting the light (ignored by the casts).
+    pub support_faces: usize,
+    /// Silhouette edges seen from the light vertices, summed over the vertices.
+    pub silhouette_edges: usize,
+    /// Scene vertices that may be silhouettes for some point of some light edge.
+    pub candidate_vertices: usize,
+    /// VsV and VsEE candidates cast.
+    pub vertex_candidates: usize,
+    /// EsVE candidates cast.
+    pub edge_vertex_candidates: usize,
+    /// Pseudo-ESL candidates cast.
+    pub pseudo_candidates: usize,
+    /// Nodes (valid or crossing).
+    pub nodes: usize,
+    /// Arcs (validated sub-swaths).
+    pub arcs: usize,
+    /// Time per phase.
+    pub times: PhaseTimes,
+}
+
+/// The soft-shadow skeleton of `light` over the scene of `hits` at `eps` (§6.4): the
+/// VsV, VsEE, EsVE and pseudo-ESL candidates cast through the scene without the faces
+/// supporting the light ([`support_faces`]), then the VsE and EsV swaths partitioned
+/// by their nodes and validated. Arcs carry their order of discontinuity; their
+/// boundary is left unknown ([`tag_boundaries`] sets it). Parallel; the output is the
+/// same for any thread count.
+pub fn soft_skeleton<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: &AreaLight,
+    eps: f64,
+    progress: &dyn Progress,
+) -> (SoftGraph, SoftStats) {
+    let scene = hits.scene();
+    let mut stats = SoftStats::default();
+    let support = support_faces(scene, light, eps);
+    stats.support_faces = support.len();
+    let lhits = LightHits::new(hits, support.clone());
+
+    let start = Instant::now();
+    progress.phase("enumerate", light.len() as u64);
+    let per_vertex: Vec<(Vec<EdgeId>, Vec<SoftCandidate>)> = (0..light.len())
+        .into_par_iter()
+        .map(|i| {
+            progress.tick(1);
+            light_vertex_candidates(k, hits, light, i, eps)
+        })
+        .collect();
+    stats.silhouette_edges = per_vertex.iter().map(|(s, _)| s.len()).sum();
+    let mut candidates: Vec<SoftCandidate> = per_vertex.iter().flat_map(|(_, c)| c.clone()).collect();
+    stats.vertex_candidates = candidates.len();
+    let (ev, pseudo) = edge_candidates(k, hits, light, eps, &mut stats);
+    candidates.extend(ev);
+    candidates.extend(pseudo);
+    stats.times.enumeration = start.elapsed();
+
+    let start = Instant::now();
+    progress.phase("cast", candidates.len() as u64);
+    let mut nodes: Vec<SoftNode> = candidates
+        .par_iter()
+        .filter_map(|c| {
+            progress.tick(1);
+            cast_soft_candidate(k, scene, &lhits, c, eps)
+        })
+        .collect();
+    nodes.sort_by_cached_key(SoftNode::key);
+    nodes.dedup_by_key(|n| n.key());
+    stats.nodes = nodes.len();
+    stats.times.casting = start.elapsed();
+
+    let start = Instant::now();
+    progress.phase("swaths", light.len() as u64);
+    let vs: Vec<Vec<SoftArc>> = per_vertex
+        .par_iter()
+        .enumerate()
+        .map(|(i, (silhouettes, _))| {
+            progress.tick(1);
+            light_vertex_swaths(k, scene, &lhits, light, (i, silhouettes), &nodes, eps)
+        })
+        .collect();
+    let mut arcs: Vec<SoftArc> = vs.into_iter().flatten().collect();
+    arcs.extend(light_edge_swaths(k, scene, &lhits, light, &nodes, eps));
+    let mut graph = SoftGraph {
+        light: light.clone(),
+        eps,
+        support,
+        nodes,
+        arcs: Vec::new(),
+    };
+    arcs.sort_by_cached_key(|a| graph.arc_key(a));
+    arcs.dedup_by(|x, y| graph.arc_key(x) == graph.arc_key(y));
+    graph.arcs = arcs;
+    stats.arcs = graph.arcs.len();
+    stats.times.swaths = start.elapsed();
+    (graph, stats)
+}
+
+/// The EsVE and pseudo-ESL candidates of the scene vertices in front of the light that
+/// may be silhouettes for some point of a light edge ([`may_be_silhouette`]).
+fn edge_candidates<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: &AreaLight,
+    eps: f64,
+    stats: &mut SoftStats,
+) -> (Vec<SoftCandidate>, Vec<SoftCandidate>) {
+    let scene = hits.scene();
+    let n = light.len();
+    let front: Vec<VertexId> = (0..scene.vertex_count() as u32)
+        .map(VertexId)
+        .filter(|&v| (scene.vertex(v) - light.centroid()).dot(light.normal()) > eps)
+        .collect();
+    let pairs: Vec<(usize, VertexId)> = front
+        .par_iter()
+        .flat_map_iter(|&v| {
+            (0..n)
+                .filter(move |&j| may_be_silhouette(k, scene, v, light.edge(j), eps))
+                .map(move |j| (j, v))
+        })
+        .collect();
+    let mut vertices: Vec<VertexId> = pairs.iter().map(|p| p.1).collect();
+    vertices.dedup();
+    stats.candidate_vertices = vertices.len();
+    let ev: Vec<SoftCandidate> = pairs
+        .par_iter()
+        .flat_map_iter(|&p| edge_vertex_candidates(k, hits, light, p, eps))
+        .collect();
+    let pseudo: Vec<SoftCandidate> = vertices
+        .par_iter()
+        .flat_map_iter(|&v| pseudo_candidates(scene, light, v, eps))
+        .collect();
+    stats.edge_vertex_candidates = ev.len();
+    stats.pseudo_candidates = pseudo.len();
+    (ev, pseudo)
+}
+
+/// The probe distance of [`tag_boundaries`], relative to the light's diagonal: the
+/// penumbra around an occluder's shadow is about the light's size times the ratio of
+/// the occluder–receiver and light–occluder distances wide, so probes 1% of the light's
+/// size from an arc stay in the regions next to it unless the occluder is within about
+/// 1% of that ratio of its receiver (a contact, where the regions are D0-bounded).
+pub const BOUNDARY_PROBE_LIGHT_REL: f64 = 1e-2;
+
+/// A visible fraction within this of 1 counts as the whole light seen, within this of
+/// 0 as nothing seen: the fraction functions sum or integrate per-sample visibility,
+/// whose rounding is far below it.
+pub const BOUNDARY_FRACTION_TOL: f64 = 1e-9;
+
+/// Tags each arc on a receiver face with the boundary it is (§6.4), from
+/// `fraction(face, point)`, the visible fraction of the light at a point of a face,
+/// evaluated [`BOUNDARY_PROBE_LIGHT_REL`] light diagonals on each side of the arc's
+/// receiver point, across the arc within its receiver face: the whole light on one
+/// side and not on the other is the penumbra boundary, nothing on one side and some
+/// on the other the umbra boundary, anything else inner. Arcs received by an edge or a
+/// vertex, or whose probes leave the face, keep `None`. Parallel over arcs.
+pub fn tag_boundaries(scene: &Scene, graph: &mut SoftGraph, fraction: &(dyn Fn(FaceId, DVec3) -> f64 + Sync)) {
+    let delta = BOUNDARY_PROBE_LIGHT_REL * graph.light.diagonal();
+    let tags: Vec<Option<Boundary>> = graph
+        .arcs
+        .par_iter()
+        .map(|a| arc_boundary(scene, &graph.light, a, delta, fraction))
+        .collect();
+    for (a, t) in graph.arcs.iter_mut().zip(tags) {
+        a.boundary = t;
+    }
+}
+
+fn arc_boundary(
+    scene: &Scene,
+    light: &AreaLight,
+    arc: &SoftArc,
+    delta: f64,
+    fraction: &(dyn Fn(FaceId, DVec3) -> f64 + Sync),
+) -> Option<Boundary> {
+    let Element::Face(f) = arc.receiver else {
+        return None;
+    };
+    let (p0, n) = face_plane(scene, f);
+    let n = n.try_normalize()?;
+    let swath = swath_normal(scene, light, arc)?;
+    let across = (swath - n * swath.dot(n)).try_normalize()?;
+    let r = arc.receiver_point - n * (arc.receiver_point - p0).dot(n);
+    let (a, b) = (r + across * delta, r - across * delta);
+    let pts: Vec<DVec3> = scene.face_points(f).collect();
+    if !in_face(&pts, n, a) || !in_face(&pts, n, b) {
+        return None;
+    }
+    let (fa, fb) = (fraction(f, a), fraction(f, b));
+    let lit = |x: f64| x >= 1.0 - BOUNDARY_FRACTION_TOL;
+    let dark = |x: f64| x <= BOUNDARY_FRACTION_TOL;
+    Some(if lit(fa) != lit(fb) {
+        Boundary::Penumbra
+    } else if dark(fa) != dark(fb) {
+        Boundary::Umbra
+    } else {
+        Boundary::Inner
+    })
+}
+
+/// The normal of the swath's surface at the arc's midline: the plane of the midline
+/// and, for VsE, the scene edge; for EsV, the light edge; for a quadric swath, the
+/// plane of the midline and the next sample direction.
+fn swath_normal(scene: &Scene, light: &AreaLight, arc: &SoftArc) -> Option<DVec3> {
+    use crate::stabbing::Generator;
+    let d = arc.midline.dir();
+    let along = match arc.swath.as_slice() {
+        [Generator::LightVertex(_), Generator::Edge(e)] => {
+            let [a, b] = scene.edge_points(*e);
+            b - a
+        }
+        [Generator::LightEdge(j), ..] => {
+            let [p, q] = light.edge(*j as usize);
+            q - p
+        }
+        _ => return None,
+    };
+    d.cross(along).try_normalize()
+}
+
+/// Whether `x` (on the face's plane) is inside the face polygon, by the crossing number
+/// in the plane.
+fn in_face(pts: &[DVec3], n: DVec3, x: DVec3) -> bool {
+    let u = n.any_orthonormal_vector();
+    let v = n.cross(u);
+    let flat = |p: DVec3| glam::DVec2::new((p - x).dot(u), (p - x).dot(v));
+    let mut c = false;
+    for i in 0..pts.len() {
+        let (a, b) = (flat(pts[i]), flat(pts[(i + 1) % pts.len()]));
+        if (a.y > 0.0) != (b.y > 0.0) && 0.0 < a.x + (0.0 - a.y) * (b.x - a.x) / (b.y - a.y) {
+            c = !c;
+        }
+    }
+    c
+}

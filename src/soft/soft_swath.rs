@@ -1,0 +1,251 @@
+//! The planar swaths of an area light (§6.4 "Swath enumeration", §5.2): VsE, apex at a
+//! light vertex through a scene edge (the sub-swaths of the point light at that
+//! vertex), and EsV, apex at a scene vertex through a light edge; each partitioned by
+//! the nodes lying on it, ordered along its reference element, and each sub-swath
+//! validated by casting its midline.
+
+use std::collections::BTreeMap;
+
+use glam::DVec3;
+
+use super::soft_graph::{Discontinuity, SoftArc, SoftNode, SwathKind};
+use super::soft_light::AreaLight;
+use crate::casting::{CastMode, HitSource, cast_esl};
+use crate::kernel::Kernel;
+use crate::lines::Line;
+use crate::scene::{EdgeId, Scene, VertexId};
+use crate::shadows::{Node, sub_swaths, was_met};
+use crate::stabbing::{EslKind, Generator, Light};
+
+/// The VsE sub-swaths of light vertex `i` (§6.4: "exactly the same way as for point
+/// light source"): the point light's sub-swaths ([`sub_swaths`]) of the silhouette
+/// edges seen from that vertex, over the nodes with that light vertex as a generator;
+/// kept when the midline leaves on the emitting side.
+#[allow(clippy::too_many_arguments)]
+pub fn light_vertex_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: &AreaLight,
+    (i, silhouettes): (usize, &[EdgeId]),
+    nodes: &[SoftNode],
+    eps: f64,
+) -> Vec<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + Sync + ?Sized,
+{
+    let lv = Generator::LightVertex(i as u32);
+    let index: Vec<usize> = (0..nodes.len())
+        .filter(|&n| matches!(nodes[n].kind, EslKind::VsV | EslKind::VsEE) && nodes[n].generators.contains(&lv))
+        .collect();
+    let point: Vec<Node> = index.iter().map(|&n| point_node(&nodes[n])).collect();
+    let arcs = sub_swaths(k, scene, hits, Light::Point(light.vertex(i)), &point, silhouettes, eps);
+    arcs.into_iter()
+        .filter(|a| light.emits_along(a.midline))
+        .map(|a| {
+            let mut generators = vec![lv];
+            generators.extend(a.generators);
+            generators.sort_unstable();
+            let edges = [(i + light.len() - 1) % light.len(), i];
+            SoftArc {
+                kind: SwathKind::VsE,
+                swath: vec![lv, Generator::Edge(a.edge)],
+                discontinuity: order(scene, light, &edges, &generators, &[], eps),
+                generators,
+                ends: a.ends.map(|e| index[e]),
+                span: a.span,
+                receiver: a.receiver,
+                midline: a.midline,
+                receiver_point: a.receiver_point,
+                boundary: None,
+                samples: Vec::new(),
+            }
+        })
+        .collect()
+}
+
+/// The point-light node a VsV or VsEE node is for its light vertex.
+fn point_node(n: &SoftNode) -> Node {
+    let generators: Vec<Generator> = n
+        .generators
+        .iter()
+        .copied()
+        .filter(|g| !matches!(g, Generator::LightVertex(_) | Generator::LightEdge(_)))
+        .collect();
+    Node {
+        kind: if generators.len() == 1 { EslKind::SV } else { EslKind::SEE },
+        generators,
+        root: n.root,
+        crossing: n.crossing,
+        line: n.line,
+        met: n.met.clone(),
+        blocker: n.blocker,
+        closing: Vec::new(),
+        receiver_point: n.receiver_point,
+    }
+}
+
+/// D1 when a scene edge among `generators` (or, for an EsV swath, at its apex vertex
+/// `apex_edges`) is coplanar within ε with one of the light edges `light_edges` of the
+/// swath (§6.1, fig. 5.8); D2 otherwise.
+fn order(
+    scene: &Scene,
+    light: &AreaLight,
+    light_edges: &[usize],
+    generators: &[Generator],
+    apex_edges: &[EdgeId],
+    eps: f64,
+) -> Discontinuity {
+    let edges = generators
+        .iter()
+        .filter_map(|g| match g {
+            Generator::Edge(e) => Some(*e),
+            _ => None,
+        })
+        .chain(apex_edges.iter().copied());
+    let coplanar = edges
+        .into_iter()
+        .any(|e| light_edges.iter().any(|&j| coplanar_edges(light.edge(j), scene.edge_points(e), eps)));
+    if coplanar { Discontinuity::D1 } else { Discontinuity::D2 }
+}
+
+/// Whether the segments are coplanar within `eps`: the endpoint of `b` nearer the
+/// plane through `a` and `b`'s other endpoint (the one farther from `a`'s line, for the
+/// best-conditioned plane) is within `eps` of it; parallel segments are coplanar.
+#[must_use]
+pub fn coplanar_edges([p, q]: [DVec3; 2], [x, y]: [DVec3; 2], eps: f64) -> bool {
+    let w = q - p;
+    let off = |z: DVec3| (z - p).cross(w).length();
+    let (far, near) = if off(x) >= off(y) { (x, y) } else { (y, x) };
+    let Some(n) = w.cross(far - p).try_normalize() else {
+        return true;
+    };
+    (near - p).dot(n).abs() <= eps
+}
+
+/// The nodes on each EsV swath (light edge, scene vertex), with their parameters along
+/// the light edge: a node lies on it when it has that light edge (at the parameter of
+/// its line's origin) or one of its vertices (at 0 or 1) as a generator, and the scene
+/// vertex as a generator or met.
+fn nodes_on_ev(light: &AreaLight, nodes: &[SoftNode]) -> BTreeMap<(usize, VertexId), Vec<(f64, usize)>> {
+    let n = light.len();
+    let mut map: BTreeMap<(usize, VertexId), Vec<(f64, usize)>> = BTreeMap::new();
+    for (idx, node) in nodes.iter().enumerate() {
+        let mut places = Vec::new();
+        for g in &node.generators {
+            match *g {
+                Generator::LightEdge(j) => {
+                    let [p, q] = light.edge(j as usize);
+                    let t = (node.line.origin - p).dot(q - p) / (q - p).length_squared();
+                    places.push((j as usize, t.clamp(0.0, 1.0)));
+                }
+                Generator::LightVertex(i) => {
+                    places.push((i as usize, 0.0));
+                    places.push(((i as usize + n - 1) % n, 1.0));
+                }
+                _ => {}
+            }
+        }
+        let mut vertices: Vec<VertexId> = node
+            .generators
+            .iter()
+            .chain(&node.met)
+            .filter_map(|g| match g {
+                Generator::Vertex(v) => Some(*v),
+                _ => None,
+            })
+            .collect();
+        vertices.sort_unstable();
+        vertices.dedup();
+        for &(j, t) in &places {
+            for &v in &vertices {
+                map.entry((j, v)).or_default().push((t, idx));
+            }
+        }
+    }
+    map
+}
+
+/// Every validated EsV sub-swath (§6.4): for each light edge and scene vertex with
+/// nodes on their swath, the nodes sorted along the light edge, taken pairwise, each
+/// pair validated by casting the midline from the middle of their light-edge span
+/// through the vertex (§5.2). In (light edge, vertex) order, then along the edge.
+pub fn light_edge_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: &AreaLight,
+    nodes: &[SoftNode],
+    eps: f64,
+) -> Vec<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + Sync + ?Sized,
+{
+    use rayon::prelude::*;
+    let groups: Vec<((usize, VertexId), Vec<(f64, usize)>)> = nodes_on_ev(light, nodes).into_iter().collect();
+    let per: Vec<Vec<SoftArc>> = groups
+        .into_par_iter()
+        .map(|((j, v), mut placed)| {
+            placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            placed.dedup_by_key(|x| x.1);
+            let len = (light.edge(j)[1] - light.edge(j)[0]).length();
+            crate::shadows::order_coincident(&mut placed, eps / len.max(f64::MIN_POSITIVE));
+            placed
+                .windows(2)
+                .filter_map(|w| validate_ev(k, scene, hits, (light, j, v, eps), nodes, [w[0], w[1]]))
+                .collect()
+        })
+        .collect();
+    per.into_iter().flatten().collect()
+}
+
+/// The EsV sub-swath of light edge `j` and vertex `v` between two consecutive nodes,
+/// if its midline (from the middle of their span on the light edge through `v`) is
+/// valid and blocked.
+fn validate_ev<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, j, v, eps): (&AreaLight, usize, VertexId, f64),
+    nodes: &[SoftNode],
+    [(t0, i0), (t1, i1)]: [(f64, usize); 2],
+) -> Option<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let midline = Line::new(light.edge_point(j, 0.5 * (t0 + t1)), scene.vertex(v));
+    if !light.emits_along(midline) {
+        return None;
+    }
+    let (le, gv) = (Generator::LightEdge(j as u32), Generator::Vertex(v));
+    let cast = cast_esl(k, scene, hits, midline, &[gv], eps, CastMode::Epsilon);
+    let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
+        return None;
+    };
+    let mut generators = vec![le, gv];
+    generators.extend(
+        cast.generators
+            .iter()
+            .copied()
+            .filter(|g| *g != gv && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
+    );
+    generators.sort_unstable();
+    generators.dedup();
+    let at_apex: Vec<EdgeId> = scene.vertex_edges(v).collect();
+    Some(SoftArc {
+        kind: SwathKind::EsV,
+        swath: vec![le, gv],
+        discontinuity: order(scene, light, &[j], &generators, &at_apex, eps),
+        generators,
+        ends: [i0, i1],
+        span: [t0, t1],
+        receiver: blocker.element,
+        midline,
+        receiver_point: blocker.point,
+        boundary: None,
+        samples: Vec::new(),
+    })
+}

@@ -1,0 +1,200 @@
+//! The soft graph's invariants (§3.4; design.md "Consistent topology"): every arc has
+//! two existing, distinct end nodes; nodes are unique and in key order; no two nodes
+//! within ε share their generators; on each receiver, the boundaries form closed loops
+//! or end on the receiver's border, on another boundary, or at a contact.
+
+use std::collections::BTreeMap;
+
+use glam::DVec3;
+
+use super::soft_graph::{SoftGraph, SoftNode};
+use super::soft_receiver::{nearest_on_segment, soft_arc_pieces};
+use crate::kernel::{EPS_TEST_ETA, FilteredKernel, Kernel};
+use crate::scene::{Element, FaceId, Scene, VertexId};
+use crate::shadows::{Piece, Violation, edge_parameter, face_plane};
+use crate::stabbing::Generator;
+
+/// Every broken invariant of `graph` (empty when it is well formed).
+#[must_use]
+pub fn check_soft_graph(scene: &Scene, graph: &SoftGraph) -> Vec<Violation> {
+    let mut out = Vec::new();
+    let n = graph.nodes.len();
+    for (i, a) in graph.arcs.iter().enumerate() {
+        for &e in &a.ends {
+            if e >= n {
+                out.push(Violation::MissingEnd { arc: i, node: e });
+            }
+        }
+        if a.ends[0] == a.ends[1] {
+            out.push(Violation::SameEnds { arc: i });
+        }
+    }
+    for i in 1..n {
+        if graph.nodes[i - 1].key() >= graph.nodes[i].key() {
+            out.push(Violation::NodeOrder { node: i });
+        }
+    }
+    out.extend(duplicates(scene, graph));
+    if out.is_empty() {
+        out.extend(open_ends(scene, graph));
+    }
+    out
+}
+
+/// Panics with the list of violations if `graph` is not well formed.
+pub fn assert_soft_well_formed(scene: &Scene, graph: &SoftGraph) {
+    let v = check_soft_graph(scene, graph);
+    assert!(v.is_empty(), "the soft graph breaks {} invariant(s): {v:?}", v.len());
+}
+
+/// Nodes with the same kind, generators and plane face whose lines pass within ε of
+/// each other on every generator edge (scene or light).
+fn duplicates(scene: &Scene, graph: &SoftGraph) -> Vec<Violation> {
+    let nodes = &graph.nodes;
+    let same = |a: &SoftNode, b: &SoftNode| {
+        a.kind == b.kind && a.generators == b.generators && a.plane_face == b.plane_face
+    };
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < nodes.len() {
+        let mut j = i + 1;
+        while j < nodes.len() && same(&nodes[i], &nodes[j]) {
+            j += 1;
+        }
+        for a in i..j {
+            for b in a + 1..j {
+                if within_eps(scene, graph, &nodes[a], &nodes[b]) {
+                    out.push(Violation::DuplicateWithinEps { a, b });
+                }
+            }
+        }
+        i = j;
+    }
+    out
+}
+
+fn within_eps(scene: &Scene, graph: &SoftGraph, a: &SoftNode, b: &SoftNode) -> bool {
+    let close = |[p, q]: [DVec3; 2]| {
+        let at = |n: &SoftNode| p + (q - p) * edge_parameter(n.line, p, q);
+        at(a).distance(at(b)) <= graph.eps
+    };
+    a.generators.iter().all(|g| match *g {
+        Generator::Edge(e) => close(scene.edge_points(e)),
+        Generator::LightEdge(j) => a.line.origin.distance(b.line.origin) <= graph.eps || close(graph.light.edge(j as usize)),
+        _ => true,
+    })
+}
+
+/// One end of a piece on a face: (face, node) → (boundaries ending there, an arc, does
+/// one of them leave the face there).
+type Ends = BTreeMap<(FaceId, usize), (usize, usize, bool)>;
+
+/// Arc ends on a receiver face closed by no other boundary ending there, no border,
+/// no contact and no other boundary passing there.
+fn open_ends(scene: &Scene, graph: &SoftGraph) -> Vec<Violation> {
+    let mut ends: Ends = BTreeMap::new();
+    let mut segments: BTreeMap<FaceId, Vec<(usize, [DVec3; 2])>> = BTreeMap::new();
+    let wide = graph.eps * (1.0 + EPS_TEST_ETA);
+    for (i, a) in graph.arcs.iter().enumerate() {
+        let pieces = soft_arc_pieces(scene, graph, a);
+        let mut by_face: BTreeMap<FaceId, Vec<&Piece>> = BTreeMap::new();
+        for p in &pieces {
+            by_face.entry(p.face).or_default().push(p);
+            segments.entry(p.face).or_default().push((i, p.points));
+        }
+        for (f, ps) in by_face {
+            let first = ps.first().map(|p| p.points[0]);
+            let last = ps.last().map(|p| p.points[1]);
+            for (end, x) in [(0, first), (1, last)] {
+                let Some(x) = x else { continue };
+                let leaves = leaves_face(scene, f, x, wide);
+                let entry = ends.entry((f, a.ends[end])).or_insert((0, i, false));
+                entry.0 += 1;
+                entry.2 |= leaves;
+            }
+        }
+    }
+    ends.into_iter()
+        .filter(|&((f, n), (d, arc, leaves))| {
+            let node = &graph.nodes[n];
+            let x = node_point(scene, node, f);
+            d < 2
+                && !leaves
+                && !on_border(scene, node, f)
+                && !line_meets_border(scene, node, f, wide)
+                && !at_contact(scene, node, f, wide)
+                && !x.is_some_and(|x| on_other(&segments, f, arc, x, wide))
+        })
+        .map(|((f, n), (_, arc, _))| Violation::OpenEnd { arc, node: n, face: f })
+        .collect()
+}
+
+fn node_point(scene: &Scene, node: &SoftNode, f: FaceId) -> Option<DVec3> {
+    crate::shadows::line_plane(node.line, face_plane(scene, f))
+}
+
+/// Whether `x` lies within `wide` of another arc's segment on face `f` (a boundary
+/// ending on another boundary).
+fn on_other(segments: &BTreeMap<FaceId, Vec<(usize, [DVec3; 2])>>, f: FaceId, arc: usize, x: DVec3, wide: f64) -> bool {
+    segments
+        .get(&f)
+        .is_some_and(|list| list.iter().any(|&(i, s)| i != arc && nearest_on_segment(x, s).distance(x) <= wide))
+}
+
+/// Whether the point `x` of face `f`'s plane lies outside the face or within `wide` of
+/// its border.
+fn leaves_face(scene: &Scene, f: FaceId, x: DVec3, wide: f64) -> bool {
+    let (_, n) = face_plane(scene, f);
+    let pts: Vec<DVec3> = scene.face_points(f).collect();
+    let Some(n) = n.try_normalize() else { return true };
+    let near_border = (0..pts.len()).any(|i| nearest_on_segment(x, [pts[i], pts[(i + 1) % pts.len()]]).distance(x) <= wide);
+    near_border || !inside(&pts, n, x)
+}
+
+fn inside(pts: &[DVec3], n: DVec3, x: DVec3) -> bool {
+    let u = n.any_orthonormal_vector();
+    let v = n.cross(u);
+    let flat = |p: DVec3| glam::DVec2::new((p - x).dot(u), (p - x).dot(v));
+    let mut c = false;
+    for i in 0..pts.len() {
+        let (a, b) = (flat(pts[i]), flat(pts[(i + 1) % pts.len()]));
+        if (a.y > 0.0) != (b.y > 0.0) && 0.0 < a.x - a.y * (b.x - a.x) / (b.y - a.y) {
+            c = !c;
+        }
+    }
+    c
+}
+
+/// Whether the node meets the border of face `f`: one of its generators, met
+/// generators or blocker is a vertex or an edge of `f`.
+fn on_border(scene: &Scene, node: &SoftNode, f: FaceId) -> bool {
+    let face: &[VertexId] = scene.face(f);
+    let vertex_of_f = |v: VertexId| face.contains(&v);
+    let gens = node.generators.iter().chain(&node.met).filter_map(|g| match *g {
+        Generator::Vertex(v) => Some(Element::Vertex(v)),
+        Generator::Edge(e) => Some(Element::Edge(e)),
+        _ => None,
+    });
+    gens.chain(node.blocker).any(|e| match e {
+        Element::Vertex(v) => vertex_of_f(v),
+        Element::Edge(e) => scene.edge_vertices(e).iter().all(|&v| vertex_of_f(v)),
+        Element::Face(_) => false,
+    })
+}
+
+/// Whether the node's line ε-hits an edge of face `f`.
+fn line_meets_border(scene: &Scene, node: &SoftNode, f: FaceId, wide: f64) -> bool {
+    let k = FilteredKernel::new();
+    let pts: Vec<_> = scene.face_points(f).collect();
+    (0..pts.len()).any(|i| k.edge_hit(pts[i], pts[(i + 1) % pts.len()], node.line, wide))
+}
+
+/// Whether the node passes through a vertex on face `f`'s plane (a contact, §6.2).
+fn at_contact(scene: &Scene, node: &SoftNode, f: FaceId, wide: f64) -> bool {
+    let (p0, n) = face_plane(scene, f);
+    let Some(n) = n.try_normalize() else { return false };
+    node.met.iter().any(|g| match *g {
+        Generator::Vertex(v) => (scene.vertex(v) - p0).dot(n).abs() <= wide,
+        _ => false,
+    })
+}
