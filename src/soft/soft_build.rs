@@ -13,7 +13,7 @@ use super::soft_enumerate::{
 };
 use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
 use super::soft_light::{AreaLight, LightHits, support_faces};
-use super::soft_swath::{light_edge_swaths, light_vertex_swaths};
+use super::soft_swath::{light_edge_swaths, light_vertex_swaths, two_plane_swaths};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
@@ -104,6 +104,7 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
         .collect();
     let mut arcs: Vec<SoftArc> = vs.into_iter().flatten().collect();
     arcs.extend(light_edge_swaths(k, scene, &lhits, light, &nodes, eps));
+    arcs.extend(two_plane_swaths(k, scene, &lhits, light, &nodes, eps));
     let mut graph = SoftGraph {
         light: light.clone(),
         eps,
@@ -222,19 +223,24 @@ fn arc_boundary(
 }
 
 /// The normal of the swath's surface at the arc's midline: the plane of the midline
-/// and, for VsE, the scene edge; for EsV, the light edge; for a quadric swath, the
-/// plane of the midline and the next sample direction.
+/// and, for VsE and TwoPlane, the scene edge; for EsV, the light edge; for a quadric
+/// swath, the chord of its samples.
 fn swath_normal(scene: &Scene, light: &AreaLight, arc: &SoftArc) -> Option<DVec3> {
+    use super::soft_graph::SwathKind;
     use crate::stabbing::Generator;
     let d = arc.midline.dir();
-    let along = match arc.swath.as_slice() {
-        [Generator::LightVertex(_), Generator::Edge(e)] => {
+    let along = match (arc.kind, arc.swath.as_slice()) {
+        (SwathKind::VsE | SwathKind::TwoPlane, [_, Generator::Edge(e)]) => {
             let [a, b] = scene.edge_points(*e);
             b - a
         }
-        [Generator::LightEdge(j), ..] => {
+        (SwathKind::EsV, [Generator::LightEdge(j), ..]) => {
             let [p, q] = light.edge(*j as usize);
             q - p
+        }
+        (SwathKind::EsEE, _) => {
+            let [a, b] = [arc.samples.first()?, arc.samples.last()?];
+            *b - *a
         }
         _ => return None,
     };

@@ -77,6 +77,10 @@ pub enum SwathKind {
     EsV,
     /// Quadric, through a light edge and two scene edges.
     EsEE,
+    /// The planar part of a two-plane swath (§5.2, fig. 5.9): the lines from the point
+    /// where the plane of a face crosses a light edge through an edge of that face,
+    /// between the pseudo-ESLs at the edge's two ends.
+    TwoPlane,
 }
 
 /// The order of the radiance discontinuity along an arc (§6.1).
@@ -110,7 +114,7 @@ pub struct SoftArc {
     pub kind: SwathKind,
     /// The swath's apex or reference generators: for VsE, the light vertex and the
     /// scene edge; for EsV, the light edge and the scene vertex; for EsEE, the light
-    /// edge and the two scene edges.
+    /// edge and the two scene edges; for TwoPlane, the light edge and the face's edge.
     pub swath: Vec<Generator>,
     /// The sub-swath's generators, sorted: the swath's, enriched with the generators
     /// its midline and both end nodes meet (degenerate swaths, §5.2).
@@ -120,7 +124,7 @@ pub struct SoftArc {
     pub ends: [usize; 2],
     /// The end nodes' parameters along the reference element (the scene edge for VsE,
     /// from its lower-id endpoint; the light edge for EsV and EsEE, from its first
-    /// vertex).
+    /// vertex; the face's edge for TwoPlane).
     pub span: [f64; 2],
     /// The receiver: the element blocking the midline.
     pub receiver: Element,

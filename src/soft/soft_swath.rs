@@ -249,3 +249,89 @@ where
         samples: Vec::new(),
     })
 }
+
+/// The planar parts of the two-plane swaths (§5.2, fig. 5.9): for each pair of
+/// pseudo-ESLs of the same light edge and face plane at the two ends of an edge of that
+/// face, the sub-swath of the lines from the plane's crossing point on the light edge
+/// through the edge, validated by casting its midline (through the edge's middle).
+pub fn two_plane_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: &AreaLight,
+    nodes: &[SoftNode],
+    eps: f64,
+) -> Vec<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let mut groups: BTreeMap<(u32, crate::scene::FaceId), Vec<(VertexId, usize)>> = BTreeMap::new();
+    for (i, n) in nodes.iter().enumerate() {
+        if let (EslKind::Pseudo, Some(f), [Generator::LightEdge(j), Generator::Vertex(v)]) =
+            (n.kind, n.plane_face, n.generators.as_slice())
+        {
+            groups.entry((*j, f)).or_default().push((*v, i));
+        }
+    }
+    let mut out = Vec::new();
+    for ((j, f), list) in groups {
+        let at = |v: VertexId| list.iter().find(|x| x.0 == v).map(|x| x.1);
+        for e in scene.face_edges(f) {
+            let [a, b] = scene.edge_vertices(e);
+            let (Some(ia), Some(ib)) = (at(a), at(b)) else { continue };
+            let ends = [ia, ib];
+            if let Some(arc) = validate_two_plane(k, scene, hits, (light, j as usize, e, eps), nodes, ends) {
+                out.push(arc);
+            }
+        }
+    }
+    out
+}
+
+fn validate_two_plane<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, j, e, eps): (&AreaLight, usize, EdgeId, f64),
+    nodes: &[SoftNode],
+    [i0, i1]: [usize; 2],
+) -> Option<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let [a, b] = scene.edge_points(e);
+    let s = 0.5 * (nodes[i0].line.origin + nodes[i1].line.origin);
+    let midline = Line::new(s, 0.5 * (a + b));
+    if !light.emits_along(midline) {
+        return None;
+    }
+    let (le, ge) = (Generator::LightEdge(j as u32), Generator::Edge(e));
+    let cast = cast_esl(k, scene, hits, midline, &[ge], eps, CastMode::Epsilon);
+    let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
+        return None;
+    };
+    let mut generators = vec![le, ge];
+    generators.extend(
+        cast.generators
+            .iter()
+            .copied()
+            .filter(|g| *g != ge && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
+    );
+    generators.sort_unstable();
+    generators.dedup();
+    Some(SoftArc {
+        kind: SwathKind::TwoPlane,
+        swath: vec![le, ge],
+        discontinuity: order(scene, light, &[j], &generators, &[], eps),
+        generators,
+        ends: [i0, i1],
+        span: [0.0, 1.0],
+        receiver: blocker.element,
+        midline,
+        receiver_point: blocker.point,
+        boundary: None,
+        samples: Vec::new(),
+    })
+}

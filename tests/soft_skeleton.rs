@@ -1,0 +1,379 @@
+//! The soft-shadow skeleton of area lights (§6.4) on small scenes built here, whose
+//! events can be derived by hand, and on the Cornell box with its own lamp.
+
+use epsvis::{
+    AreaLight, AreaLightError, Boundary, Discontinuity, EslKind, FaceId, FilteredKernel, Generator, GridHits,
+    LoadOptions, Scene, SceneObject, SoftGraph, SwathKind, check_soft_graph, soft_constraints, soft_readable,
+    soft_skeleton, soft_to_json, tag_boundaries,
+};
+use glam::DVec3;
+
+fn v(x: f64, y: f64, z: f64) -> DVec3 {
+    DVec3::new(x, y, z)
+}
+
+/// A square light of side `side` at height `y`, centred on the y axis, facing down.
+fn square_light(side: f64, y: f64) -> AreaLight {
+    let h = 0.5 * side;
+    AreaLight::new(vec![v(-h, y, -h), v(h, y, -h), v(h, y, h), v(-h, y, h)]).expect("a square light")
+}
+
+/// A scene builder: objects of convex faces given by their corner points.
+#[derive(Default)]
+struct Builder {
+    vertices: Vec<DVec3>,
+    faces: Vec<Vec<u32>>,
+    objects: Vec<SceneObject>,
+}
+
+impl Builder {
+    fn object(mut self, name: &str, vertices: &[DVec3], faces: &[Vec<u32>]) -> Builder {
+        let base = self.vertices.len() as u32;
+        let start = self.faces.len() as u32;
+        self.vertices.extend_from_slice(vertices);
+        self.faces.extend(faces.iter().map(|f| f.iter().map(|i| i + base).collect()));
+        self.objects.push(SceneObject {
+            name: name.into(),
+            faces: start..self.faces.len() as u32,
+        });
+        self
+    }
+
+    fn build(self) -> Scene {
+        Scene::from_objects(self.vertices, self.faces, self.objects).expect("a valid scene")
+    }
+}
+
+/// A floor quad at y = 0, facing up.
+fn floor(half: f64) -> (Vec<DVec3>, Vec<Vec<u32>>) {
+    let h = half;
+    (vec![v(-h, 0., -h), v(-h, 0., h), v(h, 0., h), v(h, 0., -h)], vec![vec![0, 1, 2, 3]])
+}
+
+/// A box of half-size `h` centred at `c`, turned by `turn` radians about the y axis,
+/// faces outwards.
+fn turned_box(c: DVec3, h: DVec3, turn: f64) -> (Vec<DVec3>, Vec<Vec<u32>>) {
+    let (s, co) = turn.sin_cos();
+    let rot = |p: DVec3| v(co * p.x + s * p.z, p.y, -s * p.x + co * p.z);
+    let mut vs = Vec::new();
+    for i in 0..8 {
+        let sx = if i & 1 == 0 { -1.0 } else { 1.0 };
+        let sy = if i & 2 == 0 { -1.0 } else { 1.0 };
+        let sz = if i & 4 == 0 { -1.0 } else { 1.0 };
+        vs.push(c + rot(v(sx * h.x, sy * h.y, sz * h.z)));
+    }
+    let faces = vec![
+        vec![0, 4, 6, 2], // -x
+        vec![1, 3, 7, 5], // +x
+        vec![0, 1, 5, 4], // -y
+        vec![2, 6, 7, 3], // +y
+        vec![0, 2, 3, 1], // -z
+        vec![4, 5, 7, 6], // +z
+    ];
+    (vs, faces)
+}
+
+/// A box turned by 0.3 rad floating over a floor, under a unit square light.
+fn box_scene() -> (Scene, AreaLight) {
+    let (bv, bf) = turned_box(v(0.1, 1.5, 0.05), v(0.5, 0.25, 0.4), 0.3);
+    let (fv, ff) = floor(6.0);
+    let scene = Builder::default().object("box", &bv, &bf).object("floor", &fv, &ff).build();
+    (scene, square_light(1.0, 3.0))
+}
+
+fn skeleton(scene: &Scene, light: &AreaLight) -> (SoftGraph, epsvis::SoftStats) {
+    let k = FilteredKernel::new();
+    let eps = scene.default_eps();
+    let hits = GridHits::new(scene, &k, eps);
+    soft_skeleton(&k, &hits, light, eps, &())
+}
+
+/// The fraction of the light seen from `x`, by `n × n` samples on the light (its border
+/// included, so that a corner or a side peeking past an occluder is seen at once),
+/// each tested against the convex `occluders` faces of the scene.
+fn sampled_fraction(scene: &Scene, light: &AreaLight, occluders: &[FaceId], x: DVec3, n: usize) -> f64 {
+    let [a, b, _, d] = [light.vertex(0), light.vertex(1), light.vertex(2), light.vertex(3)];
+    let mut seen = 0;
+    for i in 0..n {
+        for j in 0..n {
+            let (u, w) = (i as f64 / (n - 1) as f64, j as f64 / (n - 1) as f64);
+            let s = a + (b - a) * u + (d - a) * w;
+            if !occluders.iter().any(|&f| segment_crosses_face(scene, f, x, s)) {
+                seen += 1;
+            }
+        }
+    }
+    seen as f64 / (n * n) as f64
+}
+
+/// Whether the open segment `(x, s)` crosses the convex face `f`.
+fn segment_crosses_face(scene: &Scene, f: FaceId, x: DVec3, s: DVec3) -> bool {
+    let pts: Vec<DVec3> = scene.face_points(f).collect();
+    let n = (pts[1] - pts[0]).cross(pts[2] - pts[0]);
+    let (dx, ds) = ((x - pts[0]).dot(n), (s - pts[0]).dot(n));
+    if dx * ds >= 0.0 {
+        return false;
+    }
+    let p = x + (s - x) * (dx / (dx - ds));
+    (0..pts.len()).all(|i| (pts[(i + 1) % pts.len()] - pts[i]).cross(p - pts[i]).dot(n) >= 0.0)
+}
+
+/// The 2D convex hull (x, z) of points, counter-clockwise.
+fn hull(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let mut h: Vec<[f64; 2]> = Vec::new();
+    for pass in 0..2 {
+        let start = h.len();
+        let pts: Vec<[f64; 2]> = if pass == 0 { p.clone() } else { p.iter().rev().copied().collect() };
+        for q in pts {
+            while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 0.0 {
+                h.pop();
+            }
+            h.push(q);
+        }
+        h.pop();
+    }
+    h
+}
+
+/// Signed distance of `p` to the convex polygon's border: negative inside.
+fn signed_distance(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
+    let mut inside = true;
+    let mut best = f64::INFINITY;
+    for i in 0..poly.len() {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        let (wx, wy) = (b[0] - a[0], b[1] - a[1]);
+        let t = (((p[0] - a[0]) * wx + (p[1] - a[1]) * wy) / (wx * wx + wy * wy)).clamp(0.0, 1.0);
+        let (cx, cy) = (a[0] + wx * t - p[0], a[1] + wy * t - p[1]);
+        best = best.min((cx * cx + cy * cy).sqrt());
+        if wx * (p[1] - a[1]) - wy * (p[0] - a[0]) < 0.0 {
+            inside = false;
+        }
+    }
+    if inside { -best } else { best }
+}
+
+/// The shadow on the floor (y = 0) of the occluder's vertices seen from `l`, as a 2D
+/// convex polygon.
+fn shadow_from(scene: &Scene, vertices: std::ops::Range<usize>, l: DVec3) -> Vec<[f64; 2]> {
+    hull(
+        vertices
+            .map(|i| {
+                let p = scene.vertices()[i];
+                let q = l + (p - l) * (l.y / (l.y - p.y));
+                [q.x, q.z]
+            })
+            .collect(),
+    )
+}
+
+fn light_vertex_silhouette_vertices(scene: &Scene, light: &AreaLight, i: usize) -> Vec<epsvis::VertexId> {
+    let k = FilteredKernel::new();
+    let sil = epsvis::silhouette_edges(&k, scene, epsvis::Light::Point(light.vertex(i)));
+    epsvis::silhouette_vertices(scene, &sil)
+}
+
+fn has_node(g: &SoftGraph, kind: EslKind, generators: &[Generator]) -> bool {
+    g.nodes.iter().any(|n| n.kind == kind && n.generators == generators)
+}
+
+#[test]
+fn a_box_under_a_square_light_has_its_events() {
+    let (scene, light) = box_scene();
+    let (g, stats) = skeleton(&scene, &light);
+    let violations = check_soft_graph(&scene, &g);
+    assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
+    println!("{stats:?}");
+    for i in 0..4 {
+        let box_vertices: Vec<_> = light_vertex_silhouette_vertices(&scene, &light, i)
+            .into_iter()
+            .filter(|v| v.0 < 8)
+            .collect();
+        // A box seen from a point above it: a hexagon of silhouette edges.
+        assert_eq!(box_vertices.len(), 6, "light vertex {i}");
+        for v in box_vertices {
+            let gens = [Generator::LightVertex(i as u32), Generator::Vertex(v)];
+            assert!(has_node(&g, EslKind::VsV, &gens), "no VsV {gens:?}");
+        }
+    }
+    // Each of the six outline edges seen from each light vertex casts one whole VsE
+    // sub-swath on the floor, between the VsV nodes of its endpoints.
+    let k = FilteredKernel::new();
+    for i in 0..4u32 {
+        let sil = epsvis::silhouette_edges(&k, &scene, epsvis::Light::Point(light.vertex(i as usize)));
+        for e in sil.into_iter().filter(|e| scene.edge_vertices(*e)[0].0 < 8) {
+            let arcs: Vec<_> = g
+                .arcs
+                .iter()
+                .filter(|a| a.kind == SwathKind::VsE && a.swath == [Generator::LightVertex(i), Generator::Edge(e)])
+                .collect();
+            assert_eq!(arcs.len(), 1, "lv{i} e{}", e.0);
+            let ends = arcs[0].ends.map(|n| g.nodes[n].generators.clone());
+            let want = scene.edge_vertices(e).map(|v| vec![Generator::LightVertex(i), Generator::Vertex(v)]);
+            assert_eq!(ends, want, "lv{i} e{}", e.0);
+            assert_eq!(arcs[0].receiver, epsvis::Element::Face(FaceId(6)));
+        }
+    }
+    // Every box vertex on the outline from some light point gives EsVE or VsV nodes
+    // with a light edge or vertex, and EsV arcs through it.
+    let kinds: Vec<EslKind> = g.nodes.iter().map(|n| n.kind).collect();
+    for kind in [EslKind::VsV, EslKind::EsVE, EslKind::Pseudo] {
+        assert!(kinds.contains(&kind), "no {kind:?}");
+    }
+    assert!(g.arcs.iter().any(|a| a.kind == SwathKind::EsV));
+}
+
+#[test]
+fn the_penumbra_and_umbra_of_a_box_are_bounded_by_tagged_arcs() {
+    let (scene, light) = box_scene();
+    let (mut g, _) = skeleton(&scene, &light);
+    let occluders: Vec<FaceId> = (0..6).map(FaceId).collect();
+    let fraction = |f: FaceId, x: DVec3| {
+        if f == FaceId(6) { sampled_fraction(&scene, &light, &occluders, x, 33) } else { 1.0 }
+    };
+    tag_boundaries(&scene, &mut g, &fraction);
+    let shadows: Vec<Vec<[f64; 2]>> = (0..4).map(|i| shadow_from(&scene, 0..8, light.vertex(i))).collect();
+    let outer = hull(shadows.iter().flatten().copied().collect());
+    let tol = 1e-7;
+    let (mut penumbra, mut umbra) = (0, 0);
+    for a in &g.arcs {
+        let p = [a.receiver_point.x, a.receiver_point.z];
+        match a.boundary {
+            Some(Boundary::Penumbra) => {
+                penumbra += 1;
+                assert!(signed_distance(&outer, p).abs() <= tol, "penumbra arc off the outer hull: {a:?}");
+            }
+            Some(Boundary::Umbra) => {
+                umbra += 1;
+                let d: Vec<f64> = shadows.iter().map(|s| signed_distance(s, p)).collect();
+                assert!(d.iter().all(|x| *x <= tol), "umbra arc outside a vertex shadow: {a:?}");
+                assert!(d.iter().any(|x| x.abs() <= tol), "umbra arc inside the umbra: {a:?}");
+            }
+            Some(Boundary::Inner) if a.receiver == epsvis::Element::Face(FaceId(6)) => {
+                assert!(signed_distance(&outer, p) < -tol, "inner arc on the outer hull: {a:?}");
+            }
+            _ => {}
+        }
+    }
+    // The outer hull and the umbra of a turned box under a square light: at least a
+    // triangle each.
+    assert!(penumbra >= 3 && umbra >= 3, "penumbra {penumbra}, umbra {umbra}");
+    // Every arc on the outer hull is a penumbra boundary.
+    for a in &g.arcs {
+        let p = [a.receiver_point.x, a.receiver_point.z];
+        if a.receiver == epsvis::Element::Face(FaceId(6)) && signed_distance(&outer, p).abs() <= tol {
+            assert_eq!(a.boundary, Some(Boundary::Penumbra), "{a:?}");
+        }
+    }
+}
+
+/// A triangle floating under the light, its first edge parallel to the light's first
+/// (and third) edge: coplanar with them, a D1 configuration (§6.1).
+fn triangle_scene() -> Scene {
+    let tri = [v(-0.4, 1.5, -0.2), v(0.5, 1.5, -0.2), v(0.1, 1.6, 0.6)];
+    let (fv, ff) = floor(6.0);
+    Builder::default()
+        .object("triangle", &tri, &[vec![0, 2, 1]])
+        .object("floor", &fv, &ff)
+        .build()
+}
+
+#[test]
+fn an_edge_parallel_to_a_light_edge_gives_d1_arcs() {
+    let scene = triangle_scene();
+    let light = square_light(1.0, 3.0);
+    let (g, _) = skeleton(&scene, &light);
+    let violations = check_soft_graph(&scene, &g);
+    assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
+    let parallel = scene.edge_between(epsvis::VertexId(0), epsvis::VertexId(1)).expect("the edge");
+    let mut d1 = 0;
+    for a in g.arcs.iter().filter(|a| a.kind == SwathKind::VsE) {
+        let Generator::Edge(e) = a.swath[1] else { panic!("{a:?}") };
+        let want = if e == parallel { Discontinuity::D1 } else { Discontinuity::D2 };
+        assert_eq!(a.discontinuity, want, "{a:?}");
+        d1 += usize::from(e == parallel);
+    }
+    assert_eq!(d1, 4, "one VsE arc of the parallel edge from each light vertex");
+    for a in g.arcs.iter().filter(|a| a.kind == SwathKind::EsV) {
+        let (Generator::LightEdge(j), Generator::Vertex(v)) = (a.swath[0], a.swath[1]) else { panic!("{a:?}") };
+        let on_parallel = v.0 < 2 && j % 2 == 0;
+        let want = if on_parallel { Discontinuity::D1 } else { Discontinuity::D2 };
+        assert_eq!(a.discontinuity, want, "{a:?}");
+    }
+}
+
+#[test]
+fn the_output_is_the_same_for_one_and_two_threads() {
+    let (scene, light) = box_scene();
+    let json = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a pool");
+        pool.install(|| soft_to_json(&skeleton(&scene, &light).0).to_string())
+    };
+    assert!(json(1) == json(2));
+    let (cornell, light) = cornell();
+    let json = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a pool");
+        pool.install(|| soft_to_json(&skeleton(&cornell, &light).0).to_string())
+    };
+    assert!(json(1) == json(2));
+}
+
+fn cornell() -> (Scene, AreaLight) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/corpus/real/cornell-box.obj");
+    let (scene, _) = Scene::load_obj(path, &LoadOptions::default()).expect("the Cornell box");
+    let lo = AreaLight::from_object(&scene, "light").expect("its lamp");
+    assert_eq!(lo.removed, vec![FaceId(0)]);
+    assert_eq!(lo.scene.face_count(), scene.face_count() - 1);
+    assert!(lo.scene.objects().iter().all(|o| o.name != "light"));
+    assert_eq!(lo.light.normal(), v(0., -1., 0.));
+    (lo.scene, lo.light)
+}
+
+#[test]
+fn the_cornell_box_under_its_lamp_is_well_formed() {
+    let (scene, light) = cornell();
+    let eps = scene.default_eps();
+    let support = epsvis::support_faces(&scene, &light, eps);
+    let ceiling = scene.objects().iter().find(|o| o.name == "ceiling").expect("a ceiling");
+    assert_eq!(support, (ceiling.faces.clone()).map(FaceId).collect::<Vec<_>>());
+    let (g, stats) = skeleton(&scene, &light);
+    println!("{stats:?}");
+    let violations = check_soft_graph(&scene, &g);
+    assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
+    let constraints = soft_constraints(&scene, &g);
+    let on_faces = g.arcs.iter().filter(|a| matches!(a.receiver, epsvis::Element::Face(_))).count();
+    assert!(constraints.values().map(Vec::len).sum::<usize>() >= on_faces);
+    println!("nodes {} arcs {} constrained faces {}", g.nodes.len(), g.arcs.len(), constraints.len());
+}
+
+#[test]
+fn a_light_object_of_two_coplanar_triangles_is_their_hull() {
+    let quad = [v(0., 2., 0.), v(1., 2., 0.), v(1., 2., 1.), v(0., 2., 1.)];
+    let (fv, ff) = floor(3.0);
+    let scene = Builder::default()
+        .object("floor", &fv, &ff)
+        .object("light", &quad, &[vec![0, 1, 2], vec![0, 2, 3]])
+        .build();
+    let lo = AreaLight::from_object(&scene, "light").expect("a light");
+    assert_eq!(lo.light.len(), 4);
+    assert!((lo.light.area() - 1.0).abs() < 1e-12);
+    assert_eq!(lo.light.normal(), v(0., -1., 0.));
+    assert_eq!(lo.removed, vec![FaceId(1), FaceId(2)]);
+    assert_eq!(lo.scene.vertex_count(), 4);
+    assert!(matches!(
+        AreaLight::from_object(&scene, "lamp"),
+        Err(AreaLightError::NoObject { name }) if name == "lamp"
+    ));
+    let bent = [v(0., 2., 0.), v(1., 2., 0.), v(1., 2., 1.), v(0., 2.5, 1.)];
+    let scene = Builder::default()
+        .object("floor", &fv, &ff)
+        .object("light", &bent, &[vec![0, 1, 2], vec![0, 2, 3]])
+        .build();
+    assert!(matches!(
+        AreaLight::from_object(&scene, "light"),
+        Err(AreaLightError::FaceOffPlane { face }) if face == FaceId(2)
+    ));
+    let scene = Builder::default().object("light", &quad, &[vec![0, 1, 2, 3]]).build();
+    assert!(matches!(AreaLight::from_object(&scene, "light"), Err(AreaLightError::Scene(_))));
+}
