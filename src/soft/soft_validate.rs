@@ -2,6 +2,9 @@
 //! two existing, distinct end nodes; nodes are unique and in key order; no two nodes
 //! within ε share their generators; on each receiver, the boundaries form closed loops
 //! or end on the receiver's border, on another boundary, or at a contact.
+//!
+//! An arc's end on a face is its end node's line crossed with the face's plane
+//! ([`soft_arc_pieces`]).
 
 use std::collections::BTreeMap;
 
@@ -189,12 +192,20 @@ fn line_meets_border(scene: &Scene, node: &SoftNode, f: FaceId, wide: f64) -> bo
     (0..pts.len()).any(|i| k.edge_hit(pts[i], pts[(i + 1) % pts.len()], node.line, wide))
 }
 
-/// Whether the node passes through a vertex on face `f`'s plane (a contact, §6.2).
+/// Whether the boundary ends at a contact with face `f` (§6.2): the node passes
+/// through a vertex on `f`'s plane, or it is blocked, off `f`, by an element touching
+/// `f`'s plane (an occluder standing on the receiver: the boundary goes under it there,
+/// along the contact's i-edge).
 fn at_contact(scene: &Scene, node: &SoftNode, f: FaceId, wide: f64) -> bool {
     let (p0, n) = face_plane(scene, f);
     let Some(n) = n.try_normalize() else { return false };
-    node.met.iter().any(|g| match *g {
-        Generator::Vertex(v) => (scene.vertex(v) - p0).dot(n).abs() <= wide,
-        _ => false,
-    })
+    let on_plane = |v: VertexId| (scene.vertex(v) - p0).dot(n).abs() <= wide;
+    let through = node.met.iter().any(|g| matches!(*g, Generator::Vertex(v) if on_plane(v)));
+    let blocker: Vec<VertexId> = match node.blocker {
+        Some(Element::Face(b)) if b != f => scene.face(b).to_vec(),
+        Some(Element::Edge(e)) => scene.edge_vertices(e).to_vec(),
+        Some(Element::Vertex(v)) => vec![v],
+        _ => Vec::new(),
+    };
+    through || blocker.into_iter().any(on_plane)
 }
