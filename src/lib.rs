@@ -116,8 +116,7 @@ pub use soft::{
     cast_soft_candidate, check_soft_graph, coplanar_edges, edge_vertex_candidates, light_edge_swaths,
     light_vertex_candidates, light_vertex_swaths, may_be_silhouette, pseudo_candidates, receiver_faces,
     soft_arc_pieces, soft_constraints, soft_readable, soft_skeleton, soft_to_json, support_faces, tag_boundaries,
-    two_plane_swaths,
-    vertex_light,
+    two_plane_swaths, vertex_light,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

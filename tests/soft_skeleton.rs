@@ -3,8 +3,8 @@
 
 use epsvis::{
     AreaLight, AreaLightError, Boundary, Discontinuity, EslKind, FaceId, FilteredKernel, Generator, GridHits,
-    LoadOptions, Scene, SceneObject, SoftGraph, SwathKind, check_soft_graph, soft_constraints, soft_readable,
-    soft_skeleton, soft_to_json, tag_boundaries,
+    LoadOptions, Scene, SceneObject, SoftGraph, SwathKind, Violation, check_soft_graph, soft_constraints,
+    soft_readable, soft_skeleton, soft_to_json, tag_boundaries,
 };
 use glam::DVec3;
 
@@ -31,7 +31,8 @@ impl Builder {
         let base = self.vertices.len() as u32;
         let start = self.faces.len() as u32;
         self.vertices.extend_from_slice(vertices);
-        self.faces.extend(faces.iter().map(|f| f.iter().map(|i| i + base).collect()));
+        self.faces
+            .extend(faces.iter().map(|f| f.iter().map(|i| i + base).collect()));
         self.objects.push(SceneObject {
             name: name.into(),
             faces: start..self.faces.len() as u32,
@@ -47,7 +48,10 @@ impl Builder {
 /// A floor quad at y = 0, facing up.
 fn floor(half: f64) -> (Vec<DVec3>, Vec<Vec<u32>>) {
     let h = half;
-    (vec![v(-h, 0., -h), v(-h, 0., h), v(h, 0., h), v(h, 0., -h)], vec![vec![0, 1, 2, 3]])
+    (
+        vec![v(-h, 0., -h), v(-h, 0., h), v(h, 0., h), v(h, 0., -h)],
+        vec![vec![0, 1, 2, 3]],
+    )
 }
 
 /// A box of half-size `h` centred at `c`, turned by `turn` radians about the y axis,
@@ -77,7 +81,10 @@ fn turned_box(c: DVec3, h: DVec3, turn: f64) -> (Vec<DVec3>, Vec<Vec<u32>>) {
 fn box_scene() -> (Scene, AreaLight) {
     let (bv, bf) = turned_box(v(0.1, 1.5, 0.05), v(0.5, 0.25, 0.4), 0.3);
     let (fv, ff) = floor(6.0);
-    let scene = Builder::default().object("box", &bv, &bf).object("floor", &fv, &ff).build();
+    let scene = Builder::default()
+        .object("box", &bv, &bf)
+        .object("floor", &fv, &ff)
+        .build();
     (scene, square_light(1.0, 3.0))
 }
 
@@ -125,7 +132,11 @@ fn hull(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
     let mut h: Vec<[f64; 2]> = Vec::new();
     for pass in 0..2 {
         let start = h.len();
-        let pts: Vec<[f64; 2]> = if pass == 0 { p.clone() } else { p.iter().rev().copied().collect() };
+        let pts: Vec<[f64; 2]> = if pass == 0 {
+            p.clone()
+        } else {
+            p.iter().rev().copied().collect()
+        };
         for q in pts {
             while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 0.0 {
                 h.pop();
@@ -210,7 +221,9 @@ fn a_box_under_a_square_light_has_its_events() {
                 .collect();
             assert_eq!(arcs.len(), 1, "lv{i} e{}", e.0);
             let ends = arcs[0].ends.map(|n| g.nodes[n].generators.clone());
-            let want = scene.edge_vertices(e).map(|v| vec![Generator::LightVertex(i), Generator::Vertex(v)]);
+            let want = scene
+                .edge_vertices(e)
+                .map(|v| vec![Generator::LightVertex(i), Generator::Vertex(v)]);
             assert_eq!(ends, want, "lv{i} e{}", e.0);
             assert_eq!(arcs[0].receiver, epsvis::Element::Face(FaceId(6)));
         }
@@ -230,7 +243,11 @@ fn the_penumbra_and_umbra_of_a_box_are_bounded_by_tagged_arcs() {
     let (mut g, _) = skeleton(&scene, &light);
     let occluders: Vec<FaceId> = (0..6).map(FaceId).collect();
     let fraction = |f: FaceId, x: DVec3| {
-        if f == FaceId(6) { sampled_fraction(&scene, &light, &occluders, x, 33) } else { 1.0 }
+        if f == FaceId(6) {
+            sampled_fraction(&scene, &light, &occluders, x, 33)
+        } else {
+            1.0
+        }
     };
     tag_boundaries(&scene, &mut g, &fraction);
     let shadows: Vec<Vec<[f64; 2]>> = (0..4).map(|i| shadow_from(&scene, 0..8, light.vertex(i))).collect();
@@ -242,7 +259,10 @@ fn the_penumbra_and_umbra_of_a_box_are_bounded_by_tagged_arcs() {
         match a.boundary {
             Some(Boundary::Penumbra) => {
                 penumbra += 1;
-                assert!(signed_distance(&outer, p).abs() <= tol, "penumbra arc off the outer hull: {a:?}");
+                assert!(
+                    signed_distance(&outer, p).abs() <= tol,
+                    "penumbra arc off the outer hull: {a:?}"
+                );
             }
             Some(Boundary::Umbra) => {
                 umbra += 1;
@@ -286,19 +306,33 @@ fn an_edge_parallel_to_a_light_edge_gives_d1_arcs() {
     let (g, _) = skeleton(&scene, &light);
     let violations = check_soft_graph(&scene, &g);
     assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
-    let parallel = scene.edge_between(epsvis::VertexId(0), epsvis::VertexId(1)).expect("the edge");
+    let parallel = scene
+        .edge_between(epsvis::VertexId(0), epsvis::VertexId(1))
+        .expect("the edge");
     let mut d1 = 0;
     for a in g.arcs.iter().filter(|a| a.kind == SwathKind::VsE) {
-        let Generator::Edge(e) = a.swath[1] else { panic!("{a:?}") };
-        let want = if e == parallel { Discontinuity::D1 } else { Discontinuity::D2 };
+        let Generator::Edge(e) = a.swath[1] else {
+            panic!("{a:?}")
+        };
+        let want = if e == parallel {
+            Discontinuity::D1
+        } else {
+            Discontinuity::D2
+        };
         assert_eq!(a.discontinuity, want, "{a:?}");
         d1 += usize::from(e == parallel);
     }
     assert_eq!(d1, 4, "one VsE arc of the parallel edge from each light vertex");
     for a in g.arcs.iter().filter(|a| a.kind == SwathKind::EsV) {
-        let (Generator::LightEdge(j), Generator::Vertex(v)) = (a.swath[0], a.swath[1]) else { panic!("{a:?}") };
+        let (Generator::LightEdge(j), Generator::Vertex(v)) = (a.swath[0], a.swath[1]) else {
+            panic!("{a:?}")
+        };
         let on_parallel = v.0 < 2 && j % 2 == 0;
-        let want = if on_parallel { Discontinuity::D1 } else { Discontinuity::D2 };
+        let want = if on_parallel {
+            Discontinuity::D1
+        } else {
+            Discontinuity::D2
+        };
         assert_eq!(a.discontinuity, want, "{a:?}");
     }
 }
@@ -307,13 +341,19 @@ fn an_edge_parallel_to_a_light_edge_gives_d1_arcs() {
 fn the_output_is_the_same_for_one_and_two_threads() {
     let (scene, light) = box_scene();
     let json = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a pool");
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool");
         pool.install(|| soft_to_json(&skeleton(&scene, &light).0).to_string())
     };
     assert!(json(1) == json(2));
     let (cornell, light) = cornell();
     let json = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a pool");
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool");
         pool.install(|| soft_to_json(&skeleton(&cornell, &light).0).to_string())
     };
     assert!(json(1) == json(2));
@@ -342,9 +382,18 @@ fn the_cornell_box_under_its_lamp_is_well_formed() {
     let violations = check_soft_graph(&scene, &g);
     assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
     let constraints = soft_constraints(&scene, &g);
-    let on_faces = g.arcs.iter().filter(|a| matches!(a.receiver, epsvis::Element::Face(_))).count();
+    let on_faces = g
+        .arcs
+        .iter()
+        .filter(|a| matches!(a.receiver, epsvis::Element::Face(_)))
+        .count();
     assert!(constraints.values().map(Vec::len).sum::<usize>() >= on_faces);
-    println!("nodes {} arcs {} constrained faces {}", g.nodes.len(), g.arcs.len(), constraints.len());
+    println!(
+        "nodes {} arcs {} constrained faces {}",
+        g.nodes.len(),
+        g.arcs.len(),
+        constraints.len()
+    );
 }
 
 #[test]
@@ -375,5 +424,56 @@ fn a_light_object_of_two_coplanar_triangles_is_their_hull() {
         Err(AreaLightError::FaceOffPlane { face }) if face == FaceId(2)
     ));
     let scene = Builder::default().object("light", &quad, &[vec![0, 1, 2, 3]]).build();
-    assert!(matches!(AreaLight::from_object(&scene, "light"), Err(AreaLightError::Scene(_))));
+    assert!(matches!(
+        AreaLight::from_object(&scene, "light"),
+        Err(AreaLightError::Scene(_))
+    ));
+}
+
+#[test]
+fn the_check_finds_open_ends_missing_nodes_and_disorder() {
+    let (scene, light) = box_scene();
+    let (g, _) = skeleton(&scene, &light);
+    assert!(check_soft_graph(&scene, &g).is_empty());
+    // Leave one boundary at a VsV node whose floor point no other node shares: it is
+    // open (a pseudo-ESL's point may lie on the boundary of the next plane).
+    let floor = epsvis::Element::Face(FaceId(6));
+    let mut tried = 0;
+    for (n, node) in g.nodes.iter().enumerate().filter(|(_, x)| x.kind == EslKind::VsV) {
+        let Some(p) = node.receiver_point.filter(|_| node.blocker == Some(floor)) else {
+            continue;
+        };
+        let alone = g
+            .nodes
+            .iter()
+            .enumerate()
+            .all(|(m, o)| m == n || o.receiver_point.is_none_or(|q| q.distance(p) > 1e-6));
+        let at: Vec<usize> = (0..g.arcs.len()).filter(|&a| g.arcs[a].ends.contains(&n)).collect();
+        if !alone || at.len() < 2 {
+            continue;
+        }
+        let mut cut = g.clone();
+        let keep = at[0];
+        cut.arcs = (0..g.arcs.len())
+            .filter(|a| *a == keep || !at.contains(a))
+            .map(|a| g.arcs[a].clone())
+            .collect();
+        let v = check_soft_graph(&scene, &cut);
+        assert!(
+            v.iter()
+                .any(|x| matches!(x, Violation::OpenEnd { node, .. } if *node == n)),
+            "n{n}: {v:?}"
+        );
+        tried += 1;
+    }
+    assert!(tried >= 5, "{tried} nodes tried");
+    let mut bad = g.clone();
+    bad.arcs[0].ends[1] = bad.nodes.len();
+    assert!(check_soft_graph(&scene, &bad).contains(&Violation::MissingEnd {
+        arc: 0,
+        node: g.nodes.len()
+    }));
+    let mut bad = g.clone();
+    bad.nodes.swap(0, 1);
+    assert!(check_soft_graph(&scene, &bad).contains(&Violation::NodeOrder { node: 1 }));
 }

@@ -14,6 +14,7 @@ mod shadow_swath;
 mod shadow_validate;
 
 pub use shadow_build::{PhaseTimes, Progress, SkeletonStats, skeleton};
+pub(crate) use shadow_enumerate::point_segment_distance;
 pub use shadow_enumerate::{
     Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, swath_edges,
     vertex_candidates, viewer_of, was_met,
@@ -26,7 +27,6 @@ pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name
 #[cfg(feature = "harness")]
 pub(crate) use shadow_shade::part_of;
 pub use shadow_shade::{SHADE_END_MARGIN_EPS, faces_away, point_shade};
-pub(crate) use shadow_enumerate::point_segment_distance;
 pub(crate) use shadow_swath::order_coincident;
 pub use shadow_swath::{edge_parameter, nodes_by_generator, sub_swaths};
 pub use shadow_validate::{Violation, assert_well_formed, check_graph};

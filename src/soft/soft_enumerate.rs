@@ -77,7 +77,11 @@ pub fn light_vertex_candidates<K: Kernel + ?Sized>(
         .into_iter()
         .filter(|c| light.emits_along(c.line))
         .map(|c| {
-            let kind = if c.generators.len() == 1 { EslKind::VsV } else { EslKind::VsEE };
+            let kind = if c.generators.len() == 1 {
+                EslKind::VsV
+            } else {
+                EslKind::VsEE
+            };
             SoftCandidate {
                 kind,
                 generators: with_light(light_generator, &c.generators),
@@ -178,7 +182,9 @@ pub fn pseudo_candidates(scene: &Scene, light: &AreaLight, v: VertexId, eps: f64
         let [p, q] = light.edge(j);
         let mut kept: Vec<DVec3> = Vec::new();
         for &f in &faces {
-            let Some(u) = face_plane(scene, f).1.try_normalize() else { continue };
+            let Some(u) = face_plane(scene, f).1.try_normalize() else {
+                continue;
+            };
             let (dp, dq) = ((p - apex).dot(u), (q - apex).dot(u));
             if !(dp * dq < 0.0) {
                 continue;

@@ -252,7 +252,9 @@ pub struct LightObject {
 fn bounds(points: &[DVec3]) -> (DVec3, DVec3) {
     points
         .iter()
-        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)))
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(*p), hi.max(*p))
+        })
 }
 
 /// The sine of the turn at each vertex must exceed [`AREA_LIGHT_TURN_REL`] (a left turn
@@ -318,8 +320,11 @@ fn convex_hull(points: &[DVec3], normal: DVec3, tol: f64) -> Vec<DVec3> {
     let mut hull: Vec<(DVec2, DVec3)> = Vec::new();
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &(DVec2, DVec3)>> =
-            if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
+        let iter: Box<dyn Iterator<Item = &(DVec2, DVec3)>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
         for &p in iter {
             while hull.len() >= start + 2 {
                 let (a, b) = (hull[hull.len() - 2].0, hull[hull.len() - 1].0);

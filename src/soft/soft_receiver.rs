@@ -52,7 +52,9 @@ pub fn soft_arc_pieces(scene: &Scene, graph: &SoftGraph, arc: &SoftArc) -> Vec<P
             continue;
         }
         let plane = face_plane(scene, f);
-        let ends = arc.ends.map(|i| graph.nodes.get(i).and_then(|n| line_plane(n.line, plane)));
+        let ends = arc
+            .ends
+            .map(|i| graph.nodes.get(i).and_then(|n| line_plane(n.line, plane)));
         if let [Some(a), Some(b)] = ends {
             out.push(Piece {
                 face: f,

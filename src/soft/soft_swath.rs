@@ -74,7 +74,11 @@ fn point_node(n: &SoftNode) -> Node {
         .filter(|g| !matches!(g, Generator::LightVertex(_) | Generator::LightEdge(_)))
         .collect();
     Node {
-        kind: if generators.len() == 1 { EslKind::SV } else { EslKind::SEE },
+        kind: if generators.len() == 1 {
+            EslKind::SV
+        } else {
+            EslKind::SEE
+        },
         generators,
         root: n.root,
         crossing: n.crossing,
@@ -104,9 +108,11 @@ fn order(
             _ => None,
         })
         .chain(apex_edges.iter().copied());
-    let coplanar = edges
-        .into_iter()
-        .any(|e| light_edges.iter().any(|&j| coplanar_edges(light.edge(j), scene.edge_points(e), eps)));
+    let coplanar = edges.into_iter().any(|e| {
+        light_edges
+            .iter()
+            .any(|&j| coplanar_edges(light.edge(j), scene.edge_points(e), eps))
+    });
     if coplanar { Discontinuity::D1 } else { Discontinuity::D2 }
 }
 

@@ -54,9 +54,8 @@ pub fn assert_soft_well_formed(scene: &Scene, graph: &SoftGraph) {
 /// each other on every generator edge (scene or light).
 fn duplicates(scene: &Scene, graph: &SoftGraph) -> Vec<Violation> {
     let nodes = &graph.nodes;
-    let same = |a: &SoftNode, b: &SoftNode| {
-        a.kind == b.kind && a.generators == b.generators && a.plane_face == b.plane_face
-    };
+    let same =
+        |a: &SoftNode, b: &SoftNode| a.kind == b.kind && a.generators == b.generators && a.plane_face == b.plane_face;
     let mut out = Vec::new();
     let mut i = 0;
     while i < nodes.len() {
@@ -83,7 +82,9 @@ fn within_eps(scene: &Scene, graph: &SoftGraph, a: &SoftNode, b: &SoftNode) -> b
     };
     a.generators.iter().all(|g| match *g {
         Generator::Edge(e) => close(scene.edge_points(e)),
-        Generator::LightEdge(j) => a.line.origin.distance(b.line.origin) <= graph.eps || close(graph.light.edge(j as usize)),
+        Generator::LightEdge(j) => {
+            a.line.origin.distance(b.line.origin) <= graph.eps || close(graph.light.edge(j as usize))
+        }
         _ => true,
     })
 }
@@ -139,9 +140,10 @@ fn node_point(scene: &Scene, node: &SoftNode, f: FaceId) -> Option<DVec3> {
 /// Whether `x` lies within `wide` of another arc's segment on face `f` (a boundary
 /// ending on another boundary).
 fn on_other(segments: &BTreeMap<FaceId, Vec<(usize, [DVec3; 2])>>, f: FaceId, arc: usize, x: DVec3, wide: f64) -> bool {
-    segments
-        .get(&f)
-        .is_some_and(|list| list.iter().any(|&(i, s)| i != arc && nearest_on_segment(x, s).distance(x) <= wide))
+    segments.get(&f).is_some_and(|list| {
+        list.iter()
+            .any(|&(i, s)| i != arc && nearest_on_segment(x, s).distance(x) <= wide)
+    })
 }
 
 /// Whether the point `x` of face `f`'s plane lies outside the face or within `wide` of
@@ -150,7 +152,8 @@ fn leaves_face(scene: &Scene, f: FaceId, x: DVec3, wide: f64) -> bool {
     let (_, n) = face_plane(scene, f);
     let pts: Vec<DVec3> = scene.face_points(f).collect();
     let Some(n) = n.try_normalize() else { return true };
-    let near_border = (0..pts.len()).any(|i| nearest_on_segment(x, [pts[i], pts[(i + 1) % pts.len()]]).distance(x) <= wide);
+    let near_border =
+        (0..pts.len()).any(|i| nearest_on_segment(x, [pts[i], pts[(i + 1) % pts.len()]]).distance(x) <= wide);
     near_border || !inside(&pts, n, x)
 }
 
@@ -200,7 +203,10 @@ fn at_contact(scene: &Scene, node: &SoftNode, f: FaceId, wide: f64) -> bool {
     let (p0, n) = face_plane(scene, f);
     let Some(n) = n.try_normalize() else { return false };
     let on_plane = |v: VertexId| (scene.vertex(v) - p0).dot(n).abs() <= wide;
-    let through = node.met.iter().any(|g| matches!(*g, Generator::Vertex(v) if on_plane(v)));
+    let through = node
+        .met
+        .iter()
+        .any(|g| matches!(*g, Generator::Vertex(v) if on_plane(v)));
     let blocker: Vec<VertexId> = match node.blocker {
         Some(Element::Face(b)) if b != f => scene.face(b).to_vec(),
         Some(Element::Edge(e)) => scene.edge_vertices(e).to_vec(),
