@@ -186,7 +186,7 @@ pub fn pseudo_candidates(scene: &Scene, light: &AreaLight, v: VertexId, eps: f64
                 continue;
             };
             let (dp, dq) = ((p - apex).dot(u), (q - apex).dot(u));
-            if !(dp * dq < 0.0) {
+            if dp * dq >= 0.0 || !(dp * dq).is_finite() {
                 continue;
             }
             let s = p + (q - p) * (dp / (dp - dq));

@@ -130,13 +130,16 @@ pub fn coplanar_edges([p, q]: [DVec3; 2], [x, y]: [DVec3; 2], eps: f64) -> bool 
     (near - p).dot(n).abs() <= eps
 }
 
+/// An EsV swath: its light edge and scene vertex.
+type EvSwath = (usize, VertexId);
+
 /// The nodes on each EsV swath (light edge, scene vertex), with their parameters along
 /// the light edge: a node lies on it when it has that light edge (at the parameter of
 /// its line's origin) or one of its vertices (at 0 or 1) as a generator, and the scene
 /// vertex as a generator or met.
-fn nodes_on_ev(light: &AreaLight, nodes: &[SoftNode]) -> BTreeMap<(usize, VertexId), Vec<(f64, usize)>> {
+fn nodes_on_ev(light: &AreaLight, nodes: &[SoftNode]) -> BTreeMap<EvSwath, Vec<(f64, usize)>> {
     let n = light.len();
-    let mut map: BTreeMap<(usize, VertexId), Vec<(f64, usize)>> = BTreeMap::new();
+    let mut map: BTreeMap<EvSwath, Vec<(f64, usize)>> = BTreeMap::new();
     for (idx, node) in nodes.iter().enumerate() {
         let mut places = Vec::new();
         for g in &node.generators {
@@ -190,7 +193,7 @@ where
     H: HitSource + Sync + ?Sized,
 {
     use rayon::prelude::*;
-    let groups: Vec<((usize, VertexId), Vec<(f64, usize)>)> = nodes_on_ev(light, nodes).into_iter().collect();
+    let groups: Vec<(EvSwath, Vec<(f64, usize)>)> = nodes_on_ev(light, nodes).into_iter().collect();
     let per: Vec<Vec<SoftArc>> = groups
         .into_par_iter()
         .map(|((j, v), mut placed)| {
