@@ -26,6 +26,7 @@ pub mod predicates;
 mod render;
 mod scene;
 mod shadows;
+mod soft;
 mod stabbing;
 mod stability;
 
@@ -88,6 +89,7 @@ pub use meshing::{
     Constraint, ConstraintKind, FLAT_FACE_REL, FaceMesh, FaceMeshReport, InsertedConstraint, MAX_ARRANGEMENT_ROUNDS,
     MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR, SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, Shade,
     mesh_face, mesh_faces, snap_tolerance, write_mtl, write_obj, write_obj_with_mtllib,
+    COLOUR_DECIMALS, FRACTION_RAMP_AMBIENT, fraction_colour, write_obj_coloured,
 };
 pub use render::{
     AMBIENT, COORDINATE_DECIMALS, DEFAULT_FOV_Y_DEGREES, DEFAULT_HEIGHT, DEFAULT_WIDTH, FRAME_MARGIN, NEAR_FRACTION,
@@ -107,6 +109,10 @@ pub use shadows::{
     face_constraints, face_plane, faces_away, generator_name, line_plane, nodes_by_generator, point_shade, readable,
     rounded_point, shade_regions, sharp_shadows, silhouette_edges, silhouette_vertices, skeleton, sub_swaths,
     swath_edges, swath_line, to_json, vertex_candidates, viewer_of, was_met,
+};
+pub use soft::{
+    DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,
+    shade_of_fraction, visible_fraction,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

@@ -36,6 +36,75 @@ pub fn write_obj_with_mtllib(
     mtllib: Option<&str>,
 ) -> io::Result<()> {
     check_obj_input(meshes, shades)?;
+    write_checked(w, meshes, shades, None, mtllib)
+}
+
+/// The vertex-colour ramp of [`write_obj_coloured`]: a vertex that sees none of the
+/// light gets this grey level, one that sees all of it white, linearly in between
+/// (grey = `FRACTION_RAMP_AMBIENT + (1 − FRACTION_RAMP_AMBIENT)·fraction`). Not black:
+/// an umbra keeps the ambient light of the scene, so its shape stays readable.
+pub const FRACTION_RAMP_AMBIENT: f64 = 0.15;
+
+/// The decimals of the colour components [`write_obj_coloured`] writes: a grey level
+/// reads back within `0.5·10⁻⁶` of [`fraction_colour`], below any visible step.
+pub const COLOUR_DECIMALS: usize = 6;
+
+/// The colour of a vertex that sees `fraction` of the light (§6.4), on the grey ramp
+/// of [`FRACTION_RAMP_AMBIENT`]; the fraction is clamped to `[0, 1]`.
+#[must_use]
+pub fn fraction_colour(fraction: f64) -> [f64; 3] {
+    let g = FRACTION_RAMP_AMBIENT + (1.0 - FRACTION_RAMP_AMBIENT) * fraction.clamp(0.0, 1.0);
+    [g; 3]
+}
+
+/// [`write_obj_with_mtllib`] with a colour per vertex (§6.4 soft shadows): each vertex
+/// line is `v x y z r g b` (the vertex-colour extension MeshLab, Blender and tobj
+/// read), the colour [`fraction_colour`] of the vertex's visible fraction, written with
+/// [`COLOUR_DECIMALS`] decimals; the triangles are grouped by shade as in
+/// [`write_obj`]. `fractions[m][i]` is the visible fraction at vertex `i` of mesh `m`.
+///
+/// # Errors
+/// Those of [`write_obj`], and [`io::ErrorKind::InvalidInput`] if a mesh has no
+/// fraction list, a list's length differs from the mesh's vertex count, or a fraction
+/// is NaN (nothing is written then).
+pub fn write_obj_coloured(
+    w: &mut impl Write,
+    meshes: &[FaceMesh],
+    shades: &[Vec<Shade>],
+    fractions: &[Vec<f64>],
+    mtllib: Option<&str>,
+) -> io::Result<()> {
+    check_obj_input(meshes, shades)?;
+    check_fractions(meshes, fractions)?;
+    write_checked(w, meshes, shades, Some(fractions), mtllib)
+}
+
+/// Checks one fraction per vertex of every mesh, none NaN.
+fn check_fractions(meshes: &[FaceMesh], fractions: &[Vec<f64>]) -> io::Result<()> {
+    let invalid = |what: String| Err(io::Error::new(io::ErrorKind::InvalidInput, what));
+    if fractions.len() < meshes.len() {
+        return invalid(format!("{} meshes but {} fraction lists", meshes.len(), fractions.len()));
+    }
+    for (mesh, list) in meshes.iter().zip(fractions) {
+        let f = mesh.face;
+        if list.len() != mesh.vertices.len() {
+            return invalid(format!("face {f}: {} vertices, {} fractions", mesh.vertices.len(), list.len()));
+        }
+        if let Some(i) = list.iter().position(|x| x.is_nan()) {
+            return invalid(format!("face {f}: the fraction of vertex {i} is NaN"));
+        }
+    }
+    Ok(())
+}
+
+/// Writes checked meshes, with vertex colours when `fractions` is given.
+fn write_checked(
+    w: &mut impl Write,
+    meshes: &[FaceMesh],
+    shades: &[Vec<Shade>],
+    fractions: Option<&[Vec<f64>]>,
+    mtllib: Option<&str>,
+) -> io::Result<()> {
     let vertices: usize = meshes.iter().map(|m| m.vertices.len()).sum();
     let triangles: usize = meshes.iter().map(|m| m.triangles.len()).sum();
     writeln!(w, "# epsvis subdivided mesh (report section 6.5)")?;
@@ -49,11 +118,16 @@ pub fn write_obj_with_mtllib(
     }
     let mut offsets = Vec::with_capacity(meshes.len());
     let mut next = 1usize;
-    for mesh in meshes {
+    for (m, mesh) in meshes.iter().enumerate() {
         offsets.push(next);
         next += mesh.vertices.len();
-        for v in &mesh.vertices {
-            writeln!(w, "v {:?} {:?} {:?}", v.x, v.y, v.z)?;
+        for (i, v) in mesh.vertices.iter().enumerate() {
+            write!(w, "v {:?} {:?} {:?}", v.x, v.y, v.z)?;
+            if let Some(list) = fractions {
+                let [r, g, b] = fraction_colour(list[m][i]);
+                write!(w, " {r:.d$} {g:.d$} {b:.d$}", d = COLOUR_DECIMALS)?;
+            }
+            writeln!(w)?;
         }
     }
     for shade in SHADE_ORDER {

@@ -20,6 +20,9 @@ pub use meshing_cdt::{
     Constraint, ConstraintKind, FaceMesh, FaceMeshReport, InsertedConstraint, OFF_PLANE_FACTOR, Region,
     SNAP_EPS_FACTOR, SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, mesh_face, mesh_faces, snap_tolerance,
 };
-pub use meshing_obj::{MeshSummary, write_mtl, write_obj, write_obj_with_mtllib};
+pub use meshing_obj::{
+    COLOUR_DECIMALS, FRACTION_RAMP_AMBIENT, MeshSummary, fraction_colour, write_mtl, write_obj, write_obj_coloured,
+    write_obj_with_mtllib,
+};
 pub use meshing_plane::FLAT_FACE_REL;
 pub use meshing_shade::Shade;
