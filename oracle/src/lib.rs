@@ -33,6 +33,10 @@
 //! | point light SV, SEE | [`sv`], [`see`] |
 //! | directional DV, DEE | [`dv`], [`dee`] |
 //! | brute force on a mesh | [`enumerate_candidates`], [`mesh_edges`] |
+//!
+//! Soft shadows (§6.4): the exact visible fraction of an area light,
+//! [`exact_visible_fraction`], and the ground truth's exclusion test,
+//! [`near_light_boundary`].
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -49,6 +53,7 @@ mod error;
 mod esl;
 mod exact_number;
 mod face_hit;
+mod fraction;
 mod line;
 mod mesh;
 mod multiface;
@@ -73,6 +78,7 @@ pub use error::OracleError;
 pub use esl::{Degeneracy, Esl, EslCandidate, Segment, dee, dv, see, sv, vee, vv};
 pub use exact_number::{P3, Sign};
 pub use face_hit::{FaceHit, face_hit};
+pub use fraction::{FractionError, exact_visible_fraction, near_light_boundary};
 pub use line::{Dir, Line};
 pub use mesh::Mesh;
 pub use multiface::{BlockOrGenerate, multiface, multiface_block, vertex_block};
