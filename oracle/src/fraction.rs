@@ -358,8 +358,11 @@ fn y_at(s: &Seg2, x: &Rational) -> Option<Rational> {
 /// other than those of the `ignore` faces, lies within ε (exactly: squared distance
 /// ≤ ε²) of the boundary of the pyramid spanned by `p` and the light, that is of the
 /// segments from `p` to the light's boundary (the triangles `(p, lᵢ, lᵢ₊₁)`) or of the
-/// light polygon itself (its fan triangles). There a fat ray and the exact segment may
-/// disagree on whether the light is fully visible.
+/// light polygon itself (its fan triangles). For a point whose exact visible fraction
+/// is 1, this is where an ε-thick test and the exact segments may disagree on whether
+/// the light is fully visible (an element within ε of the pyramid that does not enter
+/// it lies within ε of its boundary). A partly hidden light always has an occluder edge
+/// crossing that boundary, so the test says nothing there.
 ///
 /// # Errors
 /// [`FractionError`] for a non-finite input, ε < 0, an invalid mesh or ignored face, or
