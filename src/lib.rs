@@ -86,10 +86,10 @@ pub use kernel::{
 };
 pub use lines::{Line, Plane, PluckerLine};
 pub use meshing::{
-    Constraint, ConstraintKind, FLAT_FACE_REL, FaceMesh, FaceMeshReport, InsertedConstraint, MAX_ARRANGEMENT_ROUNDS,
-    MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR, SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, Shade,
-    mesh_face, mesh_faces, snap_tolerance, write_mtl, write_obj, write_obj_with_mtllib,
-    COLOUR_DECIMALS, FRACTION_RAMP_AMBIENT, fraction_colour, write_obj_coloured,
+    COLOUR_DECIMALS, Constraint, ConstraintKind, FLAT_FACE_REL, FRACTION_RAMP_AMBIENT, FaceMesh, FaceMeshReport,
+    InsertedConstraint, MAX_ARRANGEMENT_ROUNDS, MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR,
+    SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, Shade, fraction_colour, mesh_face, mesh_faces, snap_tolerance,
+    write_mtl, write_obj, write_obj_coloured, write_obj_with_mtllib,
 };
 pub use render::{
     AMBIENT, COORDINATE_DECIMALS, DEFAULT_FOV_Y_DEGREES, DEFAULT_HEIGHT, DEFAULT_WIDTH, FRAME_MARGIN, NEAR_FRACTION,

@@ -152,12 +152,19 @@ fn judge(s: &SoftScene, rng: &mut Rng, tally: &mut Tally) {
     let mesh = oracle_mesh(&s.scene);
     let light: Vec<[f64; 3]> = s.light.iter().map(|q| q.to_array()).collect();
     let samples = LightSamples::new(&s.light, DEFAULT_SAMPLES_PER_SIDE).expect("a valid light");
-    let min_inradius = samples.cells().iter().map(|c| inradius(*c)).fold(f64::INFINITY, f64::min);
+    let min_inradius = samples
+        .cells()
+        .iter()
+        .map(|c| inradius(*c))
+        .fold(f64::INFINITY, f64::min);
     let wide = eps * (1.0 + EPS_TEST_ETA);
     for _ in 0..POINTS_PER_SCENE {
         let p = floor_point(rng);
         let fuzz = fuzz_on_light(&s.light, p, wide);
-        assert!(fuzz < min_inradius, "the ε-fuzz {fuzz} stays inside the cells (inradius {min_inradius})");
+        assert!(
+            fuzz < min_inradius,
+            "the ε-fuzz {fuzz} stays inside the cells (inradius {min_inradius})"
+        );
         tally.judged += 1;
         let exact = oracle::exact_visible_fraction(&mesh, &light, &p.to_array(), &[FLOOR.0]).expect("finite");
         let est = visible_fraction(&k, &s.scene, &hits, &samples, FLOOR, p, eps);
@@ -248,13 +255,19 @@ fn the_sampled_fraction_sees_a_known_half_shadow() {
     assert!((est - 0.5).abs() < WEIGHT_ROUNDING, "estimate {est}");
     assert_eq!(light_fully_visible(&k, &scene, &hits, &light, FLOOR, p, eps), Ok(false));
     let aside = DVec3::new(2.5, 0.0, 0.5);
-    assert_eq!(light_fully_visible(&k, &scene, &hits, &light, FLOOR, aside, eps), Ok(true));
+    assert_eq!(
+        light_fully_visible(&k, &scene, &hits, &light, FLOOR, aside, eps),
+        Ok(true)
+    );
     assert_eq!(visible_fraction(&k, &scene, &hits, &samples, FLOOR, aside, eps), 1.0);
     // The light turned upwards emits away from the floor: nothing is visible.
     let up: Vec<DVec3> = light.iter().rev().copied().collect();
     let samples_up = LightSamples::new(&up, DEFAULT_SAMPLES_PER_SIDE).expect("valid");
     assert_eq!(visible_fraction(&k, &scene, &hits, &samples_up, FLOOR, aside, eps), 0.0);
-    assert_eq!(light_fully_visible(&k, &scene, &hits, &up, FLOOR, aside, eps), Ok(false));
+    assert_eq!(
+        light_fully_visible(&k, &scene, &hits, &up, FLOOR, aside, eps),
+        Ok(false)
+    );
 }
 
 #[test]
@@ -304,7 +317,10 @@ fn coloured_obj_reads_back_with_the_ramp() {
             checked += 1;
         }
     }
-    assert!(checked >= meshes.len() * 3, "every face's vertices were read back ({checked})");
+    assert!(
+        checked >= meshes.len() * 3,
+        "every face's vertices were read back ({checked})"
+    );
 }
 
 /// The cost of the sampled fraction on the bunny (run with `--ignored --nocapture`;
@@ -336,17 +352,24 @@ fn bunny_cost_per_point() {
         .map(|&f| (f, scene.face_points(f).sum::<DVec3>() / scene.face(f).len() as f64))
         .collect();
     let start = std::time::Instant::now();
-    let sum: f64 = points
+    let fractions: Vec<f64> = points
         .iter()
         .map(|&(f, p)| visible_fraction(&k, &scene, &hits, &samples, f, p, eps))
-        .sum();
+        .collect();
     let sampled = start.elapsed();
+    let sum: f64 = fractions.iter().sum();
     let start = std::time::Instant::now();
-    let full = points
+    let fulls: Vec<bool> = points
         .iter()
-        .filter(|&&(f, p)| light_fully_visible(&k, &scene, &hits, &light, f, p, eps) == Ok(true))
-        .count();
+        .map(|&(f, p)| light_fully_visible(&k, &scene, &hits, &light, f, p, eps) == Ok(true))
+        .collect();
     let decided = start.elapsed();
+    let full = fulls.iter().filter(|&&b| b).count();
+    let full_but_hidden_sample = fulls.iter().zip(&fractions).filter(|(b, x)| **b && **x < 1.0).count();
+    let all_samples_but_not_full = fulls.iter().zip(&fractions).filter(|(b, x)| !**b && **x >= 1.0).count();
+    println!(
+        "bunny: fully visible but a sample hidden {full_but_hidden_sample}; every sample visible but not fully visible {all_samples_but_not_full}"
+    );
     println!(
         "bunny: {} faces, grid {:?}; {} points, {} samples each: visible_fraction {:.1} µs/point (mean fraction {:.3}); light_fully_visible {:.1} µs/point ({} fully lit)",
         scene.face_count(),

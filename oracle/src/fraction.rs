@@ -247,8 +247,8 @@ fn clip(poly: &[V3], h: &HalfSpace) -> Vec<V3> {
         }
         if (ga.is_positive() && gb.is_negative()) || (ga.is_negative() && gb.is_positive()) {
             let t = Rational::from(ga / &Rational::from(ga - gb));
-            let x: V3 = [0, 1, 2]
-                .map(|a| Rational::from(&poly[i][a] + &(Rational::from(&poly[j][a] - &poly[i][a]) * &t)));
+            let x: V3 =
+                [0, 1, 2].map(|a| Rational::from(&poly[i][a] + &(Rational::from(&poly[j][a] - &poly[i][a]) * &t)));
             out.push(x);
         }
     }
@@ -275,7 +275,11 @@ type Seg2 = [Q2; 2];
 fn union_area2(polys: &[Vec<Q2>]) -> Rational {
     let edges: Vec<Vec<Seg2>> = polys
         .iter()
-        .map(|p| (0..p.len()).map(|i| [p[i].clone(), p[(i + 1) % p.len()].clone()]).collect())
+        .map(|p| {
+            (0..p.len())
+                .map(|i| [p[i].clone(), p[(i + 1) % p.len()].clone()])
+                .collect()
+        })
         .collect();
     let all: Vec<&Seg2> = edges.iter().flatten().collect();
     let mut xs: Vec<Rational> = polys.iter().flatten().map(|v| v[0].clone()).collect();
@@ -367,13 +371,7 @@ fn y_at(s: &Seg2, x: &Rational) -> Option<Rational> {
 /// # Errors
 /// [`FractionError`] for a non-finite input, ε < 0, an invalid mesh or ignored face, or
 /// a light of fewer than three vertices.
-pub fn near_light_boundary(
-    mesh: &Mesh,
-    light: &[P3],
-    p: &P3,
-    ignore: &[u32],
-    eps: f64,
-) -> Result<bool, FractionError> {
+pub fn near_light_boundary(mesh: &Mesh, light: &[P3], p: &P3, ignore: &[u32], eps: f64) -> Result<bool, FractionError> {
     let em = ExactMesh::new(mesh)?;
     if let Some(&face) = ignore.iter().find(|&&f| f as usize >= mesh.faces.len()) {
         return Err(FractionError::IgnoredFaceOutOfRange { face });
@@ -400,9 +398,10 @@ pub fn near_light_boundary(
         .filter(|&v| !ignored(v))
         .any(|v| tris.iter().any(|t| point_triangle_dist2(em.point(v), t) <= eps2));
     Ok(near_vertex
-        || edges
-            .iter()
-            .any(|&(a, b)| tris.iter().any(|t| segment_triangle_dist2(em.point(a), em.point(b), t) <= eps2)))
+        || edges.iter().any(|&(a, b)| {
+            tris.iter()
+                .any(|t| segment_triangle_dist2(em.point(a), em.point(b), t) <= eps2)
+        }))
 }
 
 /// The exact squared distance from `x` to the closed segment `[a, b]`.
@@ -462,9 +461,7 @@ fn segment_segment_dist2(a: &V3, b: &V3, c: &V3, d: &V3) -> Rational {
     if !(unit(&s) && unit(&t)) {
         return ends;
     }
-    let r: V3 = [0, 1, 2].map(|k| {
-        Rational::from(&w[k] + &Rational::from(&u[k] * &s)) - Rational::from(&v[k] * &t)
-    });
+    let r: V3 = [0, 1, 2].map(|k| Rational::from(&w[k] + &Rational::from(&u[k] * &s)) - Rational::from(&v[k] * &t));
     ends.min(dot(&r, &r))
 }
 
@@ -532,7 +529,10 @@ mod tests {
         let behind = quads(&[[-1.0, 2.0, -1.0, 2.0, 3.0]]);
         assert_eq!(exact_visible_fraction(&behind, &SQUARE, &p, &[]), Ok(frac(1, 1)));
         // Seen from above the light, nothing is visible.
-        assert_eq!(exact_visible_fraction(&aside, &SQUARE, &[0.5, 3.0, 0.5], &[]), Ok(frac(0, 1)));
+        assert_eq!(
+            exact_visible_fraction(&aside, &SQUARE, &[0.5, 3.0, 0.5], &[]),
+            Ok(frac(0, 1))
+        );
     }
 
     #[test]
@@ -545,7 +545,8 @@ mod tests {
         // The same occluder twice, and a triangle: the lower-left half of the light.
         let mut dup = quads(&[[0.25, 0.5, 0.0, 1.0, 1.0], [0.25, 0.5, 0.0, 1.0, 1.0]]);
         assert_eq!(exact_visible_fraction(&dup, &SQUARE, &p, &[]), Ok(frac(1, 2)));
-        dup.vertices.extend([[0.25, 1.0, 0.25], [0.75, 1.0, 0.25], [0.25, 1.0, 0.75]]);
+        dup.vertices
+            .extend([[0.25, 1.0, 0.25], [0.75, 1.0, 0.25], [0.25, 1.0, 0.75]]);
         dup.faces = vec![vec![8, 9, 10]];
         assert_eq!(exact_visible_fraction(&dup, &SQUARE, &p, &[]), Ok(frac(1, 2)));
     }
@@ -556,7 +557,12 @@ mod tests {
         // its part above p hides. The segment from p to the light point at x = qx
         // meets the plane at height 2·0.125/(qx − 0.5), at most 1 for qx ≥ 0.75.
         let m = Mesh {
-            vertices: vec![[0.625, -1.0, -5.0], [0.625, -1.0, 5.0], [0.625, 1.0, 5.0], [0.625, 1.0, -5.0]],
+            vertices: vec![
+                [0.625, -1.0, -5.0],
+                [0.625, -1.0, 5.0],
+                [0.625, 1.0, 5.0],
+                [0.625, 1.0, -5.0],
+            ],
             faces: vec![vec![0, 1, 2, 3]],
         };
         let got = exact_visible_fraction(&m, &SQUARE, &[0.5, 0.0, 0.5], &[]);
@@ -566,7 +572,10 @@ mod tests {
             vertices: vec![[0.5, 0.0, -5.0], [0.5, 0.0, 5.0], [0.5, 1.5, 5.0], [0.5, 1.5, -5.0]],
             faces: vec![vec![0, 1, 2, 3]],
         };
-        assert_eq!(exact_visible_fraction(&through, &SQUARE, &[0.5, 0.0, 0.5], &[]), Ok(frac(1, 1)));
+        assert_eq!(
+            exact_visible_fraction(&through, &SQUARE, &[0.5, 0.0, 0.5], &[]),
+            Ok(frac(1, 1))
+        );
     }
 
     #[test]
@@ -580,10 +589,22 @@ mod tests {
             exact_visible_fraction(&m, &bent, &p, &[]),
             Err(FractionError::LightNotPlanar { .. })
         ));
-        let dart = [[0.0, 2.0, 0.0], [1.0, 2.0, 0.0], [0.5, 2.0, 0.2], [1.0, 2.0, 1.0], [0.0, 2.0, 1.0]];
-        assert_eq!(exact_visible_fraction(&m, &dart, &p, &[]), Err(FractionError::LightNotConvex { vertex: 2 }));
+        let dart = [
+            [0.0, 2.0, 0.0],
+            [1.0, 2.0, 0.0],
+            [0.5, 2.0, 0.2],
+            [1.0, 2.0, 1.0],
+            [0.0, 2.0, 1.0],
+        ];
+        assert_eq!(
+            exact_visible_fraction(&m, &dart, &p, &[]),
+            Err(FractionError::LightNotConvex { vertex: 2 })
+        );
         let flat = [[0.0, 2.0, 0.0], [1.0, 2.0, 0.0], [2.0, 2.0, 0.0]];
-        assert_eq!(exact_visible_fraction(&m, &flat, &p, &[]), Err(FractionError::LightNoArea));
+        assert_eq!(
+            exact_visible_fraction(&m, &flat, &p, &[]),
+            Err(FractionError::LightNoArea)
+        );
         let e = exact_visible_fraction(&m, &SQUARE, &p, &[7]);
         assert_eq!(e, Err(FractionError::IgnoredFaceOutOfRange { face: 7 }));
         let e = exact_visible_fraction(&m, &SQUARE, &[f64::NAN, 0.0, 0.0], &[]);

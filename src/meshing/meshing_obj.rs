@@ -83,12 +83,20 @@ pub fn write_obj_coloured(
 fn check_fractions(meshes: &[FaceMesh], fractions: &[Vec<f64>]) -> io::Result<()> {
     let invalid = |what: String| Err(io::Error::new(io::ErrorKind::InvalidInput, what));
     if fractions.len() < meshes.len() {
-        return invalid(format!("{} meshes but {} fraction lists", meshes.len(), fractions.len()));
+        return invalid(format!(
+            "{} meshes but {} fraction lists",
+            meshes.len(),
+            fractions.len()
+        ));
     }
     for (mesh, list) in meshes.iter().zip(fractions) {
         let f = mesh.face;
         if list.len() != mesh.vertices.len() {
-            return invalid(format!("face {f}: {} vertices, {} fractions", mesh.vertices.len(), list.len()));
+            return invalid(format!(
+                "face {f}: {} vertices, {} fractions",
+                mesh.vertices.len(),
+                list.len()
+            ));
         }
         if let Some(i) = list.iter().position(|x| x.is_nan()) {
             return invalid(format!("face {f}: the fraction of vertex {i} is NaN"));

@@ -330,12 +330,16 @@ pub fn shade_of_fraction(full: bool, fraction: f64) -> Shade {
 ///
 /// The candidates come from a grid region query over the pyramid's box, cells kept by
 /// a conservative box–pyramid test (each pyramid face against the box, by separating
-/// axes, or the box's centre inside the pyramid). Each candidate is decided by
-/// [`element_near_pyramid`]: contact with the pyramid by exact orientations, otherwise
-/// the f64 closest-point distances to its boundary triangles against ε, which err by a
-/// few ulps of the coordinates: the answer is the exact one for some ε' within
-/// `EPS_TEST_ETA·ε` of ε when `ε ≥ EPS_TEST_MIN_RELATIVE_EPS·L` (as for the kernel's
-/// ε-tests). Unlike the sampled rule there is no margin at `p`: an element within ε of
+/// axes, or the box's centre inside the pyramid). Each candidate is decided by its
+/// contact with the pyramid, by exact orientations (a corner inside, an edge through a
+/// boundary triangle, a pyramid edge through one of its triangles), or else by the f64
+/// closest-point distances between its corners, edges and triangles and the pyramid's
+/// boundary triangles, edges and corners, against ε. **Tolerance:** those distances err
+/// by a few ulps of the coordinates' magnitude `L` (Ericson's formulas; not certified,
+/// more for sliver triangles), so the answer is the exact one for some ε' within about
+/// `8·u·L` of ε, below `EPS_TEST_ETA·ε` when `ε ≥ EPS_TEST_MIN_RELATIVE_EPS·L` (the
+/// bound of the kernel's ε-tests, which the ground truth's exclusion at ε(1 + η) uses).
+/// Unlike the sampled rule there is no margin at `p`: an element within ε of
 /// `p` itself (another face through a vertex of `f` near which `p` lies) hides part of
 /// the light here. First, the fat rays from the light's vertices to `p`: an element
 /// blocking one is confirmed by the same test, so this shortcut changes no answer.
@@ -443,7 +447,9 @@ impl Pyramid {
         faces.extend((1..n - 1).map(|i| [light[0], light[i], light[i + 1]]));
         let centre = 0.5 * (p + light.iter().sum::<DVec3>() / n as f64);
         let inner = faces.iter().map(|t| k.orient3d(t[0], t[1], t[2], centre)).collect();
-        let mut edges: Vec<[DVec3; 2]> = (0..n).flat_map(|i| [[p, light[i]], [light[i], light[(i + 1) % n]]]).collect();
+        let mut edges: Vec<[DVec3; 2]> = (0..n)
+            .flat_map(|i| [[p, light[i]], [light[i], light[(i + 1) % n]]])
+            .collect();
         edges.extend((2..n - 1).map(|i| [light[0], light[i]]));
         let mut corners = vec![p];
         corners.extend_from_slice(light);
@@ -457,13 +463,10 @@ impl Pyramid {
 
     /// Whether `x` lies in the closed pyramid (exact orientations).
     fn contains<K: Kernel + ?Sized>(&self, k: &K, x: DVec3) -> bool {
-        self.faces
-            .iter()
-            .zip(&self.inner)
-            .all(|(t, &s)| {
-                let side = k.orient3d(t[0], t[1], t[2], x);
-                side == Sign::Zero || side == s
-            })
+        self.faces.iter().zip(&self.inner).all(|(t, &s)| {
+            let side = k.orient3d(t[0], t[1], t[2], x);
+            side == Sign::Zero || side == s
+        })
     }
 
     /// Conservatively, whether the box meets the pyramid: some face meets it (separating
@@ -500,7 +503,8 @@ fn element_near_pyramid<K: Kernel + ?Sized>(k: &K, scene: &Scene, pyramid: &Pyra
         Element::Edge(id) => segment_near_pyramid(k, pyramid, scene.edge_points(id), eps2),
         Element::Face(g) => {
             let pts: Vec<DVec3> = scene.face_points(g).collect();
-            (1..pts.len().saturating_sub(1)).any(|i| triangle_near_pyramid(k, pyramid, [pts[0], pts[i], pts[i + 1]], eps2))
+            (1..pts.len().saturating_sub(1))
+                .any(|i| triangle_near_pyramid(k, pyramid, [pts[0], pts[i], pts[i + 1]], eps2))
         }
     }
 }
@@ -562,7 +566,7 @@ fn point_triangle_dist2(x: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
         b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))
     } else {
         let den = va + vb + vc;
-        if !(den.abs() > 0.0) {
+        if den == 0.0 || !den.is_finite() {
             // A triangle without area: its sides hold every point.
             return [[a, b], [b, c], [c, a]]
                 .iter()
@@ -578,7 +582,11 @@ fn point_triangle_dist2(x: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
 fn point_segment_dist2(x: DVec3, [a, b]: [DVec3; 2]) -> f64 {
     let d = b - a;
     let ll = d.length_squared();
-    let t = if ll > 0.0 { ((x - a).dot(d) / ll).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if ll > 0.0 {
+        ((x - a).dot(d) / ll).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     (x - (a + t * d)).length_squared()
 }
 
@@ -593,7 +601,7 @@ fn segment_segment_dist2([a, b]: [DVec3; 2], [c, d]: [DVec3; 2]) -> f64 {
     let (u, v, w) = (b - a, d - c, a - c);
     let (uu, uv, vv, uw, vw) = (u.dot(u), u.dot(v), v.dot(v), u.dot(w), v.dot(w));
     let den = uu * vv - uv * uv;
-    if !(den > 0.0) {
+    if den <= 0.0 || den.is_nan() {
         return ends;
     }
     let (s, t) = ((uv * vw - vv * uw) / den, (uu * vw - uv * uw) / den);
@@ -637,7 +645,13 @@ mod tests {
         assert_eq!(LightSamples::new(&line, 4), Err(LightError::NoArea));
         let bent = [v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.5)];
         assert!(matches!(LightSamples::new(&bent, 4), Err(LightError::NotPlanar { .. })));
-        let dart = [v(0., 0., 0.), v(2., 0., 0.), v(1., 0.5, 0.), v(2., 2., 0.), v(0., 2., 0.)];
+        let dart = [
+            v(0., 0., 0.),
+            v(2., 0., 0.),
+            v(1., 0.5, 0.),
+            v(2., 2., 0.),
+            v(0., 2., 0.),
+        ];
         assert_eq!(LightSamples::new(&dart, 4), Err(LightError::NotConvex { vertex: 2 }));
         let nan = [v(0., 0., 0.), v(1., f64::NAN, 0.), v(0., 1., 0.)];
         assert_eq!(LightSamples::new(&nan, 4), Err(LightError::NonFinite { vertex: 1 }));
