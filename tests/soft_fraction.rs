@@ -7,7 +7,7 @@ mod common;
 
 use common::Rng;
 use epsvis::{
-    DEFAULT_SAMPLES_PER_SIDE, EPS_TEST_ETA, FaceId, FilteredKernel, GridHits, LightSamples, Scene, Shade,
+    BruteHits, DEFAULT_SAMPLES_PER_SIDE, EPS_TEST_ETA, FaceId, FilteredKernel, GridHits, LightSamples, Scene, Shade,
     fraction_colour, light_fully_visible, mesh_faces, oracle_mesh, visible_fraction, write_obj_coloured,
 };
 use epsvis_oracle as oracle;
@@ -168,7 +168,25 @@ fn judge(s: &SoftScene, rng: &mut Rng, tally: &mut Tally) {
         tally.judged += 1;
         let exact = oracle::exact_visible_fraction(&mesh, &light, &p.to_array(), &[FLOOR.0]).expect("finite");
         let est = visible_fraction(&k, &s.scene, &hits, &samples, FLOOR, p, eps);
+        let brute = BruteHits {
+            scene: &s.scene,
+            kernel: &k,
+        };
+        let est_brute = visible_fraction(&k, &s.scene, &brute, &samples, FLOOR, p, eps);
+        if est_brute != est {
+            tally
+                .mismatches
+                .push(format!("fraction at {p}: grid {est}, brute force {est_brute}"));
+        }
         let bound = crossed_weight(&mesh, &samples, p);
+        // Each occluder triangle's shadow is bounded by its three projected sides (the
+        // occluders stay below the light's plane): the documented formula's pieces.
+        let pieces = 3 * (s.scene.face_count() - 1);
+        if bound > samples.error_bound(pieces) + WEIGHT_ROUNDING {
+            tally
+                .mismatches
+                .push(format!("crossed weight {bound} above the formula for {pieces} pieces"));
+        }
         let error = (est - exact_f64(&exact)).abs();
         tally.max_error = tally.max_error.max(error);
         tally.max_bound = tally.max_bound.max(bound);

@@ -673,6 +673,15 @@ mod tests {
     }
 
     #[test]
+    fn error_bound_formula() {
+        let tri = [v(0., 0., 0.), v(1., 0., 0.), v(0., 1., 0.)];
+        let s = LightSamples::new(&tri, 8).expect("a valid light");
+        assert_eq!(s.error_bound(0), 0.0);
+        assert_eq!(s.error_bound(1), 22.0 / 64.0);
+        assert_eq!(s.error_bound(3), 1.0);
+    }
+
+    #[test]
     fn shade_rule() {
         assert_eq!(shade_of_fraction(true, 0.7), Shade::Lit);
         assert_eq!(shade_of_fraction(false, 1.0), Shade::Penumbra);
