@@ -61,7 +61,9 @@ pub fn fraction_colour(fraction: f64) -> [f64; 3] {
 /// line is `v x y z r g b` (the vertex-colour extension MeshLab, Blender and tobj
 /// read), the colour [`fraction_colour`] of the vertex's visible fraction, written with
 /// [`COLOUR_DECIMALS`] decimals; the triangles are grouped by shade as in
-/// [`write_obj`]. `fractions[m][i]` is the visible fraction at vertex `i` of mesh `m`.
+/// [`write_obj`]. `fractions[m][i]` is the visible fraction at vertex `i` of mesh `m`;
+/// viewers interpolate the colours linearly across each triangle, as §6.4 lights a
+/// sampled mesh.
 ///
 /// # Errors
 /// Those of [`write_obj`], and [`io::ErrorKind::InvalidInput`] if a mesh has no

@@ -328,8 +328,9 @@ pub fn shade_of_fraction(full: bool, fraction: f64) -> Shade {
 /// within ε of the pyramid spanned by `p` and the light (the solid of the segments from
 /// `p` to the light's points).
 ///
-/// The candidates come from a grid region query over the pyramid's box, cells kept by
-/// a conservative box–pyramid test (each pyramid face against the box, by separating
+/// The candidates come from a grid region query over the pyramid's box (the traversal
+/// bounded to a volume by a hit-cube predicate, as §6.4 does with the hourglass), cells
+/// kept by a conservative box–pyramid test (each pyramid face against the box, by separating
 /// axes, or the box's centre inside the pyramid). Each candidate is decided by its
 /// contact with the pyramid, by exact orientations (a corner inside, an edge through a
 /// boundary triangle, a pyramid edge through one of its triangles), or else by the f64
