@@ -616,6 +616,8 @@ fn segment_segment_dist2([a, b]: [DVec3; 2], [c, d]: [DVec3; 2]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kernel::FilteredKernel;
+    use crate::scene::{VertexId, spheres_over_floor};
 
     fn v(x: f64, y: f64, z: f64) -> DVec3 {
         DVec3::new(x, y, z)
@@ -680,6 +682,70 @@ mod tests {
         assert_eq!(s.error_bound(0), 0.0);
         assert_eq!(s.error_bound(1), 22.0 / 64.0);
         assert_eq!(s.error_bound(3), 1.0);
+    }
+
+    /// [`light_fully_visible`] with every element of the scene tested, neither the grid
+    /// nor the vertex rays.
+    fn brute_fully_visible(k: &FilteredKernel, scene: &Scene, light: &[DVec3], f: FaceId, p: DVec3, eps: f64) -> bool {
+        let pyramid = Pyramid::new(k, p, light);
+        let elements = (0..scene.vertex_count() as u32)
+            .map(|v| Element::Vertex(VertexId(v)))
+            .chain(scene.edge_ids().map(Element::Edge))
+            .chain(scene.face_ids().map(Element::Face));
+        let mut elements = elements;
+        !elements.any(|e| !on_face(scene, e, f) && element_near_pyramid(k, scene, &pyramid, e, eps))
+    }
+
+    #[test]
+    fn grid_region_query_misses_no_element() {
+        let scene = spheres_over_floor(2000);
+        let k = FilteredKernel::new();
+        let eps = scene.default_eps();
+        let hits = GridHits::new(&scene, &k, eps);
+        let (lo, hi) = scene.bbox();
+        let c = 0.5 * (lo + hi);
+        let (y, r) = (hi.y + 0.5 * (hi - lo).max_element(), 0.2 * (hi - lo).max_element());
+        let light = [
+            v(c.x - r, y, c.z - r),
+            v(c.x + r, y, c.z - r),
+            v(c.x + r, y, c.z + r),
+            v(c.x - r, y, c.z + r),
+        ];
+        let (mut full, mut judged) = (0, 0);
+        // Sphere faces' centroids, and a grid of points on the floor (the last face).
+        let floor = FaceId(scene.face_count() as u32 - 1);
+        let corners: Vec<DVec3> = scene.face_points(floor).collect();
+        let (flo, fhi) = points_bbox(&corners);
+        let on_floor = (1..12).flat_map(|i| {
+            (1..12).map(move |j| {
+                let (a, b) = (f64::from(i) / 12.0, f64::from(j) / 12.0);
+                (
+                    floor,
+                    v(flo.x + a * (fhi.x - flo.x), flo.y, flo.z + b * (fhi.z - flo.z)),
+                )
+            })
+        });
+        let on_spheres = scene
+            .face_ids()
+            .step_by(13)
+            .map(|f| (f, scene.face_points(f).sum::<DVec3>() / scene.face(f).len() as f64));
+        for (f, p) in on_spheres.chain(on_floor) {
+            let got = light_fully_visible(&k, &scene, &hits, &light, f, p, eps).expect("a valid light");
+            let (p0, n) = face_plane(&scene, f);
+            let front = light.iter().all(|&l| n.dot(l - p0) / n.length() > eps) && p.y < y - eps;
+            if !front {
+                assert!(!got, "face {f:?} does not face the whole light");
+                continue;
+            }
+            judged += 1;
+            let want = brute_fully_visible(&k, &scene, &light, f, p, eps);
+            assert_eq!(got, want, "face {f:?} at {p}");
+            full += usize::from(got);
+        }
+        assert!(
+            full > 0 && full < judged,
+            "both outcomes among {judged} points ({full} fully visible)"
+        );
     }
 
     #[test]
