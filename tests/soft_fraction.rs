@@ -49,7 +49,7 @@ fn u01(rng: &mut Rng) -> f64 {
 }
 
 /// A convex light: 3 or 4 points on a circle at sorted random angles, at height
-/// [`LIGHT_HEIGHT`] (exactly), ordered to emit downwards.
+/// [`LIGHT_HEIGHT`] (exactly), ordered to emit downwards; some triangles tilted.
 fn random_light(rng: &mut Rng) -> Vec<DVec3> {
     let k = 3 + (rng.next_u64() % 2) as usize;
     let radius = 0.4 + 0.4 * u01(rng);
@@ -60,11 +60,26 @@ fn random_light(rng: &mut Rng) -> Vec<DVec3> {
     angles.sort_by(f64::total_cmp);
     // Increasing angle in the (x, z) plane turns from +x towards +z: seen from below
     // (−y) that is counter-clockwise, the right-hand normal −y.
-    angles
+    let flat = angles
         .iter()
-        .map(|a| DVec3::new(cx + radius * a.cos(), LIGHT_HEIGHT, cz + radius * a.sin()))
+        .map(|a| DVec3::new(cx + radius * a.cos(), LIGHT_HEIGHT, cz + radius * a.sin()));
+    // Half of the triangles are tilted by up to MAX_TILT_DEGREES about a horizontal axis
+    // through their centre (three points are exactly planar; a tilted quad would not be).
+    let tilt = if k == 3 && rng.next_u64() % 2 == 0 {
+        MAX_TILT_DEGREES.to_radians() * rng.unit()
+    } else {
+        0.0
+    };
+    let axis = DVec3::new(u01(rng), 0.0, u01(rng)).normalize_or(DVec3::X);
+    let turn = glam::DMat3::from_axis_angle(axis, tilt);
+    let centre = DVec3::new(cx, LIGHT_HEIGHT, cz);
+    flat.map(|q| if tilt == 0.0 { q } else { centre + turn * (q - centre) })
         .collect()
 }
+
+/// The largest tilt of a triangular light: its plane stays above the occluders over
+/// their whole range (0.8 + 1.4 from the centre at most, `tan 20° · 2.2 < 0.8`).
+const MAX_TILT_DEGREES: f64 = 20.0;
 
 fn random_scene(rng: &mut Rng) -> SoftScene {
     let light = random_light(rng);
@@ -108,11 +123,13 @@ fn inradius([a, b, c]: [DVec3; 3]) -> f64 {
 /// point whose segment to `p` passes within ε′ of the same scene point: the shadow of
 /// an ε′-ball at height ≥ [`OCCLUDER_LOW`] seen from `p` grows by the ratio of the
 /// distances to `p` (at most `|q − p| / OCCLUDER_LOW`) and by the slant of the plane
-/// (`|q − p| / LIGHT_HEIGHT`).
+/// (`|q − p|` over the distance from `p` to the light's plane).
 fn fuzz_on_light(light: &[DVec3], p: DVec3, eps_wide: f64) -> f64 {
     let far = light.iter().map(|q| (*q - p).length()).fold(0.0, f64::max);
+    let n = (light[1] - light[0]).cross(light[2] - light[0]).normalize();
+    let height = n.dot(p - light[0]).abs();
     // Twice for the first-order approximation of the tangent cone.
-    2.0 * eps_wide * (far / OCCLUDER_LOW) * (far / LIGHT_HEIGHT)
+    2.0 * eps_wide * (far / OCCLUDER_LOW) * (far / height)
 }
 
 /// The tally of one run of the comparison.
@@ -130,7 +147,9 @@ struct Tally {
 
 /// The weight of the samples whose sub-triangle the visible part's boundary crosses:
 /// those whose cell, as a light of its own, is neither wholly visible nor wholly hidden
-/// (exactly). The documented bound of the estimate's error.
+/// (exactly). The documented bound of the estimate's error. (A tilted light's cell
+/// corners are rounded off its plane by about an ulp; each cell is then judged as a
+/// light of its own, which can differ only for a boundary grazing a cell within that.)
 fn crossed_weight(mesh: &oracle::Mesh, samples: &LightSamples, p: DVec3) -> f64 {
     samples
         .cells()
@@ -222,12 +241,15 @@ fn judge(s: &SoftScene, rng: &mut Rng, tally: &mut Tally) {
 fn sampled_fraction_and_full_visibility_agree_with_the_exact_fraction() {
     let mut rng = Rng(0x50f7_11de);
     let mut tally = Tally::default();
+    let mut tilted = 0;
     for _ in 0..SCENES {
         let s = random_scene(&mut rng);
+        tilted += usize::from(s.light.iter().any(|q| q.y != LIGHT_HEIGHT));
         judge(&s, &mut rng, &mut tally);
     }
+    assert!(tilted > 0 && tilted < SCENES, "{tilted} of {SCENES} lights are tilted");
     println!(
-        "points {}  excluded from the full-visibility check {}  fully visible {}  partly hidden {}  max |error| {:.4}  max bound {:.4}  mean bound {:.4}",
+        "lights tilted {tilted}  points {}  excluded from the full-visibility check {}  fully visible {}  partly hidden {}  max |error| {:.4}  max bound {:.4}  mean bound {:.4}",
         tally.judged,
         tally.excluded,
         tally.full,
