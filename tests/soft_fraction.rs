@@ -65,7 +65,7 @@ fn random_light(rng: &mut Rng) -> Vec<DVec3> {
         .map(|a| DVec3::new(cx + radius * a.cos(), LIGHT_HEIGHT, cz + radius * a.sin()));
     // Half of the triangles are tilted by up to MAX_TILT_DEGREES about a horizontal axis
     // through their centre (three points are exactly planar; a tilted quad would not be).
-    let tilt = if k == 3 && rng.next_u64() % 2 == 0 {
+    let tilt = if k == 3 && rng.next_u64() & 1 == 0 {
         MAX_TILT_DEGREES.to_radians() * rng.unit()
     } else {
         0.0
