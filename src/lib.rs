@@ -86,9 +86,10 @@ pub use kernel::{
 };
 pub use lines::{Line, Plane, PluckerLine};
 pub use meshing::{
-    Constraint, ConstraintKind, FLAT_FACE_REL, FaceMesh, FaceMeshReport, InsertedConstraint, MAX_ARRANGEMENT_ROUNDS,
-    MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR, SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, Shade,
-    mesh_face, mesh_faces, snap_tolerance, write_mtl, write_obj, write_obj_with_mtllib,
+    COLOUR_DECIMALS, Constraint, ConstraintKind, FLAT_FACE_REL, FRACTION_RAMP_AMBIENT, FaceMesh, FaceMeshReport,
+    InsertedConstraint, MAX_ARRANGEMENT_ROUNDS, MeshSummary, OFF_PLANE_FACTOR, Region, SNAP_EPS_FACTOR,
+    SNAP_MAGNITUDE_FLOOR_REL, SNAP_SIZE_FLOOR_REL, Shade, fraction_colour, mesh_face, mesh_faces, snap_tolerance,
+    write_mtl, write_obj, write_obj_coloured, write_obj_with_mtllib,
 };
 pub use render::{
     AMBIENT, COORDINATE_DECIMALS, DEFAULT_FOV_Y_DEGREES, DEFAULT_HEIGHT, DEFAULT_WIDTH, FRAME_MARGIN, NEAR_FRACTION,
@@ -111,12 +112,13 @@ pub use shadows::{
 };
 pub use soft::{
     AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, BOUNDARY_FRACTION_TOL,
-    BOUNDARY_PROBE_LIGHT_REL, Boundary, Discontinuity, LightHits, LightObject, POLYGON_BOX_SLACK_REL, SoftArc,
-    SoftArcKey, SoftCandidate, SoftGraph, SoftNode, SoftNodeKey, SoftStats, SwathKind, assert_soft_well_formed,
+    BOUNDARY_PROBE_LIGHT_REL, Boundary, DEFAULT_SAMPLES_PER_SIDE, Discontinuity, LIGHT_CONVEXITY_SIN,
+    LIGHT_PLANARITY_REL, LightError, LightHits, LightObject, LightSamples, POLYGON_BOX_SLACK_REL, SoftArc, SoftArcKey,
+    SoftCandidate, SoftGraph, SoftNode, SoftNodeKey, SoftStats, SwathKind, assert_soft_well_formed,
     cast_soft_candidate, check_soft_graph, coplanar_edges, edge_vertex_candidates, light_edge_swaths,
-    light_vertex_candidates, light_vertex_swaths, may_be_silhouette, pseudo_candidates, receiver_faces,
-    soft_arc_pieces, soft_constraints, soft_readable, soft_skeleton, soft_to_json, support_faces, tag_boundaries,
-    two_plane_swaths, vertex_light,
+    light_fully_visible, light_vertex_candidates, light_vertex_swaths, may_be_silhouette, pseudo_candidates,
+    receiver_faces, shade_of_fraction, soft_arc_pieces, soft_constraints, soft_readable, soft_skeleton, soft_to_json,
+    support_faces, tag_boundaries, two_plane_swaths, vertex_light, visible_fraction,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

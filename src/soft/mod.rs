@@ -1,10 +1,11 @@
 //! Soft shadows of convex polygonal area lights (§6.4): the light, the ESLs with a
 //! generator on it (VsV, VsEE, EsVE and the pseudo-ESLs of fig. 5.9), the planar VsE and
 //! EsV swaths partitioned and validated into the soft skeleton, its invariants,
-//! receivers and serialization.
+//! receivers and serialization, and how much of the light each receiver point sees.
 
 mod soft_build;
 mod soft_enumerate;
+mod soft_fraction;
 mod soft_graph;
 mod soft_light;
 mod soft_receiver;
@@ -16,6 +17,10 @@ pub use soft_build::{BOUNDARY_FRACTION_TOL, BOUNDARY_PROBE_LIGHT_REL, SoftStats,
 pub use soft_enumerate::{
     POLYGON_BOX_SLACK_REL, SoftCandidate, cast_soft_candidate, edge_vertex_candidates, light_vertex_candidates,
     may_be_silhouette, pseudo_candidates, vertex_light,
+};
+pub use soft_fraction::{
+    DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,
+    shade_of_fraction, visible_fraction,
 };
 pub use soft_graph::{Boundary, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind};
 pub use soft_light::{
