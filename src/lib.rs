@@ -26,6 +26,7 @@ pub mod predicates;
 mod render;
 mod scene;
 mod shadows;
+mod soft;
 mod stabbing;
 mod stability;
 
@@ -107,6 +108,11 @@ pub use shadows::{
     face_constraints, face_plane, faces_away, generator_name, line_plane, nodes_by_generator, point_shade, readable,
     rounded_point, shade_regions, sharp_shadows, silhouette_edges, silhouette_vertices, skeleton, sub_swaths,
     swath_edges, swath_line, to_json, vertex_candidates, viewer_of, was_met,
+};
+pub use soft::{
+    ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, EseeeCandidate, EseeeError, HOURGLASS_CHUNKS,
+    HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, QuadricError, QuadricPolyline, esee_line, esee_span,
+    esee_spans, eseee_all, eseee_candidates, eseee_triple, hourglass_edges, is_planar, quadric_polyline,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,
