@@ -111,8 +111,8 @@ pub use shadows::{
 };
 pub use soft::{
     ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, EseeeCandidate, EseeeError, HOURGLASS_CHUNKS,
-    HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, QuadricError, QuadricPolyline, esee_line, esee_span,
-    esee_spans, eseee_all, eseee_candidates, eseee_triple, hourglass_edges, is_planar, quadric_polyline,
+    HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, QUADRIC_NOISE_REL, QuadricError, QuadricPolyline, esee_line,
+    esee_span, esee_spans, eseee_all, eseee_candidates, eseee_triple, hourglass_edges, is_planar, quadric_polyline,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

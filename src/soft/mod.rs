@@ -9,6 +9,6 @@ pub use soft_hourglass::{
     eseee_candidates, eseee_triple, hourglass_edges,
 };
 pub use soft_quadric::{
-    ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, QuadricError, QuadricPolyline, esee_line, esee_span,
-    esee_spans, is_planar, quadric_polyline,
+    ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, QUADRIC_NOISE_REL, QuadricError, QuadricPolyline, esee_line,
+    esee_span, esee_spans, is_planar, quadric_polyline,
 };

@@ -28,7 +28,7 @@
 use glam::DVec3;
 
 use crate::casting::GridHits;
-use crate::kernel::Kernel;
+use crate::kernel::{EPS_TEST_ETA, Kernel};
 use crate::lines::Line;
 use crate::scene::{EdgeId, Element, Scene};
 use crate::stabbing::{Stabbing, e4};
@@ -165,9 +165,9 @@ impl Hourglass {
         let tmax = t0.abs().max(t1.abs());
         let widen = [t0, t1].iter().map(|t| (1.0 - t).abs() + t.abs()).fold(0.0, f64::max);
         let grow = reach * widen + self.slack * (1.0 + 2.0 * tmax);
-        let bbox = pts
-            .iter()
-            .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(l, h), p| (l.min(*p), h.max(*p)));
+        let bbox = pts.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(l, h), p| {
+            (l.min(*p), h.max(*p))
+        });
         Chunk {
             t: [t0, t1],
             spans,
@@ -422,7 +422,8 @@ pub enum EseeeError {
 }
 
 /// The EsEEE candidates of the light edge `es` and the scene edge `e1` (§6.4): for the
-/// pairs `E2 < E3` of [`hourglass_edges`] of the hourglass of `(Es, E1)` widened by ε,
+/// pairs `E2 < E3` of [`hourglass_edges`] of the hourglass of `(Es, E1)` widened by
+/// ε(1 + η) (the ε-tests' documented tolerance),
 /// both above `e1` and sharing no vertex, the [`eseee_triple`] lines.
 ///
 /// **Once per triple.** A triple is emitted only from its smallest edge: the line of
@@ -446,7 +447,9 @@ pub fn eseee_candidates<K: Kernel + ?Sized>(
 ) -> Result<Vec<EseeeCandidate>, EseeeError> {
     check_inputs(hits, es, eps)?;
     let scene = hits.scene();
-    let Some(h) = Hourglass::widened(es, scene.edge_points(e1), hits.grid().bounds(), eps) else {
+    // The kernel's ε-tests answer for some ε' ≤ ε (1 + η): widen by that.
+    let reach = eps * (1.0 + EPS_TEST_ETA);
+    let Some(h) = Hourglass::widened(es, scene.edge_points(e1), hits.grid().bounds(), reach) else {
         return Ok(Vec::new());
     };
     let near: Vec<EdgeId> = hourglass_edges(hits, &h, e1).into_iter().filter(|&x| x > e1).collect();

@@ -25,6 +25,12 @@ pub const ESEE_SPAN_TOL: f64 = 1.0 / (1u64 << 40) as f64;
 /// without the exact line meeting it) is seen once it spans more than 1/32.
 pub const ESEE_SPAN_SAMPLES: usize = 32;
 
+/// Offsets from a chord below `QUADRIC_NOISE_REL` times the largest coordinate of the
+/// piece are rounding noise (the trace points carry errors of a few hundred ulps of
+/// their coordinates through the plane intersections; 1e-12 is some 4500 ulps) and
+/// count as on the chord; the noise is added to the piece's bound.
+pub const QUADRIC_NOISE_REL: f64 = 1e-12;
+
 /// Bisection steps of an end of [`esee_spans`] (enough for [`ESEE_SPAN_TOL`]).
 const SPAN_BISECTION_STEPS: usize = 64;
 
@@ -327,15 +333,31 @@ fn chord_bound(ends: [DVec3; 2], mids: [DVec3; 3], normal: DVec3) -> f64 {
     let Some(h_dir) = normal.cross(x_dir).try_normalize() else {
         return f64::INFINITY;
     };
+    let scale = ends
+        .iter()
+        .chain(&mids)
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max);
+    let noise = QUADRIC_NOISE_REL * scale;
     let xs = mids.map(|m| (m - ends[0]).dot(x_dir));
-    let hs = mids.map(|m| (m - ends[0]).dot(h_dir));
-    let monotone = 0.0 <= xs[0] && xs[0] <= xs[1] && xs[1] <= xs[2] && xs[2] <= len;
+    // Offsets within the rounding noise count as on the chord.
+    let hs = mids
+        .map(|m| (m - ends[0]).dot(h_dir))
+        .map(|h| if h.abs() <= noise { 0.0 } else { h });
+    let monotone = -noise <= xs[0] && xs[0] <= xs[1] + noise && xs[1] <= xs[2] + noise && xs[2] <= len + noise;
     let one_side = hs.iter().all(|h| *h >= 0.0) || hs.iter().all(|h| *h <= 0.0);
     if !(monotone && one_side) {
         return f64::INFINITY;
     }
-    let pts = [(0.0, 0.0), (xs[0], hs[0].abs()), (xs[1], hs[1].abs()), (xs[2], hs[2].abs()), (len, 0.0)];
-    concave_bound(&pts)
+    let xs = [xs[0].max(0.0), xs[1].max(xs[0]), xs[2].max(xs[1]).min(len)];
+    let pts = [
+        (0.0, 0.0),
+        (xs[0], hs[0].abs()),
+        (xs[1], hs[1].abs()),
+        (xs[2], hs[2].abs()),
+        (len, 0.0),
+    ];
+    concave_bound(&pts) + noise
 }
 
 /// The largest value on `[x_0, x_n]` that a concave function through the points
