@@ -4,8 +4,8 @@
 //! the EsEE swaths' traces (§6.5).
 
 use epsvis::{
-    EPS_TEST_ETA, EdgeId, FilteredKernel, GridHits, Hourglass, Line, Scene, esee_line, esee_span, esee_spans,
-    eseee_all, eseee_triple, hourglass_edges, is_planar, quadric_polyline,
+    EPS_TEST_ETA, EdgeId, FilteredKernel, GridHits, Hourglass, Kernel, Line, Scene, esee_line, esee_span, esee_spans,
+    eseee_all, eseee_triple, hourglass_edges, is_planar, quadric_polyline, ray_box_span,
 };
 use epsvis_oracle as oracle;
 use glam::DVec3;
@@ -14,46 +14,15 @@ use std::collections::BTreeSet;
 mod common;
 use common::Rng;
 
-fn seg_dist(s: [DVec3; 2], l: Line) -> f64 {
-    let (d, rr) = epsvis_lines_dist(s, l);
-    (d / rr).sqrt()
-}
-
-/// `dist²·|r|²` and `|r|²` of a segment and a line, in f64 (definition 8).
-fn epsvis_lines_dist([a, b]: [DVec3; 2], l: Line) -> (f64, f64) {
-    let r = l.dir();
-    let w = (a - l.origin).cross(r);
-    let m = (b - a).cross(r);
-    let mm = m.length_squared();
-    let t = if mm > 0.0 {
-        (-w.dot(m) / mm).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    ((w + t * m).length_squared(), r.length_squared())
-}
-
-/// The parameter span of the line `o + t r` inside the box, if any.
-fn line_box_span(o: DVec3, r: DVec3, lo: DVec3, hi: DVec3) -> Option<(f64, f64)> {
-    let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
-    for i in 0..3 {
-        if r[i] == 0.0 {
-            if o[i] < lo[i] || o[i] > hi[i] {
-                return None;
-            }
-            continue;
-        }
-        let (a, b) = ((lo[i] - o[i]) / r[i], (hi[i] - o[i]) / r[i]);
-        t0 = t0.max(a.min(b));
-        t1 = t1.min(a.max(b));
-    }
-    (t0 < t1).then_some((t0, t1))
+/// Whether the segment comes within `d` of the line (definition 8, the kernel's test).
+fn within(s: [DVec3; 2], l: Line, d: f64) -> bool {
+    FilteredKernel::new().edge_hit(s[0], s[1], l, d)
 }
 
 /// Whether the line crosses the box shrunk by `margin` (so it provably crosses it).
 fn crosses(o: DVec3, r: DVec3, (lo, hi): (DVec3, DVec3), margin: f64) -> bool {
     let m = DVec3::splat(margin);
-    (lo + m).cmplt(hi - m).all() && line_box_span(o, r, lo + m, hi - m).is_some()
+    (lo + m).cmplt(hi - m).all() && ray_box_span(o, r, lo + m, hi - m).is_some_and(|(t0, t1)| t0 < t1)
 }
 
 /// A pair of segments: random, coplanar, parallel or touching.
@@ -156,7 +125,7 @@ fn hourglass_segment_test_is_conservative() {
             let dist = rng.log_uniform(-3.0, -1.0);
             if lines
                 .iter()
-                .any(|&(o, r)| seg_dist(s, Line::new(o, o + r)) < dist * (1.0 - 1e-9))
+                .any(|&(o, r)| within(s, Line::new(o, o + r), dist * (1.0 - 1e-5)))
             {
                 near += 1;
                 missed += usize::from(!h.meets_segment(s, dist));
@@ -211,7 +180,7 @@ fn hourglass_edges_miss_no_edge_near_the_family() {
                 }
                 total += 1;
                 let s = scene.edge_points(x);
-                if lines.iter().any(|l| seg_dist(s, *l) <= eps) {
+                if lines.iter().any(|l| within(s, *l, eps)) {
                     near += 1;
                     assert!(got.contains(&x), "edge {x:?} within ε of the family of {e1:?} missed");
                 }
@@ -379,9 +348,12 @@ fn esee_spans_end_where_the_lines_leave_the_edges() {
     let mut rng = Rng(77);
     let eps = 1e-9;
     let (mut ends, mut spans_seen) = (0usize, 0usize);
-    let meets = |es, e1: [DVec3; 2], e2: [DVec3; 2], s| {
-        esee_line(es, e1, e2, s).is_some_and(|l| seg_dist(e1, l) <= eps && seg_dist(e2, l) <= eps)
+    // Within ε(1 ± 1e-5): the spans use the plain f64 test, the kernel's answers for
+    // some ε' within η of ε.
+    let meets = |es, e1: [DVec3; 2], e2: [DVec3; 2], s, d: f64| {
+        esee_line(es, e1, e2, s).is_some_and(|l| within(e1, l, d) && within(e2, l, d))
     };
+    let (wide, narrow) = (eps * (1.0 + 1e-5), eps * (1.0 - 1e-5));
     for _ in 0..2000 {
         let es = [rng.point(1.0) + DVec3::Y * 3.0, rng.point(1.0) + DVec3::Y * 3.0];
         let e1 = [rng.point(1.0) + DVec3::Y * 1.5, rng.point(1.0) + DVec3::Y * 1.5];
@@ -390,20 +362,20 @@ fn esee_spans_end_where_the_lines_leave_the_edges() {
         for [lo, hi] in &spans {
             spans_seen += 1;
             for u in [0.0, 0.3, 0.5, 0.7, 1.0] {
-                assert!(meets(es, e1, e2, lo + u * (hi - lo)), "inside span rejected");
+                assert!(meets(es, e1, e2, lo + u * (hi - lo), wide), "inside span rejected");
             }
             for (x, dir) in [(*lo, -1.0), (*hi, 1.0)] {
                 let out = x + dir * 1e-9;
                 if (0.0..=1.0).contains(&out) {
                     ends += 1;
-                    assert!(!meets(es, e1, e2, out + dir * 1e-7), "span stops early at {x}");
+                    assert!(!meets(es, e1, e2, out + dir * 1e-7, narrow), "span stops early at {x}");
                 }
             }
         }
         // Between spans and outside them, samples are rejected.
         for i in 0..=200 {
             let s = i as f64 / 200.0;
-            if meets(es, e1, e2, s) {
+            if meets(es, e1, e2, s, narrow) {
                 assert!(
                     spans.iter().any(|[a, b]| (a - 1e-9..=b + 1e-9).contains(&s)),
                     "accepted {s} outside spans"

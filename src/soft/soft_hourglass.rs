@@ -110,7 +110,7 @@ impl Hourglass {
     pub fn widened(es: [DVec3; 2], e1: [DVec3; 2], bounds: (DVec3, DVec3), reach: f64) -> Option<Hourglass> {
         let finite = es.iter().chain(&e1).all(|p| p.is_finite()) && bounds.0.is_finite() && bounds.1.is_finite();
         let (du, dv) = (es[1] - es[0], e1[1] - e1[0]);
-        if !finite || !(reach >= 0.0 && reach.is_finite()) || du == DVec3::ZERO || dv == DVec3::ZERO {
+        if !(finite && reach >= 0.0 && reach.is_finite()) || du == DVec3::ZERO || dv == DVec3::ZERO {
             return None;
         }
         let collinear = |p: DVec3| du.cross(p - es[0]).length() <= COLLINEAR_REL * du.length() * (p - es[0]).length();

@@ -109,7 +109,7 @@ fn breakpoints(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2]) -> Vec<f64> {
 /// [`ESEE_SPAN_TOL`]. The ends returned are accepted parameters.
 #[must_use]
 pub fn esee_spans(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2], eps: f64) -> Vec<[f64; 2]> {
-    if ![es, e1, e2].iter().flatten().all(|p| p.is_finite()) || !(eps >= 0.0) {
+    if ![es, e1, e2].iter().flatten().all(|p| p.is_finite()) || eps.is_nan() || eps < 0.0 {
         return Vec::new();
     }
     let bps = breakpoints(es, e1, e2);
