@@ -386,3 +386,51 @@ fn esee_spans_end_where_the_lines_leave_the_edges() {
     println!("spans {spans_seen}, interior ends {ends}");
     assert!(spans_seen > 100 && ends > 100);
 }
+
+#[test]
+fn bad_inputs_get_typed_errors_and_results_do_not_depend_on_threads() {
+    use epsvis::{EseeeError, QuadricError, eseee_candidates};
+    let mut rng = Rng(78);
+    let k = FilteredKernel::new();
+    let scene = random_scene(&mut rng, 14, 0.6);
+    let hits = GridHits::new(&scene, &k, 1e-9);
+    let es = [DVec3::new(-0.8, 1.6, -0.2), DVec3::new(0.7, 1.7, 0.4)];
+    let unknown = EdgeId(scene.edge_count() as u32);
+    assert_eq!(
+        eseee_candidates(&k, &hits, es, unknown, 1e-9),
+        Err(EseeeError::UnknownEdge(unknown))
+    );
+    assert!(matches!(
+        eseee_candidates(&k, &hits, es, EdgeId(0), 1e-3),
+        Err(EseeeError::Eps { .. })
+    ));
+    assert_eq!(
+        eseee_all(&k, &hits, [es[0], es[0]], 1e-9),
+        Err(EseeeError::LightEdge([es[0], es[0]]))
+    );
+    assert!(Hourglass::new([es[0], es[0]], es, hits.grid().bounds()).is_none());
+    assert!(Hourglass::new(es, [es[0] * 2.0 - es[1], es[1] * 2.0 - es[0]], hits.grid().bounds()).is_none());
+    let (e1, e2) = (
+        [DVec3::new(0.0, 2.0, -1.0), DVec3::new(0.0, 2.0, 1.0)],
+        [DVec3::X, DVec3::Z],
+    );
+    let plane = (DVec3::ZERO, DVec3::Y);
+    let q = |tol, span, plane, max| quadric_polyline(es, e1, e2, span, plane, tol, max);
+    assert_eq!(q(0.0, [0.0, 1.0], plane, 10), Err(QuadricError::Tolerance(0.0)));
+    assert_eq!(q(1e-3, [1.0, 0.0], plane, 10), Err(QuadricError::Span([1.0, 0.0])));
+    assert_eq!(
+        q(1e-3, [0.0, 1.0], (DVec3::ZERO, DVec3::ZERO), 10),
+        Err(QuadricError::Plane(DVec3::ZERO, DVec3::ZERO))
+    );
+    assert_eq!(q(1e-3, [0.0, 1.0], plane, 1), Err(QuadricError::MaxPoints(1)));
+    let capped = q(1e-12, [0.0, 1.0], plane, 5).expect("defined");
+    assert!(capped.capped && capped.points.len() <= 5, "{capped:?}");
+    let run = |threads| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
+        pool.install(|| eseee_all(&k, &hits, es, 1e-9).expect("valid"))
+    };
+    assert_eq!(run(1), run(2));
+}

@@ -364,14 +364,18 @@ pub(crate) fn segments_distance_lower(s: [DVec3; 2], e: [DVec3; 2]) -> f64 {
 /// The scene edges near the hourglass (§6.4): every edge stored in a grid cell that
 /// the hourglass meets and that itself may come within the grid's ε of a line of the
 /// family ([`Hourglass::meets_segment`]), increasing, deduplicated, without `skip` and
-/// the edges sharing a vertex with it. The hourglass must have been built with the
+/// the edges sharing a vertex with it (an unknown `skip` removes nothing). The hourglass must have been built with the
 /// grid's bounds (or larger ones); the grid's cells hold every edge within ε of their
 /// box, so no edge within ε of a line of the family is missed.
 #[must_use]
 pub fn hourglass_edges<K: Kernel + ?Sized>(hits: &GridHits<'_, K>, hourglass: &Hourglass, skip: EdgeId) -> Vec<EdgeId> {
     let scene = hits.scene();
     let elements = hits.elements();
-    let ends = scene.edge_vertices(skip);
+    let ends: Vec<_> = if skip.index() < scene.edge_count() {
+        scene.edge_vertices(skip).to_vec()
+    } else {
+        Vec::new()
+    };
     let reach = elements.eps();
     let mut out = Vec::new();
     hits.grid()
@@ -411,6 +415,8 @@ pub struct EseeeCandidate {
 pub enum EseeeError {
     /// The light edge has a non-finite point or zero length.
     LightEdge([DVec3; 2]),
+    /// The scene has no such edge.
+    UnknownEdge(EdgeId),
     /// ε is not positive and finite, or above the ε the grid was built for (its cells
     /// would not hold every edge within ε of a line).
     Eps {
@@ -435,8 +441,8 @@ pub enum EseeeError {
 /// `h` edges it keeps: `Σ_{E1} h(E1)²` over the scene, instead of `n³` for all triples.
 ///
 /// # Errors
-/// [`EseeeError::LightEdge`] for a degenerate light edge, [`EseeeError::Eps`] for an ε
-/// the grid cannot serve. A scene edge collinear with the light edge has no candidate
+/// [`EseeeError::LightEdge`] for a degenerate light edge, [`EseeeError::UnknownEdge`]
+/// for an `e1` not in the scene, [`EseeeError::Eps`] for an ε the grid cannot serve. A scene edge collinear with the light edge has no candidate
 /// (E4 is degenerate on it).
 pub fn eseee_candidates<K: Kernel + ?Sized>(
     k: &K,
@@ -447,6 +453,9 @@ pub fn eseee_candidates<K: Kernel + ?Sized>(
 ) -> Result<Vec<EseeeCandidate>, EseeeError> {
     check_inputs(hits, es, eps)?;
     let scene = hits.scene();
+    if e1.index() >= scene.edge_count() {
+        return Err(EseeeError::UnknownEdge(e1));
+    }
     // The kernel's ε-tests answer for some ε' ≤ ε (1 + η): widen by that.
     let reach = eps * (1.0 + EPS_TEST_ETA);
     let Some(h) = Hourglass::widened(es, scene.edge_points(e1), hits.grid().bounds(), reach) else {
@@ -501,7 +510,7 @@ fn check_inputs<K: Kernel + ?Sized>(hits: &GridHits<'_, K>, es: [DVec3; 2], eps:
 /// The EsEEE lines of one triple of scene edges (§3.2 E4 on `[Es, E_a, E_b, E_c]`, the
 /// edges sorted): each E4 line, re-rooted at its point nearest the light edge and
 /// oriented into the scene, kept when the kernel finds it within ε of all four
-/// segments. Empty for a degenerate E4 system.
+/// segments. Empty for a degenerate E4 system or an edge id not in the scene.
 #[must_use]
 pub fn eseee_triple<K: Kernel + ?Sized>(
     k: &K,
@@ -511,6 +520,9 @@ pub fn eseee_triple<K: Kernel + ?Sized>(
     eps: f64,
 ) -> Vec<EseeeCandidate> {
     edges.sort_unstable();
+    if edges.iter().any(|e| e.index() >= scene.edge_count()) {
+        return Vec::new();
+    }
     let pts = edges.map(|e| scene.edge_points(e));
     let Stabbing::Lines(lines) = e4(k, [es, pts[0], pts[1], pts[2]], eps) else {
         return Vec::new();

@@ -264,18 +264,7 @@ pub fn quadric_polyline(
     tol: f64,
     max_points: usize,
 ) -> Result<QuadricPolyline, QuadricError> {
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(QuadricError::Tolerance(tol));
-    }
-    if !(span[0].is_finite() && span[1].is_finite() && span[0] <= span[1]) {
-        return Err(QuadricError::Span(span));
-    }
-    if !(plane.0.is_finite() && plane.1.is_finite() && plane.1 != DVec3::ZERO) {
-        return Err(QuadricError::Plane(plane.0, plane.1));
-    }
-    if max_points < 2 {
-        return Err(QuadricError::MaxPoints(max_points));
-    }
+    check_quadric_inputs(span, plane, tol, max_points)?;
     let trace = |s: f64| trace_point(es, e1, e2, s, plane).ok_or(QuadricError::Undefined(s));
     let piece = |s: [f64; 2], ends: [DVec3; 2]| -> Result<Piece, QuadricError> {
         let q = [0.25, 0.5, 0.75].map(|u| s[0] + u * (s[1] - s[0]));
@@ -308,6 +297,27 @@ pub fn quadric_polyline(
     let mut points: Vec<DVec3> = done.iter().map(|p| p.ends[0]).collect();
     points.extend(done.last().map(|p| p.ends[1]));
     Ok(QuadricPolyline { points, capped })
+}
+
+fn check_quadric_inputs(
+    span: [f64; 2],
+    plane: (DVec3, DVec3),
+    tol: f64,
+    max_points: usize,
+) -> Result<(), QuadricError> {
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(QuadricError::Tolerance(tol));
+    }
+    if !(span[0].is_finite() && span[1].is_finite() && span[0] <= span[1]) {
+        return Err(QuadricError::Span(span));
+    }
+    if !(plane.0.is_finite() && plane.1.is_finite() && plane.1 != DVec3::ZERO) {
+        return Err(QuadricError::Plane(plane.0, plane.1));
+    }
+    if max_points < 2 {
+        return Err(QuadricError::MaxPoints(max_points));
+    }
+    Ok(())
 }
 
 /// The EsEE line at `s` crossing the plane, when both exist.
@@ -369,7 +379,7 @@ fn concave_bound(pts: &[(f64, f64)]) -> f64 {
         (x1 > x0).then(|| ((y1 - y0) / (x1 - x0), y0 - x0 * (y1 - y0) / (x1 - x0)))
     };
     let mut best = pts.iter().map(|p| p.1).fold(0.0, f64::max);
-    for i in 0..pts.len() - 1 {
+    for i in 0..pts.len().saturating_sub(1) {
         let (xa, xb) = (pts[i].0, pts[i + 1].0);
         if xb <= xa {
             continue;
