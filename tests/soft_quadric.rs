@@ -246,7 +246,10 @@ fn eseee_candidates_are_certified_and_match_all_triples() {
                 .collect();
             assert!(certified(c.line, &segs, eps), "uncertified {c:?}");
             let on = es[0] + c.light_param * (es[1] - es[0]);
-            assert!(on.distance(c.line.origin) <= 1e-6, "origin off the light edge: {c:?}");
+            assert!(
+                on.distance(c.line.origin) <= eps * (1.0 + EPS_TEST_ETA) + 1e-14,
+                "origin off the light edge: {c:?}"
+            );
             assert!((0.0..=1.0).contains(&c.light_param));
             assert!(c.edges.windows(2).all(|w| w[0] < w[1]));
         }

@@ -1,5 +1,5 @@
 //! The hourglass of a light edge and a scene edge (§6.4 "ESLs enumeration", after
-//! [DDP97]): the lines meeting both segments, clipped to a box, with the *hit-cube*
+//! \[DDP97\]): the lines meeting both segments, clipped to a box, with the *hit-cube*
 //! predicate that bounds the grid traversal of §6.4 to this volume.
 //!
 //! **Geometry.** For `a ∈ Es`, `b ∈ E1` the line through them is `(1 − t) a + t b`,
@@ -79,7 +79,7 @@ struct Chunk {
 }
 
 /// The lines meeting a light edge `Es` and a scene edge `E1` (or passing within a
-/// reach of both), clipped to a box (§6.4, [DDP97]).
+/// reach of both), clipped to a box (§6.4, \[DDP97\]).
 #[derive(Clone, Debug)]
 pub struct Hourglass {
     es: [DVec3; 2],
@@ -417,8 +417,8 @@ pub enum EseeeError {
     LightEdge([DVec3; 2]),
     /// The scene has no such edge.
     UnknownEdge(EdgeId),
-    /// ε is not positive and finite, or above the ε the grid was built for (its cells
-    /// would not hold every edge within ε of a line).
+    /// ε is not positive and finite, or ε(1 + η) is above the ε the grid was built
+    /// for (its cells would not hold every edge within ε of a line).
     Eps {
         /// The ε asked for.
         eps: f64,
@@ -501,7 +501,7 @@ fn check_inputs<K: Kernel + ?Sized>(hits: &GridHits<'_, K>, es: [DVec3; 2], eps:
         return Err(EseeeError::LightEdge(es));
     }
     let grid_eps = hits.elements().eps();
-    if !(eps > 0.0 && eps.is_finite() && eps <= grid_eps) {
+    if !(eps > 0.0 && eps.is_finite() && eps * (1.0 + EPS_TEST_ETA) <= grid_eps) {
         return Err(EseeeError::Eps { eps, grid_eps });
     }
     Ok(())

@@ -100,7 +100,7 @@ fn breakpoints(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2]) -> Vec<f64> {
 /// of both segments `e1` and `e2` (not only their lines), increasing and disjoint
 /// (§6.4 "Swath enumeration": the swath's extent along the light edge).
 ///
-/// **Method.** Between consecutive exact breakpoints ([`breakpoints`]: the line through
+/// **Method.** Between consecutive exact breakpoints (the line through
 /// an endpoint, the line parallel to an edge) the exact answer is constant, and the
 /// correspondence `s ↦` contact point is a projectivity, so the set is a union of at
 /// most three intervals. The predicate is evaluated at the breakpoints, the midpoints
@@ -245,7 +245,7 @@ impl Ord for Piece {
 /// the trace is a conic arc, convex, so once the samples are monotone in `x` and on
 /// one side of the chord, `h` is a concave function of `x` on the piece and lies below
 /// the extensions of the secants through neighbouring samples: the largest of those
-/// upper bounds ([`concave_bound`]) bounds the chord's deviation on the piece. A piece
+/// upper bounds bounds the chord's deviation on the piece. A piece
 /// whose samples are not monotone or change side gets an infinite bound. The piece of
 /// largest bound is halved (in `s`) until every bound is at most `tol` or `max_points`
 /// is reached (`capped`). The bound assumes each piece turns by less than a half turn
