@@ -111,7 +111,10 @@ pub use shadows::{
     swath_edges, swath_line, to_json, vertex_candidates, viewer_of, was_met,
 };
 pub use soft::{
-    DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,
+    DEFAULT_SAMPLES_PER_SIDE, ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, EseeeCandidate, EseeeError,
+    HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL,
+    LightError, LightSamples, QUADRIC_NOISE_REL, QuadricError, QuadricPolyline, esee_line, esee_span, esee_spans,
+    eseee_all, eseee_candidates, eseee_triple, hourglass_edges, is_planar, light_fully_visible, quadric_polyline,
     shade_of_fraction, visible_fraction,
 };
 pub use stabbing::{
