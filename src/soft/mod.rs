@@ -1,13 +1,17 @@
 //! Soft shadows of convex polygonal area lights (§6.4): the light, the ESLs with a
 //! generator on it (VsV, VsEE, EsVE and the pseudo-ESLs of fig. 5.9), the planar VsE and
 //! EsV swaths partitioned and validated into the soft skeleton, its invariants,
-//! receivers and serialization, and how much of the light each receiver point sees.
+//! receivers and serialization; how much of the light each receiver point sees; the
+//! hourglass of a light edge and a scene edge, the EsEEE events it bounds, and the EsEE
+//! quadric swaths.
 
 mod soft_build;
 mod soft_enumerate;
 mod soft_fraction;
 mod soft_graph;
+mod soft_hourglass;
 mod soft_light;
+mod soft_quadric;
 mod soft_receiver;
 mod soft_serialize;
 mod soft_swath;
@@ -23,9 +27,17 @@ pub use soft_fraction::{
     shade_of_fraction, visible_fraction,
 };
 pub use soft_graph::{Boundary, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind};
+pub use soft_hourglass::{
+    EseeeCandidate, EseeeError, HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, eseee_all,
+    eseee_candidates, eseee_triple, hourglass_edges,
+};
 pub use soft_light::{
     AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, LightHits, LightObject,
     support_faces,
+};
+pub use soft_quadric::{
+    ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, QUADRIC_NOISE_REL, QuadricError, QuadricPolyline, esee_line,
+    esee_span, esee_spans, is_planar, quadric_polyline,
 };
 pub use soft_receiver::{receiver_faces, soft_arc_pieces, soft_constraints};
 pub use soft_serialize::{soft_readable, soft_to_json};
