@@ -20,9 +20,11 @@ pub use shadow_enumerate::{
     vertex_candidates, viewer_of, was_met,
 };
 pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
+pub(crate) use shadow_pipeline::nearest_triangle;
 pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
 pub use shadow_receiver::{MAX_PIECE_FACES, Piece, arc_pieces, face_plane, line_plane, swath_line};
 pub use shadow_regions::{LEAK_PROBES, shade_regions};
+pub(crate) use shadow_regions::{incenter, probe_triangles};
 pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name, readable, rounded_point, to_json};
 #[cfg(feature = "harness")]
 pub(crate) use shadow_shade::part_of;

@@ -55,7 +55,7 @@ impl ShadowRun {
 }
 
 /// The index of the triangle of `m` nearest `p` (0 distance inside).
-fn nearest_triangle(m: &FaceMesh, p: DVec3) -> Option<usize> {
+pub(crate) fn nearest_triangle(m: &FaceMesh, p: DVec3) -> Option<usize> {
     let dist = |t: &[u32; 3]| {
         let [a, b, c] = t.map(|i| m.vertices[i as usize]);
         triangle_distance(p, a, b, c)

@@ -53,14 +53,14 @@ where
 
 /// Up to [`LEAK_PROBES`] − 1 triangles of a region other than its sample triangle,
 /// spread evenly over its list.
-fn probe_triangles(members: &[u32], sample: u32) -> Vec<u32> {
+pub(crate) fn probe_triangles(members: &[u32], sample: u32) -> Vec<u32> {
     let others: Vec<u32> = members.iter().copied().filter(|&t| t != sample).collect();
     let n = others.len().min(LEAK_PROBES - 1);
     (0..n).map(|i| others[i * others.len() / n.max(1)]).collect()
 }
 
 /// The incenter of triangle `t`.
-fn incenter(m: &FaceMesh, t: u32) -> DVec3 {
+pub(crate) fn incenter(m: &FaceMesh, t: u32) -> DVec3 {
     let [a, b, c] = m.triangles[t as usize].map(|i| m.vertices[i as usize]);
     let (la, lb, lc) = ((b - c).length(), (c - a).length(), (a - b).length());
     let perimeter = la + lb + lc;

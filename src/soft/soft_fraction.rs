@@ -356,6 +356,27 @@ pub fn light_fully_visible<K: Kernel + ?Sized>(
     p: DVec3,
     eps: f64,
 ) -> Result<bool, LightError> {
+    light_fully_visible_ignoring(k, scene, hits, polygon, f, p, eps, &[])
+}
+
+/// [`light_fully_visible`], with the faces `ignore` (sorted) taken out of the scene:
+/// the faces that contain the light within ε ([`support_faces`](super::support_faces)),
+/// which do not occlude it (§6.4: the Cornell box's lamp lies in its ceiling).
+///
+/// # Errors
+/// [`LightError`] if `polygon` is not a light polygon.
+#[allow(clippy::too_many_arguments)]
+pub fn light_fully_visible_ignoring<K: Kernel + ?Sized>(
+    k: &K,
+    scene: &Scene,
+    hits: &GridHits<'_, K>,
+    polygon: &[DVec3],
+    f: FaceId,
+    p: DVec3,
+    eps: f64,
+    ignore: &[FaceId],
+) -> Result<bool, LightError> {
+    let skip = |e: Element| on_face(scene, e, f) || matches!(e, Element::Face(g) if ignore.binary_search(&g).is_ok());
     let light = LightPolygon::new(polygon)?;
     if !light.in_front(p, eps) || !p.is_finite() {
         return Ok(false);
@@ -367,6 +388,7 @@ pub fn light_fully_visible<K: Kernel + ?Sized>(
     }
     let pyramid = Pyramid::new(k, p, &light.vertices);
     if let Some(e) = vertex_ray_blocker(k, scene, hits, &light.vertices, f, p, eps)
+        && !skip(e)
         && element_near_pyramid(k, scene, &pyramid, e, eps)
     {
         return Ok(false);
@@ -374,7 +396,7 @@ pub fn light_fully_visible<K: Kernel + ?Sized>(
     Ok(!pyramid_candidates(hits, &pyramid, eps)
         .into_iter()
         .map(|i| hits.elements().element_of(i as usize))
-        .any(|e| !on_face(scene, e, f) && element_near_pyramid(k, scene, &pyramid, e, eps)))
+        .any(|e| !skip(e) && element_near_pyramid(k, scene, &pyramid, e, eps)))
 }
 
 /// The element blocking a fat ray from a light vertex to `p` (the rule of

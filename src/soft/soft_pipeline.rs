@@ -1,0 +1,275 @@
+//! Soft shadows end to end (§6.4, §6.5): the soft skeleton, its boundaries tagged by
+//! the visible fraction on both sides, every receiver face meshed along the arcs and
+//! the contacts' i-edges, each region shaded lit, penumbra or umbra, and the visible
+//! fraction of the light at every output vertex.
+//!
+//! **Where the light comes from.** A region is *lit* when the light is entirely visible
+//! from its sample point, decided without sampling ([`light_fully_visible_ignoring`]:
+//! nothing within ε of the pyramid from the point to the light); otherwise *umbra* when
+//! no sample of the light is visible and *penumbra* when some is
+//! ([`shade_of_fraction`]). The visible fraction at an output vertex is 1 when every
+//! triangle around it is lit, 0 when every one is umbra, and otherwise the sampled
+//! fraction ([`visible_fraction`], [`LightSamples`]): the skeleton bounds the regions
+//! but does not give the fraction inside the penumbra, so it is always sampled there.
+
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use super::soft_build::{SoftStats, soft_skeleton, tag_boundaries};
+use super::soft_fraction::{
+    LightError, LightSamples, light_fully_visible_ignoring, shade_of_fraction, visible_fraction,
+};
+use super::soft_graph::SoftGraph;
+use super::soft_light::{AreaLight, LightHits};
+use super::soft_receiver::soft_constraints;
+use crate::casting::GridHits;
+use crate::kernel::Kernel;
+use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
+use crate::scene::{FaceId, Scene};
+use crate::shadows::Progress;
+
+/// The result of one soft-shadow run.
+#[derive(Clone, Debug)]
+pub struct SoftRun {
+    /// The skeleton, its arcs tagged umbra, penumbra or inner.
+    pub graph: SoftGraph,
+    /// Its construction counts and times.
+    pub stats: SoftStats,
+    /// Every face of the scene, meshed (in face order).
+    pub meshes: Vec<FaceMesh>,
+    /// The shade of each region of each mesh.
+    pub shades: Vec<Vec<Shade>>,
+    /// The visible fraction of the light at each vertex of each mesh.
+    pub fractions: Vec<Vec<f64>>,
+    /// Time spent tagging the arcs' boundaries.
+    pub tagging: Duration,
+    /// Time spent meshing and shading the regions.
+    pub meshing: Duration,
+    /// Time spent on the vertices' visible fractions.
+    pub lighting: Duration,
+    /// Regions whose probes disagreed (a gap in a boundary around them).
+    pub leaking_regions: usize,
+    /// Output vertices whose fraction was sampled (the others are 0 or 1 from their
+    /// regions).
+    pub sampled_vertices: usize,
+    /// Light samples per fraction.
+    pub samples: usize,
+}
+
+impl SoftRun {
+    /// Constraints refused by the triangulation, over all faces.
+    #[must_use]
+    pub fn constraints_refused(&self) -> usize {
+        self.meshes.iter().map(|m| m.report.constraints_refused).sum()
+    }
+
+    /// The shade of the point `p` of face `f`: the shade of the region of the mesh
+    /// triangle holding it (the nearest one when rounding puts it outside all).
+    #[must_use]
+    pub fn shade_at(&self, f: FaceId, p: DVec3) -> Option<Shade> {
+        let m = self.meshes.get(f.index())?;
+        let t = crate::shadows::nearest_triangle(m, p)?;
+        let r = *m.triangle_region.get(t)? as usize;
+        self.shades.get(f.index())?.get(r).copied()
+    }
+}
+
+/// The constraints of each face: the soft arcs' pieces on their receivers and the
+/// contact segments (§6.2 i-edges, the D0 discontinuities).
+#[must_use]
+pub fn soft_face_constraints(
+    scene: &Scene,
+    graph: &SoftGraph,
+    contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>,
+) -> BTreeMap<FaceId, Vec<Constraint>> {
+    let mut out = soft_constraints(scene, graph);
+    for (f, segs) in contacts {
+        out.entry(*f).or_default().extend(segs.iter().map(|&[a, b]| Constraint {
+            a,
+            b,
+            kind: ConstraintKind::Contact,
+        }));
+    }
+    out
+}
+
+/// What shades a point: the scene, its hits without the light's support faces, the
+/// light and its samples.
+struct Shader<'a, K: Kernel + ?Sized> {
+    k: &'a K,
+    scene: &'a Scene,
+    hits: &'a GridHits<'a, K>,
+    lhits: LightHits<'a, GridHits<'a, K>>,
+    light: &'a AreaLight,
+    samples: &'a LightSamples,
+    eps: f64,
+}
+
+impl<K: Kernel + ?Sized> Shader<'_, K> {
+    fn fraction(&self, f: FaceId, p: DVec3) -> f64 {
+        visible_fraction(self.k, self.scene, &self.lhits, self.samples, f, p, self.eps)
+    }
+
+    fn shade(&self, f: FaceId, p: DVec3) -> Shade {
+        let full = light_fully_visible_ignoring(
+            self.k,
+            self.scene,
+            self.hits,
+            self.light.vertices(),
+            f,
+            p,
+            self.eps,
+            self.lhits.support(),
+        )
+        .unwrap_or(false);
+        if full {
+            return Shade::Lit;
+        }
+        shade_of_fraction(false, self.fraction(f, p))
+    }
+}
+
+/// Runs the soft-shadow pipeline for `light` at `eps` over the scene of `hits` (which
+/// must not hold the light itself), with the contact segments of each face and
+/// `per_side` light samples per side of each triangle of the light
+/// ([`LightSamples::new`]). Parallel over faces; the output is the same for any thread
+/// count.
+///
+/// # Errors
+/// [`LightError`] if the light cannot be sampled.
+pub fn soft_shadows<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: &AreaLight,
+    eps: f64,
+    contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>,
+    per_side: u32,
+    progress: &dyn Progress,
+) -> Result<SoftRun, LightError> {
+    let scene = hits.scene();
+    let samples = LightSamples::new(light.vertices(), per_side)?;
+    let (mut graph, stats) = soft_skeleton(k, hits, light, eps, progress);
+    let shader = Shader {
+        k,
+        scene,
+        hits,
+        lhits: LightHits::new(hits, graph.support.clone()),
+        light,
+        samples: &samples,
+        eps,
+    };
+    let start = Instant::now();
+    tag_boundaries(scene, &mut graph, &|f, p| shader.fraction(f, p));
+    let tagging = start.elapsed();
+    let start = Instant::now();
+    let constraints = soft_face_constraints(scene, &graph, contacts);
+    progress.phase("mesh", scene.face_count() as u64);
+    let empty = Vec::new();
+    let faces: Vec<FaceId> = scene.face_ids().collect();
+    let shaded: Vec<(FaceMesh, Vec<Shade>, usize)> = faces
+        .par_iter()
+        .map(|&f| {
+            progress.tick(1);
+            let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
+            let (shades, leaking) = shade_mesh(&shader, &m);
+            (m, shades, leaking)
+        })
+        .collect();
+    let meshing = start.elapsed();
+    let start = Instant::now();
+    progress.phase("light", shaded.len() as u64);
+    let lit: Vec<(Vec<f64>, usize)> = shaded
+        .par_iter()
+        .map(|(m, shades, _)| {
+            progress.tick(1);
+            vertex_fractions(&shader, m, shades)
+        })
+        .collect();
+    let lighting = start.elapsed();
+    let leaking_regions = shaded.iter().map(|s| s.2).sum();
+    let sampled_vertices = lit.iter().map(|l| l.1).sum();
+    let (meshes, shades): (Vec<FaceMesh>, Vec<Vec<Shade>>) = shaded.into_iter().map(|(m, s, _)| (m, s)).unzip();
+    Ok(SoftRun {
+        graph,
+        stats,
+        meshes,
+        shades,
+        fractions: lit.into_iter().map(|l| l.0).collect(),
+        tagging,
+        meshing,
+        lighting,
+        leaking_regions,
+        sampled_vertices,
+        samples: samples.len(),
+    })
+}
+
+/// The shade of every region of `m` from its sample point, and the number of regions
+/// whose probes (up to [`LEAK_PROBES`](crate::shadows::LEAK_PROBES) of their triangles) disagree.
+fn shade_mesh<K: Kernel + ?Sized>(shader: &Shader<'_, K>, m: &FaceMesh) -> (Vec<Shade>, usize) {
+    let mut members: Vec<Vec<u32>> = vec![Vec::new(); m.regions.len()];
+    for (t, &r) in m.triangle_region.iter().enumerate() {
+        if let Some(list) = members.get_mut(r as usize) {
+            list.push(t as u32);
+        }
+    }
+    let mut leaking = 0;
+    let shades = m
+        .regions
+        .iter()
+        .zip(&members)
+        .map(|(region, list)| {
+            let first = shader.shade(m.face, region.sample);
+            let probes = crate::shadows::probe_triangles(list, region.sample_triangle);
+            if probes
+                .iter()
+                .any(|&t| shader.shade(m.face, crate::shadows::incenter(m, t)) != first)
+            {
+                leaking += 1;
+            }
+            first
+        })
+        .collect();
+    (shades, leaking)
+}
+
+/// The visible fraction at each vertex of `m`: 1 (0) when every triangle around it is
+/// in a lit (umbra) region, else sampled; and how many were sampled.
+fn vertex_fractions<K: Kernel + ?Sized>(shader: &Shader<'_, K>, m: &FaceMesh, shades: &[Shade]) -> (Vec<f64>, usize) {
+    let mut around: Vec<[bool; 3]> = vec![[false; 3]; m.vertices.len()];
+    for (t, &r) in m.triangles.iter().zip(&m.triangle_region) {
+        let s = shades.get(r as usize).copied().unwrap_or(Shade::Umbra);
+        for &v in t {
+            if let Some(a) = around.get_mut(v as usize) {
+                a[shade_slot(s)] = true;
+            }
+        }
+    }
+    let mut sampled = 0;
+    let fractions = m
+        .vertices
+        .iter()
+        .zip(&around)
+        .map(|(&p, a)| match a {
+            [true, false, false] => 1.0,
+            [false, false, true] => 0.0,
+            _ => {
+                sampled += 1;
+                shader.fraction(m.face, p)
+            }
+        })
+        .collect();
+    (fractions, sampled)
+}
+
+/// The slot of a shade in [`vertex_fractions`]' flags.
+fn shade_slot(s: Shade) -> usize {
+    match s {
+        Shade::Lit => 0,
+        Shade::Penumbra => 1,
+        Shade::Umbra => 2,
+    }
+}
