@@ -43,6 +43,8 @@ pub enum What {
     Cast(CastArgs),
     /// The sharp-shadow pipeline per phase, on 1 and 2 threads; or the scaling study.
     Shadow(super::bench_shadow::ShadowArgs),
+    /// The soft-shadow pipeline per phase, on 1 and 2 threads.
+    Soft(super::bench_soft::SoftArgs),
 }
 
 /// The options of `bench cast`.
@@ -88,6 +90,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     match &args.what {
         What::Cast(a) => run_cast(a),
         What::Shadow(a) => super::bench_shadow::run(a),
+        What::Soft(a) => super::bench_soft::run(a),
     }
 }
 

@@ -14,7 +14,7 @@ use epsvis::{
 };
 
 /// The floor added by `--floor` extends this many scene diagonals around the scene.
-const FLOOR_MARGIN_DIAGONALS: f64 = 0.5;
+pub(super) const FLOOR_MARGIN_DIAGONALS: f64 = 0.5;
 
 /// The triangle counts of the scaling study.
 const SCALING_SIZES: [usize; 5] = [1_000, 3_000, 10_000, 30_000, 100_000];

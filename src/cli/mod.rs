@@ -4,11 +4,13 @@
 
 pub mod bench;
 pub mod bench_shadow;
+pub mod bench_soft;
 #[cfg(feature = "harness")]
 pub mod campaign;
 pub mod chart;
 pub mod inspect;
 pub mod shadow;
+pub mod shadow_soft;
 pub mod stability;
 
 use clap::{Parser, Subcommand};

@@ -1,7 +1,8 @@
-//! `epsvis shadow SCENE.obj --light point:X,Y,Z | dir:X,Y,Z [--eps E] --out DIR`: the
-//! sharp shadows of a point or directional light (report §6.3): the graph
-//! (`graph.json`), the scene subdivided along the shadow boundaries (`mesh.obj`, with
-//! `mesh.mtl`) and a picture (`shadows.svg`).
+//! `epsvis shadow SCENE.obj --light point:X,Y,Z | dir:X,Y,Z | area[:X,Y,Z;X,Y,Z;…]
+//! [--eps E] --out DIR`: the sharp shadows of a point or directional light (report
+//! §6.3), or the soft shadows of an area light (§6.4, in [`super::shadow_soft`]): the
+//! graph (`graph.json`), the scene subdivided along the shadow boundaries (`mesh.obj`,
+//! with `mesh.mtl`) and a picture (`shadows.svg`).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -22,40 +23,78 @@ use epsvis::{
 pub struct Args {
     /// The scene (Wavefront OBJ).
     pub scene: PathBuf,
-    /// The light: `point:X,Y,Z` (a point light) or `dir:X,Y,Z` (a directional light
-    /// whose rays travel along X,Y,Z).
+    /// The light: `point:X,Y,Z` (a point light), `dir:X,Y,Z` (a directional light
+    /// whose rays travel along X,Y,Z), `area:X,Y,Z;X,Y,Z;…` (a convex polygon light
+    /// emitting on the side its vertex order turns counter-clockwise around) or `area`
+    /// (the scene's object named `light`, which is then not an occluder).
     #[arg(long, value_parser = parse_light, allow_hyphen_values = true)]
-    pub light: Light,
+    pub light: LightSpec,
     /// ε, in scene units [default: DEFAULT_EPS_FRACTION (1e-5) × the bounding-box diagonal].
     #[arg(long, value_name = "E", value_parser = positive_number, allow_negative_numbers = true)]
     pub eps: Option<f64>,
     /// The output directory (created if missing).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Area lights: the light is sampled at N² points per triangle of its fan for the
+    /// visible fraction at the vertices in the penumbra [default:
+    /// VERTEX_SAMPLES_PER_SIDE (4)].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub light_samples: Option<u32>,
 }
 
-/// Parses `point:X,Y,Z` or `dir:X,Y,Z`.
-pub fn parse_light(text: &str) -> Result<Light, String> {
-    let (kind, rest) = text
-        .split_once(':')
-        .ok_or_else(|| format!("'{text}' is not a light: expected point:X,Y,Z or dir:X,Y,Z"))?;
-    let coords: Vec<&str> = rest.split(',').collect();
-    let values: Result<Vec<f64>, _> = coords.iter().map(|c| c.trim().parse::<f64>()).collect();
-    let values = match values {
-        Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => v,
-        _ => return Err(format!("'{rest}' is not three finite numbers X,Y,Z")),
-    };
-    let p = DVec3::new(values[0], values[1], values[2]);
+/// The light of `--light`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LightSpec {
+    /// A point or directional light (sharp shadows).
+    Sharp(Light),
+    /// An area light given by its vertices (soft shadows).
+    Area(Vec<DVec3>),
+    /// The area light of the scene's object named `light`.
+    AreaObject,
+}
+
+/// The object name `--light area` takes the light from.
+pub const LIGHT_OBJECT: &str = "light";
+
+/// Parses `point:X,Y,Z`, `dir:X,Y,Z`, `area:X,Y,Z;X,Y,Z;…` or `area`.
+pub fn parse_light(text: &str) -> Result<LightSpec, String> {
+    if text == "area" {
+        return Ok(LightSpec::AreaObject);
+    }
+    let (kind, rest) = text.split_once(':').ok_or_else(|| {
+        format!("'{text}' is not a light: expected point:X,Y,Z, dir:X,Y,Z, area:X,Y,Z;X,Y,Z;... or area")
+    })?;
     match kind {
-        "point" => Ok(Light::Point(p)),
-        "dir" if p != DVec3::ZERO => Ok(Light::Directional(p)),
-        "dir" => Err("a directional light needs a non-zero direction".into()),
-        _ => Err(format!("unknown light kind '{kind}': expected point or dir")),
+        "point" => Ok(LightSpec::Sharp(Light::Point(point3(rest)?))),
+        "dir" => match point3(rest)? {
+            p if p != DVec3::ZERO => Ok(LightSpec::Sharp(Light::Directional(p))),
+            _ => Err("a directional light needs a non-zero direction".into()),
+        },
+        "area" => {
+            let vertices = rest.split(';').map(point3).collect::<Result<Vec<_>, _>>()?;
+            if vertices.len() < 3 {
+                return Err(format!(
+                    "an area light needs at least 3 vertices X,Y,Z;X,Y,Z;X,Y,Z, got {}",
+                    vertices.len()
+                ));
+            }
+            Ok(LightSpec::Area(vertices))
+        }
+        _ => Err(format!("unknown light kind '{kind}': expected point, dir or area")),
+    }
+}
+
+/// Parses `X,Y,Z` (three finite numbers).
+fn point3(text: &str) -> Result<DVec3, String> {
+    let values: Result<Vec<f64>, _> = text.split(',').map(|c| c.trim().parse::<f64>()).collect();
+    match values {
+        Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => Ok(DVec3::new(v[0], v[1], v[2])),
+        _ => Err(format!("'{text}' is not three finite numbers X,Y,Z")),
     }
 }
 
 /// A progress bar on stderr (hidden when stderr is not a terminal).
-struct Bar(ProgressBar);
+pub(super) struct Bar(pub(super) ProgressBar);
 
 impl Progress for Bar {
     fn phase(&self, name: &'static str, total: u64) {
@@ -68,7 +107,7 @@ impl Progress for Bar {
     }
 }
 
-fn bar() -> Bar {
+pub(super) fn bar() -> Bar {
     let pb = ProgressBar::new(0);
     if let Ok(style) = ProgressStyle::with_template("{msg:>9} [{bar:40}] {pos}/{len} {per_sec}") {
         pb.set_style(style.progress_chars("=> "));
@@ -86,7 +125,11 @@ pub fn run(args: &Args) -> Result<(), CliError> {
             args.scene.display()
         )));
     }
-    if let Light::Point(p) = args.light {
+    let light = match &args.light {
+        LightSpec::Sharp(light) => *light,
+        spec => return super::shadow_soft::run(args, scene, spec, start),
+    };
+    if let Light::Point(p) = light {
         check_point_light(&scene, p)?;
     }
     let eps = args.eps.unwrap_or_else(|| scene.default_eps());
@@ -99,7 +142,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let setup = t.elapsed();
     let contacts = imesh.segments_by_face();
     let progress = bar();
-    let run = sharp_shadows(&k, &hits, args.light, eps, &contacts, &progress);
+    let run = sharp_shadows(&k, &hits, light, eps, &contacts, &progress);
     progress.0.finish_and_clear();
     let t = Instant::now();
     write_outputs(&args.out, &scene, &run, &imesh, &contacts)?;
@@ -121,7 +164,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     ))
 }
 
-fn check_point_light(scene: &Scene, p: DVec3) -> Result<(), CliError> {
+pub(super) fn check_point_light(scene: &Scene, p: DVec3) -> Result<(), CliError> {
     let (lo, hi) = scene.bbox();
     let far = 1e6 * scene.diagonal().max(lo.abs().max(hi.abs()).max_element()).max(1.0);
     if (p - 0.5 * (lo + hi)).length() > far {
@@ -132,7 +175,7 @@ fn check_point_light(scene: &Scene, p: DVec3) -> Result<(), CliError> {
     Ok(())
 }
 
-fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+pub(super) fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     let tmp = path.with_extension("partial");
     std::fs::write(&tmp, bytes)
         .and_then(|()| std::fs::rename(&tmp, path))
@@ -142,8 +185,13 @@ fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 /// The graph as JSON, with the i-edges of contacts and intersections (§6.2, the D0
 /// discontinuities) beside it.
 fn graph_json(run: &ShadowRun, imesh: &IMesh) -> String {
-    let eps = run.graph.eps;
     let mut json = to_json(&run.graph);
+    add_iedges(&mut json, imesh, run.graph.eps);
+    serde_json::to_string_pretty(&json).unwrap_or_default()
+}
+
+/// Adds the i-edges of `imesh` to the graph's JSON, under `i_edges`.
+pub(super) fn add_iedges(json: &mut serde_json::Value, imesh: &IMesh, eps: f64) {
     let iedges: Vec<serde_json::Value> = imesh
         .edges()
         .iter()
@@ -158,7 +206,6 @@ fn graph_json(run: &ShadowRun, imesh: &IMesh) -> String {
     if let Some(map) = json.as_object_mut() {
         map.insert("i_edges".into(), serde_json::Value::Array(iedges));
     }
-    serde_json::to_string_pretty(&json).unwrap_or_default()
 }
 
 fn write_outputs(
@@ -217,14 +264,14 @@ const LIT_WEIGHT: f64 = 0.5;
 
 /// Whether the triangle's front (its vertex order) faces the eye; the picture culls back
 /// faces, so that one-sided walls (the Cornell box) do not hide what they enclose.
-fn faces_eye(t: &[DVec3; 3], eye: DVec3) -> bool {
+pub(super) fn faces_eye(t: &[DVec3; 3], eye: DVec3) -> bool {
     let n = (t[1] - t[0]).cross(t[2] - t[0]);
     n.dot(eye - (t[0] + t[1] + t[2]) / 3.0) > 0.0
 }
 
 /// The view, among [`VIEW_AZIMUTHS`] around the scene, that sees the most shaded area
 /// from the front (umbra counted fully, lit by [`LIT_WEIGHT`]); the first on ties.
-fn best_view(lo: DVec3, hi: DVec3, triangles: &[([DVec3; 3], Shade)]) -> View {
+pub(super) fn best_view(lo: DVec3, hi: DVec3, triangles: &[([DVec3; 3], Shade)]) -> View {
     let score = |v: &View| {
         triangles
             .iter()

@@ -25,7 +25,7 @@ pub use soft_enumerate::{
 };
 pub use soft_fraction::{
     DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,
-    light_fully_visible_ignoring, shade_of_fraction, visible_fraction,
+    light_fully_visible_ignoring, light_partly_visible, shade_of_fraction, visible_fraction,
 };
 pub use soft_graph::{Boundary, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind};
 pub use soft_hourglass::{
@@ -36,7 +36,10 @@ pub use soft_light::{
     AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, LightHits, LightObject,
     support_faces,
 };
-pub use soft_pipeline::{SoftRun, soft_face_constraints, soft_shadows};
+pub use soft_pipeline::{
+    SQUARE_LIGHT_SIDE_DIAGONALS, SoftRun, VERTEX_SAMPLES_PER_SIDE, soft_face_constraints, soft_shadows,
+    square_light_above,
+};
 pub use soft_quadric::{
     ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, QUADRIC_NOISE_REL, QuadricError, QuadricPolyline, esee_line,
     esee_span, esee_spans, is_planar, quadric_polyline,

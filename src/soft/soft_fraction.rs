@@ -153,6 +153,12 @@ pub struct LightSamples {
 }
 
 impl LightSamples {
+    /// Whether `p` of face `f` can see the light at all: `p` in front of the light's
+    /// plane and some light vertex in front of `f`, both by more than ε.
+    fn sees_light(&self, scene: &Scene, f: FaceId, p: DVec3, eps: f64) -> bool {
+        self.light.in_front(p, eps) && !faces_away_from(scene, f, self.vertices(), eps)
+    }
+
     /// The samples of the convex planar `polygon` at `per_side` subdivisions per fan
     /// triangle side (see the type's documentation; [`DEFAULT_SAMPLES_PER_SIDE`]).
     ///
@@ -295,7 +301,7 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    if !samples.light.in_front(p, eps) || faces_away_from(scene, f, samples.vertices(), eps) {
+    if !samples.sees_light(scene, f, p, eps) {
         return 0.0;
     }
     let mut sum = 0.0;
@@ -305,6 +311,29 @@ where
         }
     }
     sum.min(1.0)
+}
+
+/// Whether some sample of the light is visible from `p` of face `f`, by the rule of
+/// [`visible_fraction`] (which is then above 0), stopping at the first one: the cheap
+/// test between umbra and penumbra.
+pub fn light_partly_visible<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    samples: &LightSamples,
+    f: FaceId,
+    p: DVec3,
+    eps: f64,
+) -> bool
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    samples.sees_light(scene, f, p, eps)
+        && samples
+            .points
+            .iter()
+            .any(|&q| point_shade(k, scene, hits, Light::Point(q), f, p, eps) == Shade::Lit)
 }
 
 /// The shade of a point from its light visibility (§6.5): [`Shade::Lit`] iff the whole

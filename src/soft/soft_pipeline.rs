@@ -7,7 +7,7 @@
 //! from its sample point, decided without sampling ([`light_fully_visible_ignoring`]:
 //! nothing within ε of the pyramid from the point to the light); otherwise *umbra* when
 //! no sample of the light is visible and *penumbra* when some is
-//! ([`shade_of_fraction`]). The visible fraction at an output vertex is 1 when every
+//! ([`light_partly_visible`], the rule of [`shade_of_fraction`] without the sum). The visible fraction at an output vertex is 1 when every
 //! triangle around it is lit, 0 when every one is umbra, and otherwise the sampled
 //! fraction ([`visible_fraction`], [`LightSamples`]): the skeleton bounds the regions
 //! but does not give the fraction inside the penumbra, so it is always sampled there.
@@ -19,17 +19,50 @@ use glam::DVec3;
 use rayon::prelude::*;
 
 use super::soft_build::{SoftStats, soft_skeleton, tag_boundaries};
+#[cfg(doc)]
+use super::soft_fraction::shade_of_fraction;
 use super::soft_fraction::{
-    LightError, LightSamples, light_fully_visible_ignoring, shade_of_fraction, visible_fraction,
+    LightError, LightSamples, light_fully_visible_ignoring, light_partly_visible, visible_fraction,
 };
 use super::soft_graph::SoftGraph;
-use super::soft_light::{AreaLight, LightHits};
+use super::soft_light::{AreaLight, AreaLightError, LightHits};
 use super::soft_receiver::soft_constraints;
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
 use crate::scene::{FaceId, Scene};
 use crate::shadows::Progress;
+
+/// The side of [`square_light_above`]'s light, in scene diagonals: a lamp a tenth of the
+/// scene across, large enough for wide penumbrae.
+pub const SQUARE_LIGHT_SIDE_DIAGONALS: f64 = 0.1;
+
+/// A square area light of side `side_diagonals` scene diagonals, horizontal (normal
+/// along −[`LIGHT_UP_AXIS`](crate::LIGHT_UP_AXIS)), centred where
+/// [`light_above`](crate::light_above) puts the point light, emitting down.
+///
+/// # Errors
+/// [`AreaLightError`] if the square is degenerate (a non-finite or empty scene).
+pub fn square_light_above(scene: &Scene, side_diagonals: f64) -> Result<AreaLight, AreaLightError> {
+    let c = crate::light_above(scene);
+    let h = 0.5 * side_diagonals * scene.diagonal();
+    let corner = |x: f64, z: f64| DVec3::new(c.x + x * h, c.y, c.z + z * h);
+    AreaLight::new(vec![
+        corner(-1.0, -1.0),
+        corner(1.0, -1.0),
+        corner(1.0, 1.0),
+        corner(-1.0, 1.0),
+    ])
+}
+
+/// The default density of the light samples for the vertices' visible fractions
+/// ([`LightSamples::new`]): 4² sub-triangles per triangle of the light's fan, 32
+/// samples for a quad, each fraction within the weight of the cells the shadow's
+/// boundary crosses ([`LightSamples::error_bound`]). The shading of the regions uses the
+/// finer [`DEFAULT_SAMPLES_PER_SIDE`](super::DEFAULT_SAMPLES_PER_SIDE) (it stops at the
+/// first visible sample); vertex colours are smooth, and 4× fewer casts per vertex keep
+/// large scenes (the bunny under a square light) within seconds.
+pub const VERTEX_SAMPLES_PER_SIDE: u32 = 4;
 
 /// The result of one soft-shadow run.
 #[derive(Clone, Debug)]
@@ -55,7 +88,7 @@ pub struct SoftRun {
     /// Output vertices whose fraction was sampled (the others are 0 or 1 from their
     /// regions).
     pub sampled_vertices: usize,
-    /// Light samples per fraction.
+    /// Light samples per vertex fraction.
     pub samples: usize,
 }
 
@@ -104,13 +137,16 @@ struct Shader<'a, K: Kernel + ?Sized> {
     hits: &'a GridHits<'a, K>,
     lhits: LightHits<'a, GridHits<'a, K>>,
     light: &'a AreaLight,
+    /// For the shades (umbra or penumbra).
     samples: &'a LightSamples,
+    /// For the vertices' fractions.
+    vertex_samples: &'a LightSamples,
     eps: f64,
 }
 
 impl<K: Kernel + ?Sized> Shader<'_, K> {
     fn fraction(&self, f: FaceId, p: DVec3) -> f64 {
-        visible_fraction(self.k, self.scene, &self.lhits, self.samples, f, p, self.eps)
+        visible_fraction(self.k, self.scene, &self.lhits, self.vertex_samples, f, p, self.eps)
     }
 
     fn shade(&self, f: FaceId, p: DVec3) -> Shade {
@@ -126,16 +162,29 @@ impl<K: Kernel + ?Sized> Shader<'_, K> {
         )
         .unwrap_or(false);
         if full {
-            return Shade::Lit;
+            Shade::Lit
+        } else if light_partly_visible(self.k, self.scene, &self.lhits, self.samples, f, p, self.eps) {
+            Shade::Penumbra
+        } else {
+            Shade::Umbra
         }
-        shade_of_fraction(false, self.fraction(f, p))
+    }
+
+    /// The shade as a fraction for [`tag_boundaries`]: 1 lit, 0 umbra, ½ penumbra (the
+    /// tags only ask whether the whole light or none of it is seen).
+    fn shade_value(&self, f: FaceId, p: DVec3) -> f64 {
+        match self.shade(f, p) {
+            Shade::Lit => 1.0,
+            Shade::Penumbra => 0.5,
+            Shade::Umbra => 0.0,
+        }
     }
 }
 
 /// Runs the soft-shadow pipeline for `light` at `eps` over the scene of `hits` (which
 /// must not hold the light itself), with the contact segments of each face and
-/// `per_side` light samples per side of each triangle of the light
-/// ([`LightSamples::new`]). Parallel over faces; the output is the same for any thread
+/// `per_side` light samples per side of each triangle of the light for the vertices'
+/// fractions ([`LightSamples::new`]; [`VERTEX_SAMPLES_PER_SIDE`] by default). Parallel over faces; the output is the same for any thread
 /// count.
 ///
 /// # Errors
@@ -150,7 +199,8 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
     progress: &dyn Progress,
 ) -> Result<SoftRun, LightError> {
     let scene = hits.scene();
-    let samples = LightSamples::new(light.vertices(), per_side)?;
+    let samples = LightSamples::new(light.vertices(), super::DEFAULT_SAMPLES_PER_SIDE)?;
+    let vertex_samples = LightSamples::new(light.vertices(), per_side)?;
     let (mut graph, stats) = soft_skeleton(k, hits, light, eps, progress);
     let shader = Shader {
         k,
@@ -159,10 +209,11 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         lhits: LightHits::new(hits, graph.support.clone()),
         light,
         samples: &samples,
+        vertex_samples: &vertex_samples,
         eps,
     };
     let start = Instant::now();
-    tag_boundaries(scene, &mut graph, &|f, p| shader.fraction(f, p));
+    tag_boundaries(scene, &mut graph, &|f, p| shader.shade_value(f, p));
     let tagging = start.elapsed();
     let start = Instant::now();
     let constraints = soft_face_constraints(scene, &graph, contacts);
@@ -203,7 +254,7 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         lighting,
         leaking_regions,
         sampled_vertices,
-        samples: samples.len(),
+        samples: vertex_samples.len(),
     })
 }
 
