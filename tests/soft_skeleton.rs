@@ -337,26 +337,21 @@ fn an_edge_parallel_to_a_light_edge_gives_d1_arcs() {
     }
 }
 
+/// The JSON of the soft graph computed on a pool of `threads` threads.
+fn json_on(threads: usize, scene: &Scene, light: &AreaLight) -> String {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a pool");
+    pool.install(|| soft_to_json(&skeleton(scene, light).0).to_string())
+}
+
 #[test]
 fn the_output_is_the_same_for_one_and_two_threads() {
     let (scene, light) = box_scene();
-    let json = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a pool");
-        pool.install(|| soft_to_json(&skeleton(&scene, &light).0).to_string())
-    };
-    assert!(json(1) == json(2));
-    let (cornell, light) = cornell();
-    let json = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a pool");
-        pool.install(|| soft_to_json(&skeleton(&cornell, &light).0).to_string())
-    };
-    assert!(json(1) == json(2));
+    assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
+    let (scene, light) = cornell();
+    assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
 }
 
 fn cornell() -> (Scene, AreaLight) {

@@ -23,10 +23,12 @@ pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
 pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
 pub use shadow_receiver::{MAX_PIECE_FACES, Piece, arc_pieces, face_plane, line_plane, swath_line};
 pub use shadow_regions::{LEAK_PROBES, shade_regions};
+pub(crate) use shadow_serialize::ending_text;
 pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name, readable, rounded_point, to_json};
 #[cfg(feature = "harness")]
 pub(crate) use shadow_shade::part_of;
 pub use shadow_shade::{SHADE_END_MARGIN_EPS, faces_away, point_shade};
 pub(crate) use shadow_swath::order_coincident;
 pub use shadow_swath::{edge_parameter, nodes_by_generator, sub_swaths};
+pub(crate) use shadow_validate::structure;
 pub use shadow_validate::{Violation, assert_well_formed, check_graph};

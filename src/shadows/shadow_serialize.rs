@@ -73,13 +73,26 @@ fn light_text(light: Light, eps: f64) -> String {
 
 fn node_text(n: &Node, eps: f64) -> String {
     let mut s = format!("{:?} [{}]", n.kind, names(&n.generators));
-    if n.root != 0 {
-        let _ = write!(s, " root {}", n.root);
+    s.push_str(&ending_text((n.root, n.crossing), n.blocker, n.receiver_point, eps));
+    s
+}
+
+/// The end of a node's readable line: its root (when not 0), crossing flag, and
+/// receiver with its rounded point (or `escapes`).
+pub(crate) fn ending_text(
+    (root, crossing): (u8, bool),
+    blocker: Option<Element>,
+    receiver_point: Option<DVec3>,
+    eps: f64,
+) -> String {
+    let mut s = String::new();
+    if root != 0 {
+        let _ = write!(s, " root {root}");
     }
-    if n.crossing {
+    if crossing {
         s.push_str(" crossing");
     }
-    match (n.blocker, n.receiver_point) {
+    match (blocker, receiver_point) {
         (Some(b), Some(p)) => {
             let _ = write!(s, " -> {} at {}", element_name(b), rounded_point(p, eps));
         }

@@ -56,26 +56,33 @@ pub enum Violation {
 /// Every broken invariant of `graph` (empty when it is well formed).
 #[must_use]
 pub fn check_graph(scene: &Scene, graph: &Graph) -> Vec<Violation> {
-    let mut out = Vec::new();
-    let n = graph.nodes.len();
-    for (i, a) in graph.arcs.iter().enumerate() {
-        for &e in &a.ends {
-            if e >= n {
-                out.push(Violation::MissingEnd { arc: i, node: e });
-            }
-        }
-        if a.ends[0] == a.ends[1] {
-            out.push(Violation::SameEnds { arc: i });
-        }
-    }
-    for i in 1..n {
-        if graph.nodes[i - 1].key() >= graph.nodes[i].key() {
-            out.push(Violation::NodeOrder { node: i });
-        }
-    }
+    let keys: Vec<_> = graph.nodes.iter().map(Node::key).collect();
+    let mut out = structure(graph.arcs.iter().map(|a| a.ends), &keys);
     out.extend(duplicates(scene, graph));
     if out.is_empty() {
         out.extend(open_ends(scene, graph));
+    }
+    out
+}
+
+/// The arcs' ends that name no node or the same node twice, and the node keys out of
+/// order or repeated (`keys` in node order).
+pub(crate) fn structure<K: Ord>(ends: impl Iterator<Item = [usize; 2]>, keys: &[K]) -> Vec<Violation> {
+    let mut out = Vec::new();
+    for (i, e) in ends.enumerate() {
+        for &x in &e {
+            if x >= keys.len() {
+                out.push(Violation::MissingEnd { arc: i, node: x });
+            }
+        }
+        if e[0] == e[1] {
+            out.push(Violation::SameEnds { arc: i });
+        }
+    }
+    for i in 1..keys.len() {
+        if keys[i - 1] >= keys[i] {
+            out.push(Violation::NodeOrder { node: i });
+        }
     }
     out
 }

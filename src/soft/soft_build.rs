@@ -13,6 +13,7 @@ use super::soft_enumerate::{
 };
 use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
 use super::soft_light::{AreaLight, LightHits, support_faces};
+use super::soft_receiver::in_face;
 use super::soft_swath::{light_edge_swaths, light_vertex_swaths, two_plane_swaths};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
@@ -245,20 +246,4 @@ fn swath_normal(scene: &Scene, light: &AreaLight, arc: &SoftArc) -> Option<DVec3
         _ => return None,
     };
     d.cross(along).try_normalize()
-}
-
-/// Whether `x` (on the face's plane) is inside the face polygon, by the crossing number
-/// in the plane.
-fn in_face(pts: &[DVec3], n: DVec3, x: DVec3) -> bool {
-    let u = n.any_orthonormal_vector();
-    let v = n.cross(u);
-    let flat = |p: DVec3| glam::DVec2::new((p - x).dot(u), (p - x).dot(v));
-    let mut c = false;
-    for i in 0..pts.len() {
-        let (a, b) = (flat(pts[i]), flat(pts[(i + 1) % pts.len()]));
-        if (a.y > 0.0) != (b.y > 0.0) && 0.0 < a.x + (0.0 - a.y) * (b.x - a.x) / (b.y - a.y) {
-            c = !c;
-        }
-    }
-    c
 }

@@ -90,3 +90,20 @@ pub(crate) fn nearest_on_segment(p: DVec3, [a, b]: [DVec3; 2]) -> DVec3 {
     let s = ((p - a).dot(w) / w.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
     a + w * s
 }
+
+/// Whether `x` (on the face's plane, `n` its normal) is inside the face polygon `pts`,
+/// by the crossing number in the plane.
+#[must_use]
+pub(crate) fn in_face(pts: &[DVec3], n: DVec3, x: DVec3) -> bool {
+    let u = n.any_orthonormal_vector();
+    let v = n.cross(u);
+    let flat = |p: DVec3| glam::DVec2::new((p - x).dot(u), (p - x).dot(v));
+    let mut c = false;
+    for i in 0..pts.len() {
+        let (a, b) = (flat(pts[i]), flat(pts[(i + 1) % pts.len()]));
+        if (a.y > 0.0) != (b.y > 0.0) && 0.0 < a.x - a.y * (b.x - a.x) / (b.y - a.y) {
+            c = !c;
+        }
+    }
+    c
+}

@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use serde_json::{Value, json};
 
 use super::soft_graph::{SoftArc, SoftGraph, SoftNode};
-use crate::shadows::{element_name, generator_name, rounded_point};
+use crate::shadows::{element_name, ending_text, generator_name, rounded_point};
 use crate::stabbing::Generator;
 
 fn names(gs: &[Generator]) -> String {
@@ -30,18 +30,7 @@ fn node_text(n: &SoftNode, eps: f64) -> String {
     if let Some(f) = n.plane_face {
         let _ = write!(s, " plane f{}", f.0);
     }
-    if n.root != 0 {
-        let _ = write!(s, " root {}", n.root);
-    }
-    if n.crossing {
-        s.push_str(" crossing");
-    }
-    match (n.blocker, n.receiver_point) {
-        (Some(b), Some(p)) => {
-            let _ = write!(s, " -> {} at {}", element_name(b), rounded_point(p, eps));
-        }
-        _ => s.push_str(" escapes"),
-    }
+    s.push_str(&ending_text((n.root, n.crossing), n.blocker, n.receiver_point, eps));
     s
 }
 

@@ -226,33 +226,81 @@ where
     H: HitSource + ?Sized,
 {
     let midline = Line::new(light.edge_point(j, 0.5 * (t0 + t1)), scene.vertex(v));
-    if !light.emits_along(midline) {
+    let (le, gv) = (Generator::LightEdge(j as u32), Generator::Vertex(v));
+    let sub = SubSwath {
+        kind: SwathKind::EsV,
+        swath: vec![le, gv],
+        natives: vec![gv],
+        light_edges: vec![j],
+        apex_edges: scene.vertex_edges(v).collect(),
+        ends: [i0, i1],
+        span: [t0, t1],
+        midline,
+    };
+    validated(k, scene, hits, light, nodes, sub, eps)
+}
+
+/// A sub-swath to validate by its midline (§5.2).
+pub(crate) struct SubSwath {
+    /// Its swath's kind.
+    pub kind: SwathKind,
+    /// The swath's generators.
+    pub swath: Vec<Generator>,
+    /// The scene generators the midline must meet.
+    pub natives: Vec<Generator>,
+    /// The light edges of the swath (for its order of discontinuity).
+    pub light_edges: Vec<usize>,
+    /// Scene edges whose coplanarity with a light edge makes it D1 besides its own.
+    pub apex_edges: Vec<EdgeId>,
+    /// The end nodes.
+    pub ends: [usize; 2],
+    /// Their parameters along the reference element.
+    pub span: [f64; 2],
+    /// The midline.
+    pub midline: Line,
+}
+
+/// The arc of a sub-swath whose midline leaves the light on its emitting side and is
+/// valid and blocked (§5.2): its generators are the swath's, enriched with those the
+/// midline and both end nodes meet.
+pub(crate) fn validated<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: &AreaLight,
+    nodes: &[SoftNode],
+    sub: SubSwath,
+    eps: f64,
+) -> Option<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    if !light.emits_along(sub.midline) {
         return None;
     }
-    let (le, gv) = (Generator::LightEdge(j as u32), Generator::Vertex(v));
-    let cast = cast_esl(k, scene, hits, midline, &[gv], eps, CastMode::Epsilon);
+    let cast = cast_esl(k, scene, hits, sub.midline, &sub.natives, eps, CastMode::Epsilon);
     let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
         return None;
     };
-    let mut generators = vec![le, gv];
+    let mut generators = sub.swath.clone();
     generators.extend(
         cast.generators
             .iter()
             .copied()
-            .filter(|g| *g != gv && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
+            .filter(|g| !sub.natives.contains(g) && sub.ends.iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
     );
     generators.sort_unstable();
     generators.dedup();
-    let at_apex: Vec<EdgeId> = scene.vertex_edges(v).collect();
     Some(SoftArc {
-        kind: SwathKind::EsV,
-        swath: vec![le, gv],
-        discontinuity: order(scene, light, &[j], &generators, &at_apex, eps),
+        kind: sub.kind,
+        swath: sub.swath,
+        discontinuity: order(scene, light, &sub.light_edges, &generators, &sub.apex_edges, eps),
         generators,
-        ends: [i0, i1],
-        span: [t0, t1],
+        ends: sub.ends,
+        span: sub.span,
         receiver: blocker.element,
-        midline,
+        midline: sub.midline,
         receiver_point: blocker.point,
         boundary: None,
         samples: Vec::new(),
@@ -312,35 +360,16 @@ where
 {
     let [a, b] = scene.edge_points(e);
     let s = 0.5 * (nodes[i0].line.origin + nodes[i1].line.origin);
-    let midline = Line::new(s, 0.5 * (a + b));
-    if !light.emits_along(midline) {
-        return None;
-    }
     let (le, ge) = (Generator::LightEdge(j as u32), Generator::Edge(e));
-    let cast = cast_esl(k, scene, hits, midline, &[ge], eps, CastMode::Epsilon);
-    let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
-        return None;
-    };
-    let mut generators = vec![le, ge];
-    generators.extend(
-        cast.generators
-            .iter()
-            .copied()
-            .filter(|g| *g != ge && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
-    );
-    generators.sort_unstable();
-    generators.dedup();
-    Some(SoftArc {
+    let sub = SubSwath {
         kind: SwathKind::TwoPlane,
         swath: vec![le, ge],
-        discontinuity: order(scene, light, &[j], &generators, &[], eps),
-        generators,
+        natives: vec![ge],
+        light_edges: vec![j],
+        apex_edges: Vec::new(),
         ends: [i0, i1],
         span: [0.0, 1.0],
-        receiver: blocker.element,
-        midline,
-        receiver_point: blocker.point,
-        boundary: None,
-        samples: Vec::new(),
-    })
+        midline: Line::new(s, 0.5 * (a + b)),
+    };
+    validated(k, scene, hits, light, nodes, sub, eps)
 }

@@ -11,7 +11,7 @@ use std::collections::BTreeMap;
 use glam::DVec3;
 
 use super::soft_graph::{SoftGraph, SoftNode};
-use super::soft_receiver::{nearest_on_segment, soft_arc_pieces};
+use super::soft_receiver::{in_face, nearest_on_segment, soft_arc_pieces};
 use crate::kernel::{EPS_TEST_ETA, FilteredKernel, Kernel};
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use crate::shadows::{Piece, Violation, edge_parameter, face_plane};
@@ -20,23 +20,8 @@ use crate::stabbing::Generator;
 /// Every broken invariant of `graph` (empty when it is well formed).
 #[must_use]
 pub fn check_soft_graph(scene: &Scene, graph: &SoftGraph) -> Vec<Violation> {
-    let mut out = Vec::new();
-    let n = graph.nodes.len();
-    for (i, a) in graph.arcs.iter().enumerate() {
-        for &e in &a.ends {
-            if e >= n {
-                out.push(Violation::MissingEnd { arc: i, node: e });
-            }
-        }
-        if a.ends[0] == a.ends[1] {
-            out.push(Violation::SameEnds { arc: i });
-        }
-    }
-    for i in 1..n {
-        if graph.nodes[i - 1].key() >= graph.nodes[i].key() {
-            out.push(Violation::NodeOrder { node: i });
-        }
-    }
+    let keys: Vec<_> = graph.nodes.iter().map(SoftNode::key).collect();
+    let mut out = crate::shadows::structure(graph.arcs.iter().map(|a| a.ends), &keys);
     out.extend(duplicates(scene, graph));
     if out.is_empty() {
         out.extend(open_ends(scene, graph));
@@ -154,21 +139,7 @@ fn leaves_face(scene: &Scene, f: FaceId, x: DVec3, wide: f64) -> bool {
     let Some(n) = n.try_normalize() else { return true };
     let near_border =
         (0..pts.len()).any(|i| nearest_on_segment(x, [pts[i], pts[(i + 1) % pts.len()]]).distance(x) <= wide);
-    near_border || !inside(&pts, n, x)
-}
-
-fn inside(pts: &[DVec3], n: DVec3, x: DVec3) -> bool {
-    let u = n.any_orthonormal_vector();
-    let v = n.cross(u);
-    let flat = |p: DVec3| glam::DVec2::new((p - x).dot(u), (p - x).dot(v));
-    let mut c = false;
-    for i in 0..pts.len() {
-        let (a, b) = (flat(pts[i]), flat(pts[(i + 1) % pts.len()]));
-        if (a.y > 0.0) != (b.y > 0.0) && 0.0 < a.x - a.y * (b.x - a.x) / (b.y - a.y) {
-            c = !c;
-        }
-    }
-    c
+    near_border || !in_face(&pts, n, x)
 }
 
 /// Whether the node meets the border of face `f`: one of its generators, met
