@@ -1,0 +1,195 @@
+//! The quadric part of the soft skeleton (§6.4): the EsEEE nodes of the hourglass
+//! enumeration ([`eseee_all`]) and the EsEE swaths between the nodes lying on them,
+//! validated by their midlines and sampled on their receivers ([`quadric_polyline`],
+//! §6.5).
+
+use std::collections::BTreeMap;
+
+use rayon::prelude::*;
+
+use super::soft_enumerate::SoftCandidate;
+use super::soft_graph::{SoftArc, SoftNode, SwathKind};
+use super::soft_hourglass::eseee_all;
+use super::soft_light::AreaLight;
+use super::soft_quadric::{esee_line, is_planar, quadric_polyline};
+use super::soft_swath::{SubSwath, validated};
+use crate::casting::{GridHits, HitSource};
+use crate::kernel::Kernel;
+use crate::scene::{EdgeId, Element, Scene};
+use crate::shadows::face_plane;
+use crate::stabbing::{EslKind, Generator};
+
+/// The largest distance, in ε, between an EsEE arc's sampled polyline on its receiver
+/// and the conic it stands for: the receiver's constraints are ε-accurate anyway (the
+/// ESLs at their ends are), so a finer polyline would only add vertices.
+pub const ESEE_TRACE_TOL_EPS: f64 = 1.0;
+
+/// The most points of an EsEE arc's polyline: enough for a conic arc within ε at any
+/// scale the corpus has (the refinement halves the worst piece; 64 points bound the
+/// deviation by 64⁻² of a single chord's).
+pub const ESEE_MAX_TRACE_POINTS: usize = 64;
+
+/// The EsEEE candidates of every light edge (§6.4: the hourglass of the light edge and
+/// a scene edge, traversed for pairs of edges, E4 through the four), leaving the light
+/// on its emitting side; a light edge the enumeration refuses adds nothing (counted in
+/// the second value).
+#[must_use]
+pub fn eseee_soft_candidates<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: &AreaLight,
+    eps: f64,
+) -> (Vec<SoftCandidate>, usize) {
+    let mut out = Vec::new();
+    let mut refused = 0;
+    for j in 0..light.len() {
+        let Ok(found) = eseee_all(k, hits, light.edge(j), eps) else {
+            refused += 1;
+            continue;
+        };
+        for c in found.into_iter().filter(|c| light.emits_along(c.line)) {
+            let natives: Vec<Generator> = c.edges.iter().map(|&e| Generator::Edge(e)).collect();
+            let mut generators = vec![Generator::LightEdge(j as u32)];
+            generators.extend(&natives);
+            out.push(SoftCandidate {
+                kind: EslKind::EsEEE,
+                generators,
+                natives,
+                plane_face: None,
+                root: c.root,
+                line: c.line,
+            });
+        }
+    }
+    (out, refused)
+}
+
+/// An EsEE swath: its light edge and two scene edges, increasing.
+type EeSwath = (usize, EdgeId, EdgeId);
+
+/// The nodes on each EsEE swath, with their parameter along its light edge: an EsEEE
+/// node lies on the swaths of each pair of its edges; a VsEE node on the swath of its
+/// two edges, at 0 on the next light edge and 1 on the previous; an EsVE node on the
+/// swaths of its edge and each edge at its vertex (where the swath leaves that edge).
+fn nodes_on_ee(scene: &Scene, light: &AreaLight, nodes: &[SoftNode]) -> BTreeMap<EeSwath, Vec<(f64, usize)>> {
+    let n = light.len();
+    let mut map: BTreeMap<EeSwath, Vec<(f64, usize)>> = BTreeMap::new();
+    for (idx, node) in nodes.iter().enumerate() {
+        let edges: Vec<EdgeId> = node.generators.iter().filter_map(edge_of).collect();
+        let mut pairs = Vec::new();
+        for (a, &x) in edges.iter().enumerate() {
+            pairs.extend(edges[a + 1..].iter().map(|&y| (x.min(y), x.max(y))));
+        }
+        for g in &node.generators {
+            if let Generator::Vertex(v) = *g {
+                for x in scene.vertex_edges(v) {
+                    pairs.extend(edges.iter().filter(|&&y| y != x).map(|&y| (x.min(y), x.max(y))));
+                }
+            }
+        }
+        let places: Vec<(usize, f64)> = node
+            .generators
+            .iter()
+            .flat_map(|g| match *g {
+                Generator::LightEdge(j) => {
+                    let [p, q] = light.edge(j as usize);
+                    let t = (node.line.origin - p).dot(q - p) / (q - p).length_squared();
+                    vec![(j as usize, t.clamp(0.0, 1.0))]
+                }
+                Generator::LightVertex(i) => vec![(i as usize, 0.0), ((i as usize + n - 1) % n, 1.0)],
+                _ => Vec::new(),
+            })
+            .collect();
+        for &(j, t) in &places {
+            for &(x, y) in &pairs {
+                map.entry((j, x, y)).or_default().push((t, idx));
+            }
+        }
+    }
+    map
+}
+
+fn edge_of(g: &Generator) -> Option<EdgeId> {
+    match *g {
+        Generator::Edge(e) => Some(e),
+        _ => None,
+    }
+}
+
+/// Every validated EsEE sub-swath (§6.4 "Swath enumeration", §5.2): for each quadric
+/// (not planar, [`is_planar`]) swath of a light edge and two scene edges with nodes on
+/// it, the nodes sorted along the light edge and taken pairwise, each pair validated
+/// by casting the EsEE line at the middle of their span ([`esee_line`]); its trace on
+/// the receiver face sampled into a polyline ([`quadric_polyline`], within
+/// [`ESEE_TRACE_TOL_EPS`] ε).
+pub fn quadric_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: &AreaLight,
+    nodes: &[SoftNode],
+    eps: f64,
+) -> Vec<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + Sync + ?Sized,
+{
+    let groups: Vec<(EeSwath, Vec<(f64, usize)>)> = nodes_on_ee(scene, light, nodes)
+        .into_iter()
+        .filter(|((j, x, y), list)| {
+            list.len() >= 2 && !is_planar(light.edge(*j), scene.edge_points(*x), scene.edge_points(*y), eps)
+        })
+        .collect();
+    let per: Vec<Vec<SoftArc>> = groups
+        .into_par_iter()
+        .map(|(swath, mut placed)| {
+            placed.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            placed.dedup_by_key(|p| p.1);
+            let len = (light.edge(swath.0)[1] - light.edge(swath.0)[0]).length();
+            crate::shadows::order_coincident(&mut placed, eps / len.max(f64::MIN_POSITIVE));
+            placed
+                .windows(2)
+                .filter_map(|w| quadric_arc(k, scene, hits, (light, swath, eps), nodes, [w[0], w[1]]))
+                .collect()
+        })
+        .collect();
+    per.into_iter().flatten().collect()
+}
+
+fn quadric_arc<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, (j, x, y), eps): (&AreaLight, EeSwath, f64),
+    nodes: &[SoftNode],
+    [(t0, i0), (t1, i1)]: [(f64, usize); 2],
+) -> Option<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let (es, e1, e2) = (light.edge(j), scene.edge_points(x), scene.edge_points(y));
+    let midline = esee_line(es, e1, e2, 0.5 * (t0 + t1))?;
+    let (gx, gy) = (Generator::Edge(x), Generator::Edge(y));
+    let sub = SubSwath {
+        kind: SwathKind::EsEE,
+        swath: vec![Generator::LightEdge(j as u32), gx, gy],
+        natives: vec![gx, gy],
+        light_edges: vec![j],
+        apex_edges: Vec::new(),
+        ends: [i0, i1],
+        span: [t0, t1],
+        midline,
+    };
+    let mut arc = validated(k, scene, hits, light, nodes, sub, eps)?;
+    if let Element::Face(f) = arc.receiver
+        && t1 > t0
+    {
+        let (p0, n) = face_plane(scene, f);
+        let tol = ESEE_TRACE_TOL_EPS * eps;
+        if let Ok(poly) = quadric_polyline(es, e1, e2, [t0, t1], (p0, n), tol, ESEE_MAX_TRACE_POINTS) {
+            arc.samples = poly.points;
+        }
+    }
+    Some(arc)
+}
