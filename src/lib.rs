@@ -120,9 +120,9 @@ pub use soft::{
     assert_soft_well_formed, cast_soft_candidate, check_soft_graph, coplanar_edges, edge_vertex_candidates, esee_line,
     esee_span, esee_spans, eseee_all, eseee_candidates, eseee_soft_candidates, eseee_triple, hourglass_edges,
     is_planar, light_edge_swaths, light_fully_visible, light_vertex_candidates, light_vertex_swaths, may_be_silhouette,
-    pseudo_candidates, quadric_polyline, quadric_swaths, receiver_faces, shade_of_fraction, soft_arc_pieces,
-    soft_constraints, soft_readable, soft_skeleton, soft_to_json, support_faces, tag_boundaries, two_plane_swaths,
-    vertex_light, visible_fraction,
+    pseudo_candidates, quadric_polyline, quadric_pseudo_candidates, quadric_swaths, receiver_faces, shade_of_fraction,
+    soft_arc_pieces, soft_constraints, soft_readable, soft_skeleton, soft_to_json, support_faces, tag_boundaries,
+    two_plane_swaths, vertex_light, visible_fraction,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

@@ -185,6 +185,18 @@ fn light_vertex_silhouette_vertices(scene: &Scene, light: &AreaLight, i: usize) 
     epsvis::silhouette_vertices(scene, &sil)
 }
 
+fn print_kinds(g: &SoftGraph) {
+    let mut nodes = std::collections::BTreeMap::new();
+    for n in &g.nodes {
+        *nodes.entry(format!("{:?}", n.kind)).or_insert(0) += 1;
+    }
+    let mut arcs = std::collections::BTreeMap::new();
+    for a in &g.arcs {
+        *arcs.entry(format!("{:?} {:?}", a.kind, a.discontinuity)).or_insert(0) += 1;
+    }
+    println!("nodes {nodes:?}\narcs {arcs:?}");
+}
+
 fn has_node(g: &SoftGraph, kind: EslKind, generators: &[Generator]) -> bool {
     g.nodes.iter().any(|n| n.kind == kind && n.generators == generators)
 }
@@ -196,6 +208,7 @@ fn a_box_under_a_square_light_has_its_events() {
     let violations = check_soft_graph(&scene, &g);
     assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
     println!("{stats:?}");
+    print_kinds(&g);
     for i in 0..4 {
         let box_vertices: Vec<_> = light_vertex_silhouette_vertices(&scene, &light, i)
             .into_iter()
@@ -374,6 +387,7 @@ fn the_cornell_box_under_its_lamp_is_well_formed() {
     assert_eq!(support, (ceiling.faces.clone()).map(FaceId).collect::<Vec<_>>());
     let (g, stats) = skeleton(&scene, &light);
     println!("{stats:?}");
+    print_kinds(&g);
     let violations = check_soft_graph(&scene, &g);
     assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
     let constraints = soft_constraints(&scene, &g);
@@ -471,4 +485,71 @@ fn the_check_finds_open_ends_missing_nodes_and_disorder() {
     let mut bad = g.clone();
     bad.nodes.swap(0, 1);
     assert!(check_soft_graph(&scene, &bad).contains(&Violation::NodeOrder { node: 1 }));
+}
+
+/// Two thin bars crossing at different heights under the light: the shadow of the
+/// upper bar's edges crosses the lower bar's edges, and as the light point slides
+/// along a light edge the line through both edges sweeps a quadric (EsEE, §6.4).
+fn crossing_bars() -> Scene {
+    let (av, af) = turned_box(v(0.0, 2.0, 0.0), v(1.2, 0.05, 0.08), 0.2);
+    let (bv, bf) = turned_box(v(0.1, 1.0, 0.05), v(0.08, 0.05, 1.2), -0.15);
+    let (fv, ff) = floor(8.0);
+    Builder::default()
+        .object("upper", &av, &af)
+        .object("lower", &bv, &bf)
+        .object("floor", &fv, &ff)
+        .build()
+}
+
+#[test]
+fn crossing_bars_give_quadric_swaths_sampled_on_their_receivers() {
+    let scene = crossing_bars();
+    let light = square_light(1.0, 3.0);
+    let (g, stats) = skeleton(&scene, &light);
+    println!("{stats:?}");
+    print_kinds(&g);
+    let violations = check_soft_graph(&scene, &g);
+    assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
+    let quadric: Vec<_> = g.arcs.iter().filter(|a| a.kind == SwathKind::EsEE).collect();
+    assert!(!quadric.is_empty(), "no EsEE arc");
+    // Each bar's shadow crosses the other's: some EsEE swath has an edge of each bar
+    // (the upper bar's vertices are 0..8, the lower's 8..16).
+    let bar = |e: epsvis::EdgeId| scene.edge_vertices(e)[0].0 / 8;
+    assert!(quadric.iter().any(|a| match a.swath[..] {
+        [_, Generator::Edge(x), Generator::Edge(y)] => bar(x) != bar(y),
+        _ => false,
+    }));
+    for a in quadric {
+        let [Generator::LightEdge(j), Generator::Edge(x), Generator::Edge(y)] = a.swath[..] else {
+            panic!("{a:?}")
+        };
+        // A quadric: the light edge and the two scene edges pairwise skew.
+        let eps = scene.default_eps();
+        assert!(!epsvis::is_planar(
+            light.edge(j as usize),
+            scene.edge_points(x),
+            scene.edge_points(y),
+            eps
+        ));
+        // Its end nodes lie on the swath: on the light edge or at one of its vertices.
+        for n in a.ends {
+            let gens = &g.nodes[n].generators;
+            let on = [
+                Generator::LightEdge(j),
+                Generator::LightVertex(j),
+                Generator::LightVertex((j + 1) % 4),
+            ];
+            assert!(gens.iter().any(|x| on.contains(x)), "{gens:?}");
+        }
+        if let epsvis::Element::Face(f) = a.receiver
+            && a.span[1] > a.span[0]
+        {
+            assert!(a.samples.len() >= 2, "{a:?}");
+            let (p0, n) = epsvis::face_plane(&scene, f);
+            let n = n.normalize();
+            for p in &a.samples {
+                assert!((*p - p0).dot(n).abs() <= 1e-9 * scene.diagonal(), "{p} off f{}", f.0);
+            }
+        }
+    }
 }

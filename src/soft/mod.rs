@@ -23,7 +23,9 @@ pub use soft_enumerate::{
     POLYGON_BOX_SLACK_REL, SoftCandidate, cast_soft_candidate, edge_vertex_candidates, light_vertex_candidates,
     may_be_silhouette, pseudo_candidates, vertex_light,
 };
-pub use soft_esee::{ESEE_MAX_TRACE_POINTS, ESEE_TRACE_TOL_EPS, eseee_soft_candidates, quadric_swaths};
+pub use soft_esee::{
+    ESEE_MAX_TRACE_POINTS, ESEE_TRACE_TOL_EPS, eseee_soft_candidates, quadric_pseudo_candidates, quadric_swaths,
+};
 pub use soft_fraction::{
     DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,
     shade_of_fraction, visible_fraction,

@@ -11,6 +11,7 @@ use super::soft_enumerate::{
     SoftCandidate, cast_soft_candidate, edge_vertex_candidates, light_vertex_candidates, may_be_silhouette,
     pseudo_candidates,
 };
+use super::soft_esee::{eseee_soft_candidates, quadric_pseudo_candidates, quadric_swaths};
 use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
 use super::soft_light::{AreaLight, LightHits, support_faces};
 use super::soft_receiver::in_face;
@@ -35,6 +36,14 @@ pub struct SoftStats {
     pub edge_vertex_candidates: usize,
     /// Pseudo-ESL candidates cast.
     pub pseudo_candidates: usize,
+    /// EsEEE candidates cast (the hourglass enumeration).
+    pub eseee_candidates: usize,
+    /// Pseudo-ESL candidates of the EsEE swaths cast (where a face plane at one of
+    /// their edges crosses the light edge).
+    pub quadric_pseudo_candidates: usize,
+    /// Light edges the EsEEE enumeration refused (a degenerate edge, or an ε the grid
+    /// cannot serve).
+    pub eseee_refused_edges: usize,
     /// Nodes (valid or crossing).
     pub nodes: usize,
     /// Arcs (validated sub-swaths).
@@ -44,9 +53,9 @@ pub struct SoftStats {
 }
 
 /// The soft-shadow skeleton of `light` over the scene of `hits` at `eps` (§6.4): the
-/// VsV, VsEE, EsVE and pseudo-ESL candidates cast through the scene without the faces
-/// supporting the light ([`support_faces`]), then the VsE and EsV swaths partitioned
-/// by their nodes and validated. Arcs carry their order of discontinuity; their
+/// VsV, VsEE, EsVE, EsEEE and pseudo-ESL candidates cast through the scene without the
+/// faces supporting the light ([`support_faces`]), then the VsE, EsV, two-plane and
+/// EsEE swaths partitioned by their nodes and validated. Arcs carry their order of discontinuity; their
 /// boundary is left unknown ([`tag_boundaries`] sets it). Parallel; the output is the
 /// same for any thread count.
 pub fn soft_skeleton<K: Kernel + ?Sized>(
@@ -77,6 +86,10 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
     let (ev, pseudo) = edge_candidates(k, hits, light, eps, &mut stats);
     candidates.extend(ev);
     candidates.extend(pseudo);
+    let (eseee, refused) = eseee_soft_candidates(k, hits, light, eps);
+    stats.eseee_candidates = eseee.len();
+    stats.eseee_refused_edges = refused;
+    candidates.extend(eseee);
     stats.times.enumeration = start.elapsed();
 
     let start = Instant::now();
@@ -88,6 +101,14 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
             cast_soft_candidate(k, scene, &lhits, c, eps)
         })
         .collect();
+    let pseudo = quadric_pseudo_candidates(scene, light, &nodes, eps);
+    stats.quadric_pseudo_candidates = pseudo.len();
+    nodes.extend(
+        pseudo
+            .par_iter()
+            .filter_map(|c| cast_soft_candidate(k, scene, &lhits, c, eps))
+            .collect::<Vec<_>>(),
+    );
     nodes.sort_by_cached_key(SoftNode::key);
     nodes.dedup_by_key(|n| n.key());
     stats.nodes = nodes.len();
@@ -106,6 +127,7 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
     let mut arcs: Vec<SoftArc> = vs.into_iter().flatten().collect();
     arcs.extend(light_edge_swaths(k, scene, &lhits, light, &nodes, eps));
     arcs.extend(two_plane_swaths(k, scene, &lhits, light, &nodes, eps));
+    arcs.extend(quadric_swaths(k, scene, &lhits, light, &nodes, eps));
     let mut graph = SoftGraph {
         light: light.clone(),
         eps,

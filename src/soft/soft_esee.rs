@@ -15,7 +15,7 @@ use super::soft_quadric::{esee_line, is_planar, quadric_polyline};
 use super::soft_swath::{SubSwath, validated};
 use crate::casting::{GridHits, HitSource};
 use crate::kernel::Kernel;
-use crate::scene::{EdgeId, Element, Scene};
+use crate::scene::{EdgeId, Element, FaceId, Scene};
 use crate::shadows::face_plane;
 use crate::stabbing::{EslKind, Generator};
 
@@ -114,6 +114,53 @@ fn edge_of(g: &Generator) -> Option<EdgeId> {
         Generator::Edge(e) => Some(e),
         _ => None,
     }
+}
+
+/// The pseudo-ESLs of the EsEE swaths (§5.2, fig. 5.9, applied to quadric swaths):
+/// where the plane of a face at one of the swath's two scene edges crosses the light
+/// edge, that edge stops (or starts) being a silhouette for the light point, and the
+/// swath ends there: the EsEE line through that crossing point, a `Pseudo` candidate
+/// with the face as its plane. For the swaths with a node on them; planar swaths have
+/// none.
+#[must_use]
+pub fn quadric_pseudo_candidates(scene: &Scene, light: &AreaLight, nodes: &[SoftNode], eps: f64) -> Vec<SoftCandidate> {
+    let mut out = Vec::new();
+    for (j, x, y) in nodes_on_ee(scene, light, nodes).into_keys() {
+        let (es, e1, e2) = (light.edge(j), scene.edge_points(x), scene.edge_points(y));
+        if is_planar(es, e1, e2, eps) {
+            continue;
+        }
+        let mut faces: Vec<FaceId> = scene.edge_faces(x).iter().chain(scene.edge_faces(y)).copied().collect();
+        faces.sort_unstable();
+        faces.dedup();
+        for f in faces {
+            let Some(u) = face_plane(scene, f).1.try_normalize() else {
+                continue;
+            };
+            let p0 = scene.face_points(f).next().unwrap_or_default();
+            let (dp, dq) = ((es[0] - p0).dot(u), (es[1] - p0).dot(u));
+            if dp * dq >= 0.0 || !(dp * dq).is_finite() {
+                continue;
+            }
+            let Some(line) = esee_line(es, e1, e2, dp / (dp - dq)) else {
+                continue;
+            };
+            if light.emits_along(line) {
+                let natives = vec![Generator::Edge(x), Generator::Edge(y)];
+                let mut generators = vec![Generator::LightEdge(j as u32)];
+                generators.extend(&natives);
+                out.push(SoftCandidate {
+                    kind: EslKind::Pseudo,
+                    generators,
+                    natives,
+                    plane_face: Some(f),
+                    root: 0,
+                    line,
+                });
+            }
+        }
+    }
+    out
 }
 
 /// Every validated EsEE sub-swath (§6.4 "Swath enumeration", §5.2): for each quadric
