@@ -553,3 +553,31 @@ fn crossing_bars_give_quadric_swaths_sampled_on_their_receivers() {
         }
     }
 }
+
+#[test]
+fn rays_from_the_lamp_pass_the_ceiling_only_without_its_support_faces() {
+    let (scene, light) = cornell();
+    let eps = scene.default_eps();
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, eps);
+    let floor = scene
+        .objects()
+        .iter()
+        .find(|o| o.name == "floor")
+        .expect("a floor")
+        .faces
+        .start;
+    // A floor point clear of both blocks, seen from the first lamp corner.
+    let down = epsvis::Line::new(light.vertex(0), v(450.0, 0.0, 100.0));
+    let cast = |h: &dyn epsvis::HitSource| {
+        epsvis::cast_esl(&k, &scene, h, down, &[], eps, epsvis::CastMode::Epsilon)
+            .blocker
+            .map(|b| b.element)
+    };
+    // The ray starts on the ceiling: the ceiling blocks it at once...
+    let ceiling = epsvis::support_faces(&scene, &light, eps);
+    assert_eq!(cast(&hits), Some(epsvis::Element::Face(ceiling[0])));
+    // ...unless the faces supporting the light are ignored: it reaches the floor.
+    let lhits = epsvis::LightHits::new(&hits, ceiling);
+    assert_eq!(cast(&lhits), Some(epsvis::Element::Face(FaceId(floor))));
+}
