@@ -581,3 +581,49 @@ fn rays_from_the_lamp_pass_the_ceiling_only_without_its_support_faces() {
     let lhits = epsvis::LightHits::new(&hits, ceiling);
     assert_eq!(cast(&lhits), Some(epsvis::Element::Face(FaceId(floor))));
 }
+
+/// Three thin bars crossing above one another in three directions: for some points
+/// of the light edges, the lines through two bars' edges meet the third bar's edge
+/// (EsEEE, §6.4: the hourglass of the light edge and an edge, E4 through the four).
+fn three_bars() -> Scene {
+    let (av, af) = turned_box(v(0.0, 2.2, 0.0), v(0.04, 0.03, 1.5), 0.0);
+    let (bv, bf) = turned_box(v(0.0, 1.6, 0.0), v(0.04, 0.03, 1.5), 1.0);
+    let (cv, cf) = turned_box(v(0.0, 1.0, 0.0), v(0.04, 0.03, 1.5), 2.0);
+    let (fv, ff) = floor(8.0);
+    Builder::default()
+        .object("a", &av, &af)
+        .object("b", &bv, &bf)
+        .object("c", &cv, &cf)
+        .object("floor", &fv, &ff)
+        .build()
+}
+
+#[test]
+fn three_crossing_bars_give_eseee_nodes_on_quadric_arcs() {
+    let scene = three_bars();
+    let light = square_light(1.0, 3.0);
+    let (g, stats) = skeleton(&scene, &light);
+    println!("{stats:?}");
+    print_kinds(&g);
+    let violations = check_soft_graph(&scene, &g);
+    assert!(violations.is_empty(), "{violations:?}");
+    let k = FilteredKernel::new();
+    let eps = scene.default_eps();
+    let bar = |e: epsvis::EdgeId| scene.edge_vertices(e)[0].0 / 8;
+    let mut three_bars = 0;
+    for (i, n) in g.nodes.iter().enumerate().filter(|(_, n)| n.kind == EslKind::EsEEE) {
+        let [Generator::LightEdge(j), Generator::Edge(a), Generator::Edge(b), Generator::Edge(c)] = n.generators[..]
+        else {
+            panic!("{n:?}")
+        };
+        let [p, q] = light.edge(j as usize);
+        assert!(epsvis::Kernel::edge_hit(&k, p, q, n.line, eps), "{n:?}");
+        for e in [a, b, c] {
+            let [x, y] = scene.edge_points(e);
+            assert!(epsvis::Kernel::edge_hit(&k, x, y, n.line, eps), "{n:?}");
+        }
+        three_bars += usize::from(bar(a) != bar(b) && bar(b) != bar(c) && bar(a) != bar(c));
+        assert!(g.arcs.iter().any(|x| x.ends.contains(&i)), "n{i} ends no arc");
+    }
+    assert!(three_bars > 0, "no EsEEE through the three bars");
+}
