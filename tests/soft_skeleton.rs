@@ -612,7 +612,12 @@ fn three_crossing_bars_give_eseee_nodes_on_quadric_arcs() {
     let bar = |e: epsvis::EdgeId| scene.edge_vertices(e)[0].0 / 8;
     let mut three_bars = 0;
     for (i, n) in g.nodes.iter().enumerate().filter(|(_, n)| n.kind == EslKind::EsEEE) {
-        let [Generator::LightEdge(j), Generator::Edge(a), Generator::Edge(b), Generator::Edge(c)] = n.generators[..]
+        let [
+            Generator::LightEdge(j),
+            Generator::Edge(a),
+            Generator::Edge(b),
+            Generator::Edge(c),
+        ] = n.generators[..]
         else {
             panic!("{n:?}")
         };
@@ -626,4 +631,71 @@ fn three_crossing_bars_give_eseee_nodes_on_quadric_arcs() {
         assert!(g.arcs.iter().any(|x| x.ends.contains(&i)), "n{i} ends no arc");
     }
     assert!(three_bars > 0, "no EsEEE through the three bars");
+}
+
+/// The intervals of segments along `dir` from `o`, each sorted.
+fn intervals(segs: &[[DVec3; 2]], o: DVec3, dir: DVec3) -> Vec<[f64; 2]> {
+    let mut out: Vec<[f64; 2]> = segs
+        .iter()
+        .map(|[a, b]| {
+            let (u, w) = ((*a - o).dot(dir), (*b - o).dot(dir));
+            [u.min(w), u.max(w)]
+        })
+        .collect();
+    out.sort_by(|x, y| x[0].total_cmp(&y[0]));
+    out
+}
+
+/// The length covered by sorted intervals.
+fn covered(iv: &[[f64; 2]]) -> f64 {
+    let (mut total, mut end) = (0.0, f64::NEG_INFINITY);
+    for &[a, b] in iv {
+        total += (b - a.max(end)).max(0.0);
+        end = end.max(b);
+    }
+    total
+}
+
+#[test]
+fn overlapping_d1_boundaries_become_one_polyline_on_the_receiver() {
+    let scene = triangle_scene();
+    let light = square_light(1.0, 3.0);
+    let (g, _) = skeleton(&scene, &light);
+    let floor = FaceId(1);
+    let d1: Vec<[DVec3; 2]> = g
+        .arcs
+        .iter()
+        .filter(|a| a.discontinuity == Discontinuity::D1)
+        .flat_map(|a| epsvis::soft_arc_pieces(&scene, &g, a))
+        .filter(|p| p.face == floor)
+        .map(|p| p.points)
+        .collect();
+    let constraints: Vec<[DVec3; 2]> = soft_constraints(&scene, &g)[&floor]
+        .iter()
+        .map(|c| [c.a, c.b])
+        .collect();
+    let on_line = |[a, b]: [DVec3; 2], [p, q]: [DVec3; 2]| {
+        let d = (q - p).normalize();
+        [a, b].iter().all(|x| (*x - p).cross(d).length() <= 1e-9)
+    };
+    let mut lines = 0;
+    for s in &d1 {
+        let group: Vec<[DVec3; 2]> = d1.iter().copied().filter(|x| on_line(*x, *s)).collect();
+        if group.len() < 2 {
+            continue;
+        }
+        let (o, dir) = (s[0], (s[1] - s[0]).normalize());
+        let raw = intervals(&group, o, dir);
+        // The swaths overlap: the arcs alone would give the mesher the same stretch twice.
+        assert!(raw.windows(2).any(|w| w[1][0] < w[0][1] - 1e-9), "{raw:?}");
+        let merged: Vec<[DVec3; 2]> = constraints.iter().copied().filter(|x| on_line(*x, *s)).collect();
+        let m = intervals(&merged, o, dir);
+        assert!(
+            m.windows(2).all(|w| w[1][0] >= w[0][1] - 1e-9),
+            "overlapping constraints {m:?}"
+        );
+        assert!((covered(&m) - covered(&raw)).abs() <= 1e-9, "{m:?} vs {raw:?}");
+        lines += 1;
+    }
+    assert!(lines > 0, "no overlapping D1 boundaries");
 }

@@ -7,10 +7,12 @@ use std::collections::BTreeMap;
 
 use glam::DVec3;
 
-use super::soft_graph::{SoftArc, SoftGraph};
+use super::soft_graph::{Discontinuity, SoftArc, SoftGraph};
+use super::soft_swath::coplanar_edges;
 use crate::meshing::{Constraint, ConstraintKind};
-use crate::scene::{Element, FaceId, Scene};
+use crate::scene::{EdgeId, Element, FaceId, Scene};
 use crate::shadows::{Piece, face_plane, line_plane};
+use crate::stabbing::Generator;
 
 /// The faces an arc lands on: its receiver face, or, for an arc blocked by an edge or a
 /// vertex, the faces around it that face the light's centroid.
@@ -67,20 +69,96 @@ pub fn soft_arc_pieces(scene: &Scene, graph: &SoftGraph, arc: &SoftArc) -> Vec<P
 }
 
 /// The constraints of each face: the arcs' pieces ([`soft_arc_pieces`]) as shadow
-/// constraints, in arc order.
+/// constraints, in arc order; the overlapping D1 arcs of one plane (a scene edge
+/// coplanar with a light edge, fig. 5.8) on one face replaced by one polyline through
+/// all their ends, sorted along their common line, covering their union once (§5.2
+/// "2D planar critical line-sets partitioning": a 1D problem on the receiver), after the
+/// other constraints.
 #[must_use]
 pub fn soft_constraints(scene: &Scene, graph: &SoftGraph) -> BTreeMap<FaceId, Vec<Constraint>> {
     let mut out: BTreeMap<FaceId, Vec<Constraint>> = BTreeMap::new();
+    let mut overlaps: BTreeMap<(FaceId, usize, EdgeId), Vec<[DVec3; 2]>> = BTreeMap::new();
     for arc in &graph.arcs {
+        let plane = d1_plane(scene, graph, arc);
         for p in soft_arc_pieces(scene, graph, arc) {
-            out.entry(p.face).or_default().push(Constraint {
-                a: p.points[0],
-                b: p.points[1],
-                kind: ConstraintKind::Shadow,
-            });
+            match plane {
+                Some((j, e)) => overlaps.entry((p.face, j, e)).or_default().push(p.points),
+                None => out.entry(p.face).or_default().push(shadow(p.points)),
+            }
         }
     }
+    for ((f, _, _), segments) in overlaps {
+        out.entry(f)
+            .or_default()
+            .extend(union_polyline(&segments, graph.eps).into_iter().map(shadow));
+    }
     out
+}
+
+fn shadow([a, b]: [DVec3; 2]) -> Constraint {
+    Constraint {
+        a,
+        b,
+        kind: ConstraintKind::Shadow,
+    }
+}
+
+/// The plane of a D1 arc: the first light edge of its swath (by index) and the first
+/// scene edge (by id) among its generators or, for EsV, at its apex vertex, that are
+/// coplanar within ε.
+fn d1_plane(scene: &Scene, graph: &SoftGraph, arc: &SoftArc) -> Option<(usize, EdgeId)> {
+    if arc.discontinuity != Discontinuity::D1 {
+        return None;
+    }
+    let n = graph.light.len();
+    let mut lights = Vec::new();
+    let mut edges: Vec<EdgeId> = Vec::new();
+    for g in arc.generators.iter().chain(&arc.swath) {
+        match *g {
+            Generator::LightEdge(j) => lights.push(j as usize),
+            Generator::LightVertex(i) => lights.extend([(i as usize + n - 1) % n, i as usize]),
+            Generator::Edge(e) => edges.push(e),
+            Generator::Vertex(v) => edges.extend(scene.vertex_edges(v)),
+            Generator::Light => {}
+        }
+    }
+    lights.sort_unstable();
+    edges.sort_unstable();
+    lights.iter().find_map(|&j| {
+        edges
+            .iter()
+            .find(|&&e| coplanar_edges(graph.light.edge(j), scene.edge_points(e), graph.eps))
+            .map(|&e| (j, e))
+    })
+}
+
+/// Segments on one line as the polyline of their union: every endpoint, sorted along
+/// the line and merged within `eps`, consecutive points joined where an input segment
+/// covers the middle of the gap.
+fn union_polyline(segments: &[[DVec3; 2]], eps: f64) -> Vec<[DVec3; 2]> {
+    let Some(dir) = segments
+        .iter()
+        .map(|[a, b]| *b - *a)
+        .max_by(|x, y| x.length_squared().total_cmp(&y.length_squared()))
+        .and_then(DVec3::try_normalize)
+    else {
+        return segments.to_vec();
+    };
+    let o = segments[0][0];
+    let at = |p: DVec3| (p - o).dot(dir);
+    let mut pts: Vec<DVec3> = segments.iter().flatten().copied().collect();
+    pts.sort_by(|x, y| at(*x).total_cmp(&at(*y)));
+    pts.dedup_by(|x, y| (at(*x) - at(*y)).abs() <= eps);
+    let covered = |t: f64| {
+        segments.iter().any(|[a, b]| {
+            let (u, w) = (at(*a).min(at(*b)), at(*a).max(at(*b)));
+            u <= t && t <= w
+        })
+    };
+    pts.windows(2)
+        .filter(|w| covered(0.5 * (at(w[0]) + at(w[1]))))
+        .map(|w| [w[0], w[1]])
+        .collect()
 }
 
 /// The point of the segment `[a, b]` nearest `p`.
