@@ -365,6 +365,10 @@ fn the_output_is_the_same_for_one_and_two_threads() {
     assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
     let (scene, light) = cornell();
     assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
+    let light = square_light(1.0, 3.0);
+    for scene in [three_bars(), crossing_bars()] {
+        assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
+    }
 }
 
 fn cornell() -> (Scene, AreaLight) {

@@ -12,7 +12,7 @@ use super::soft_graph::{SoftArc, SoftNode, SwathKind};
 use super::soft_hourglass::eseee_all;
 use super::soft_light::AreaLight;
 use super::soft_quadric::{esee_line, is_planar, quadric_polyline};
-use super::soft_swath::{SubSwath, validated};
+use super::soft_swath::{SubSwath, along_light_edge, validated};
 use crate::casting::{GridHits, HitSource};
 use crate::kernel::Kernel;
 use crate::scene::{EdgeId, Element, FaceId, Scene};
@@ -48,20 +48,31 @@ pub fn eseee_soft_candidates<K: Kernel + ?Sized>(
             continue;
         };
         for c in found.into_iter().filter(|c| light.emits_along(c.line)) {
-            let natives: Vec<Generator> = c.edges.iter().map(|&e| Generator::Edge(e)).collect();
-            let mut generators = vec![Generator::LightEdge(j as u32)];
-            generators.extend(&natives);
-            out.push(SoftCandidate {
-                kind: EslKind::EsEEE,
-                generators,
-                natives,
-                plane_face: None,
-                root: c.root,
-                line: c.line,
-            });
+            let natives = c.edges.iter().map(|&e| Generator::Edge(e)).collect();
+            out.push(on_light_edge((EslKind::EsEEE, j), natives, None, c.root, c.line));
         }
     }
     (out, refused)
+}
+
+/// A candidate of light edge `j` with the scene generators `natives` (sorted).
+fn on_light_edge(
+    (kind, j): (EslKind, usize),
+    natives: Vec<Generator>,
+    plane_face: Option<FaceId>,
+    root: u8,
+    line: crate::lines::Line,
+) -> SoftCandidate {
+    let mut generators = vec![Generator::LightEdge(j as u32)];
+    generators.extend(&natives);
+    SoftCandidate {
+        kind,
+        generators,
+        natives,
+        plane_face,
+        root,
+        line,
+    }
 }
 
 /// An EsEE swath: its light edge and two scene edges, increasing.
@@ -147,16 +158,7 @@ pub fn quadric_pseudo_candidates(scene: &Scene, light: &AreaLight, nodes: &[Soft
             };
             if light.emits_along(line) {
                 let natives = vec![Generator::Edge(x), Generator::Edge(y)];
-                let mut generators = vec![Generator::LightEdge(j as u32)];
-                generators.extend(&natives);
-                out.push(SoftCandidate {
-                    kind: EslKind::Pseudo,
-                    generators,
-                    natives,
-                    plane_face: Some(f),
-                    root: 0,
-                    line,
-                });
+                out.push(on_light_edge((EslKind::Pseudo, j), natives, Some(f), 0, line));
             }
         }
     }
@@ -189,12 +191,8 @@ where
         .collect();
     let per: Vec<Vec<SoftArc>> = groups
         .into_par_iter()
-        .map(|(swath, mut placed)| {
-            placed.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            placed.dedup_by_key(|p| p.1);
-            let len = (light.edge(swath.0)[1] - light.edge(swath.0)[0]).length();
-            crate::shadows::order_coincident(&mut placed, eps / len.max(f64::MIN_POSITIVE));
-            placed
+        .map(|(swath, placed)| {
+            along_light_edge(light, swath.0, placed, eps)
                 .windows(2)
                 .filter_map(|w| quadric_arc(k, scene, hits, (light, swath, eps), nodes, [w[0], w[1]]))
                 .collect()

@@ -130,6 +130,23 @@ pub fn coplanar_edges([p, q]: [DVec3; 2], [x, y]: [DVec3; 2], eps: f64) -> bool 
     (near - p).dot(n).abs() <= eps
 }
 
+/// Nodes placed along light edge `j` (parameter, node), sorted by parameter then node,
+/// each node once, runs closer than ε along the edge ordered by node
+/// ([`order_coincident`](crate::shadows::order_coincident)).
+pub(crate) fn along_light_edge(
+    light: &AreaLight,
+    j: usize,
+    mut placed: Vec<(f64, usize)>,
+    eps: f64,
+) -> Vec<(f64, usize)> {
+    placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    let mut seen = std::collections::BTreeSet::new();
+    placed.retain(|x| seen.insert(x.1));
+    let [p, q] = light.edge(j);
+    crate::shadows::order_coincident(&mut placed, eps / (q - p).length().max(f64::MIN_POSITIVE));
+    placed
+}
+
 /// An EsV swath: its light edge and scene vertex.
 type EvSwath = (usize, VertexId);
 
@@ -196,12 +213,8 @@ where
     let groups: Vec<(EvSwath, Vec<(f64, usize)>)> = nodes_on_ev(light, nodes).into_iter().collect();
     let per: Vec<Vec<SoftArc>> = groups
         .into_par_iter()
-        .map(|((j, v), mut placed)| {
-            placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            placed.dedup_by_key(|x| x.1);
-            let len = (light.edge(j)[1] - light.edge(j)[0]).length();
-            crate::shadows::order_coincident(&mut placed, eps / len.max(f64::MIN_POSITIVE));
-            placed
+        .map(|((j, v), placed)| {
+            along_light_edge(light, j, placed, eps)
                 .windows(2)
                 .filter_map(|w| validate_ev(k, scene, hits, (light, j, v, eps), nodes, [w[0], w[1]]))
                 .collect()
