@@ -703,3 +703,26 @@ fn overlapping_d1_boundaries_become_one_polyline_on_the_receiver() {
     }
     assert!(lines > 0, "no overlapping D1 boundaries");
 }
+
+#[test]
+fn the_cornell_box_arcs_are_tagged_by_the_sampled_visible_fraction() {
+    let (scene, light) = cornell();
+    let (mut g, _) = skeleton(&scene, &light);
+    let eps = g.eps;
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, eps);
+    let lhits = epsvis::LightHits::new(&hits, g.support.clone());
+    let samples = epsvis::LightSamples::new(light.vertices(), 16).expect("samples of the lamp");
+    let fraction = |f: FaceId, p: DVec3| epsvis::visible_fraction(&k, &scene, &lhits, &samples, f, p, eps);
+    tag_boundaries(&scene, &mut g, &fraction);
+    let mut tags = std::collections::BTreeMap::new();
+    for a in &g.arcs {
+        *tags.entry(format!("{:?}", a.boundary)).or_insert(0) += 1;
+    }
+    println!("{tags:?}");
+    // The blocks stand on the floor under the lamp: their shadows have a penumbra
+    // boundary, and an umbra next to their bases.
+    for b in [Boundary::Penumbra, Boundary::Umbra] {
+        assert!(g.arcs.iter().any(|a| a.boundary == Some(b)), "no {b:?} arc: {tags:?}");
+    }
+}
