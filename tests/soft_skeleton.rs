@@ -726,3 +726,12 @@ fn the_cornell_box_arcs_are_tagged_by_the_sampled_visible_fraction() {
         assert!(g.arcs.iter().any(|a| a.boundary == Some(b)), "no {b:?} arc: {tags:?}");
     }
 }
+
+#[test]
+fn the_box_graph_is_stable() {
+    let (scene, light) = box_scene();
+    let (g, _) = skeleton(&scene, &light);
+    insta::assert_snapshot!("soft-box", soft_readable(&g));
+    let (g, _) = skeleton(&three_bars(), &square_light(1.0, 3.0));
+    insta::assert_snapshot!("soft-three-bars", soft_readable(&g));
+}
