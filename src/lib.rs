@@ -117,12 +117,12 @@ pub use soft::{
     HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL,
     LightError, LightHits, LightObject, LightSamples, POLYGON_BOX_SLACK_REL, QUADRIC_NOISE_REL, QuadricError,
     QuadricPolyline, SoftArc, SoftArcKey, SoftCandidate, SoftGraph, SoftNode, SoftNodeKey, SoftStats, SwathKind,
-    assert_soft_well_formed, cast_soft_candidate, check_soft_graph, coplanar_edges, edge_vertex_candidates, esee_line,
-    esee_span, esee_spans, eseee_all, eseee_candidates, eseee_soft_candidates, eseee_triple, hourglass_edges,
-    is_planar, light_edge_swaths, light_fully_visible, light_vertex_candidates, light_vertex_swaths, may_be_silhouette,
-    pseudo_candidates, quadric_polyline, quadric_pseudo_candidates, quadric_swaths, receiver_faces, shade_of_fraction,
-    soft_arc_pieces, soft_constraints, soft_readable, soft_skeleton, soft_to_json, support_faces, tag_boundaries,
-    two_plane_swaths, vertex_light, visible_fraction,
+    assert_soft_well_formed, cast_soft_candidate, check_soft_graph, coplanar_edges, edge_vertex_candidates, ee_swath,
+    esee_line, esee_span, esee_spans, eseee_all, eseee_candidates, eseee_soft_candidates, eseee_triple,
+    hourglass_edges, is_planar, light_edge_swaths, light_fully_visible, light_vertex_candidates, light_vertex_swaths,
+    may_be_silhouette, pseudo_candidates, quadric_polyline, quadric_pseudo_candidates, quadric_swaths, receiver_faces,
+    shade_of_fraction, soft_arc_pieces, soft_constraints, soft_readable, soft_skeleton, soft_to_json, support_faces,
+    tag_boundaries, two_plane_swaths, vertex_light, visible_fraction,
 };
 pub use stabbing::{
     Degeneracy, E4_RANK_TOLERANCE_FACTOR, Esl, EslKind, Generator, Light, Stabbing, dee, e4, light_esls, vee,

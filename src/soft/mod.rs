@@ -24,7 +24,8 @@ pub use soft_enumerate::{
     may_be_silhouette, pseudo_candidates, vertex_light,
 };
 pub use soft_esee::{
-    ESEE_MAX_TRACE_POINTS, ESEE_TRACE_TOL_EPS, eseee_soft_candidates, quadric_pseudo_candidates, quadric_swaths,
+    ESEE_MAX_TRACE_POINTS, ESEE_TRACE_TOL_EPS, ee_swath, eseee_soft_candidates, quadric_pseudo_candidates,
+    quadric_swaths,
 };
 pub use soft_fraction::{
     DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,

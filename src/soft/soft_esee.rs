@@ -5,13 +5,15 @@
 
 use std::collections::BTreeMap;
 
+use glam::DVec3;
 use rayon::prelude::*;
 
 use super::soft_enumerate::SoftCandidate;
 use super::soft_graph::{SoftArc, SoftNode, SwathKind};
 use super::soft_hourglass::eseee_all;
 use super::soft_light::AreaLight;
-use super::soft_quadric::{esee_line, is_planar, quadric_polyline};
+use super::soft_quadric::{esee_line, quadric_polyline};
+use super::soft_swath::coplanar_edges;
 use super::soft_swath::{SubSwath, along_light_edge, validated};
 use crate::casting::{GridHits, HitSource};
 use crate::kernel::Kernel;
@@ -131,14 +133,13 @@ fn edge_of(g: &Generator) -> Option<EdgeId> {
 /// where the plane of a face at one of the swath's two scene edges crosses the light
 /// edge, that edge stops (or starts) being a silhouette for the light point, and the
 /// swath ends there: the EsEE line through that crossing point, a `Pseudo` candidate
-/// with the face as its plane. For the swaths with a node on them; planar swaths have
-/// none.
+/// with the face as its plane. For the swaths with a node on them ([`ee_swath`]).
 #[must_use]
 pub fn quadric_pseudo_candidates(scene: &Scene, light: &AreaLight, nodes: &[SoftNode], eps: f64) -> Vec<SoftCandidate> {
     let mut out = Vec::new();
     for (j, x, y) in nodes_on_ee(scene, light, nodes).into_keys() {
         let (es, e1, e2) = (light.edge(j), scene.edge_points(x), scene.edge_points(y));
-        if is_planar(es, e1, e2, eps) {
+        if !ee_swath(es, e1, e2, eps) {
             continue;
         }
         let mut faces: Vec<FaceId> = scene.edge_faces(x).iter().chain(scene.edge_faces(y)).copied().collect();
@@ -165,9 +166,19 @@ pub fn quadric_pseudo_candidates(scene: &Scene, light: &AreaLight, nodes: &[Soft
     out
 }
 
-/// Every validated EsEE sub-swath (§6.4 "Swath enumeration", §5.2): for each quadric
-/// (not planar, [`is_planar`]) swath of a light edge and two scene edges with nodes on
-/// it, the nodes sorted along the light edge and taken pairwise, each pair validated
+/// Whether the lines through a light edge and two scene edges form an EsEE swath of
+/// their own: the two scene edges are not coplanar (within `eps`: meeting edges give
+/// the EsV swath of their common point) and the light edge is not coplanar with both.
+/// A quadric, or, when the light edge is coplanar with one scene edge, the planar
+/// pencil of that D1 plane through the point where the other edge crosses it (§5.2,
+/// fig. 5.8: the overlapping swaths of a scene edge coplanar with a light edge).
+#[must_use]
+pub fn ee_swath(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2], eps: f64) -> bool {
+    !coplanar_edges(e1, e2, eps) && !(coplanar_edges(es, e1, eps) && coplanar_edges(es, e2, eps))
+}
+
+/// Every validated EsEE sub-swath (§6.4 "Swath enumeration", §5.2): for each swath of a
+/// light edge and two scene edges with nodes on it ([`ee_swath`]), the nodes sorted along the light edge and taken pairwise, each pair validated
 /// by casting the EsEE line at the middle of their span ([`esee_line`]); its trace on
 /// the receiver face sampled into a polyline ([`quadric_polyline`], within
 /// [`ESEE_TRACE_TOL_EPS`] ε).
@@ -186,7 +197,7 @@ where
     let groups: Vec<(EeSwath, Vec<(f64, usize)>)> = nodes_on_ee(scene, light, nodes)
         .into_iter()
         .filter(|((j, x, y), list)| {
-            list.len() >= 2 && !is_planar(light.edge(*j), scene.edge_points(*x), scene.edge_points(*y), eps)
+            list.len() >= 2 && ee_swath(light.edge(*j), scene.edge_points(*x), scene.edge_points(*y), eps)
         })
         .collect();
     let per: Vec<Vec<SoftArc>> = groups
