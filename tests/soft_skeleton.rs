@@ -735,3 +735,49 @@ fn the_box_graph_is_stable() {
     let (g, _) = skeleton(&three_bars(), &square_light(1.0, 3.0));
     insta::assert_snapshot!("soft-three-bars", soft_readable(&g));
 }
+
+/// The corpus scenes of up to 3000 faces, except the ε sweep's own (`eps-growth-`,
+/// replayed by their sweep), with their names.
+fn corpus_scenes() -> Vec<(String, Scene)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus");
+    let mut files: Vec<std::path::PathBuf> = ["shadow", "found", "real"]
+        .iter()
+        .filter_map(|d| std::fs::read_dir(root.join(d)).ok())
+        .flatten()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "obj"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .filter_map(|path| {
+            let name = path.file_name()?.to_string_lossy().into_owned();
+            let text = std::fs::read_to_string(&path).ok()?;
+            let (scene, _) = Scene::parse_obj(&text, &name, &LoadOptions::default()).ok()?;
+            let keep = scene.face_count() > 0 && scene.face_count() <= 3000 && !name.starts_with("eps-growth-");
+            keep.then_some((name, scene))
+        })
+        .collect()
+}
+
+#[test]
+fn corpus_scenes_under_a_square_light_are_well_formed() {
+    let scenes = corpus_scenes();
+    assert!(scenes.len() >= 10);
+    for (name, scene) in scenes {
+        // A square light a fifth of the scene's size, above it, facing down.
+        let c = epsvis::light_above(&scene);
+        let h = 0.1 * scene.diagonal();
+        let corners = [(-h, -h), (h, -h), (h, h), (-h, h)].map(|(x, z)| v(c.x + x, c.y, c.z + z));
+        let light = AreaLight::new(corners.to_vec()).expect("a square light");
+        let (g, _) = skeleton(&scene, &light);
+        let violations = check_soft_graph(&scene, &g);
+        println!(
+            "{name:50} faces {:5} nodes {:5} arcs {:5}",
+            scene.face_count(),
+            g.nodes.len(),
+            g.arcs.len()
+        );
+        assert!(violations.is_empty(), "{name}: {violations:?}");
+    }
+}

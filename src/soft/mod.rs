@@ -16,6 +16,7 @@ mod soft_quadric;
 mod soft_receiver;
 mod soft_serialize;
 mod soft_swath;
+mod soft_twoplane;
 mod soft_validate;
 
 pub use soft_build::{BOUNDARY_FRACTION_TOL, BOUNDARY_PROBE_LIGHT_REL, SoftStats, soft_skeleton, tag_boundaries};
@@ -46,5 +47,6 @@ pub use soft_quadric::{
 };
 pub use soft_receiver::{receiver_faces, soft_arc_pieces, soft_constraints};
 pub use soft_serialize::{soft_readable, soft_to_json};
-pub use soft_swath::{coplanar_edges, light_edge_swaths, light_vertex_swaths, two_plane_swaths};
+pub use soft_swath::{coplanar_edges, light_edge_swaths, light_vertex_swaths};
+pub use soft_twoplane::{TwoPlaneSwath, two_plane_candidates, two_plane_pairs, two_plane_swaths};
 pub use soft_validate::{assert_soft_well_formed, check_soft_graph};

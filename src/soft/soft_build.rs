@@ -15,7 +15,8 @@ use super::soft_esee::{eseee_soft_candidates, quadric_pseudo_candidates, quadric
 use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
 use super::soft_light::{AreaLight, LightHits, support_faces};
 use super::soft_receiver::in_face;
-use super::soft_swath::{light_edge_swaths, light_vertex_swaths, two_plane_swaths};
+use super::soft_swath::{light_edge_swaths, light_vertex_swaths};
+use super::soft_twoplane::{two_plane_candidates, two_plane_swaths};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
@@ -41,6 +42,9 @@ pub struct SoftStats {
     /// Pseudo-ESL candidates of the EsEE swaths cast (where a face plane at one of
     /// their edges crosses the light edge).
     pub quadric_pseudo_candidates: usize,
+    /// Pseudo-ESL candidates cutting the two-plane swaths (from each swath's apex
+    /// through its edge and another edge) cast.
+    pub two_plane_candidates: usize,
     /// Light edges the EsEEE enumeration refused (a degenerate edge, or an ε the grid
     /// cannot serve).
     pub eseee_refused_edges: usize,
@@ -101,8 +105,15 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
             cast_soft_candidate(k, scene, &lhits, c, eps)
         })
         .collect();
-    let pseudo = quadric_pseudo_candidates(scene, light, &nodes, eps);
+    let mut pseudo = quadric_pseudo_candidates(scene, light, &nodes, eps);
     stats.quadric_pseudo_candidates = pseudo.len();
+    let cuts = two_plane_candidates(k, hits, light, &nodes, eps);
+    stats.two_plane_candidates = cuts.len();
+    pseudo.extend(cuts);
+    // A pseudo-ESL of a quadric swath in a face's plane and the cut of that plane's
+    // two-plane swath through the same two edges are one line: keep the first.
+    let mut seen = std::collections::BTreeSet::new();
+    pseudo.retain(|c| seen.insert((c.generators.clone(), c.plane_face)));
     nodes.extend(
         pseudo
             .par_iter()

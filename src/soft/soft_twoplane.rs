@@ -1,0 +1,167 @@
+//! The two-plane swaths of an area light (§5.2 "Two-planes swaths", fig. 5.9): where the
+//! plane of a face crosses a light edge, the lines from that crossing point through an
+//! edge of the face form a planar pencil, bounded by the pseudo-ESLs at the edge's two
+//! ends, and cut where it crosses other edges, as the swath of a point light at the
+//! crossing point (§6.3).
+
+use std::collections::BTreeMap;
+
+use glam::DVec3;
+
+use super::soft_enumerate::SoftCandidate;
+use super::soft_graph::{SoftArc, SoftNode, SwathKind};
+use super::soft_light::AreaLight;
+use super::soft_swath::{SubSwath, validated};
+use crate::casting::{GridHits, HitSource};
+use crate::kernel::Kernel;
+use crate::lines::Line;
+use crate::scene::{EdgeId, FaceId, Scene, VertexId};
+use crate::shadows::{edge_pair_candidates, edge_parameter, face_plane};
+use crate::stabbing::{EslKind, Generator, Light};
+
+/// One two-plane swath: light edge `j`, the face edge `e` (its endpoints in the order
+/// of [`Scene::edge_vertices`]), the pseudo-ESLs at those endpoints, the crossing point
+/// on the light edge and the plane's face (the lower of the two pseudo-ESLs' faces).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TwoPlaneSwath {
+    /// The light edge.
+    pub light_edge: usize,
+    /// The face edge.
+    pub edge: EdgeId,
+    /// The pseudo-ESL nodes at its two endpoints.
+    pub ends: [usize; 2],
+    /// Where the plane crosses the light edge (the pencil's apex).
+    pub apex: DVec3,
+    /// The plane's face.
+    pub face: FaceId,
+}
+
+/// The two-plane swaths of the pseudo-ESL nodes: pairs of pseudo-ESLs of the same light
+/// edge at the two endpoints of a scene edge lying (within `eps`) in both their planes.
+#[must_use]
+pub fn two_plane_pairs(scene: &Scene, nodes: &[SoftNode], eps: f64) -> Vec<TwoPlaneSwath> {
+    let mut at: BTreeMap<(u32, VertexId), Vec<(usize, FaceId)>> = BTreeMap::new();
+    for (i, n) in nodes.iter().enumerate() {
+        if let (EslKind::Pseudo, Some(f), [Generator::LightEdge(j), Generator::Vertex(v)]) =
+            (n.kind, n.plane_face, n.generators.as_slice())
+        {
+            at.entry((*j, *v)).or_default().push((i, f));
+        }
+    }
+    let in_plane = |e: EdgeId, f: FaceId| {
+        let (p0, n) = face_plane(scene, f);
+        n.try_normalize()
+            .is_some_and(|u| scene.edge_points(e).iter().all(|p| (*p - p0).dot(u).abs() <= eps))
+    };
+    let mut out = Vec::new();
+    for (&(j, a), list) in &at {
+        for e in scene.vertex_edges(a) {
+            let [first, b] = scene.edge_vertices(e);
+            if first != a {
+                continue;
+            }
+            let Some(others) = at.get(&(j, b)) else { continue };
+            for &(ia, fa) in list {
+                for &(ib, fb) in others {
+                    if in_plane(e, fa) && in_plane(e, fb) {
+                        out.push(TwoPlaneSwath {
+                            light_edge: j as usize,
+                            edge: e,
+                            ends: [ia, ib],
+                            apex: 0.5 * (nodes[ia].line.origin + nodes[ib].line.origin),
+                            face: fa.min(fb),
+                        });
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The pseudo-ESLs that cut the two-plane swaths: the SEE candidates of the point light
+/// at each swath's apex and its face edge (the swath-casting traversal of fig. 6.3),
+/// relabelled with the light edge and the plane's face, leaving on the emitting side.
+#[must_use]
+pub fn two_plane_candidates<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: &AreaLight,
+    nodes: &[SoftNode],
+    eps: f64,
+) -> Vec<SoftCandidate> {
+    let mut out = Vec::new();
+    for w in two_plane_pairs(hits.scene(), nodes, eps) {
+        for c in edge_pair_candidates(k, hits, Light::Point(w.apex), w.edge, eps) {
+            if light.emits_along(c.line) {
+                let mut generators = vec![Generator::LightEdge(w.light_edge as u32)];
+                generators.extend(&c.generators);
+                out.push(SoftCandidate {
+                    kind: EslKind::Pseudo,
+                    generators,
+                    natives: c.generators,
+                    plane_face: Some(w.face),
+                    root: c.root,
+                    line: c.line,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// The validated sub-swaths of the two-plane swaths (§5.2): each swath's nodes (its two
+/// pseudo-ESL ends and the pseudo-ESLs of its face and edge from its apex) sorted along
+/// its edge and taken pairwise, each pair validated by casting the line from the apex
+/// through the middle of their span on the edge.
+pub fn two_plane_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    light: &AreaLight,
+    nodes: &[SoftNode],
+    eps: f64,
+) -> Vec<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let mut out = Vec::new();
+    for w in two_plane_pairs(scene, nodes, eps) {
+        let [pa, pb] = scene.edge_points(w.edge);
+        let (le, ge) = (Generator::LightEdge(w.light_edge as u32), Generator::Edge(w.edge));
+        let mut placed: Vec<(f64, usize)> = vec![(0.0, w.ends[0]), (1.0, w.ends[1])];
+        placed.extend(
+            nodes
+                .iter()
+                .enumerate()
+                .filter(|(_, n)| {
+                    n.kind == EslKind::Pseudo
+                        && n.plane_face == Some(w.face)
+                        && n.generators.len() == 3
+                        && n.generators.contains(&le)
+                        && n.generators.contains(&ge)
+                        && n.line.origin.distance(w.apex) <= eps
+                })
+                .map(|(i, n)| (edge_parameter(n.line, pa, pb), i)),
+        );
+        placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        placed.dedup_by_key(|x| x.1);
+        crate::shadows::order_coincident(&mut placed, eps / (pb - pa).length().max(f64::MIN_POSITIVE));
+        for pair in placed.windows(2) {
+            let [(s0, i0), (s1, i1)] = [pair[0], pair[1]];
+            let sub = SubSwath {
+                kind: SwathKind::TwoPlane,
+                swath: vec![le, ge],
+                natives: vec![ge],
+                light_edges: vec![w.light_edge],
+                apex_edges: Vec::new(),
+                ends: [i0, i1],
+                span: [s0, s1],
+                midline: Line::new(w.apex, pa + (pb - pa) * (0.5 * (s0 + s1))),
+            };
+            out.extend(validated(k, scene, hits, light, nodes, sub, eps));
+        }
+    }
+    out
+}
