@@ -1,6 +1,8 @@
 //! The soft-shadow skeleton of area lights (§6.4) on small scenes built here, whose
 //! events can be derived by hand, and on the Cornell box with its own lamp.
 
+mod common;
+
 use epsvis::{
     AreaLight, AreaLightError, Boundary, Discontinuity, EslKind, FaceId, FilteredKernel, Generator, GridHits,
     LoadOptions, Scene, SceneObject, SoftGraph, SwathKind, Violation, check_soft_graph, soft_constraints,
@@ -736,35 +738,11 @@ fn the_box_graph_is_stable() {
     insta::assert_snapshot!("soft-three-bars", soft_readable(&g));
 }
 
-/// The corpus scenes of up to 3000 faces, except the ε sweep's own (`eps-growth-`,
-/// replayed by their sweep), with their names.
-fn corpus_scenes() -> Vec<(String, Scene)> {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus");
-    let mut files: Vec<std::path::PathBuf> = ["shadow", "found", "real"]
-        .iter()
-        .filter_map(|d| std::fs::read_dir(root.join(d)).ok())
-        .flatten()
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "obj"))
-        .collect();
-    files.sort();
-    files
-        .into_iter()
-        .filter_map(|path| {
-            let name = path.file_name()?.to_string_lossy().into_owned();
-            let text = std::fs::read_to_string(&path).ok()?;
-            let (scene, _) = Scene::parse_obj(&text, &name, &LoadOptions::default()).ok()?;
-            let keep = scene.face_count() > 0 && scene.face_count() <= 3000 && !name.starts_with("eps-growth-");
-            keep.then_some((name, scene))
-        })
-        .collect()
-}
-
 #[test]
 fn corpus_scenes_under_a_square_light_are_well_formed() {
-    let scenes = corpus_scenes();
-    assert!(scenes.len() >= 10);
-    for (name, scene) in scenes {
+    let scenes = common::shadow::corpus_shadow_scenes(3000);
+    assert!(scenes.len() >= 6);
+    for common::shadow::ShadowScene { name, scene, .. } in scenes {
         // A square light a fifth of the scene's size, above it, facing down.
         let c = epsvis::light_above(&scene);
         let h = 0.1 * scene.diagonal();

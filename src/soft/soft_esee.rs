@@ -174,7 +174,7 @@ pub fn quadric_pseudo_candidates(scene: &Scene, light: &AreaLight, nodes: &[Soft
 /// fig. 5.8: the overlapping swaths of a scene edge coplanar with a light edge).
 #[must_use]
 pub fn ee_swath(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2], eps: f64) -> bool {
-    !coplanar_edges(e1, e2, eps) && !(coplanar_edges(es, e1, eps) && coplanar_edges(es, e2, eps))
+    !(coplanar_edges(e1, e2, eps) || (coplanar_edges(es, e1, eps) && coplanar_edges(es, e2, eps)))
 }
 
 /// Every validated EsEE sub-swath (§6.4 "Swath enumeration", §5.2): for each swath of a
