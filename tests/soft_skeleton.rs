@@ -1,6 +1,8 @@
 //! The soft-shadow skeleton of area lights (§6.4) on small scenes built here, whose
 //! events can be derived by hand, and on the Cornell box with its own lamp.
 
+mod common;
+
 use epsvis::{
     AreaLight, AreaLightError, Boundary, Discontinuity, EslKind, FaceId, FilteredKernel, Generator, GridHits,
     LoadOptions, Scene, SceneObject, SoftGraph, SwathKind, Violation, check_soft_graph, soft_constraints,
@@ -185,6 +187,18 @@ fn light_vertex_silhouette_vertices(scene: &Scene, light: &AreaLight, i: usize) 
     epsvis::silhouette_vertices(scene, &sil)
 }
 
+fn print_kinds(g: &SoftGraph) {
+    let mut nodes = std::collections::BTreeMap::new();
+    for n in &g.nodes {
+        *nodes.entry(format!("{:?}", n.kind)).or_insert(0) += 1;
+    }
+    let mut arcs = std::collections::BTreeMap::new();
+    for a in &g.arcs {
+        *arcs.entry(format!("{:?} {:?}", a.kind, a.discontinuity)).or_insert(0) += 1;
+    }
+    println!("nodes {nodes:?}\narcs {arcs:?}");
+}
+
 fn has_node(g: &SoftGraph, kind: EslKind, generators: &[Generator]) -> bool {
     g.nodes.iter().any(|n| n.kind == kind && n.generators == generators)
 }
@@ -196,6 +210,7 @@ fn a_box_under_a_square_light_has_its_events() {
     let violations = check_soft_graph(&scene, &g);
     assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
     println!("{stats:?}");
+    print_kinds(&g);
     for i in 0..4 {
         let box_vertices: Vec<_> = light_vertex_silhouette_vertices(&scene, &light, i)
             .into_iter()
@@ -337,26 +352,25 @@ fn an_edge_parallel_to_a_light_edge_gives_d1_arcs() {
     }
 }
 
+/// The JSON of the soft graph computed on a pool of `threads` threads.
+fn json_on(threads: usize, scene: &Scene, light: &AreaLight) -> String {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a pool");
+    pool.install(|| soft_to_json(&skeleton(scene, light).0).to_string())
+}
+
 #[test]
 fn the_output_is_the_same_for_one_and_two_threads() {
     let (scene, light) = box_scene();
-    let json = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a pool");
-        pool.install(|| soft_to_json(&skeleton(&scene, &light).0).to_string())
-    };
-    assert!(json(1) == json(2));
-    let (cornell, light) = cornell();
-    let json = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a pool");
-        pool.install(|| soft_to_json(&skeleton(&cornell, &light).0).to_string())
-    };
-    assert!(json(1) == json(2));
+    assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
+    let (scene, light) = cornell();
+    assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
+    let light = square_light(1.0, 3.0);
+    for scene in [three_bars(), crossing_bars()] {
+        assert!(json_on(1, &scene, &light) == json_on(2, &scene, &light));
+    }
 }
 
 fn cornell() -> (Scene, AreaLight) {
@@ -379,6 +393,7 @@ fn the_cornell_box_under_its_lamp_is_well_formed() {
     assert_eq!(support, (ceiling.faces.clone()).map(FaceId).collect::<Vec<_>>());
     let (g, stats) = skeleton(&scene, &light);
     println!("{stats:?}");
+    print_kinds(&g);
     let violations = check_soft_graph(&scene, &g);
     assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
     let constraints = soft_constraints(&scene, &g);
@@ -476,4 +491,271 @@ fn the_check_finds_open_ends_missing_nodes_and_disorder() {
     let mut bad = g.clone();
     bad.nodes.swap(0, 1);
     assert!(check_soft_graph(&scene, &bad).contains(&Violation::NodeOrder { node: 1 }));
+}
+
+/// Two thin bars crossing at different heights under the light: the shadow of the
+/// upper bar's edges crosses the lower bar's edges, and as the light point slides
+/// along a light edge the line through both edges sweeps a quadric (EsEE, §6.4).
+fn crossing_bars() -> Scene {
+    let (av, af) = turned_box(v(0.0, 2.0, 0.0), v(1.2, 0.05, 0.08), 0.2);
+    let (bv, bf) = turned_box(v(0.1, 1.0, 0.05), v(0.08, 0.05, 1.2), -0.15);
+    let (fv, ff) = floor(8.0);
+    Builder::default()
+        .object("upper", &av, &af)
+        .object("lower", &bv, &bf)
+        .object("floor", &fv, &ff)
+        .build()
+}
+
+#[test]
+fn crossing_bars_give_quadric_swaths_sampled_on_their_receivers() {
+    let scene = crossing_bars();
+    let light = square_light(1.0, 3.0);
+    let (g, stats) = skeleton(&scene, &light);
+    println!("{stats:?}");
+    print_kinds(&g);
+    let violations = check_soft_graph(&scene, &g);
+    assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
+    let quadric: Vec<_> = g.arcs.iter().filter(|a| a.kind == SwathKind::EsEE).collect();
+    assert!(!quadric.is_empty(), "no EsEE arc");
+    // Each bar's shadow crosses the other's: some EsEE swath has an edge of each bar
+    // (the upper bar's vertices are 0..8, the lower's 8..16).
+    let bar = |e: epsvis::EdgeId| scene.edge_vertices(e)[0].0 / 8;
+    assert!(quadric.iter().any(|a| match a.swath[..] {
+        [_, Generator::Edge(x), Generator::Edge(y)] => bar(x) != bar(y),
+        _ => false,
+    }));
+    for a in quadric {
+        let [Generator::LightEdge(j), Generator::Edge(x), Generator::Edge(y)] = a.swath[..] else {
+            panic!("{a:?}")
+        };
+        // A quadric: the light edge and the two scene edges pairwise skew.
+        let eps = scene.default_eps();
+        assert!(!epsvis::is_planar(
+            light.edge(j as usize),
+            scene.edge_points(x),
+            scene.edge_points(y),
+            eps
+        ));
+        // Its end nodes lie on the swath: on the light edge or at one of its vertices.
+        for n in a.ends {
+            let gens = &g.nodes[n].generators;
+            let on = [
+                Generator::LightEdge(j),
+                Generator::LightVertex(j),
+                Generator::LightVertex((j + 1) % 4),
+            ];
+            assert!(gens.iter().any(|x| on.contains(x)), "{gens:?}");
+        }
+        if let epsvis::Element::Face(f) = a.receiver
+            && a.span[1] > a.span[0]
+        {
+            assert!(a.samples.len() >= 2, "{a:?}");
+            let (p0, n) = epsvis::face_plane(&scene, f);
+            let n = n.normalize();
+            for p in &a.samples {
+                assert!((*p - p0).dot(n).abs() <= 1e-9 * scene.diagonal(), "{p} off f{}", f.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn rays_from_the_lamp_pass_the_ceiling_only_without_its_support_faces() {
+    let (scene, light) = cornell();
+    let eps = scene.default_eps();
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, eps);
+    let floor = scene
+        .objects()
+        .iter()
+        .find(|o| o.name == "floor")
+        .expect("a floor")
+        .faces
+        .start;
+    // A floor point clear of both blocks, seen from the first lamp corner.
+    let down = epsvis::Line::new(light.vertex(0), v(450.0, 0.0, 100.0));
+    let cast = |h: &dyn epsvis::HitSource| {
+        epsvis::cast_esl(&k, &scene, h, down, &[], eps, epsvis::CastMode::Epsilon)
+            .blocker
+            .map(|b| b.element)
+    };
+    // The ray starts on the ceiling: the ceiling blocks it at once...
+    let ceiling = epsvis::support_faces(&scene, &light, eps);
+    assert_eq!(cast(&hits), Some(epsvis::Element::Face(ceiling[0])));
+    // ...unless the faces supporting the light are ignored: it reaches the floor.
+    let lhits = epsvis::LightHits::new(&hits, ceiling);
+    assert_eq!(cast(&lhits), Some(epsvis::Element::Face(FaceId(floor))));
+}
+
+/// Three thin bars crossing above one another in three directions: for some points
+/// of the light edges, the lines through two bars' edges meet the third bar's edge
+/// (EsEEE, §6.4: the hourglass of the light edge and an edge, E4 through the four).
+fn three_bars() -> Scene {
+    let (av, af) = turned_box(v(0.0, 2.2, 0.0), v(0.04, 0.03, 1.5), 0.0);
+    let (bv, bf) = turned_box(v(0.0, 1.6, 0.0), v(0.04, 0.03, 1.5), 1.0);
+    let (cv, cf) = turned_box(v(0.0, 1.0, 0.0), v(0.04, 0.03, 1.5), 2.0);
+    let (fv, ff) = floor(8.0);
+    Builder::default()
+        .object("a", &av, &af)
+        .object("b", &bv, &bf)
+        .object("c", &cv, &cf)
+        .object("floor", &fv, &ff)
+        .build()
+}
+
+#[test]
+fn three_crossing_bars_give_eseee_nodes_on_quadric_arcs() {
+    let scene = three_bars();
+    let light = square_light(1.0, 3.0);
+    let (g, stats) = skeleton(&scene, &light);
+    println!("{stats:?}");
+    print_kinds(&g);
+    let violations = check_soft_graph(&scene, &g);
+    assert!(violations.is_empty(), "{violations:?}");
+    let k = FilteredKernel::new();
+    let eps = scene.default_eps();
+    let bar = |e: epsvis::EdgeId| scene.edge_vertices(e)[0].0 / 8;
+    let mut three_bars = 0;
+    for (i, n) in g.nodes.iter().enumerate().filter(|(_, n)| n.kind == EslKind::EsEEE) {
+        let [
+            Generator::LightEdge(j),
+            Generator::Edge(a),
+            Generator::Edge(b),
+            Generator::Edge(c),
+        ] = n.generators[..]
+        else {
+            panic!("{n:?}")
+        };
+        let [p, q] = light.edge(j as usize);
+        assert!(epsvis::Kernel::edge_hit(&k, p, q, n.line, eps), "{n:?}");
+        for e in [a, b, c] {
+            let [x, y] = scene.edge_points(e);
+            assert!(epsvis::Kernel::edge_hit(&k, x, y, n.line, eps), "{n:?}");
+        }
+        three_bars += usize::from(bar(a) != bar(b) && bar(b) != bar(c) && bar(a) != bar(c));
+        assert!(g.arcs.iter().any(|x| x.ends.contains(&i)), "n{i} ends no arc");
+    }
+    assert!(three_bars > 0, "no EsEEE through the three bars");
+}
+
+/// The intervals of segments along `dir` from `o`, each sorted.
+fn intervals(segs: &[[DVec3; 2]], o: DVec3, dir: DVec3) -> Vec<[f64; 2]> {
+    let mut out: Vec<[f64; 2]> = segs
+        .iter()
+        .map(|[a, b]| {
+            let (u, w) = ((*a - o).dot(dir), (*b - o).dot(dir));
+            [u.min(w), u.max(w)]
+        })
+        .collect();
+    out.sort_by(|x, y| x[0].total_cmp(&y[0]));
+    out
+}
+
+/// The length covered by sorted intervals.
+fn covered(iv: &[[f64; 2]]) -> f64 {
+    let (mut total, mut end) = (0.0, f64::NEG_INFINITY);
+    for &[a, b] in iv {
+        total += (b - a.max(end)).max(0.0);
+        end = end.max(b);
+    }
+    total
+}
+
+#[test]
+fn overlapping_d1_boundaries_become_one_polyline_on_the_receiver() {
+    let scene = triangle_scene();
+    let light = square_light(1.0, 3.0);
+    let (g, _) = skeleton(&scene, &light);
+    let floor = FaceId(1);
+    let d1: Vec<[DVec3; 2]> = g
+        .arcs
+        .iter()
+        .filter(|a| a.discontinuity == Discontinuity::D1)
+        .flat_map(|a| epsvis::soft_arc_pieces(&scene, &g, a))
+        .filter(|p| p.face == floor)
+        .map(|p| p.points)
+        .collect();
+    let constraints: Vec<[DVec3; 2]> = soft_constraints(&scene, &g)[&floor]
+        .iter()
+        .map(|c| [c.a, c.b])
+        .collect();
+    let on_line = |[a, b]: [DVec3; 2], [p, q]: [DVec3; 2]| {
+        let d = (q - p).normalize();
+        [a, b].iter().all(|x| (*x - p).cross(d).length() <= 1e-9)
+    };
+    let mut lines = 0;
+    for s in &d1 {
+        let group: Vec<[DVec3; 2]> = d1.iter().copied().filter(|x| on_line(*x, *s)).collect();
+        if group.len() < 2 {
+            continue;
+        }
+        let (o, dir) = (s[0], (s[1] - s[0]).normalize());
+        let raw = intervals(&group, o, dir);
+        // The swaths overlap: the arcs alone would give the mesher the same stretch twice.
+        assert!(raw.windows(2).any(|w| w[1][0] < w[0][1] - 1e-9), "{raw:?}");
+        let merged: Vec<[DVec3; 2]> = constraints.iter().copied().filter(|x| on_line(*x, *s)).collect();
+        let m = intervals(&merged, o, dir);
+        assert!(
+            m.windows(2).all(|w| w[1][0] >= w[0][1] - 1e-9),
+            "overlapping constraints {m:?}"
+        );
+        assert!((covered(&m) - covered(&raw)).abs() <= 1e-9, "{m:?} vs {raw:?}");
+        lines += 1;
+    }
+    assert!(lines > 0, "no overlapping D1 boundaries");
+}
+
+#[test]
+fn the_cornell_box_arcs_are_tagged_by_the_sampled_visible_fraction() {
+    let (scene, light) = cornell();
+    let (mut g, _) = skeleton(&scene, &light);
+    let eps = g.eps;
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, eps);
+    let lhits = epsvis::LightHits::new(&hits, g.support.clone());
+    let samples = epsvis::LightSamples::new(light.vertices(), 16).expect("samples of the lamp");
+    let fraction = |f: FaceId, p: DVec3| epsvis::visible_fraction(&k, &scene, &lhits, &samples, f, p, eps);
+    tag_boundaries(&scene, &mut g, &fraction);
+    let mut tags = std::collections::BTreeMap::new();
+    for a in &g.arcs {
+        *tags.entry(format!("{:?}", a.boundary)).or_insert(0) += 1;
+    }
+    println!("{tags:?}");
+    // The blocks stand on the floor under the lamp: their shadows have a penumbra
+    // boundary, and an umbra next to their bases.
+    for b in [Boundary::Penumbra, Boundary::Umbra] {
+        assert!(g.arcs.iter().any(|a| a.boundary == Some(b)), "no {b:?} arc: {tags:?}");
+    }
+}
+
+#[test]
+fn the_box_graph_is_stable() {
+    let (scene, light) = box_scene();
+    let (g, _) = skeleton(&scene, &light);
+    insta::assert_snapshot!("soft-box", soft_readable(&g));
+    let (g, _) = skeleton(&three_bars(), &square_light(1.0, 3.0));
+    insta::assert_snapshot!("soft-three-bars", soft_readable(&g));
+}
+
+#[test]
+fn corpus_scenes_under_a_square_light_are_well_formed() {
+    let scenes = common::shadow::corpus_shadow_scenes(3000);
+    assert!(scenes.len() >= 6);
+    for common::shadow::ShadowScene { name, scene, .. } in scenes {
+        // A square light a fifth of the scene's size, above it, facing down.
+        let c = epsvis::light_above(&scene);
+        let h = 0.1 * scene.diagonal();
+        let corners = [(-h, -h), (h, -h), (h, h), (-h, h)].map(|(x, z)| v(c.x + x, c.y, c.z + z));
+        let light = AreaLight::new(corners.to_vec()).expect("a square light");
+        let (g, _) = skeleton(&scene, &light);
+        let violations = check_soft_graph(&scene, &g);
+        println!(
+            "{name:50} faces {:5} nodes {:5} arcs {:5}",
+            scene.face_count(),
+            g.nodes.len(),
+            g.arcs.len()
+        );
+        assert!(violations.is_empty(), "{name}: {violations:?}");
+    }
 }

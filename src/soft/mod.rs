@@ -1,12 +1,13 @@
-//! Soft shadows of convex polygonal area lights (§6.4): the light, the ESLs with a
-//! generator on it (VsV, VsEE, EsVE and the pseudo-ESLs of fig. 5.9), the planar VsE and
-//! EsV swaths partitioned and validated into the soft skeleton, its invariants,
-//! receivers and serialization; how much of the light each receiver point sees; the
-//! hourglass of a light edge and a scene edge, the EsEEE events it bounds, and the EsEE
-//! quadric swaths.
+//! Soft shadows of convex polygonal area lights (§6.4): the light, how much of it each
+//! receiver point sees, the ESLs with a generator on it (VsV, VsEE, EsVE, the pseudo-ESLs
+//! of fig. 5.9, and the EsEEE events the hourglass of a light edge and a scene edge
+//! bounds), the planar VsE, EsV and two-plane swaths and the EsEE quadric swaths
+//! partitioned and validated into the soft skeleton, its invariants, receivers and
+//! serialization; the pipeline that meshes and shades the receivers.
 
 mod soft_build;
 mod soft_enumerate;
+mod soft_esee;
 mod soft_fraction;
 mod soft_graph;
 mod soft_hourglass;
@@ -16,12 +17,17 @@ mod soft_quadric;
 mod soft_receiver;
 mod soft_serialize;
 mod soft_swath;
+mod soft_twoplane;
 mod soft_validate;
 
 pub use soft_build::{BOUNDARY_FRACTION_TOL, BOUNDARY_PROBE_LIGHT_REL, SoftStats, soft_skeleton, tag_boundaries};
 pub use soft_enumerate::{
     POLYGON_BOX_SLACK_REL, SoftCandidate, cast_soft_candidate, edge_vertex_candidates, light_vertex_candidates,
     may_be_silhouette, pseudo_candidates, vertex_light,
+};
+pub use soft_esee::{
+    ESEE_MAX_TRACE_POINTS, ESEE_TRACE_TOL_EPS, ee_swath, eseee_soft_candidates, quadric_pseudo_candidates,
+    quadric_swaths,
 };
 pub use soft_fraction::{
     DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,
@@ -46,5 +52,6 @@ pub use soft_quadric::{
 };
 pub use soft_receiver::{receiver_faces, soft_arc_pieces, soft_constraints};
 pub use soft_serialize::{soft_readable, soft_to_json};
-pub use soft_swath::{coplanar_edges, light_edge_swaths, light_vertex_swaths, two_plane_swaths};
+pub use soft_swath::{coplanar_edges, light_edge_swaths, light_vertex_swaths};
+pub use soft_twoplane::{TwoPlaneSwath, two_plane_candidates, two_plane_pairs, two_plane_swaths};
 pub use soft_validate::{assert_soft_well_formed, check_soft_graph};

@@ -11,9 +11,12 @@ use super::soft_enumerate::{
     SoftCandidate, cast_soft_candidate, edge_vertex_candidates, light_vertex_candidates, may_be_silhouette,
     pseudo_candidates,
 };
+use super::soft_esee::{eseee_soft_candidates, quadric_pseudo_candidates, quadric_swaths};
 use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
 use super::soft_light::{AreaLight, LightHits, support_faces};
-use super::soft_swath::{light_edge_swaths, light_vertex_swaths, two_plane_swaths};
+use super::soft_receiver::in_face;
+use super::soft_swath::{light_edge_swaths, light_vertex_swaths};
+use super::soft_twoplane::{two_plane_candidates, two_plane_swaths};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
@@ -34,6 +37,17 @@ pub struct SoftStats {
     pub edge_vertex_candidates: usize,
     /// Pseudo-ESL candidates cast.
     pub pseudo_candidates: usize,
+    /// EsEEE candidates cast (the hourglass enumeration).
+    pub eseee_candidates: usize,
+    /// Pseudo-ESL candidates of the EsEE swaths cast (where a face plane at one of
+    /// their edges crosses the light edge).
+    pub quadric_pseudo_candidates: usize,
+    /// Pseudo-ESL candidates cutting the two-plane swaths (from each swath's apex
+    /// through its edge and another edge) cast.
+    pub two_plane_candidates: usize,
+    /// Light edges the EsEEE enumeration refused (a degenerate edge, or an ε the grid
+    /// cannot serve).
+    pub eseee_refused_edges: usize,
     /// Nodes (valid or crossing).
     pub nodes: usize,
     /// Arcs (validated sub-swaths).
@@ -43,9 +57,9 @@ pub struct SoftStats {
 }
 
 /// The soft-shadow skeleton of `light` over the scene of `hits` at `eps` (§6.4): the
-/// VsV, VsEE, EsVE and pseudo-ESL candidates cast through the scene without the faces
-/// supporting the light ([`support_faces`]), then the VsE and EsV swaths partitioned
-/// by their nodes and validated. Arcs carry their order of discontinuity; their
+/// VsV, VsEE, EsVE, EsEEE and pseudo-ESL candidates cast through the scene without the
+/// faces supporting the light ([`support_faces`]), then the VsE, EsV, two-plane and
+/// EsEE swaths partitioned by their nodes and validated. Arcs carry their order of discontinuity; their
 /// boundary is left unknown ([`tag_boundaries`] sets it). Parallel; the output is the
 /// same for any thread count.
 pub fn soft_skeleton<K: Kernel + ?Sized>(
@@ -76,6 +90,10 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
     let (ev, pseudo) = edge_candidates(k, hits, light, eps, &mut stats);
     candidates.extend(ev);
     candidates.extend(pseudo);
+    let (eseee, refused) = eseee_soft_candidates(k, hits, light, eps);
+    stats.eseee_candidates = eseee.len();
+    stats.eseee_refused_edges = refused;
+    candidates.extend(eseee);
     stats.times.enumeration = start.elapsed();
 
     let start = Instant::now();
@@ -87,6 +105,21 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
             cast_soft_candidate(k, scene, &lhits, c, eps)
         })
         .collect();
+    let mut pseudo = quadric_pseudo_candidates(scene, light, &nodes, eps);
+    stats.quadric_pseudo_candidates = pseudo.len();
+    let cuts = two_plane_candidates(k, hits, light, &nodes, eps);
+    stats.two_plane_candidates = cuts.len();
+    pseudo.extend(cuts);
+    // A pseudo-ESL of a quadric swath in a face's plane and the cut of that plane's
+    // two-plane swath through the same two edges are one line: keep the first.
+    let mut seen = std::collections::BTreeSet::new();
+    pseudo.retain(|c| seen.insert((c.generators.clone(), c.plane_face)));
+    nodes.extend(
+        pseudo
+            .par_iter()
+            .filter_map(|c| cast_soft_candidate(k, scene, &lhits, c, eps))
+            .collect::<Vec<_>>(),
+    );
     nodes.sort_by_cached_key(SoftNode::key);
     nodes.dedup_by_key(|n| n.key());
     stats.nodes = nodes.len();
@@ -105,6 +138,7 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
     let mut arcs: Vec<SoftArc> = vs.into_iter().flatten().collect();
     arcs.extend(light_edge_swaths(k, scene, &lhits, light, &nodes, eps));
     arcs.extend(two_plane_swaths(k, scene, &lhits, light, &nodes, eps));
+    arcs.extend(quadric_swaths(k, scene, &lhits, light, &nodes, eps));
     let mut graph = SoftGraph {
         light: light.clone(),
         eps,
@@ -245,20 +279,4 @@ fn swath_normal(scene: &Scene, light: &AreaLight, arc: &SoftArc) -> Option<DVec3
         _ => return None,
     };
     d.cross(along).try_normalize()
-}
-
-/// Whether `x` (on the face's plane) is inside the face polygon, by the crossing number
-/// in the plane.
-fn in_face(pts: &[DVec3], n: DVec3, x: DVec3) -> bool {
-    let u = n.any_orthonormal_vector();
-    let v = n.cross(u);
-    let flat = |p: DVec3| glam::DVec2::new((p - x).dot(u), (p - x).dot(v));
-    let mut c = false;
-    for i in 0..pts.len() {
-        let (a, b) = (flat(pts[i]), flat(pts[(i + 1) % pts.len()]));
-        if (a.y > 0.0) != (b.y > 0.0) && 0.0 < a.x + (0.0 - a.y) * (b.x - a.x) / (b.y - a.y) {
-            c = !c;
-        }
-    }
-    c
 }

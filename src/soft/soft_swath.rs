@@ -130,6 +130,23 @@ pub fn coplanar_edges([p, q]: [DVec3; 2], [x, y]: [DVec3; 2], eps: f64) -> bool 
     (near - p).dot(n).abs() <= eps
 }
 
+/// Nodes placed along light edge `j` (parameter, node), sorted by parameter then node,
+/// each node once, runs closer than ε along the edge ordered by node
+/// ([`order_coincident`](crate::shadows::order_coincident)).
+pub(crate) fn along_light_edge(
+    light: &AreaLight,
+    j: usize,
+    mut placed: Vec<(f64, usize)>,
+    eps: f64,
+) -> Vec<(f64, usize)> {
+    placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    let mut seen = std::collections::BTreeSet::new();
+    placed.retain(|x| seen.insert(x.1));
+    let [p, q] = light.edge(j);
+    crate::shadows::order_coincident(&mut placed, eps / (q - p).length().max(f64::MIN_POSITIVE));
+    placed
+}
+
 /// An EsV swath: its light edge and scene vertex.
 type EvSwath = (usize, VertexId);
 
@@ -196,12 +213,8 @@ where
     let groups: Vec<(EvSwath, Vec<(f64, usize)>)> = nodes_on_ev(light, nodes).into_iter().collect();
     let per: Vec<Vec<SoftArc>> = groups
         .into_par_iter()
-        .map(|((j, v), mut placed)| {
-            placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            placed.dedup_by_key(|x| x.1);
-            let len = (light.edge(j)[1] - light.edge(j)[0]).length();
-            crate::shadows::order_coincident(&mut placed, eps / len.max(f64::MIN_POSITIVE));
-            placed
+        .map(|((j, v), placed)| {
+            along_light_edge(light, j, placed, eps)
                 .windows(2)
                 .filter_map(|w| validate_ev(k, scene, hits, (light, j, v, eps), nodes, [w[0], w[1]]))
                 .collect()
@@ -226,119 +239,81 @@ where
     H: HitSource + ?Sized,
 {
     let midline = Line::new(light.edge_point(j, 0.5 * (t0 + t1)), scene.vertex(v));
-    if !light.emits_along(midline) {
-        return None;
-    }
     let (le, gv) = (Generator::LightEdge(j as u32), Generator::Vertex(v));
-    let cast = cast_esl(k, scene, hits, midline, &[gv], eps, CastMode::Epsilon);
-    let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
-        return None;
-    };
-    let mut generators = vec![le, gv];
-    generators.extend(
-        cast.generators
-            .iter()
-            .copied()
-            .filter(|g| *g != gv && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
-    );
-    generators.sort_unstable();
-    generators.dedup();
-    let at_apex: Vec<EdgeId> = scene.vertex_edges(v).collect();
-    Some(SoftArc {
+    let sub = SubSwath {
         kind: SwathKind::EsV,
         swath: vec![le, gv],
-        discontinuity: order(scene, light, &[j], &generators, &at_apex, eps),
-        generators,
+        natives: vec![gv],
+        light_edges: vec![j],
+        apex_edges: scene.vertex_edges(v).collect(),
         ends: [i0, i1],
         span: [t0, t1],
-        receiver: blocker.element,
         midline,
-        receiver_point: blocker.point,
-        boundary: None,
-        samples: Vec::new(),
-    })
+    };
+    validated(k, scene, hits, light, nodes, sub, eps)
 }
 
-/// The planar parts of the two-plane swaths (§5.2, fig. 5.9): for each pair of
-/// pseudo-ESLs of the same light edge and face plane at the two ends of an edge of that
-/// face, the sub-swath of the lines from the plane's crossing point on the light edge
-/// through the edge, validated by casting its midline (through the edge's middle).
-pub fn two_plane_swaths<K, H>(
+/// A sub-swath to validate by its midline (§5.2).
+pub(crate) struct SubSwath {
+    /// Its swath's kind.
+    pub kind: SwathKind,
+    /// The swath's generators.
+    pub swath: Vec<Generator>,
+    /// The scene generators the midline must meet.
+    pub natives: Vec<Generator>,
+    /// The light edges of the swath (for its order of discontinuity).
+    pub light_edges: Vec<usize>,
+    /// Scene edges whose coplanarity with a light edge makes it D1 besides its own.
+    pub apex_edges: Vec<EdgeId>,
+    /// The end nodes.
+    pub ends: [usize; 2],
+    /// Their parameters along the reference element.
+    pub span: [f64; 2],
+    /// The midline.
+    pub midline: Line,
+}
+
+/// The arc of a sub-swath whose midline leaves the light on its emitting side and is
+/// valid and blocked (§5.2): its generators are the swath's, enriched with those the
+/// midline and both end nodes meet.
+pub(crate) fn validated<K, H>(
     k: &K,
     scene: &Scene,
     hits: &H,
     light: &AreaLight,
     nodes: &[SoftNode],
+    sub: SubSwath,
     eps: f64,
-) -> Vec<SoftArc>
-where
-    K: Kernel + ?Sized,
-    H: HitSource + ?Sized,
-{
-    let mut groups: BTreeMap<(u32, crate::scene::FaceId), Vec<(VertexId, usize)>> = BTreeMap::new();
-    for (i, n) in nodes.iter().enumerate() {
-        if let (EslKind::Pseudo, Some(f), [Generator::LightEdge(j), Generator::Vertex(v)]) =
-            (n.kind, n.plane_face, n.generators.as_slice())
-        {
-            groups.entry((*j, f)).or_default().push((*v, i));
-        }
-    }
-    let mut out = Vec::new();
-    for ((j, f), list) in groups {
-        let at = |v: VertexId| list.iter().find(|x| x.0 == v).map(|x| x.1);
-        for e in scene.face_edges(f) {
-            let [a, b] = scene.edge_vertices(e);
-            let (Some(ia), Some(ib)) = (at(a), at(b)) else { continue };
-            let ends = [ia, ib];
-            if let Some(arc) = validate_two_plane(k, scene, hits, (light, j as usize, e, eps), nodes, ends) {
-                out.push(arc);
-            }
-        }
-    }
-    out
-}
-
-fn validate_two_plane<K, H>(
-    k: &K,
-    scene: &Scene,
-    hits: &H,
-    (light, j, e, eps): (&AreaLight, usize, EdgeId, f64),
-    nodes: &[SoftNode],
-    [i0, i1]: [usize; 2],
 ) -> Option<SoftArc>
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let [a, b] = scene.edge_points(e);
-    let s = 0.5 * (nodes[i0].line.origin + nodes[i1].line.origin);
-    let midline = Line::new(s, 0.5 * (a + b));
-    if !light.emits_along(midline) {
+    if !light.emits_along(sub.midline) {
         return None;
     }
-    let (le, ge) = (Generator::LightEdge(j as u32), Generator::Edge(e));
-    let cast = cast_esl(k, scene, hits, midline, &[ge], eps, CastMode::Epsilon);
+    let cast = cast_esl(k, scene, hits, sub.midline, &sub.natives, eps, CastMode::Epsilon);
     let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
         return None;
     };
-    let mut generators = vec![le, ge];
+    let mut generators = sub.swath.clone();
     generators.extend(
         cast.generators
             .iter()
             .copied()
-            .filter(|g| *g != ge && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
+            .filter(|g| !sub.natives.contains(g) && sub.ends.iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
     );
     generators.sort_unstable();
     generators.dedup();
     Some(SoftArc {
-        kind: SwathKind::TwoPlane,
-        swath: vec![le, ge],
-        discontinuity: order(scene, light, &[j], &generators, &[], eps),
+        kind: sub.kind,
+        swath: sub.swath,
+        discontinuity: order(scene, light, &sub.light_edges, &generators, &sub.apex_edges, eps),
         generators,
-        ends: [i0, i1],
-        span: [0.0, 1.0],
+        ends: sub.ends,
+        span: sub.span,
         receiver: blocker.element,
-        midline,
+        midline: sub.midline,
         receiver_point: blocker.point,
         boundary: None,
         samples: Vec::new(),
