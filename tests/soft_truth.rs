@@ -175,6 +175,19 @@ fn two_plates() -> SoftScene {
     }
 }
 
+/// The Cornell box lit by its own lamp (the object `light`, taken out of the scene).
+fn cornell() -> SoftScene {
+    let path = common::corpus_dir().join("real/cornell-box.obj");
+    let (scene, _) = Scene::load_obj(&path, &epsvis::LoadOptions::default()).expect("the Cornell box loads");
+    let object = AreaLight::from_object(&scene, "light").expect("the Cornell box has its lamp");
+    SoftScene {
+        name: "Cornell box",
+        scene: object.scene,
+        light: object.light,
+        single: false,
+    }
+}
+
 fn run(s: &SoftScene) -> SoftRun {
     let eps = s.scene.default_eps();
     let k = FilteredKernel::new();
@@ -383,14 +396,16 @@ fn single_occluders_agree_with_the_exact_fraction() {
 
 #[test]
 fn several_occluders_report_the_mismatched_area() {
-    let s = two_plates();
-    assert!(!s.single);
-    let t = judge(&s);
-    report(&s, &t);
-    assert!(t.judged * 2 >= t.samples, "most points are judged");
-    assert!(
-        t.by_truth.iter().all(|&c| c > 0),
-        "all three classes occur: {:?}",
-        t.by_truth
-    );
+    for s in [two_plates(), cornell()] {
+        assert!(!s.single);
+        let t = judge(&s);
+        report(&s, &t);
+        assert!(t.judged * 2 >= t.samples, "{}: most points are judged", s.name);
+        assert!(
+            t.by_truth.iter().all(|&c| c > 0),
+            "{}: all three classes occur: {:?}",
+            s.name,
+            t.by_truth
+        );
+    }
 }

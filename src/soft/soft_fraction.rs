@@ -313,9 +313,14 @@ where
     sum.min(1.0)
 }
 
-/// Whether some sample of the light is visible from `p` of face `f`, by the rule of
-/// [`visible_fraction`] (which is then above 0), stopping at the first one: the cheap
-/// test between umbra and penumbra.
+/// Whether some point of the light is visible from `p` of face `f`, by the rule of
+/// [`visible_fraction`] for each point, stopping at the first one: the cheap test
+/// between umbra and penumbra. The points tried are the light's vertices, then
+/// `per_side` points along each of its edges (the centres of the sample cells' sides
+/// there), then the samples: the part of the light seen from the penumbra of one
+/// convex occluder always reaches the light's boundary, and near the umbra it is a
+/// thin wedge at a light vertex or along a light edge that no interior sample meets
+/// (a region between the VsE boundaries of two light vertices through one edge).
 pub fn light_partly_visible<K, H>(
     k: &K,
     scene: &Scene,
@@ -329,11 +334,20 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    samples.sees_light(scene, f, p, eps)
-        && samples
-            .points
-            .iter()
-            .any(|&q| point_shade(k, scene, hits, Light::Point(q), f, p, eps) == Shade::Lit)
+    if !samples.sees_light(scene, f, p, eps) {
+        return false;
+    }
+    let ls = samples.vertices();
+    let n = samples.per_side().max(1);
+    let on_edges = (0..ls.len()).flat_map(|i| {
+        let (a, b) = (ls[i], ls[(i + 1) % ls.len()]);
+        (0..n).map(move |j| a + (b - a) * ((f64::from(j) + 0.5) / f64::from(n)))
+    });
+    ls.iter()
+        .copied()
+        .chain(on_edges)
+        .chain(samples.points.iter().copied())
+        .any(|q| point_shade(k, scene, hits, Light::Point(q), f, p, eps) == Shade::Lit)
 }
 
 /// The shade of a point from its light visibility (§6.5): [`Shade::Lit`] iff the whole
