@@ -46,8 +46,11 @@ fn cases() -> Vec<Case> {
     ]
 }
 
+/// A map of points.
+type PointMap = dyn Fn(DVec3) -> DVec3;
+
 /// The scene and light with every point mapped by `m`.
-fn mapped(c: &Case, m: &dyn Fn(DVec3) -> DVec3) -> (Scene, AreaLight) {
+fn mapped(c: &Case, m: &PointMap) -> (Scene, AreaLight) {
     let vertices: Vec<DVec3> = c.scene.vertices().iter().map(|&p| m(p)).collect();
     let faces: Vec<Vec<u32>> = c
         .scene
@@ -87,7 +90,7 @@ const KNOWN_ASYMMETRIC: &[&str] = &["Cornell box, axes (x, y, z) -> (y, z, x)"];
 
 #[test]
 fn symmetric_scenes_give_the_same_graph() {
-    let maps: [(&str, f64, &dyn Fn(DVec3) -> DVec3); 3] = [
+    let maps: [(&str, f64, &PointMap); 3] = [
         ("axes (x, y, z) -> (y, z, x)", 1.0, &|p: DVec3| {
             DVec3::new(p.z, p.x, p.y)
         }),
