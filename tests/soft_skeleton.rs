@@ -409,6 +409,7 @@ fn the_cornell_box_under_its_lamp_is_well_formed() {
         g.arcs.len(),
         constraints.len()
     );
+    insta::assert_snapshot!("soft-cornell-lamp", soft_readable(&g));
 }
 
 #[test]
@@ -744,10 +745,7 @@ fn corpus_scenes_under_a_square_light_are_well_formed() {
     assert!(scenes.len() >= 6);
     for common::shadow::ShadowScene { name, scene, .. } in scenes {
         // A square light a fifth of the scene's size, above it, facing down.
-        let c = epsvis::light_above(&scene);
-        let h = 0.1 * scene.diagonal();
-        let corners = [(-h, -h), (h, -h), (h, h), (-h, h)].map(|(x, z)| v(c.x + x, c.y, c.z + z));
-        let light = AreaLight::new(corners.to_vec()).expect("a square light");
+        let light = epsvis::square_light_above(&scene, 0.2).expect("a square light");
         let (g, _) = skeleton(&scene, &light);
         let violations = check_soft_graph(&scene, &g);
         println!(
@@ -757,5 +755,6 @@ fn corpus_scenes_under_a_square_light_are_well_formed() {
             g.arcs.len()
         );
         assert!(violations.is_empty(), "{name}: {violations:?}");
+        insta::assert_snapshot!(format!("soft-corpus-{}", name.replace('/', "__")), soft_readable(&g));
     }
 }
