@@ -5,7 +5,8 @@
 
 use epsvis::{
     EPS_TEST_ETA, EdgeId, FilteredKernel, GridHits, Hourglass, Kernel, Line, Scene, esee_line, esee_span, esee_spans,
-    eseee_all, eseee_triple, hourglass_edges, is_planar, quadric_polyline, ray_box_span,
+    eseee_all, eseee_silhouettes, eseee_triple, hourglass_edges, is_planar, may_be_silhouette_from, quadric_polyline,
+    ray_box_span,
 };
 use epsvis_oracle as oracle;
 use glam::DVec3;
@@ -208,7 +209,7 @@ fn certified(l: Line, segs: &[[DVec3; 2]], eps: f64) -> bool {
 fn eseee_candidates_are_certified_and_match_all_triples() {
     let mut rng = Rng(74);
     let k = FilteredKernel::new();
-    let (mut lines, mut triples_seen) = (0usize, 0usize);
+    let (mut lines, mut triples_seen, mut filtered) = (0usize, 0usize, 0usize);
     for round in 0..4 {
         let scene = random_scene(&mut rng, 14, 0.6);
         let eps = 1e-9;
@@ -253,9 +254,40 @@ fn eseee_candidates_are_certified_and_match_all_triples() {
             assert!((0.0..=1.0).contains(&c.light_param));
             assert!(c.edges.windows(2).all(|w| w[0] < w[1]));
         }
+        // The silhouette-restricted search equals all triples of edges that can be
+        // silhouettes from the light edge, and the filter keeps every edge that is a
+        // silhouette seen from the line's own origin.
+        let allowed = |e: EdgeId| may_be_silhouette_from(&k, &scene, e, es, eps);
+        let sil: BTreeSet<_> = eseee_silhouettes(&k, &hits, es, eps)
+            .expect("valid inputs")
+            .iter()
+            .map(key)
+            .collect();
+        let brute_sil: BTreeSet<_> = brute
+            .iter()
+            .filter(|c| c.edges.iter().all(|&e| allowed(e)))
+            .map(key)
+            .collect();
+        assert_eq!(sil, brute_sil, "silhouette-restricted search and triples differ");
+        for c in &brute {
+            for &e in &c.edges {
+                let seen = epsvis::predicates::edge_silhouette(
+                    &k,
+                    &scene,
+                    e,
+                    epsvis::predicates::Viewer::Point(c.line.origin),
+                );
+                assert!(
+                    allowed(e) || !seen.is_silhouette(),
+                    "{e:?} is a silhouette from {:?} but was filtered out",
+                    c.line.origin
+                );
+            }
+        }
+        filtered += got.len() - sil.len();
         lines += got.len();
     }
-    println!("EsEEE lines {lines} from {triples_seen} triples");
+    println!("EsEEE lines {lines} from {triples_seen} triples, {filtered} with an edge that cannot be a silhouette");
     assert!(lines > 10, "too few EsEEE lines to compare: {lines}");
 }
 
@@ -436,4 +468,69 @@ fn bad_inputs_get_typed_errors_and_results_do_not_depend_on_threads() {
         pool.install(|| eseee_all(&k, &hits, es, 1e-9).expect("valid"))
     };
     assert_eq!(run(1), run(2));
+}
+
+#[test]
+fn the_silhouette_filter_prunes_a_closed_mesh_and_keeps_every_line() {
+    let k = FilteredKernel::new();
+    // Three closed bars crossing at three heights, under a light edge.
+    let (mut vs, mut fs) = (Vec::new(), Vec::new());
+    let bars = [
+        (DVec3::new(0.0, 1.0, 0.0), DVec3::new(1.5, 0.1, 0.1)),
+        (DVec3::new(0.1, 1.5, 0.0), DVec3::new(0.1, 0.1, 1.5)),
+        (DVec3::new(-0.1, 2.0, 0.1), DVec3::new(1.1, 0.1, 1.1)),
+    ];
+    for (c, h) in bars {
+        let base = vs.len() as u32;
+        for i in 0..8u32 {
+            let s = |b: u32| if i & b != 0 { 1.0 } else { -1.0 };
+            let mut d = DVec3::new(s(1) * h.x, s(2) * h.y, s(4) * h.z);
+            if h.x > 1.0 && h.z > 1.0 {
+                // The third bar runs along the diagonal: a thin box turned by 45°.
+                let along = s(1) * h.x;
+                let across = s(4) * 0.1;
+                d = DVec3::new(along + across, s(2) * h.y, along - across) * std::f64::consts::FRAC_1_SQRT_2;
+            }
+            vs.push(c + d);
+        }
+        for q in [[0, 4, 6, 2], [1, 3, 7, 5], [0, 1, 5, 4], [2, 6, 7, 3], [0, 2, 3, 1], [4, 5, 7, 6]] {
+            fs.push(q.iter().map(|i| base + i).collect::<Vec<u32>>());
+        }
+    }
+    let scene = Scene::from_faces(vs, fs).expect("three bars");
+    let eps = 1e-9;
+    let hits = GridHits::new(&scene, &k, eps);
+    let es = [DVec3::new(-0.3, 3.0, -0.2), DVec3::new(0.4, 3.1, 0.3)];
+    let edges: Vec<EdgeId> = scene.edge_ids().collect();
+    let kept: Vec<EdgeId> = edges
+        .iter()
+        .copied()
+        .filter(|&e| may_be_silhouette_from(&k, &scene, e, es, eps))
+        .collect();
+    assert!(kept.len() < edges.len(), "{} of {} edges kept: the filter prunes", kept.len(), edges.len());
+    let all: BTreeSet<_> = eseee_all(&k, &hits, es, eps)
+        .expect("valid")
+        .into_iter()
+        .filter(|c| {
+            c.edges.iter().all(|&e| {
+                epsvis::predicates::edge_silhouette(&k, &scene, e, epsvis::predicates::Viewer::Point(c.line.origin))
+                    .is_silhouette()
+            })
+        })
+        .map(|c| (c.edges, c.root))
+        .collect();
+    let sil: BTreeSet<_> = eseee_silhouettes(&k, &hits, es, eps)
+        .expect("valid")
+        .into_iter()
+        .map(|c| (c.edges, c.root))
+        .collect();
+    println!(
+        "bars: {} of {} edges can be silhouettes; {} lines through three silhouettes, {} found",
+        kept.len(),
+        edges.len(),
+        all.len(),
+        sil.len()
+    );
+    assert!(!all.is_empty(), "lines through three silhouette edges to compare");
+    assert!(all.is_subset(&sil), "a line through three silhouette edges was pruned");
 }

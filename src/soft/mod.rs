@@ -35,8 +35,9 @@ pub use soft_fraction::{
 };
 pub use soft_graph::{Boundary, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind};
 pub use soft_hourglass::{
-    EseeeCandidate, EseeeError, HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, eseee_all,
-    eseee_candidates, eseee_triple, hourglass_edges,
+    EseeeCandidate, EseeeError, HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass,
+    SILHOUETTE_FILTER_SLACK_REL, eseee_all, eseee_candidates, eseee_silhouettes, eseee_triple, hourglass_edges,
+    may_be_silhouette_from,
 };
 pub use soft_light::{
     AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, LightHits, LightObject,

@@ -1,5 +1,5 @@
 //! The quadric part of the soft skeleton (§6.4): the EsEEE nodes of the hourglass
-//! enumeration ([`eseee_all`]) and the EsEE swaths between the nodes lying on them,
+//! enumeration ([`eseee_silhouettes`]) and the EsEE swaths between the nodes lying on them,
 //! validated by their midlines and sampled on their receivers ([`quadric_polyline`],
 //! §6.5).
 
@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::soft_enumerate::SoftCandidate;
 use super::soft_graph::{SoftArc, SoftNode, SwathKind};
-use super::soft_hourglass::eseee_all;
+use super::soft_hourglass::eseee_silhouettes;
 use super::soft_light::AreaLight;
 use super::soft_quadric::{esee_line, quadric_polyline};
 use super::soft_swath::coplanar_edges;
@@ -45,7 +45,7 @@ pub fn eseee_soft_candidates<K: Kernel + ?Sized>(
     let mut out = Vec::new();
     let mut refused = 0;
     for j in 0..light.len() {
-        let Ok(found) = eseee_all(k, hits, light.edge(j), eps) else {
+        let Ok(found) = eseee_silhouettes(k, hits, light.edge(j), eps) else {
             refused += 1;
             continue;
         };

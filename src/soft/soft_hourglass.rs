@@ -30,6 +30,7 @@ use glam::DVec3;
 use crate::casting::GridHits;
 use crate::kernel::{EPS_TEST_ETA, Kernel};
 use crate::lines::Line;
+use crate::predicates::edge_third_points;
 use crate::scene::{EdgeId, Element, Scene};
 use crate::stabbing::{Stabbing, e4};
 
@@ -451,6 +452,19 @@ pub fn eseee_candidates<K: Kernel + ?Sized>(
     e1: EdgeId,
     eps: f64,
 ) -> Result<Vec<EseeeCandidate>, EseeeError> {
+    candidates_among(k, hits, es, e1, eps, None)
+}
+
+/// [`eseee_candidates`] with the pairs taken only among the edges `allowed` (sorted),
+/// when given.
+fn candidates_among<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    es: [DVec3; 2],
+    e1: EdgeId,
+    eps: f64,
+    allowed: Option<&[EdgeId]>,
+) -> Result<Vec<EseeeCandidate>, EseeeError> {
     check_inputs(hits, es, eps)?;
     let scene = hits.scene();
     if e1.index() >= scene.edge_count() {
@@ -461,7 +475,10 @@ pub fn eseee_candidates<K: Kernel + ?Sized>(
     let Some(h) = Hourglass::widened(es, scene.edge_points(e1), hits.grid().bounds(), reach) else {
         return Ok(Vec::new());
     };
-    let near: Vec<EdgeId> = hourglass_edges(hits, &h, e1).into_iter().filter(|&x| x > e1).collect();
+    let near: Vec<EdgeId> = hourglass_edges(hits, &h, e1)
+        .into_iter()
+        .filter(|&x| x > e1 && allowed.is_none_or(|a| a.binary_search(&x).is_ok()))
+        .collect();
     let mut out = Vec::new();
     for (i, &e2) in near.iter().enumerate() {
         let v2 = scene.edge_vertices(e2);
@@ -492,6 +509,72 @@ pub fn eseee_all<K: Kernel + Sync + ?Sized>(
     let parts: Result<Vec<Vec<EseeeCandidate>>, EseeeError> = edges
         .into_par_iter()
         .map(|e1| eseee_candidates(k, hits, es, e1, eps))
+        .collect();
+    Ok(parts?.into_iter().flatten().collect())
+}
+
+/// Relative slack of [`may_be_silhouette_from`]'s side tests, per unit of the third
+/// point's distance from the edge: far above the rounding of the f64 triple products
+/// (a few ulps), so that rounding never drops an edge; the test only prunes.
+pub const SILHOUETTE_FILTER_SLACK_REL: f64 = 1e-9;
+
+/// Whether edge `e` can be a silhouette, within ε, seen from some point of the light
+/// edge `es` (fig. 4.9 in its orientation-free form: both faces on one side of the
+/// plane through the viewpoint and the edge, or a face seen edge-on): a boundary or
+/// non-manifold edge always can; otherwise the side of each face's third point is a
+/// linear function of the viewpoint along `es`, so the edge can be a silhouette iff a
+/// face's plane crosses `es` (or passes within ε of an endpoint's plane test) or both
+/// third points keep one common side. An edge that cannot is not a generator of any
+/// line from `es` (it blocks or is crossed), so the EsEEE search skips it.
+#[must_use]
+pub fn may_be_silhouette_from<K: Kernel + ?Sized>(k: &K, scene: &Scene, e: EdgeId, es: [DVec3; 2], eps: f64) -> bool {
+    let [a, b] = scene.edge_points(e);
+    let thirds = edge_third_points(k, scene, e);
+    let [Some(c1), Some(c2)] = thirds[..] else {
+        return true;
+    };
+    let (n0, n1) = ((b - a).cross(es[0] - a), (b - a).cross(es[1] - a));
+    let nmax = n0.length().max(n1.length());
+    let side = |c: DVec3| {
+        let (f0, f1) = (n0.dot(c - a), n1.dot(c - a));
+        let d = (eps + SILHOUETTE_FILTER_SLACK_REL * (c - a).length()) * nmax;
+        if f0.abs() <= d || f1.abs() <= d || (f0 > 0.0) != (f1 > 0.0) {
+            0
+        } else if f0 > 0.0 {
+            1
+        } else {
+            -1
+        }
+    };
+    let (s1, s2) = (side(c1), side(c2));
+    s1 == 0 || s2 == 0 || s1 == s2
+}
+
+/// [`eseee_all`] among the edges that can be silhouettes from `es`
+/// ([`may_be_silhouette_from`]): §6.4's enumeration, which takes E1 "which can be
+/// silhouette for Es" and the pairs from its hourglass, all three among those edges
+/// (so the smallest-edge rule still lists each triple once). On a large closed mesh
+/// under a small light this keeps a few percent of the edges.
+///
+/// # Errors
+/// As [`eseee_candidates`].
+pub fn eseee_silhouettes<K: Kernel + Sync + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    es: [DVec3; 2],
+    eps: f64,
+) -> Result<Vec<EseeeCandidate>, EseeeError> {
+    use rayon::prelude::*;
+    check_inputs(hits, es, eps)?;
+    let scene = hits.scene();
+    let edges: Vec<EdgeId> = scene.edge_ids().collect();
+    let allowed: Vec<EdgeId> = edges
+        .into_par_iter()
+        .filter(|&e| may_be_silhouette_from(k, scene, e, es, eps))
+        .collect();
+    let parts: Result<Vec<Vec<EseeeCandidate>>, EseeeError> = allowed
+        .par_iter()
+        .map(|&e1| candidates_among(k, hits, es, e1, eps, Some(&allowed)))
         .collect();
     Ok(parts?.into_iter().flatten().collect())
 }
