@@ -493,7 +493,14 @@ fn the_silhouette_filter_prunes_a_closed_mesh_and_keeps_every_line() {
             }
             vs.push(c + d);
         }
-        for q in [[0, 4, 6, 2], [1, 3, 7, 5], [0, 1, 5, 4], [2, 6, 7, 3], [0, 2, 3, 1], [4, 5, 7, 6]] {
+        for q in [
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+        ] {
             fs.push(q.iter().map(|i| base + i).collect::<Vec<u32>>());
         }
     }
@@ -507,7 +514,12 @@ fn the_silhouette_filter_prunes_a_closed_mesh_and_keeps_every_line() {
         .copied()
         .filter(|&e| may_be_silhouette_from(&k, &scene, e, es, eps))
         .collect();
-    assert!(kept.len() < edges.len(), "{} of {} edges kept: the filter prunes", kept.len(), edges.len());
+    assert!(
+        kept.len() < edges.len(),
+        "{} of {} edges kept: the filter prunes",
+        kept.len(),
+        edges.len()
+    );
     let all: BTreeSet<_> = eseee_all(&k, &hits, es, eps)
         .expect("valid")
         .into_iter()

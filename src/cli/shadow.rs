@@ -231,25 +231,39 @@ fn write_outputs(
 /// The scene from the light's side, each triangle shaded, the shadow boundaries and
 /// contacts drawn over it.
 fn picture(scene: &Scene, run: &ShadowRun, contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>) -> String {
+    let pieces = run.graph.arcs.iter().flat_map(|a| arc_pieces(scene, &run.graph, a));
+    let boundaries: Vec<[DVec3; 2]> = pieces.map(|p| p.points).collect();
+    picture_of(
+        scene,
+        (&run.meshes, &run.shades),
+        &boundaries,
+        contacts,
+        "epsvis: sharp shadows",
+    )
+}
+
+/// The shaded meshes from the best of [`VIEW_AZIMUTHS`] views, back faces culled, with
+/// the boundaries and the contacts drawn over them.
+pub(super) fn picture_of(
+    scene: &Scene,
+    (meshes, shades): (&[epsvis::FaceMesh], &[Vec<Shade>]),
+    boundaries: &[[DVec3; 2]],
+    contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>,
+    title: &str,
+) -> String {
     let mut triangles = Vec::new();
-    for (m, shades) in run.meshes.iter().zip(&run.shades) {
+    for (m, shades) in meshes.iter().zip(shades) {
         for (t, &r) in m.triangles.iter().zip(&m.triangle_region) {
             let shade = shades.get(r as usize).copied().unwrap_or(Shade::Umbra);
             triangles.push((t.map(|i| m.vertices[i as usize]), shade));
         }
     }
-    let mut lines: Vec<([DVec3; 2], Stroke)> = run
-        .graph
-        .arcs
-        .iter()
-        .flat_map(|a| arc_pieces(scene, &run.graph, a))
-        .map(|p| (p.points, Stroke::ShadowBoundary))
-        .collect();
+    let mut lines: Vec<([DVec3; 2], Stroke)> = boundaries.iter().map(|&s| (s, Stroke::ShadowBoundary)).collect();
     lines.extend(contacts.values().flatten().map(|s| (*s, Stroke::Contact)));
     let (lo, hi) = scene.bbox();
     let view = best_view(lo, hi, &triangles);
     let facing: Vec<([DVec3; 3], Shade)> = triangles.into_iter().filter(|(t, _)| faces_eye(t, view.eye)).collect();
-    render_svg(&view, &facing, &lines, "epsvis: sharp shadows")
+    render_svg(&view, &facing, &lines, title)
 }
 
 /// The candidate views of [`best_view`]: this many azimuths around the scene...
@@ -264,14 +278,14 @@ const LIT_WEIGHT: f64 = 0.5;
 
 /// Whether the triangle's front (its vertex order) faces the eye; the picture culls back
 /// faces, so that one-sided walls (the Cornell box) do not hide what they enclose.
-pub(super) fn faces_eye(t: &[DVec3; 3], eye: DVec3) -> bool {
+fn faces_eye(t: &[DVec3; 3], eye: DVec3) -> bool {
     let n = (t[1] - t[0]).cross(t[2] - t[0]);
     n.dot(eye - (t[0] + t[1] + t[2]) / 3.0) > 0.0
 }
 
 /// The view, among [`VIEW_AZIMUTHS`] around the scene, that sees the most shaded area
 /// from the front (umbra counted fully, lit by [`LIT_WEIGHT`]); the first on ties.
-pub(super) fn best_view(lo: DVec3, hi: DVec3, triangles: &[([DVec3; 3], Shade)]) -> View {
+fn best_view(lo: DVec3, hi: DVec3, triangles: &[([DVec3; 3], Shade)]) -> View {
     let score = |v: &View| {
         triangles
             .iter()

@@ -12,10 +12,10 @@ use glam::DVec3;
 
 use super::CliError;
 use super::emit;
-use super::shadow::{Args, LIGHT_OBJECT, LightSpec, add_iedges, bar, best_view, faces_eye, write_file};
+use super::shadow::{Args, LIGHT_OBJECT, LightSpec, add_iedges, bar, picture_of, write_file};
 use epsvis::{
-    AreaLight, DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Scene, Shade, SoftRun, Stroke,
-    VERTEX_SAMPLES_PER_SIDE, check_soft_graph, render_svg, soft_arc_pieces, soft_shadows, soft_to_json, write_mtl,
+    AreaLight, DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Scene, Shade, SoftRun,
+    VERTEX_SAMPLES_PER_SIDE, check_soft_graph, soft_arc_pieces, soft_shadows, soft_to_json, write_mtl,
     write_obj_coloured,
 };
 
@@ -123,25 +123,19 @@ fn write_outputs(
 /// The scene from its best side, each triangle shaded lit, penumbra or umbra, the
 /// boundaries and contacts drawn over it.
 fn picture(scene: &Scene, run: &SoftRun, contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>) -> String {
-    let mut triangles = Vec::new();
-    for (m, shades) in run.meshes.iter().zip(&run.shades) {
-        for (t, &r) in m.triangles.iter().zip(&m.triangle_region) {
-            let shade = shades.get(r as usize).copied().unwrap_or(Shade::Umbra);
-            triangles.push((t.map(|i| m.vertices[i as usize]), shade));
-        }
-    }
-    let mut lines: Vec<([DVec3; 2], Stroke)> = run
+    let pieces = run
         .graph
         .arcs
         .iter()
-        .flat_map(|a| soft_arc_pieces(scene, &run.graph, a))
-        .map(|p| (p.points, Stroke::ShadowBoundary))
-        .collect();
-    lines.extend(contacts.values().flatten().map(|s| (*s, Stroke::Contact)));
-    let (lo, hi) = scene.bbox();
-    let view = best_view(lo, hi, &triangles);
-    let facing: Vec<([DVec3; 3], Shade)> = triangles.into_iter().filter(|(t, _)| faces_eye(t, view.eye)).collect();
-    render_svg(&view, &facing, &lines, "epsvis: soft shadows")
+        .flat_map(|a| soft_arc_pieces(scene, &run.graph, a));
+    let boundaries: Vec<[DVec3; 2]> = pieces.map(|p| p.points).collect();
+    picture_of(
+        scene,
+        (&run.meshes, &run.shades),
+        &boundaries,
+        contacts,
+        "epsvis: soft shadows",
+    )
 }
 
 fn ms(d: Duration) -> String {

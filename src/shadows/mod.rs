@@ -23,8 +23,8 @@ pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
 pub(crate) use shadow_pipeline::nearest_triangle;
 pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
 pub use shadow_receiver::{MAX_PIECE_FACES, Piece, arc_pieces, face_plane, line_plane, swath_line};
+pub(crate) use shadow_regions::shade_regions_by;
 pub use shadow_regions::{LEAK_PROBES, shade_regions};
-pub(crate) use shadow_regions::{incenter, probe_triangles};
 pub(crate) use shadow_serialize::ending_text;
 pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name, readable, rounded_point, to_json};
 #[cfg(feature = "harness")]

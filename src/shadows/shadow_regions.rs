@@ -27,7 +27,13 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let shade = |p: DVec3| point_shade(k, scene, hits, light, m.face, p, eps);
+    shade_regions_by(m, &|p| point_shade(k, scene, hits, light, m.face, p, eps))
+}
+
+/// The shade of every region of `m` by `shade` at its sample point, and the number of
+/// regions whose probes (up to [`LEAK_PROBES`] of their triangles) disagree, as
+/// [`shade_regions`] does for a point or directional light.
+pub(crate) fn shade_regions_by(m: &FaceMesh, shade: &dyn Fn(DVec3) -> Shade) -> (Vec<Shade>, usize) {
     let mut members: Vec<Vec<u32>> = vec![Vec::new(); m.regions.len()];
     for (t, &r) in m.triangle_region.iter().enumerate() {
         if let Some(list) = members.get_mut(r as usize) {
@@ -53,14 +59,14 @@ where
 
 /// Up to [`LEAK_PROBES`] − 1 triangles of a region other than its sample triangle,
 /// spread evenly over its list.
-pub(crate) fn probe_triangles(members: &[u32], sample: u32) -> Vec<u32> {
+fn probe_triangles(members: &[u32], sample: u32) -> Vec<u32> {
     let others: Vec<u32> = members.iter().copied().filter(|&t| t != sample).collect();
     let n = others.len().min(LEAK_PROBES - 1);
     (0..n).map(|i| others[i * others.len() / n.max(1)]).collect()
 }
 
 /// The incenter of triangle `t`.
-pub(crate) fn incenter(m: &FaceMesh, t: u32) -> DVec3 {
+fn incenter(m: &FaceMesh, t: u32) -> DVec3 {
     let [a, b, c] = m.triangles[t as usize].map(|i| m.vertices[i as usize]);
     let (la, lb, lc) = ((b - c).length(), (c - a).length(), (a - b).length());
     let perimeter = la + lb + lc;

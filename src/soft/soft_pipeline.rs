@@ -225,7 +225,7 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         .map(|&f| {
             progress.tick(1);
             let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
-            let (shades, leaking) = shade_mesh(&shader, &m);
+            let (shades, leaking) = crate::shadows::shade_regions_by(&m, &|p| shader.shade(m.face, p));
             (m, shades, leaking)
         })
         .collect();
@@ -256,35 +256,6 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         sampled_vertices,
         samples: vertex_samples.len(),
     })
-}
-
-/// The shade of every region of `m` from its sample point, and the number of regions
-/// whose probes (up to [`LEAK_PROBES`](crate::shadows::LEAK_PROBES) of their triangles) disagree.
-fn shade_mesh<K: Kernel + ?Sized>(shader: &Shader<'_, K>, m: &FaceMesh) -> (Vec<Shade>, usize) {
-    let mut members: Vec<Vec<u32>> = vec![Vec::new(); m.regions.len()];
-    for (t, &r) in m.triangle_region.iter().enumerate() {
-        if let Some(list) = members.get_mut(r as usize) {
-            list.push(t as u32);
-        }
-    }
-    let mut leaking = 0;
-    let shades = m
-        .regions
-        .iter()
-        .zip(&members)
-        .map(|(region, list)| {
-            let first = shader.shade(m.face, region.sample);
-            let probes = crate::shadows::probe_triangles(list, region.sample_triangle);
-            if probes
-                .iter()
-                .any(|&t| shader.shade(m.face, crate::shadows::incenter(m, t)) != first)
-            {
-                leaking += 1;
-            }
-            first
-        })
-        .collect();
-    (shades, leaking)
 }
 
 /// The visible fraction at each vertex of `m`: 1 (0) when every triangle around it is
