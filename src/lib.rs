@@ -117,7 +117,7 @@ pub use soft::{
     HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL,
     LightError, LightHits, LightObject, LightSamples, POLYGON_BOX_SLACK_REL, QUADRIC_NOISE_REL, QuadricError,
     QuadricPolyline, SQUARE_LIGHT_SIDE_DIAGONALS, SoftArc, SoftArcKey, SoftCandidate, SoftGraph, SoftNode, SoftNodeKey,
-    SoftRun, SoftStats, SwathKind, TwoPlaneSwath, VERTEX_SAMPLES_PER_SIDE, assert_soft_well_formed,
+    SoftRun, SoftStats, SwathKind, TWO_PLANE_TILT_EPS, TwoPlaneSwath, VERTEX_SAMPLES_PER_SIDE, assert_soft_well_formed,
     cast_soft_candidate, check_soft_graph, coplanar_edges, edge_vertex_candidates, ee_swath, esee_line, esee_span,
     esee_spans, eseee_all, eseee_candidates, eseee_soft_candidates, eseee_triple, hourglass_edges, is_planar,
     light_edge_swaths, light_fully_visible, light_fully_visible_ignoring, light_partly_visible,

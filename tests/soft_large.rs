@@ -1,5 +1,6 @@
-//! The soft skeleton (§6.4) on tessellated scenes of a few hundred to a few thousand
-//! faces under a square light: the invariant violations by kind.
+//! The soft skeleton (§6.4) on tessellated scenes of a few hundred faces under a square
+//! light: the invariant violations by kind, and the regression test that pins them to
+//! the list in `corpus/known_soft_large_failures.txt`.
 
 use std::collections::BTreeMap;
 
@@ -101,6 +102,92 @@ fn violation_histogram() {
         }
         for x in v.iter().take(12) {
             println!("    {}", describe(&graph, x));
+            if let Violation::OpenEnd { node, .. } = *x {
+                let n = &graph.nodes[node];
+                println!("      node {node} plane {:?} root {} line {:?}", n.plane_face, n.root, n.line);
+                for (i, a) in graph.arcs.iter().enumerate().filter(|(_, a)| a.ends.contains(&node)) {
+                    println!("      arc {i} {:?} {:?} recv {:?} ends {:?}", a.kind, a.generators, a.receiver, a.ends);
+                }
+                let k = FilteredKernel::new();
+                let hits = GridHits::new(&scene, &k, graph.eps);
+                let lhits = epsvis::LightHits::new(&hits, graph.support.clone());
+                for w in epsvis::two_plane_pairs(&scene, &graph.nodes, graph.eps) {
+                    if w.ends.contains(&node) {
+                        let [pa, pb] = scene.edge_points(w.edge);
+                        let mid = epsvis::Line::new(w.apex, 0.5 * (pa + pb));
+                        let c = epsvis::cast_esl(&k, &scene, &lhits, mid, &[epsvis::Generator::Edge(w.edge)], graph.eps, epsvis::CastMode::Epsilon);
+                        println!("      pair {:?} ends {:?} face {:?} emits {} cast valid {} met {:?} blocker {:?}", w.edge, w.ends, w.face, light.emits_along(mid), c.valid, c.generators, c.blocker.map(|b| b.element));
+                    }
+                }
+                let n2 = &graph.nodes[node];
+                if let Some(epsvis::Generator::Vertex(vv)) = n2.generators.get(1) {
+                    for &f in scene.vertex_faces(*vv) {
+                        println!("      face {f:?} at v: {:?}", scene.face(f));
+                    }
+                }
+                for (i, m) in graph.nodes.iter().enumerate().filter(|(_, m)| {
+                    m.kind == n.kind && m.generators.first() == n.generators.first() && m.plane_face == n.plane_face && n.plane_face.is_some()
+                }) {
+                    let arcs: Vec<usize> = (0..graph.arcs.len()).filter(|&a| graph.arcs[a].ends.contains(&i)).collect();
+                    println!("      same plane: node {i} {:?} crossing {} met {:?} blocker {:?} arcs {arcs:?}", m.generators, m.crossing, m.met, m.blocker);
+                }
+            }
         }
     }
+}
+
+/// One violation as a line of the known list: the scene, its kind, and the generators
+/// of its arc and node (ids only, never floats).
+fn entry(name: &str, graph: &SoftGraph, v: &Violation) -> String {
+    match *v {
+        Violation::OpenEnd { arc, node, face } => {
+            let (a, n) = (&graph.arcs[arc], &graph.nodes[node]);
+            format!(
+                "{name} | {} | arc {:?} | node {:?} plane {:?} | face {}",
+                kind_of(graph, v),
+                a.generators,
+                n.generators,
+                n.plane_face,
+                face.0
+            )
+        }
+        ref other => format!("{name} | {} | {other:?}", kind_of(graph, v)),
+    }
+}
+
+fn known_list() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/known_soft_large_failures.txt")
+}
+
+/// The violations of the tessellated scenes are exactly those listed (the spheres over
+/// a floor and the sphere standing on one have none): the test fails when a listed one
+/// disappears or an unlisted one appears. `EPSVIS_BLESS=1` rewrites the list.
+#[test]
+fn violations_are_the_known_ones() {
+    let mut found: Vec<String> = Vec::new();
+    for (name, scene) in scenes() {
+        let light = square_light_above(&scene, 0.2).expect("a light");
+        let graph = skeleton(&scene, &light);
+        found.extend(check_soft_graph(&scene, &graph).iter().map(|v| entry(name, &graph, v)));
+    }
+    found.sort();
+    if std::env::var_os("EPSVIS_BLESS").is_some() {
+        let mut text = String::from(
+            "# Soft-skeleton invariant violations of tests/soft_large.rs, one a line (see README).\n",
+        );
+        text.extend(found.iter().map(|l| format!("{l}\n")));
+        std::fs::write(known_list(), text).expect("the known list is writable");
+    }
+    let text = std::fs::read_to_string(known_list()).expect("the known list exists");
+    let known: Vec<&str> = text.lines().filter(|l| !l.starts_with('#') && !l.is_empty()).collect();
+    let new: Vec<&String> = found.iter().filter(|l| !known.contains(&l.as_str())).collect();
+    let gone: Vec<&&str> = known.iter().filter(|l| !found.iter().any(|f| f == **l)).collect();
+    assert!(
+        new.is_empty() && gone.is_empty(),
+        "violations not listed: {new:#?}\nlisted but gone: {gone:#?}"
+    );
+    assert!(
+        !found.iter().any(|l| l.starts_with("spheres |") || l.starts_with("sphere-on-floor |")),
+        "the sphere scenes must stay well formed"
+    );
 }

@@ -13,8 +13,9 @@ use super::soft_graph::{SoftArc, SoftNode, SwathKind};
 use super::soft_light::AreaLight;
 use super::soft_swath::{SubSwath, validated};
 use crate::casting::{GridHits, HitSource};
-use crate::kernel::Kernel;
+use crate::kernel::{Direction, Kernel};
 use crate::lines::Line;
+use crate::predicates::{EdgeClass, Viewer, edge_silhouette};
 use crate::scene::{EdgeId, FaceId, Scene, VertexId};
 use crate::shadows::{edge_pair_candidates, edge_parameter, face_plane};
 use crate::stabbing::{EslKind, Generator, Light};
@@ -110,6 +111,36 @@ pub fn two_plane_candidates<K: Kernel + ?Sized>(
     out
 }
 
+/// The tilt of a two-plane swath's midline out of its face's plane, in ε at the apex:
+/// far above the rounding of the apex and of the point on the edge (a few ulps of the
+/// coordinates, so about 1e-16 of the diagonal against ε ≥ 1e-12 of it in every use),
+/// and far below ε, so that the cast's ε-tests do not see it.
+pub const TWO_PLANE_TILT_EPS: f64 = 1e-3;
+
+/// The midline of a two-plane sub-swath from the swath's apex through `through` on its
+/// edge (§5.2, fig. 5.9). The swath lies in the plane of its face, so exactly a face of
+/// the edge (or both, when they are coplanar) is edge-on from the line and the edge is
+/// a flat silhouette (fig. 4.9); the f64 line lies in that plane only up to rounding,
+/// whose sign alone could make the edge `Block` and the swath block itself. When it
+/// does, the apex is moved [`TWO_PLANE_TILT_EPS`] ε along the face's normal, to the
+/// side where the edge is not `Block` (the class the exact plane gives); an edge that
+/// blocks from both sides is left as it is.
+fn two_plane_midline<K: Kernel + ?Sized>(k: &K, scene: &Scene, w: &TwoPlaneSwath, through: DVec3, eps: f64) -> Line {
+    let blocks = |l: Line| edge_silhouette(k, scene, w.edge, Viewer::Dir(Direction::of_line(l))) == EdgeClass::Block;
+    let line = Line::new(w.apex, through);
+    let Some(n) = face_plane(scene, w.face).1.try_normalize() else {
+        return line;
+    };
+    if !blocks(line) {
+        return line;
+    }
+    [1.0, -1.0]
+        .into_iter()
+        .map(|side| Line::new(w.apex + n * (side * TWO_PLANE_TILT_EPS * eps), through))
+        .find(|&l| !blocks(l))
+        .unwrap_or(line)
+}
+
 /// The validated sub-swaths of the two-plane swaths (§5.2): each swath's nodes (its two
 /// pseudo-ESL ends and the pseudo-ESLs of its face and edge from its apex) sorted along
 /// its edge and taken pairwise, each pair validated by casting the line from the apex
@@ -158,7 +189,7 @@ where
                 apex_edges: Vec::new(),
                 ends: [i0, i1],
                 span: [s0, s1],
-                midline: Line::new(w.apex, pa + (pb - pa) * (0.5 * (s0 + s1))),
+                midline: two_plane_midline(k, scene, &w, pa + (pb - pa) * (0.5 * (s0 + s1)), eps),
             };
             out.extend(validated(k, scene, hits, light, nodes, sub, eps));
         }
