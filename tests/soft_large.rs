@@ -104,9 +104,15 @@ fn violation_histogram() {
             println!("    {}", describe(&graph, x));
             if let Violation::OpenEnd { node, .. } = *x {
                 let n = &graph.nodes[node];
-                println!("      node {node} plane {:?} root {} line {:?}", n.plane_face, n.root, n.line);
+                println!(
+                    "      node {node} plane {:?} root {} line {:?}",
+                    n.plane_face, n.root, n.line
+                );
                 for (i, a) in graph.arcs.iter().enumerate().filter(|(_, a)| a.ends.contains(&node)) {
-                    println!("      arc {i} {:?} {:?} recv {:?} ends {:?}", a.kind, a.generators, a.receiver, a.ends);
+                    println!(
+                        "      arc {i} {:?} {:?} recv {:?} ends {:?}",
+                        a.kind, a.generators, a.receiver, a.ends
+                    );
                 }
                 let k = FilteredKernel::new();
                 let hits = GridHits::new(&scene, &k, graph.eps);
@@ -115,8 +121,25 @@ fn violation_histogram() {
                     if w.ends.contains(&node) {
                         let [pa, pb] = scene.edge_points(w.edge);
                         let mid = epsvis::Line::new(w.apex, 0.5 * (pa + pb));
-                        let c = epsvis::cast_esl(&k, &scene, &lhits, mid, &[epsvis::Generator::Edge(w.edge)], graph.eps, epsvis::CastMode::Epsilon);
-                        println!("      pair {:?} ends {:?} face {:?} emits {} cast valid {} met {:?} blocker {:?}", w.edge, w.ends, w.face, light.emits_along(mid), c.valid, c.generators, c.blocker.map(|b| b.element));
+                        let c = epsvis::cast_esl(
+                            &k,
+                            &scene,
+                            &lhits,
+                            mid,
+                            &[epsvis::Generator::Edge(w.edge)],
+                            graph.eps,
+                            epsvis::CastMode::Epsilon,
+                        );
+                        println!(
+                            "      pair {:?} ends {:?} face {:?} emits {} cast valid {} met {:?} blocker {:?}",
+                            w.edge,
+                            w.ends,
+                            w.face,
+                            light.emits_along(mid),
+                            c.valid,
+                            c.generators,
+                            c.blocker.map(|b| b.element)
+                        );
                     }
                 }
                 let n2 = &graph.nodes[node];
@@ -126,10 +149,18 @@ fn violation_histogram() {
                     }
                 }
                 for (i, m) in graph.nodes.iter().enumerate().filter(|(_, m)| {
-                    m.kind == n.kind && m.generators.first() == n.generators.first() && m.plane_face == n.plane_face && n.plane_face.is_some()
+                    m.kind == n.kind
+                        && m.generators.first() == n.generators.first()
+                        && m.plane_face == n.plane_face
+                        && n.plane_face.is_some()
                 }) {
-                    let arcs: Vec<usize> = (0..graph.arcs.len()).filter(|&a| graph.arcs[a].ends.contains(&i)).collect();
-                    println!("      same plane: node {i} {:?} crossing {} met {:?} blocker {:?} arcs {arcs:?}", m.generators, m.crossing, m.met, m.blocker);
+                    let arcs: Vec<usize> = (0..graph.arcs.len())
+                        .filter(|&a| graph.arcs[a].ends.contains(&i))
+                        .collect();
+                    println!(
+                        "      same plane: node {i} {:?} crossing {} met {:?} blocker {:?} arcs {arcs:?}",
+                        m.generators, m.crossing, m.met, m.blocker
+                    );
                 }
             }
         }
@@ -155,6 +186,21 @@ fn entry(name: &str, graph: &SoftGraph, v: &Violation) -> String {
     }
 }
 
+/// The known list's header: its format and the mechanisms of its entries.
+const HEADER: &str = "\
+# Soft-skeleton invariant violations of tests/soft_large.rs (the scenes under a square
+# light of side 0.2 diagonals), one a line:
+#   <scene> | <kind> at <end node kind> | arc <generators> | node <generators> plane <face> | face <receiver>
+# The test fails when a listed line disappears or an unlisted one appears
+# (EPSVIS_BLESS=1 rewrites this file). All are on the torus standing on the floor:
+# - TwoPlane / EsV at a crossing pseudo-ESL: the line from the light edge through a saddle
+#   vertex in a face's plane is blocked by the vertex itself; the two-plane swath of a
+#   face edge at the vertex lands on a receiver beyond, but the other swaths through the
+#   vertex do not continue it there (the other face edge's two-plane swath is received
+#   by the face whose plane it lies in, the lines grazing it within rounding).
+# - EsV at a (non-crossing) pseudo-ESL or an EsVE crossing node on the floor: not analysed.
+";
+
 fn known_list() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/known_soft_large_failures.txt")
 }
@@ -172,9 +218,7 @@ fn violations_are_the_known_ones() {
     }
     found.sort();
     if std::env::var_os("EPSVIS_BLESS").is_some() {
-        let mut text = String::from(
-            "# Soft-skeleton invariant violations of tests/soft_large.rs, one a line (see README).\n",
-        );
+        let mut text = String::from(HEADER);
         text.extend(found.iter().map(|l| format!("{l}\n")));
         std::fs::write(known_list(), text).expect("the known list is writable");
     }
@@ -187,7 +231,9 @@ fn violations_are_the_known_ones() {
         "violations not listed: {new:#?}\nlisted but gone: {gone:#?}"
     );
     assert!(
-        !found.iter().any(|l| l.starts_with("spheres |") || l.starts_with("sphere-on-floor |")),
+        !found
+            .iter()
+            .any(|l| l.starts_with("spheres |") || l.starts_with("sphere-on-floor |")),
         "the sphere scenes must stay well formed"
     );
 }
