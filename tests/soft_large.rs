@@ -237,3 +237,30 @@ fn violations_are_the_known_ones() {
         "the sphere scenes must stay well formed"
     );
 }
+
+/// The Stanford bunny standing on a floor (margin 0.5 diagonals) under the default
+/// square light (`SQUARE_LIGHT_SIDE_DIAGONALS`), as `bench soft --floor` builds it:
+/// prints its violation histogram (a minute or two).
+#[test]
+#[ignore = "diagnostic: the bunny's violation histogram, slow"]
+fn bunny_on_floor_histogram() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/real/stanford-bunny.obj");
+    let (bunny, _) = Scene::load_obj(&path, &epsvis::LoadOptions::default()).expect("the bunny loads");
+    let scene = with_floor(&bunny, 0.5).expect("a floor");
+    let light = square_light_above(&scene, epsvis::SQUARE_LIGHT_SIDE_DIAGONALS).expect("a light");
+    let graph = skeleton(&scene, &light);
+    let v = check_soft_graph(&scene, &graph);
+    let mut hist: BTreeMap<String, usize> = BTreeMap::new();
+    for x in &v {
+        *hist.entry(kind_of(&graph, x)).or_default() += 1;
+    }
+    println!(
+        "bunny on floor: {} nodes, {} arcs, {} violations",
+        graph.nodes.len(),
+        graph.arcs.len(),
+        v.len()
+    );
+    for (k, n) in &hist {
+        println!("  {n:6} {k}");
+    }
+}

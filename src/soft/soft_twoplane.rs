@@ -112,9 +112,11 @@ pub fn two_plane_candidates<K: Kernel + ?Sized>(
 }
 
 /// The tilt of a two-plane swath's midline out of its face's plane, in ε at the apex:
-/// far above the rounding of the apex and of the point on the edge (a few ulps of the
-/// coordinates, so about 1e-16 of the diagonal against ε ≥ 1e-12 of it in every use),
-/// and far below ε, so that the cast's ε-tests do not see it.
+/// far above the rounding of the apex and of the point on the edge, which alone puts the
+/// f64 line off the plane (a few ulps of the coordinates, about 1e-16 of the diagonal,
+/// against the smallest ε used, 1e-7 of it in the ε sweeps), and far below ε, so that
+/// the cast's ε-tests do not see it (the line moves by at most 1e-3 ε per apex-to-edge
+/// distance travelled).
 pub const TWO_PLANE_TILT_EPS: f64 = 1e-3;
 
 /// The midline of a two-plane sub-swath from the swath's apex through `through` on its
