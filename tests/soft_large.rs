@@ -76,6 +76,41 @@ fn kind_of(graph: &SoftGraph, v: &Violation) -> String {
     }
 }
 
+/// Prints the arcs at node `n` and, for a pseudo-ESL, the other nodes of its light edge
+/// and plane with the arcs at each.
+fn print_around(graph: &SoftGraph, n: usize) {
+    let node = &graph.nodes[n];
+    let arcs_at = |i: usize| -> Vec<usize> {
+        (0..graph.arcs.len())
+            .filter(|&a| graph.arcs[a].ends.contains(&i))
+            .collect()
+    };
+    println!(
+        "      node {n} plane {:?} root {} line {:?}",
+        node.plane_face, node.root, node.line
+    );
+    for a in arcs_at(n) {
+        let arc = &graph.arcs[a];
+        println!(
+            "      arc {a} {:?} {:?} on {:?} ends {:?}",
+            arc.kind, arc.generators, arc.receiver, arc.ends
+        );
+    }
+    let same = |m: &&epsvis::SoftNode| {
+        node.plane_face.is_some() && m.plane_face == node.plane_face && m.generators.first() == node.generators.first()
+    };
+    for (i, m) in graph.nodes.iter().enumerate().filter(|(_, m)| same(m)) {
+        println!(
+            "      same plane: node {i} {:?} crossing {} met {:?} blocker {:?} arcs {:?}",
+            m.generators,
+            m.crossing,
+            m.met,
+            m.blocker,
+            arcs_at(i)
+        );
+    }
+}
+
 /// Prints the violations of each scene by kind, with a few examples.
 #[test]
 #[ignore = "diagnostic: prints the violation histogram of each tessellated scene"]
@@ -103,65 +138,7 @@ fn violation_histogram() {
         for x in v.iter().take(12) {
             println!("    {}", describe(&graph, x));
             if let Violation::OpenEnd { node, .. } = *x {
-                let n = &graph.nodes[node];
-                println!(
-                    "      node {node} plane {:?} root {} line {:?}",
-                    n.plane_face, n.root, n.line
-                );
-                for (i, a) in graph.arcs.iter().enumerate().filter(|(_, a)| a.ends.contains(&node)) {
-                    println!(
-                        "      arc {i} {:?} {:?} recv {:?} ends {:?}",
-                        a.kind, a.generators, a.receiver, a.ends
-                    );
-                }
-                let k = FilteredKernel::new();
-                let hits = GridHits::new(&scene, &k, graph.eps);
-                let lhits = epsvis::LightHits::new(&hits, graph.support.clone());
-                for w in epsvis::two_plane_pairs(&scene, &graph.nodes, graph.eps) {
-                    if w.ends.contains(&node) {
-                        let [pa, pb] = scene.edge_points(w.edge);
-                        let mid = epsvis::Line::new(w.apex, 0.5 * (pa + pb));
-                        let c = epsvis::cast_esl(
-                            &k,
-                            &scene,
-                            &lhits,
-                            mid,
-                            &[epsvis::Generator::Edge(w.edge)],
-                            graph.eps,
-                            epsvis::CastMode::Epsilon,
-                        );
-                        println!(
-                            "      pair {:?} ends {:?} face {:?} emits {} cast valid {} met {:?} blocker {:?}",
-                            w.edge,
-                            w.ends,
-                            w.face,
-                            light.emits_along(mid),
-                            c.valid,
-                            c.generators,
-                            c.blocker.map(|b| b.element)
-                        );
-                    }
-                }
-                let n2 = &graph.nodes[node];
-                if let Some(epsvis::Generator::Vertex(vv)) = n2.generators.get(1) {
-                    for &f in scene.vertex_faces(*vv) {
-                        println!("      face {f:?} at v: {:?}", scene.face(f));
-                    }
-                }
-                for (i, m) in graph.nodes.iter().enumerate().filter(|(_, m)| {
-                    m.kind == n.kind
-                        && m.generators.first() == n.generators.first()
-                        && m.plane_face == n.plane_face
-                        && n.plane_face.is_some()
-                }) {
-                    let arcs: Vec<usize> = (0..graph.arcs.len())
-                        .filter(|&a| graph.arcs[a].ends.contains(&i))
-                        .collect();
-                    println!(
-                        "      same plane: node {i} {:?} crossing {} met {:?} blocker {:?} arcs {arcs:?}",
-                        m.generators, m.crossing, m.met, m.blocker
-                    );
-                }
+                print_around(&graph, node);
             }
         }
     }
