@@ -76,6 +76,15 @@ fn kind_of(graph: &SoftGraph, v: &Violation) -> String {
     }
 }
 
+/// The violations counted by [`kind_of`].
+fn histogram(graph: &SoftGraph, v: &[Violation]) -> BTreeMap<String, usize> {
+    let mut hist: BTreeMap<String, usize> = BTreeMap::new();
+    for x in v {
+        *hist.entry(kind_of(graph, x)).or_default() += 1;
+    }
+    hist
+}
+
 /// Prints the arcs at node `n` and, for a pseudo-ESL, the other nodes of its light edge
 /// and plane with the arcs at each.
 fn print_around(graph: &SoftGraph, n: usize) {
@@ -120,10 +129,7 @@ fn violation_histogram() {
         let start = std::time::Instant::now();
         let graph = skeleton(&scene, &light);
         let v = check_soft_graph(&scene, &graph);
-        let mut hist: BTreeMap<String, usize> = BTreeMap::new();
-        for x in &v {
-            *hist.entry(kind_of(&graph, x)).or_default() += 1;
-        }
+        let hist = histogram(&graph, &v);
         println!(
             "{name}: {} faces, {} nodes, {} arcs, {} violations in {:.1?}",
             scene.face_count(),
@@ -227,10 +233,7 @@ fn bunny_on_floor_histogram() {
     let light = square_light_above(&scene, epsvis::SQUARE_LIGHT_SIDE_DIAGONALS).expect("a light");
     let graph = skeleton(&scene, &light);
     let v = check_soft_graph(&scene, &graph);
-    let mut hist: BTreeMap<String, usize> = BTreeMap::new();
-    for x in &v {
-        *hist.entry(kind_of(&graph, x)).or_default() += 1;
-    }
+    let hist = histogram(&graph, &v);
     println!(
         "bunny on floor: {} nodes, {} arcs, {} violations",
         graph.nodes.len(),
