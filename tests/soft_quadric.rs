@@ -473,6 +473,19 @@ fn bad_inputs_get_typed_errors_and_results_do_not_depend_on_threads() {
 #[test]
 fn the_silhouette_filter_prunes_a_closed_mesh_and_keeps_every_line() {
     let k = FilteredKernel::new();
+    // A closed sphere under a small light edge: only its rim can be a silhouette.
+    let (vs, fs) = epsvis::uv_sphere(DVec3::ZERO, 1.0, 5, 8);
+    let sphere = Scene::from_faces(vs, fs).expect("a sphere");
+    let es_far = [DVec3::new(-0.3, 2.5, -0.2), DVec3::new(0.4, 2.6, 0.3)];
+    let rim = sphere
+        .edge_ids()
+        .filter(|&e| may_be_silhouette_from(&k, &sphere, e, es_far, 1e-9))
+        .count();
+    assert!(
+        rim * 4 < sphere.edge_count(),
+        "sphere: {rim} of {} edges kept",
+        sphere.edge_count()
+    );
     // Three closed bars crossing at three heights, under a light edge.
     let (mut vs, mut fs) = (Vec::new(), Vec::new());
     let bars = [

@@ -7,6 +7,7 @@ pub mod bench_shadow;
 pub mod bench_soft;
 #[cfg(feature = "harness")]
 pub mod campaign;
+#[cfg(feature = "harness")]
 pub mod chart;
 pub mod inspect;
 pub mod shadow;
@@ -86,6 +87,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         Command::Stability(args) => stability::run(args),
         #[cfg(feature = "harness")]
         Command::Campaign(args) => campaign::run(args),
+        #[cfg(feature = "harness")]
         Command::Chart(args) => chart::run(args),
     }
 }

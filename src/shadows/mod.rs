@@ -27,7 +27,6 @@ pub(crate) use shadow_regions::shade_regions_by;
 pub use shadow_regions::{LEAK_PROBES, shade_regions};
 pub(crate) use shadow_serialize::ending_text;
 pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name, readable, rounded_point, to_json};
-#[cfg(feature = "harness")]
 pub(crate) use shadow_shade::part_of;
 pub use shadow_shade::{SHADE_END_MARGIN_EPS, faces_away, point_shade};
 pub(crate) use shadow_swath::order_coincident;

@@ -15,7 +15,7 @@ use crate::kernel::{Kernel, Sign};
 use crate::lines::Line;
 use crate::meshing::Shade;
 use crate::scene::{Element, FaceId, Scene};
-use crate::shadows::{SHADE_END_MARGIN_EPS, face_plane, point_shade};
+use crate::shadows::{SHADE_END_MARGIN_EPS, face_plane, part_of, point_shade};
 use crate::stabbing::Light;
 
 /// The default stratification density: each fan triangle of the light is cut into
@@ -419,7 +419,7 @@ pub fn light_fully_visible_ignoring<K: Kernel + ?Sized>(
     eps: f64,
     ignore: &[FaceId],
 ) -> Result<bool, LightError> {
-    let skip = |e: Element| on_face(scene, e, f) || matches!(e, Element::Face(g) if ignore.binary_search(&g).is_ok());
+    let skip = |e: Element| part_of(scene, e, f) || matches!(e, Element::Face(g) if ignore.binary_search(&g).is_ok());
     let light = LightPolygon::new(polygon)?;
     if !light.in_front(p, eps) || !p.is_finite() {
         return Ok(false);
@@ -461,21 +461,8 @@ where
         let line = Line::new(l, p);
         let b = cast_esl(k, scene, hits, line, &[], eps, CastMode::Epsilon).blocker?;
         let before = (1.0 - b.t) * line.dir().length() > SHADE_END_MARGIN_EPS * eps;
-        (before && !on_face(scene, b.element, f)).then_some(b.element)
+        (before && !part_of(scene, b.element, f)).then_some(b.element)
     })
-}
-
-/// Whether element `e` is face `f` or one of its edges or vertices.
-fn on_face(scene: &Scene, e: Element, f: FaceId) -> bool {
-    let corners = scene.face(f);
-    match e {
-        Element::Face(g) => g == f,
-        Element::Vertex(v) => corners.contains(&v),
-        Element::Edge(x) => {
-            let [a, b] = scene.edge_vertices(x);
-            corners.contains(&a) && corners.contains(&b)
-        }
-    }
 }
 
 /// The grid's elements in the cells that may meet the ε-neighbourhood of the pyramid,
@@ -758,7 +745,7 @@ mod tests {
             .chain(scene.edge_ids().map(Element::Edge))
             .chain(scene.face_ids().map(Element::Face));
         let mut elements = elements;
-        !elements.any(|e| !on_face(scene, e, f) && element_near_pyramid(k, scene, &pyramid, e, eps))
+        !elements.any(|e| !part_of(scene, e, f) && element_near_pyramid(k, scene, &pyramid, e, eps))
     }
 
     #[test]

@@ -32,6 +32,7 @@ use crate::kernel::{EPS_TEST_ETA, Kernel};
 use crate::lines::Line;
 use crate::predicates::edge_third_points;
 use crate::scene::{EdgeId, Element, Scene};
+use crate::shadows::point_segment_distance;
 use crate::stabbing::{Stabbing, e4};
 
 /// Slack of every hull test, per unit of `(1 + 2|t|) · scale` (`scale` the largest
@@ -320,13 +321,6 @@ fn boxes_meet(a: (DVec3, DVec3), b: (DVec3, DVec3), grow: f64) -> bool {
 /// The distance from `p` to the farthest corner of the box.
 fn farthest_corner(p: DVec3, (lo, hi): (DVec3, DVec3)) -> f64 {
     (lo - p).abs().max((hi - p).abs()).length()
-}
-
-/// The distance from `p` to the segment `[a, b]`.
-fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
-    let w = b - a;
-    let s = ((p - a).dot(w) / w.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
-    (a + w * s).distance(p)
 }
 
 /// A lower bound of the distance between two segments: the smallest endpoint-to-
