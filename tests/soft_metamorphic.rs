@@ -1,21 +1,17 @@
-//! Soft shadows under exact symmetries and as ε grows (design.md "Metamorphic",
-//! "Merging as ε grows"; §6.4). Axis permutations, sign flips and power-of-two scalings
-//! with ε scaled (those of the sharp-shadow check, mirrors among them, and two plain
-//! scalings) map every input coordinate exactly; a mirror also reverses every face's
+//! Soft shadows under exact symmetries (design.md "Metamorphic"; §6.4). Axis
+//! permutations, sign flips and power-of-two scalings with ε scaled (those of the
+//! sharp-shadow check, mirrors among them, and two plain scalings) map every input coordinate exactly; a mirror also reverses every face's
 //! winding and the light's vertex order, so the light emits towards the image of its
 //! side. The graphs, keyed by generator ids only (the light's renamed back), must be the
 //! same, with the same boundary tags and orders of discontinuity, except the listed
-//! pairs, whose differences are classified and partly certified by the oracle. Across ε
-//! from 1e-7 to 1e-3 of the diagonal, the graph stays consistent (no invariant
-//! violation) at every ε; the node and arc counts are printed as a table, with every
-//! step where a count grows.
+//! pairs, whose differences are classified and partly certified by the oracle. The
+//! sweep over ε is `soft_eps_sweep`.
 
 mod common;
 
 use epsvis::{
     AreaLight, EslKind, FaceId, FilteredKernel, Generator, GridHits, Scene, SoftGraph, SoftNode, SoftNodeKey,
-    VERTEX_SAMPLES_PER_SIDE, check_soft_graph, map_scene_exact, metamorphic_symmetries, oracle_mesh, soft_shadows,
-    support_faces,
+    VERTEX_SAMPLES_PER_SIDE, map_scene_exact, metamorphic_symmetries, oracle_mesh, soft_shadows, support_faces,
 };
 use epsvis_generators::Symmetry;
 use epsvis_oracle as oracle;
@@ -313,30 +309,4 @@ fn symmetric_scenes_give_the_same_graph() {
         oracle_checked > 0,
         "the explained differences have EsVE nodes to certify"
     );
-}
-
-/// The fractions of the diagonal swept.
-const SWEEP: [f64; 5] = [1e-7, 1e-6, 1e-5, 1e-4, 1e-3];
-
-#[test]
-fn graphs_stay_consistent_as_eps_grows() {
-    for c in cases() {
-        let mut last: Option<(usize, usize)> = None;
-        println!("{}: eps/diagonal, nodes, arcs", c.name);
-        for f in SWEEP {
-            let eps = f * c.scene.diagonal();
-            let g = graph(&c.scene, &c.light, eps);
-            let violations = check_soft_graph(&c.scene, &g);
-            assert!(violations.is_empty(), "{} at eps {f:e}: {violations:?}", c.name);
-            let counts = (g.nodes.len(), g.arcs.len());
-            let grew = last.is_some_and(|(n, a)| counts.0 > n || counts.1 > a);
-            println!(
-                "  {f:8.0e} {:6} {:6}{}",
-                counts.0,
-                counts.1,
-                if grew { "  (grew)" } else { "" }
-            );
-            last = Some(counts);
-        }
-    }
 }

@@ -2,6 +2,7 @@
 //! oracle's and the generators' plain types, and the corpus of counterexamples.
 #![allow(dead_code)]
 
+pub mod eps_features;
 pub mod shadow;
 
 use epsvis::{Direction, Line};
