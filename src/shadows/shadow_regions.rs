@@ -7,7 +7,7 @@
 
 use glam::DVec3;
 
-use super::shadow_shade::point_shade;
+use super::shadow_shade::judged_shade;
 use crate::casting::HitSource;
 use crate::kernel::Kernel;
 use crate::meshing::{FaceMesh, Shade};
@@ -21,19 +21,29 @@ pub const LEAK_PROBES: usize = 8;
 /// regions found leaking: probed at up to [`LEAK_PROBES`] of their triangles, they do
 /// not agree. A leaking region keeps its sample's shade: splitting it per triangle was
 /// measured worse on the bunny (its large triangles straddle the missing boundary), so
-/// the count is a diagnostic of gaps in the boundaries, reported with the run.
+/// the count is a diagnostic of gaps in the boundaries, reported with the run. Only
+/// clear shades are compared, the sample's and the probes' ([`judged_shade`]): a point
+/// whose ray passes within ε of a vertex or an edge lies in the ε-band of a boundary,
+/// where both shades are admissible (a thin triangle along a boundary has its incenter
+/// there).
 pub fn shade_regions<K, H>(k: &K, scene: &Scene, hits: &H, light: Light, m: &FaceMesh, eps: f64) -> (Vec<Shade>, usize)
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    shade_regions_by(m, &|p| point_shade(k, scene, hits, light, m.face, p, eps))
+    shade_regions_judged(m, &|p| judged_shade(k, scene, hits, light, (m.face, p), eps))
 }
 
 /// The shade of every region of `m` by `shade` at its sample point, and the number of
 /// regions whose probes (up to [`LEAK_PROBES`] of their triangles) disagree, as
-/// [`shade_regions`] does for a point or directional light.
+/// [`shade_regions`] does for a point or directional light (every probe judged).
 pub(crate) fn shade_regions_by(m: &FaceMesh, shade: &dyn Fn(DVec3) -> Shade) -> (Vec<Shade>, usize) {
+    shade_regions_judged(m, &|p| (shade(p), true))
+}
+
+/// The shade of every region by `shade` at its sample point, and the number of regions
+/// whose clear shades (the sample's and the probes') disagree.
+fn shade_regions_judged(m: &FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) -> (Vec<Shade>, usize) {
     let mut members: Vec<Vec<u32>> = vec![Vec::new(); m.regions.len()];
     for (t, &r) in m.triangle_region.iter().enumerate() {
         if let Some(list) = members.get_mut(r as usize) {
@@ -46,9 +56,16 @@ pub(crate) fn shade_regions_by(m: &FaceMesh, shade: &dyn Fn(DVec3) -> Shade) -> 
         .iter()
         .zip(&members)
         .map(|(region, list)| {
-            let first = shade(region.sample);
+            let (first, clear) = shade(region.sample);
             let probes = probe_triangles(list, region.sample_triangle);
-            if probes.iter().any(|&t| shade(incenter(m, t)) != first) {
+            let mut judged = probes.iter().filter_map(|&t| match shade(incenter(m, t)) {
+                (s, true) => Some(s),
+                (_, false) => None,
+            });
+            let reference = if clear { Some(first) } else { judged.next() };
+            if let Some(r) = reference
+                && judged.any(|s| s != r)
+            {
                 leaking += 1;
             }
             first

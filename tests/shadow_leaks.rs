@@ -1,0 +1,92 @@
+//! The shading of receiver regions and its leak diagnostic (§6.5). A region is bounded
+//! by shadow boundaries, so its probes agree unless a boundary has a gap; only *clear*
+//! shades are compared (the probe's fat ray meets no vertex or edge within ε other than
+//! its own face's), since a point within the ε-band of a boundary may take either shade.
+//!
+//! - A gap planted in a graph (one arc on the receiver with the most arcs removed) makes a region leak, and the
+//!   intact graph has none: the diagnostic still sees gaps.
+//! - Literal regression of the spheres over a floor (`spheres_over_floor(100_000)`, the
+//!   largest scene of `bench shadow --scaling`): near a sphere's terminator the ray to
+//!   the centroid of a front face passes within ε of the neighbouring face's edge at a
+//!   shared vertex, 0.021 (180 ε) before the point; that edge is `Block` and used to
+//!   shade the point as umbra, which neither exact visibility (the sphere is convex) nor
+//!   the graph's boundaries say. The face's edges are now the cast's native edges, so
+//!   that edge passes as for an ESL (definition 15); and the one region of that scene
+//!   counted as leaking (the floor, probed at thin triangles' incenters within the
+//!   ε-band of a boundary) is no longer counted.
+
+mod common;
+
+use epsvis::{
+    FaceId, FilteredKernel, GridHits, Light, Scene, Shade, check_graph, face_constraints, light_above, mesh_face,
+    point_shade, shade_regions, skeleton, spheres_over_floor,
+};
+use glam::DVec3;
+
+/// The leaking regions of every face of `scene` meshed along `graph`'s arcs.
+fn leaks(scene: &Scene, light: Light, eps: f64, graph: &epsvis::Graph) -> usize {
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(scene, &k, eps);
+    let constraints = face_constraints(graph, scene, &common::shadow::contacts(scene, eps));
+    scene
+        .face_ids()
+        .map(|f| {
+            let m = mesh_face(scene, f, constraints.get(&f).map_or(&[][..], Vec::as_slice), eps);
+            shade_regions(&k, scene, &hits, light, &m, eps).1
+        })
+        .sum()
+}
+
+#[test]
+fn a_gap_planted_in_the_boundary_is_found() {
+    let s = common::shadow::corpus_shadow_scenes(200)
+        .into_iter()
+        .find(|s| s.name == "shadow/two-boxes")
+        .expect("the two boxes");
+    let eps = s.scene.default_eps();
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&s.scene, &k, eps);
+    let (graph, _) = skeleton(&k, &hits, s.light, eps, &());
+    assert!(check_graph(&s.scene, &graph).is_empty());
+    assert_eq!(leaks(&s.scene, s.light, eps, &graph), 0, "the intact graph has no gap");
+    let mut per_receiver: std::collections::BTreeMap<epsvis::Element, usize> = Default::default();
+    for a in &graph.arcs {
+        *per_receiver.entry(a.receiver).or_default() += 1;
+    }
+    let (&floor, _) = per_receiver.iter().max_by_key(|(_, n)| **n).expect("arcs");
+    let on_floor: Vec<usize> = (0..graph.arcs.len())
+        .filter(|&i| graph.arcs[i].receiver == floor)
+        .collect();
+    assert!(on_floor.len() >= 4, "the floor has a shadow outline");
+    let found = on_floor
+        .iter()
+        .filter(|&&i| {
+            let mut cut = graph.clone();
+            cut.arcs.remove(i);
+            leaks(&s.scene, s.light, eps, &cut) > 0
+        })
+        .count();
+    println!(
+        "{found} of {} floor arcs, removed one at a time, make a region leak",
+        on_floor.len()
+    );
+    assert_eq!(found, on_floor.len(), "every planted gap is found");
+}
+
+#[test]
+fn a_front_face_near_a_terminator_is_lit() {
+    let scene = spheres_over_floor(100_000);
+    let eps = scene.default_eps();
+    let light = Light::Point(light_above(&scene));
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, eps);
+    let cases = [
+        (34869, [1.8212816576481454, 1.3571069455539702, -1.5292824919728567]),
+        (35473, [1.4257164030355975, 1.296888314020503, -1.674688852944157]),
+        (88827, [0.8971019978985612, 0.7088974818212522, 1.118569600592606]),
+    ];
+    for (f, p) in cases {
+        let shade = point_shade(&k, &scene, &hits, light, FaceId(f), DVec3::from(p), eps);
+        assert_eq!(shade, Shade::Lit, "face {f} at {p:?}");
+    }
+}
