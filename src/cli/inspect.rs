@@ -162,7 +162,15 @@ fn inspection(
 /// The text form of the report.
 fn render(r: &Inspection) -> String {
     let mut out = String::new();
-    let o = &mut out;
+    render_counts(&mut out, r);
+    render_repairs(&mut out, r);
+    render_connectivity(&mut out, r);
+    render_degeneracies(&mut out, r);
+    out
+}
+
+/// The counts, objects, bounding box and ignored statements.
+fn render_counts(o: &mut String, r: &Inspection) {
     let c = &r.counts;
     let l = &r.load;
     let _ = writeln!(o, "scene         {}", r.file);
@@ -204,7 +212,10 @@ fn render(r: &Inspection) -> String {
             .join(", ");
         let _ = writeln!(o, "ignored       {ignored}");
     }
-    render_repairs(o, r);
+}
+
+/// The connectivity layers' defects and memory.
+fn render_connectivity(o: &mut String, r: &Inspection) {
     let k = &r.connectivity;
     let _ = writeln!(o, "connectivity");
     line(o, "boundary edges", &k.boundary_edges, |e| e.to_string());
@@ -222,8 +233,6 @@ fn render(r: &Inspection) -> String {
         "memory        layer 1 {} B, layer 2 {} B, layer 3 {} B",
         m.layer1, m.layer2, m.layer3
     );
-    render_degeneracies(o, r);
-    out
 }
 
 fn render_repairs(o: &mut String, r: &Inspection) {
