@@ -5,10 +5,10 @@
 use glam::DVec3;
 use rayon::prelude::*;
 
-use crate::casting::{CastMode, EslCast, GridHits, HitSource, cast_esl};
+use crate::casting::{CastMode, EslCast, GridHits, HitSource, cast_esl, hit_of};
 use crate::kernel::{Direction, Kernel};
 use crate::lines::Line;
-use crate::predicates::{Viewer, edge_silhouette};
+use crate::predicates::{EdgeClass, Viewer, edge_silhouette, sectors_cover, vertex_sectors};
 use crate::scene::{EdgeId, Element, Scene, VertexId};
 use crate::stabbing::{EslKind, Generator, Light, Stabbing, dee, vee};
 
@@ -316,11 +316,60 @@ where
             Element::Vertex(v) => scene.edge_vertices(x).contains(&v),
             Element::Face(_) => false,
         };
-        if at_x && was_met(scene, &cast.generators, other) {
+        if !at_x {
+            continue;
+        }
+        if was_met(scene, &cast.generators, other) {
+            return Outcome::Crossing(cast);
+        }
+        if met_at_blocker(k, scene, c.line, eps, blocker, other) {
+            let mut cast = cast.clone();
+            cast.generators.push(other);
             return Outcome::Crossing(cast);
         }
     }
     Outcome::Invalid
+}
+
+/// Whether the native `g` that the walk did not reach meets the line at the depth of
+/// the blocker that stopped it, as a generator: `g` (an edge, or its endpoint within ε
+/// when that vertex stands for it) is within ε of the line, its depth interval overlaps
+/// the blocker's (definition 14: the walk orders such elements only by their starts and
+/// then by id, the fan of §5.1 merges them as one depth), and it would generate there
+/// (definition 15: an edge not `Block`, a vertex whose sectors do not cover). The two
+/// natives then meet at one place along the line at this ε — a silhouette edge crossing
+/// the receiver edge, as the contact edges of two boxes do exactly — and whether the id
+/// order walks the blocker first must not decide the outcome (§6.3 "Silhouette
+/// Elements": the shadow of the other edge reaches the receiver edge there).
+fn met_at_blocker<K: Kernel + ?Sized>(
+    k: &K,
+    scene: &Scene,
+    line: Line,
+    eps: f64,
+    blocker: &crate::casting::Blocker,
+    g: Generator,
+) -> bool {
+    let Generator::Edge(x) = g else { return false };
+    let Some(stop) = hit_of(k, scene, line, eps, blocker.element) else {
+        return false;
+    };
+    let r = Direction::of_line(line);
+    let end = scene
+        .edge_vertices(x)
+        .into_iter()
+        .find(|&v| k.vertex_hit(scene.vertex(v), line, eps));
+    let (element, generates) = match end {
+        Some(v) => (
+            Element::Vertex(v),
+            !sectors_cover(k, &vertex_sectors(k, scene, v, line, eps), r),
+        ),
+        None => (
+            Element::Edge(x),
+            edge_silhouette(k, scene, x, Viewer::Dir(r)) != EdgeClass::Block,
+        ),
+    };
+    generates
+        && hit_of(k, scene, line, eps, element).is_some_and(|h| h.lo <= stop.hi && stop.lo <= h.hi)
 }
 
 /// Whether generator `g` was met (an edge also through one of its endpoints).
