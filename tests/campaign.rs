@@ -14,7 +14,8 @@ use std::sync::atomic::AtomicBool;
 
 use epsvis::{
     CampaignCase, CampaignCheck, CampaignFamily, CampaignOptions, CampaignSummary, CheckFailure, FoundCase, Light,
-    Line, campaign_case, campaign_table, minimize, read_found, run_campaign, significant_bits, write_found,
+    Line, PLANTED_MIN_FACES, campaign_case, campaign_table, minimize, read_found, run_campaign, significant_bits,
+    write_found,
 };
 use epsvis_generators::SceneDesc;
 use glam::DVec3;
@@ -299,18 +300,17 @@ fn cli(args: &[&str]) -> (Option<i32>, String) {
     (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// The options of a campaign of the boxes in contact's graph check under seed 2, whose
-/// case 24 fails (an open boundary end, a known failure: `corpus/known_failures.txt`).
-fn box_contact_graph<'a>(cases: &'a str, out: &'a str) -> [&'a str; 10] {
+/// The options of a campaign of the planted check (`CampaignCheck::Planted`), which
+/// fails on purpose on every scene of the boxes in contact (they have more than
+/// `PLANTED_MIN_FACES` faces).
+fn planted_campaign<'a>(cases: &'a str, out: &'a str) -> [&'a str; 8] {
     [
         "--cases",
         cases,
-        "--seed",
-        "2",
         "--families",
         "box_contact",
         "--checks",
-        "graph",
+        "planted",
         "--out",
         out,
     ]
@@ -332,13 +332,21 @@ fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     ]);
     assert_eq!(code, Some(0), "{text}");
     assert!(text.contains("vertex_fan") && text.contains("2 cases in"), "{text}");
-    // Case 24 of the boxes in contact fails the graph check under seed 2 (a known
-    // failure): exit 1, the minimized case on disk.
-    let (code, text) = cli(&box_contact_graph("25", &out));
+    // The planted check fails on the one case: exit 1, the case minimized on disk.
+    let (code, text) = cli(&planted_campaign("1", &out));
     assert_eq!(code, Some(1), "{text}");
-    let written: Vec<_> = std::fs::read_dir(&dir).expect("listed").flatten().collect();
-    assert!(text.contains("FAIL box_contact × graph case 24"), "{text}");
+    assert!(text.contains("FAIL box_contact × planted case 0"), "{text}");
+    let written: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("listed")
+        .flatten()
+        .map(|e| e.path())
+        .collect();
     assert_eq!(written.len(), 1, "one case written");
+    let (check, case) = read_found(&std::fs::read_to_string(&written[0]).expect("read")).expect("parsed");
+    assert_eq!(check, CampaignCheck::Planted);
+    assert_eq!(case.scene.faces.len(), PLANTED_MIN_FACES, "minimized to the faces it needs");
+    // The planted check is never among the defaults.
+    assert!(!CampaignOptions::new(1, 0).checks.contains(&CampaignCheck::Planted));
     for bad in [&["--shard", "2/2"][..], &["--checks", "nothing"], &["--cases", "0"]] {
         assert_eq!(cli(bad).0, Some(2), "{bad:?}");
     }
@@ -351,11 +359,11 @@ fn an_interrupted_campaign_keeps_what_it_found() {
     let out = dir.to_string_lossy().into_owned();
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_epsvis"))
         .arg("campaign")
-        .args(box_contact_graph("1000000", &out))
+        .args(planted_campaign("1000000", &out))
         .stdout(std::process::Stdio::piped())
         .spawn()
         .expect("the binary runs");
-    // Case 24 fails (a known failure): wait until it is on disk, then press Ctrl-C.
+    // Every case fails the planted check: wait until one is on disk, then press Ctrl-C.
     let start = std::time::Instant::now();
     while std::fs::read_dir(&dir).expect("listed").count() == 0 && start.elapsed().as_secs() < 120 {
         std::thread::sleep(std::time::Duration::from_millis(50));

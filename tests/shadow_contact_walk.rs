@@ -10,7 +10,7 @@
 //! sample's expected shade is the oracle's exact ε-casting of its segment to the light.
 
 use epsvis::{
-    EdgeId, FaceId, FilteredKernel, GridHits, IMesh, Light, Scene, Shade, ShadowRun, arc_pieces, sharp_shadows,
+    EdgeId, Element, FaceId, FilteredKernel, GridHits, IMesh, Light, Scene, Shade, ShadowRun, arc_pieces, sharp_shadows,
 };
 use glam::DVec3;
 
@@ -66,21 +66,35 @@ fn the_side_face_below_a_contact_edge_is_in_shadow() {
     check(&SIMPLE);
 }
 
+/// How far from the shared edge the piece on the side face may start: the rounding of
+/// the swath line crossed with the side face's plane, a few hundred ulps of the
+/// coordinates (128, ulp 2.8e-14). The misplacement guarded against is ε = 0.07 down
+/// the side face, nine orders of magnitude more.
+const ROUNDING: f64 = 1e-11;
+
 #[test]
 fn the_piece_on_the_side_face_starts_at_the_shared_edge() {
     let (scene, run) = check(&SIMPLE);
-    // The far edge of f2 (y = 32): on f1 from x = -32 to the shared edge x = 32, then
-    // down the side face.
-    let arc = run
-        .graph
-        .arcs
-        .iter()
-        .find(|a| a.edge == EdgeId(7))
-        .expect("the arc of e7");
-    let pieces = arc_pieces(&scene, &run.graph, arc);
+    // The far edge of f2 (y = 32): on f1 from x = -32 to the shared edge e2 (x = 32,
+    // z = 0), then down the side face f0. The two parts meet at the crossing node of e7
+    // with the receiver edge e2 (the other box's edge crosses it exactly).
+    let arcs: Vec<_> = run.graph.arcs.iter().filter(|a| a.edge == EdgeId(7)).collect();
+    let receivers: Vec<_> = arcs.iter().map(|a| a.receiver).collect();
+    assert_eq!(receivers, [Element::Face(FaceId(1)), Element::Face(FaceId(0))]);
+    let shared = arcs[0].ends[1];
+    assert_eq!(arcs[1].ends[0], shared, "the two parts meet at one node");
+    let node = &run.graph.nodes[shared];
+    assert!(node.crossing, "{node:?}");
+    assert_eq!(node.blocker, Some(Element::Edge(EdgeId(2))));
+    let pieces = arc_pieces(&scene, &run.graph, arcs[1]);
     let faces: Vec<FaceId> = pieces.iter().map(|p| p.face).collect();
-    assert_eq!(faces, [FaceId(1), FaceId(0)]);
-    assert_eq!(pieces[1].points[0], DVec3::new(32.0, 32.0, 0.0));
+    assert_eq!(faces, [FaceId(0)]);
+    let start = pieces[0].points[0];
+    assert_eq!(start.x, 32.0, "on the side face's plane");
+    assert!(
+        (start - DVec3::new(32.0, 32.0, 0.0)).length() <= ROUNDING,
+        "the piece on the side face starts at the shared edge: {start}"
+    );
 }
 
 #[test]

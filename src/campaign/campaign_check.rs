@@ -59,7 +59,18 @@ pub enum CampaignCheck {
     Symmetry,
     /// The graph stays consistent at larger ε ([`MERGE_FACTORS`]).
     Merge,
+    /// Fails on purpose on every case whose scene has at least [`PLANTED_MIN_FACES`]
+    /// faces, whatever the engine answers. Not among [`CampaignCheck::ALL`]: it runs
+    /// only when named (`--checks planted`), so that the campaign's exit codes,
+    /// minimization, writing and interruption can be exercised without relying on a
+    /// defect of the engine. Its cases minimize to [`PLANTED_MIN_FACES`] faces.
+    Planted,
 }
+
+/// The planted check ([`CampaignCheck::Planted`]) fails on scenes with at least this
+/// many faces: two, so that minimization has faces to remove and one to keep beside
+/// the last.
+pub const PLANTED_MIN_FACES: usize = 2;
 
 /// The outcome of one check on one case.
 #[derive(Clone, Debug, PartialEq)]
@@ -127,7 +138,20 @@ impl CampaignCheck {
         CampaignCheck::Merge,
     ];
 
-    /// The check's name: `exact`, `eps`, `esl`, `graph`, `truth`, `symmetry`, `merge`.
+    /// Every check that can be named: [`CampaignCheck::ALL`], then the planted one.
+    pub const NAMED: [CampaignCheck; 8] = [
+        CampaignCheck::Exact,
+        CampaignCheck::Eps,
+        CampaignCheck::Esl,
+        CampaignCheck::Graph,
+        CampaignCheck::Truth,
+        CampaignCheck::Symmetry,
+        CampaignCheck::Merge,
+        CampaignCheck::Planted,
+    ];
+
+    /// The check's name: `exact`, `eps`, `esl`, `graph`, `truth`, `symmetry`, `merge`,
+    /// `planted`.
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -138,13 +162,14 @@ impl CampaignCheck {
             CampaignCheck::Truth => "truth",
             CampaignCheck::Symmetry => "symmetry",
             CampaignCheck::Merge => "merge",
+            CampaignCheck::Planted => "planted",
         }
     }
 
-    /// The check of a name, if any.
+    /// The check of a name, if any ([`CampaignCheck::NAMED`]).
     #[must_use]
     pub fn from_name(name: &str) -> Option<CampaignCheck> {
-        CampaignCheck::ALL.into_iter().find(|c| c.name() == name)
+        CampaignCheck::NAMED.into_iter().find(|c| c.name() == name)
     }
 
     /// Runs the check on a case.
@@ -153,8 +178,10 @@ impl CampaignCheck {
         if !(case.eps > 0.0 && case.eps.is_finite()) {
             return CheckOutcome::Skipped(format!("ε = {:?} is not positive", case.eps));
         }
-        if self == CampaignCheck::Exact {
-            return exact_signs(case);
+        match self {
+            CampaignCheck::Exact => return exact_signs(case),
+            CampaignCheck::Planted => return planted(case),
+            _ => {}
         }
         let scene = match case_scene(case) {
             Ok(s) => s,
@@ -168,8 +195,25 @@ impl CampaignCheck {
             CampaignCheck::Truth => ground_truth(case, &scene),
             CampaignCheck::Symmetry => symmetries(case, &scene),
             CampaignCheck::Merge => merging(case, &scene),
+            CampaignCheck::Planted => planted(case),
         }
     }
+}
+
+/// The planted check ([`CampaignCheck::Planted`]).
+fn planted(case: &CampaignCase) -> CheckOutcome {
+    let faces = case.scene.faces.len();
+    if faces < PLANTED_MIN_FACES {
+        return CheckOutcome::Pass {
+            judged: 1,
+            fallbacks: 0,
+        };
+    }
+    CheckOutcome::fail(
+        "planted failure",
+        format!("{faces} faces"),
+        format!("fewer than {PLANTED_MIN_FACES} faces"),
+    )
 }
 
 /// Compares one sign; `None` when they agree or the oracle rejects the input.

@@ -17,7 +17,7 @@ mod campaign_run;
 
 pub use campaign_check::{
     CampaignCheck, CheckFailure, CheckOutcome, MAX_ESL_EDGES, MAX_EXACT_SIGNS, MAX_TRUTH_FACES, MAX_TRUTH_SAMPLES,
-    MERGE_FACTORS, MERGE_MAX_REL, TRUTH_SAMPLES, case_scene,
+    MERGE_FACTORS, MERGE_MAX_REL, PLANTED_MIN_FACES, TRUTH_SAMPLES, case_scene,
 };
 pub use campaign_corpus::{
     CHECK_PREFIX, FoundCase, corpus_header, fnv1a, found_text, raw_scene, read_found, write_atomic, write_found,

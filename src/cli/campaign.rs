@@ -37,7 +37,8 @@ pub struct Args {
     #[arg(long, value_name = "E", value_parser = super::positive_number)]
     pub eps: Option<f64>,
     /// The checks to run (comma-separated; default all): exact, eps, esl, graph,
-    /// truth, symmetry, merge.
+    /// truth, symmetry, merge; `planted` (never among the defaults) fails on purpose on
+    /// every scene of two faces or more, to try the exit codes and the found cases.
     #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = parse_check)]
     pub checks: Vec<CampaignCheck>,
     /// The families to draw from (comma-separated; default all).
@@ -63,7 +64,7 @@ fn parse_shard(text: &str) -> Result<(u64, u64), String> {
 
 fn parse_check(text: &str) -> Result<CampaignCheck, String> {
     CampaignCheck::from_name(text.trim()).ok_or_else(|| {
-        let names: Vec<&str> = CampaignCheck::ALL.iter().map(|c| c.name()).collect();
+        let names: Vec<&str> = CampaignCheck::NAMED.iter().map(|c| c.name()).collect();
         format!("`{text}` is not a check: {}", names.join(", "))
     })
 }
@@ -94,7 +95,7 @@ fn options(args: &Args) -> Result<CampaignOptions, CliError> {
     let mut opts = CampaignOptions::new(args.cases, args.seed);
     opts.shard = args.shard.unwrap_or((0, 1));
     if !args.checks.is_empty() {
-        opts.checks = CampaignCheck::ALL
+        opts.checks = CampaignCheck::NAMED
             .into_iter()
             .filter(|c| args.checks.contains(c))
             .collect();
