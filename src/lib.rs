@@ -35,10 +35,10 @@ pub use campaign::{
     Agreement, ArcIds, CHECK_PREFIX, CampaignCase, CampaignCheck, CampaignFailure, CampaignFamily, CampaignOptions,
     CampaignProgress, CampaignSummary, CaseResult, CheckFailure, CheckOutcome, DESC_EPS_REL, FoundCase, LIGHT_ABOVE,
     MAX_ESL_EDGES, MAX_EXACT_SIGNS, MAX_MINIMIZE_STEPS, MAX_TRUTH_FACES, MAX_TRUTH_SAMPLES, MERGE_FACTORS,
-    MERGE_MAX_REL, NodeIds, PLANTED_MIN_FACES, PairCounts, SNAP_BITS, TRUTH_SAMPLES, ambiguous, arc_id, arc_ids, campaign_case,
-    campaign_table, case_scene, case_seed, corpus_header, drop_unreferenced, esl_certified, fnv1a, found_text,
-    map_light_exact, map_scene_exact, metamorphic_symmetries, minimize, near_feature, node_id, node_ids, oracle_line,
-    oracle_mesh, raw_scene, read_found, run_campaign, same_graph_ids, scene_desc, scene_line_agreement,
+    MERGE_MAX_REL, NodeIds, PLANTED_MIN_FACES, PairCounts, SNAP_BITS, TRUTH_SAMPLES, ambiguous, arc_id, arc_ids,
+    campaign_case, campaign_table, case_scene, case_seed, corpus_header, drop_unreferenced, esl_certified, fnv1a,
+    found_text, map_light_exact, map_scene_exact, metamorphic_symmetries, minimize, near_feature, node_id, node_ids,
+    oracle_line, oracle_mesh, raw_scene, read_found, run_campaign, same_graph_ids, scene_desc, scene_line_agreement,
     significant_bits, snap_bits, write_atomic, write_found,
 };
 pub use casting::{

@@ -344,7 +344,11 @@ fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     assert_eq!(written.len(), 1, "one case written");
     let (check, case) = read_found(&std::fs::read_to_string(&written[0]).expect("read")).expect("parsed");
     assert_eq!(check, CampaignCheck::Planted);
-    assert_eq!(case.scene.faces.len(), PLANTED_MIN_FACES, "minimized to the faces it needs");
+    assert_eq!(
+        case.scene.faces.len(),
+        PLANTED_MIN_FACES,
+        "minimized to the faces it needs"
+    );
     // The planted check is never among the defaults.
     assert!(!CampaignOptions::new(1, 0).checks.contains(&CampaignCheck::Planted));
     for bad in [&["--shard", "2/2"][..], &["--checks", "nothing"], &["--cases", "0"]] {

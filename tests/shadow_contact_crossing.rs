@@ -78,7 +78,9 @@ fn scene(c: &Case, order: &[u32; 7]) -> (Scene, EdgeId, EdgeId) {
     let scene = Scene::from_faces(vertices, faces).expect("a valid scene");
     let edge = |[a, b]: [u32; 2]| {
         let (a, b) = (new_of(a), new_of(b));
-        scene.edge_between(epsvis::VertexId(a), epsvis::VertexId(b)).expect("an edge")
+        scene
+            .edge_between(epsvis::VertexId(a), epsvis::VertexId(b))
+            .expect("an edge")
     };
     let (s, x) = (edge(c.silhouette), edge(c.shared));
     (scene, s, x)
@@ -143,7 +145,15 @@ fn the_walk_meets_the_shared_edge_first_and_the_outcome_is_still_a_crossing() {
             .expect("the SEE of the two edges");
         // The walk alone: the shared edge (Block) stops the line before the silhouette
         // edge at the same depth is visited.
-        let cast = cast_esl(&k, &scene, &hits, candidate.line, &candidate.generators, c.eps, CastMode::Epsilon);
+        let cast = cast_esl(
+            &k,
+            &scene,
+            &hits,
+            candidate.line,
+            &candidate.generators,
+            c.eps,
+            CastMode::Epsilon,
+        );
         assert!(!cast.valid);
         assert!(!cast.generators.contains(&Generator::Edge(s)), "{cast:?}");
         assert_eq!(cast.blocker.map(|b| b.element), Some(Element::Edge(x)));

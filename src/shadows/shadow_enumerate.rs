@@ -368,8 +368,7 @@ fn met_at_blocker<K: Kernel + ?Sized>(
             edge_silhouette(k, scene, x, Viewer::Dir(r)) != EdgeClass::Block,
         ),
     };
-    generates
-        && hit_of(k, scene, line, eps, element).is_some_and(|h| h.lo <= stop.hi && stop.lo <= h.hi)
+    generates && hit_of(k, scene, line, eps, element).is_some_and(|h| h.lo <= stop.hi && stop.lo <= h.hi)
 }
 
 /// Whether generator `g` was met (an edge also through one of its endpoints).
