@@ -291,6 +291,15 @@ fn a_found_case_is_written_atomically_with_exact_bits() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The paths in a folder.
+fn files_in(dir: &std::path::Path) -> Vec<PathBuf> {
+    std::fs::read_dir(dir)
+        .expect("listed")
+        .flatten()
+        .map(|e| e.path())
+        .collect()
+}
+
 fn cli(args: &[&str]) -> (Option<i32>, String) {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_epsvis"))
         .arg("campaign")
@@ -336,11 +345,7 @@ fn the_cli_exits_by_outcome_and_writes_what_it_finds() {
     let (code, text) = cli(&planted_campaign("1", &out));
     assert_eq!(code, Some(1), "{text}");
     assert!(text.contains("FAIL box_contact × planted case 0"), "{text}");
-    let written: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .expect("listed")
-        .flatten()
-        .map(|e| e.path())
-        .collect();
+    let written = files_in(&dir);
     assert_eq!(written.len(), 1, "one case written");
     let (check, case) = read_found(&std::fs::read_to_string(&written[0]).expect("read")).expect("parsed");
     assert_eq!(check, CampaignCheck::Planted);
@@ -381,11 +386,7 @@ fn an_interrupted_campaign_keeps_what_it_found() {
     let text = String::from_utf8_lossy(&done.stdout);
     assert_eq!(done.status.code(), Some(130), "{text}");
     assert!(text.contains("(interrupted)"), "{text}");
-    let files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .expect("listed")
-        .flatten()
-        .map(|e| e.path())
-        .collect();
+    let files = files_in(&dir);
     assert!(!files.is_empty(), "the case found before Ctrl-C is on disk");
     for f in &files {
         let text = std::fs::read_to_string(f).expect("read");

@@ -139,16 +139,9 @@ impl CampaignCheck {
     ];
 
     /// Every check that can be named: [`CampaignCheck::ALL`], then the planted one.
-    pub const NAMED: [CampaignCheck; 8] = [
-        CampaignCheck::Exact,
-        CampaignCheck::Eps,
-        CampaignCheck::Esl,
-        CampaignCheck::Graph,
-        CampaignCheck::Truth,
-        CampaignCheck::Symmetry,
-        CampaignCheck::Merge,
-        CampaignCheck::Planted,
-    ];
+    pub fn named() -> impl Iterator<Item = CampaignCheck> {
+        CampaignCheck::ALL.into_iter().chain([CampaignCheck::Planted])
+    }
 
     /// The check's name: `exact`, `eps`, `esl`, `graph`, `truth`, `symmetry`, `merge`,
     /// `planted`.
@@ -166,10 +159,10 @@ impl CampaignCheck {
         }
     }
 
-    /// The check of a name, if any ([`CampaignCheck::NAMED`]).
+    /// The check of a name, if any ([`CampaignCheck::named`]).
     #[must_use]
     pub fn from_name(name: &str) -> Option<CampaignCheck> {
-        CampaignCheck::NAMED.into_iter().find(|c| c.name() == name)
+        CampaignCheck::named().find(|c| c.name() == name)
     }
 
     /// Runs the check on a case.

@@ -64,7 +64,7 @@ fn parse_shard(text: &str) -> Result<(u64, u64), String> {
 
 fn parse_check(text: &str) -> Result<CampaignCheck, String> {
     CampaignCheck::from_name(text.trim()).ok_or_else(|| {
-        let names: Vec<&str> = CampaignCheck::NAMED.iter().map(|c| c.name()).collect();
+        let names: Vec<&str> = CampaignCheck::named().map(|c| c.name()).collect();
         format!("`{text}` is not a check: {}", names.join(", "))
     })
 }
@@ -95,10 +95,7 @@ fn options(args: &Args) -> Result<CampaignOptions, CliError> {
     let mut opts = CampaignOptions::new(args.cases, args.seed);
     opts.shard = args.shard.unwrap_or((0, 1));
     if !args.checks.is_empty() {
-        opts.checks = CampaignCheck::NAMED
-            .into_iter()
-            .filter(|c| args.checks.contains(c))
-            .collect();
+        opts.checks = CampaignCheck::named().filter(|c| args.checks.contains(c)).collect();
     }
     if !args.families.is_empty() {
         opts.families = CampaignFamily::ALL
