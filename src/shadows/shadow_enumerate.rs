@@ -273,9 +273,10 @@ pub enum Outcome {
     Valid(EslCast),
     /// All natives met but one, which is the blocker itself: for an edge pair, the edge
     /// (or one of its endpoints) — the shadow of the other edge crosses the receiver's
-    /// edge there (a VEE with a non-silhouette edge, §6.3 "Silhouette Elements"); for a
-    /// vertex, the vertex itself — the line through it ends on it, bounding the swaths
-    /// of its silhouette edges.
+    /// edge there (a VEE with a non-silhouette edge, §6.3 "Silhouette Elements"), the
+    /// other edge met before it or at its depth (then added to the cast's generators,
+    /// last); for a vertex, the vertex itself — the line through it ends on it,
+    /// bounding the swaths of its silhouette edges.
     Crossing(EslCast),
     /// Not an event.
     Invalid,
@@ -308,6 +309,14 @@ where
     if c.generators.len() != 2 {
         return Outcome::Invalid;
     }
+    pair_crossing(k, scene, c, &cast, eps).map_or(Outcome::Invalid, Outcome::Crossing)
+}
+
+/// The crossing cast of an edge pair blocked by one of its edges (or one of that
+/// edge's endpoints), the other met before it or at its depth ([`met_at_blocker`];
+/// then added to the generators, last).
+fn pair_crossing<K: Kernel + ?Sized>(k: &K, scene: &Scene, c: &Candidate, cast: &EslCast, eps: f64) -> Option<EslCast> {
+    let blocker = cast.blocker.as_ref()?;
     for (i, g) in c.generators.iter().enumerate() {
         let Generator::Edge(x) = *g else { continue };
         let other = c.generators[1 - i];
@@ -320,15 +329,15 @@ where
             continue;
         }
         if was_met(scene, &cast.generators, other) {
-            return Outcome::Crossing(cast);
+            return Some(cast.clone());
         }
         if met_at_blocker(k, scene, c.line, eps, blocker, other) {
             let mut cast = cast.clone();
             cast.generators.push(other);
-            return Outcome::Crossing(cast);
+            return Some(cast);
         }
     }
-    Outcome::Invalid
+    None
 }
 
 /// Whether the native `g` that the walk did not reach meets the line at the depth of
