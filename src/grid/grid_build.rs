@@ -8,6 +8,7 @@
 //! element"); an element whose box lies in one cell skips the test.
 
 use super::bounder::Bounder;
+use super::grid_skip::{brick_dims, brick_distances, brick_shifts};
 use super::grid_sizing::{GridSizing, MAX_GRID_BITS, SizeClass, distribute_bits, report_bits};
 use super::grid_sparse::{CellIndexKind, SparseCells};
 use glam::DVec3;
@@ -91,10 +92,11 @@ pub struct Grid {
     pub(crate) dims: [i64; 3],
     pub(crate) strides: [u64; 3],
     pub(crate) cells: SparseCells,
-    /// One bit per 4×4×4 brick of cells (fewer along an axis of fewer than 4 cells):
-    /// whether it holds an occupied cell, so that the walk skips empty space without
+    /// Per 4×4×4 brick of cells (fewer along an axis of fewer than 4 cells), its
+    /// chessboard distance in bricks to the nearest brick holding an occupied cell
+    /// (`grid_skip`): `0` for such a brick, so that the walk skips empty space without
     /// reading the hollow array.
-    pub(crate) bricks: Vec<u64>,
+    pub(crate) brick_skip: Vec<u8>,
     pub(crate) brick_shift: [u32; 3],
     pub(crate) brick_strides: [u64; 3],
     /// The scale of the coordinates (for the release margin).
@@ -171,9 +173,9 @@ impl Grid {
             .max(bounds.1.abs())
             .max_element()
             .max(extent.max_element());
-        let (bricks, brick_shift, brick_strides) = brick_bitmap(&pairs, &layout, bits);
+        let (brick_skip, brick_shift, brick_strides) = brick_field(&pairs, &layout, bits);
         let mut grid = Grid {
-            bricks,
+            brick_skip,
             brick_shift,
             brick_strides,
             bounds,
@@ -306,29 +308,23 @@ fn insert_all<B: Bounder + ?Sized>(elements: &B, boxes: &[(DVec3, DVec3)], layou
     pairs
 }
 
-/// Bits of brick coordinates dropped per axis: 2 (bricks of 4 cells) or fewer.
-fn brick_shifts(bits: [u32; 3]) -> [u32; 3] {
-    bits.map(|b| b.min(2))
-}
-
-/// Bytes of the brick bitmap.
+/// Bytes of the brick distance field.
 fn brick_bytes(bits: [u32; 3]) -> usize {
-    let s = brick_shifts(bits);
-    (1usize << (0..3).map(|a| bits[a] - s[a]).sum::<u32>()).div_ceil(64) * 8
+    brick_dims(bits).iter().product()
 }
 
-/// The brick bitmap of the occupied cells, its shifts and strides.
-fn brick_bitmap(pairs: &[(u64, u32)], layout: &Layout, bits: [u32; 3]) -> (Vec<u64>, [u32; 3], [u64; 3]) {
+/// The brick distance field of the occupied cells, its shifts and strides.
+fn brick_field(pairs: &[(u64, u32)], layout: &Layout, bits: [u32; 3]) -> (Vec<u8>, [u32; 3], [u64; 3]) {
     let shift = brick_shifts(bits);
-    let bb = [0, 1, 2].map(|a| bits[a] - shift[a]);
-    let strides = [1, 1u64 << bb[0], 1u64 << (bb[0] + bb[1])];
-    let mut bricks = vec![0u64; brick_bytes(bits) / 8];
+    let dims = brick_dims(bits);
+    let strides = [1, dims[0] as u64, (dims[0] * dims[1]) as u64];
+    let mut occupied = vec![false; brick_bytes(bits)];
     for &(code, _) in pairs {
         let q = [0, 1, 2].map(|a| (code / layout.strides[a]) & ((1u64 << bits[a]) - 1));
         let b: u64 = (0..3).map(|a| (q[a] >> shift[a]) * strides[a]).sum();
-        bricks[(b >> 6) as usize] |= 1u64 << (b & 63);
+        occupied[b as usize] = true;
     }
-    (bricks, shift, strides)
+    (brick_distances(&occupied, dims), shift, strides)
 }
 
 /// [`GridSizing::TargetPerCell`]: the largest `k` whose mean references per occupied

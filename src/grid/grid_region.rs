@@ -77,7 +77,7 @@ impl Grid {
         (self.lo + f(lo) * self.cell, self.lo + f(hi) * self.cell)
     }
 
-    /// Whether the range lies in one brick of the brick bitmap and that brick is empty.
+    /// Whether the range lies in one brick and that brick is empty.
     fn range_in_empty_brick(&self, lo: [u64; 3], hi: [u64; 3]) -> bool {
         let one_brick = (0..3).all(|a| lo[a] >> self.brick_shift[a] == (hi[a] - 1) >> self.brick_shift[a]);
         if !one_brick {
@@ -86,6 +86,6 @@ impl Grid {
         let b: u64 = (0..3)
             .map(|a| (lo[a] >> self.brick_shift[a]) * self.brick_strides[a])
             .sum();
-        self.bricks[(b >> 6) as usize] & (1u64 << (b & 63)) == 0
+        self.brick_skip[b as usize] != 0
     }
 }

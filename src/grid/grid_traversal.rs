@@ -35,8 +35,10 @@ const FRESH_BATCH: usize = 64;
 pub struct CastStats {
     /// Casts.
     pub rays: u64,
-    /// Cells entered by the walk (empty or not).
+    /// Cells entered by the walk (empty or not), not counting those jumped over.
     pub cells: u64,
+    /// Jumps over empty bricks (`grid_skip`).
+    pub skips: u64,
     /// Occupied cells entered.
     pub occupied: u64,
     /// Element references read in those cells.
@@ -180,6 +182,29 @@ struct Walk {
     code: u64,
 }
 
+impl Walk {
+    /// The parameter of the crossing along axis `a` after `m` of them (`t_first` for the
+    /// first, no accumulated rounding).
+    #[inline]
+    fn crossing(&self, a: usize, m: f64) -> f64 {
+        if m == 0.0 {
+            self.t_first[a]
+        } else {
+            self.t_first[a] + m * self.t_delta[a]
+        }
+    }
+}
+
+/// The outcome of [`Grid::skip_box`].
+enum Skip {
+    /// The walk stands in the cell after the empty cube, entered at this parameter.
+    To(f64),
+    /// The walk ends in the cube (past `t1` or out of the grid).
+    End,
+    /// A parameter is not a number: take one plain step instead.
+    Step,
+}
+
 impl Grid {
     /// Casts the half-line `origin + t dir`, `0 ≤ t ≤ t_max` (`t_max` may be `+∞`)
     /// against `elements` (those the grid was built from), calling `visit` with every
@@ -216,9 +241,8 @@ impl Grid {
         let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
         let mut walk = self.start(ray, t0);
         let mut t_cell = t0;
-        let mut cells = 0u64;
+        let (mut cells, mut skips) = (0u64, 0u64);
         loop {
-            cells += 1;
             if !scratch.heap.is_empty()
                 && release(
                     &mut scratch.heap,
@@ -230,15 +254,27 @@ impl Grid {
                 .is_break()
             {
                 scratch.stats.cells += cells;
+                scratch.stats.skips += skips;
                 return CastEnd::Stopped;
             }
-            if self.brick_occupied(&walk.q) {
+            let distance = self.brick_distance(&walk.q);
+            let next = if distance == 0 {
+                cells += 1;
                 self.gather(scratch, elements, walk.code, &probe_ray);
-            }
-            let Some(t) = self.advance(&mut walk, t1) else { break };
+                self.advance(&mut walk, t1)
+            } else {
+                skips += 1;
+                match self.skip_box(&mut walk, distance, t1) {
+                    Skip::To(t) => Some(t),
+                    Skip::End => None,
+                    Skip::Step => self.advance(&mut walk, t1),
+                }
+            };
+            let Some(t) = next else { break };
             t_cell = t;
         }
         scratch.stats.cells += cells;
+        scratch.stats.skips += skips;
         match release(
             &mut scratch.heap,
             &mut scratch.stats.reported,
@@ -282,13 +318,74 @@ impl Grid {
         walk
     }
 
-    /// Whether the 4×4×4 brick of cell `q` holds an occupied cell.
+    /// The skip distance of the brick of cell `q` (`grid_skip`): `0` when the brick holds
+    /// an occupied cell.
     #[inline]
-    fn brick_occupied(&self, q: &[i64; 3]) -> bool {
+    fn brick_distance(&self, q: &[i64; 3]) -> u8 {
         let b = (0..3)
             .map(|a| ((q[a] as u64) >> self.brick_shift[a]) * self.brick_strides[a])
             .sum::<u64>();
-        self.bricks[(b >> 6) as usize] & (1u64 << (b & 63)) != 0
+        self.brick_skip[b as usize]
+    }
+
+    /// Jumps over the empty cube of bricks of radius `distance − 1` around the walk's
+    /// brick: to the state the cell-by-cell walk reaches when it leaves the cube (the
+    /// cells in between are empty). The walk's crossings, merged in increasing
+    /// `(parameter, axis)`, are those of [`Grid::advance`]; the one leaving the cube is
+    /// the least over the axes of the crossing that leaves its side, and every other
+    /// axis has made the crossings before it, found by a search from an estimate
+    /// with the very parameters [`Grid::advance`] computes.
+    fn skip_box(&self, walk: &mut Walk, distance: u8, t1: f64) -> Skip {
+        let r = i64::from(distance) - 1;
+        let mut span = [0i64; 3];
+        let mut exit = (f64::INFINITY, 3usize);
+        for a in 0..3 {
+            if walk.step[a] == 0 {
+                continue;
+            }
+            let (s, b) = (self.brick_shift[a], walk.q[a] >> self.brick_shift[a]);
+            let lo = ((b - r) << s).max(0);
+            let hi = (((b + r + 1) << s) - 1).min(self.dims[a] - 1);
+            span[a] = if walk.step[a] > 0 { hi + 1 - walk.q[a] } else { walk.q[a] - lo + 1 };
+            let t = walk.crossing(a, walk.crossed[a] + (span[a] - 1) as f64);
+            if t.is_nan() {
+                return Skip::Step;
+            }
+            if exit.1 == 3 || t < exit.0 {
+                exit = (t, a);
+            }
+        }
+        let (t, a) = exit;
+        if a == 3 || t > t1 {
+            return Skip::End;
+        }
+        let qa = walk.q[a] + walk.step[a] * span[a];
+        if qa < 0 || qa >= self.dims[a] {
+            return Skip::End;
+        }
+        for b in (0..3).filter(|&b| b != a && walk.step[b] != 0) {
+            let before = |m: f64| {
+                let tb = walk.crossing(b, m);
+                tb < t || (tb == t && b < a)
+            };
+            let (lo, hi) = (walk.crossed[b], walk.crossed[b] + (span[b] - 1) as f64);
+            let guess = ((t - walk.t_first[b]) / walk.t_delta[b]).ceil();
+            let mut m = if guess.is_nan() { lo } else { guess.clamp(lo, hi) };
+            while m > lo && !before(m - 1.0) {
+                m -= 1.0;
+            }
+            while m < hi && before(m) {
+                m += 1.0;
+            }
+            walk.q[b] += walk.step[b] * (m - walk.crossed[b]) as i64;
+            walk.crossed[b] = m;
+            walk.t_next[b] = walk.crossing(b, m);
+        }
+        walk.q[a] = qa;
+        walk.crossed[a] += span[a] as f64;
+        walk.t_next[a] = walk.crossing(a, walk.crossed[a]);
+        walk.code = (0..3).map(|i| walk.q[i] as u64 * self.strides[i]).sum();
+        Skip::To(t)
     }
 
     /// Steps into the next cell; its entry parameter, or `None` past `t1` or the grid.
@@ -317,7 +414,7 @@ impl Grid {
             walk.code - self.strides[a]
         };
         walk.crossed[a] += 1.0;
-        walk.t_next[a] = walk.t_first[a] + walk.crossed[a] * walk.t_delta[a];
+        walk.t_next[a] = walk.crossing(a, walk.crossed[a]);
         Some(t)
     }
 

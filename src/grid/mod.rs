@@ -8,7 +8,8 @@
 //!   elements behind it;
 //! * [`grid_sizing`]: the report's rule for the number of cells, and a coarser one;
 //! * [`grid_sparse`], [`grid_build`]: the hollow array and the grid;
-//! * [`grid_traversal`]: the fat-ray walk with ordered, lazy release;
+//! * [`grid_traversal`], [`grid_skip`]: the fat-ray walk with ordered, lazy release,
+//!   and its empty-space skipping;
 //! * [`ray_sphere`], [`ray_cylinder`], [`fat_probe`]: the geometric tests;
 //! * [`cast_brute`], [`grid_bvh`], [`ray_sets`]: references and benchmarks.
 
@@ -19,6 +20,7 @@ pub mod fat_probe;
 pub mod grid_build;
 pub mod grid_bvh;
 mod grid_region;
+pub mod grid_skip;
 pub mod grid_sizing;
 pub mod grid_sparse;
 pub mod grid_traversal;
