@@ -213,10 +213,26 @@ pub fn segment_key(ray: &ProbeRay, a: DVec3, b: DVec3, eps: f64) -> Option<f64> 
 /// within ε of (in the plane) decide. The polygon's box grown by `eps` is tested first.
 #[must_use]
 pub fn polygon_key(ray: &ProbeRay, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
-    let (lo, hi) = super::box_overlap::points_bbox(points);
-    if !ray.meets_box(lo - DVec3::splat(eps), hi + DVec3::splat(eps)) {
+    let (lo, hi) = polygon_probe_box(points, eps);
+    if !ray.meets_box(lo, hi) {
         return None;
     }
+    polygon_key_in_box(ray, points, normal, eps)
+}
+
+/// The box that [`polygon_key`] tests first: the polygon's box grown by `eps`. A caller
+/// that keeps it (computed here, hence bit for bit the same) can test it itself and
+/// call [`polygon_key_in_box`] for the rest.
+#[inline]
+#[must_use]
+pub(crate) fn polygon_probe_box(points: &[DVec3], eps: f64) -> (DVec3, DVec3) {
+    let (lo, hi) = super::box_overlap::points_bbox(points);
+    (lo - DVec3::splat(eps), hi + DVec3::splat(eps))
+}
+
+/// [`polygon_key`] for a ray known to meet [`polygon_probe_box`]: the same answer.
+#[must_use]
+pub(crate) fn polygon_key_in_box(ray: &ProbeRay, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
     let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
     let mut span = (f64::INFINITY, f64::NEG_INFINITY);
     let mut reach = (f64::NEG_INFINITY, f64::INFINITY);

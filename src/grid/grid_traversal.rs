@@ -183,17 +183,45 @@ struct Walk {
 }
 
 impl Walk {
+    /// Makes along axis `b` every crossing that comes before `exit` in `(parameter,
+    /// axis)` order, knowing that there are fewer than `span` of them: the first count
+    /// `m` whose crossing does not come before, searched upwards (from the estimate
+    /// `(t − t_first) / t_delta`, truncated, when the span is long; the search makes it
+    /// exact).
+    #[inline]
+    fn catch_up(&mut self, b: usize, span: i64, (t, a): (f64, usize)) {
+        let (first, delta) = (self.t_first[b], self.t_delta[b]);
+        let before = |m: i64| {
+            let tb = first + m as f64 * delta;
+            tb < t || (tb == t && b < a)
+        };
+        let lo = self.crossed[b] as i64;
+        let hi = lo + span - 1;
+        let mut m = lo;
+        if span > CATCH_UP_LINEAR {
+            m = (((t - first) / delta) as i64).clamp(lo, hi);
+            while m > lo && !before(m - 1) {
+                m -= 1;
+            }
+        }
+        while m < hi && before(m) {
+            m += 1;
+        }
+        self.q[b] += self.step[b] * (m - lo);
+        self.crossed[b] = m as f64;
+        self.t_next[b] = first + m as f64 * delta;
+    }
+
     /// The parameter of the crossing along axis `a` after `m` of them (`t_first` for the
-    /// first, no accumulated rounding).
+    /// first; [`Grid::start`] keeps `t_delta` finite, so that `m = 0` gives `t_first`).
     #[inline]
     fn crossing(&self, a: usize, m: f64) -> f64 {
-        if m == 0.0 {
-            self.t_first[a]
-        } else {
-            self.t_first[a] + m * self.t_delta[a]
-        }
+        self.t_first[a] + m * self.t_delta[a]
     }
 }
+
+/// [`Walk::catch_up`] searches a span of at most this many crossings linearly.
+const CATCH_UP_LINEAR: i64 = 6;
 
 /// The outcome of [`Grid::skip_box`].
 enum Skip {
@@ -293,7 +321,7 @@ impl Grid {
     fn start(&self, ray: &HalfLine, t0: f64) -> Walk {
         let p = ray.at(t0);
         let f = (p - self.lo) * self.inv_cell;
-        let q = [0, 1, 2].map(|a| (f[a].floor() as i64).clamp(0, self.dims[a] - 1));
+        let q = [0, 1, 2].map(|a| floor_i64(f[a]).clamp(0, self.dims[a] - 1));
         let mut walk = Walk {
             q,
             step: [0; 3],
@@ -309,10 +337,17 @@ impl Grid {
                 continue;
             }
             let inv = 1.0 / u;
+            let t_delta = self.cell[a] * inv.abs();
+            if !t_delta.is_finite() {
+                // A component so small that `1/u` overflows: its crossing parameters
+                // would be infinite or NaN; the line is taken as parallel to the
+                // axis's planes.
+                continue;
+            }
             let (step, boundary) = if u > 0.0 { (1, qa + 1) } else { (-1, qa) };
             walk.step[a] = step;
             walk.t_first[a] = (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) * inv;
-            walk.t_delta[a] = self.cell[a] * inv.abs();
+            walk.t_delta[a] = t_delta;
             walk.t_next[a] = walk.t_first[a];
         }
         walk
@@ -338,24 +373,26 @@ impl Grid {
     fn skip_box(&self, walk: &mut Walk, distance: u8, t1: f64) -> Skip {
         let r = i64::from(distance) - 1;
         let mut span = [0i64; 3];
-        let mut exit = (f64::INFINITY, 3usize);
-        for a in 0..3 {
-            if walk.step[a] == 0 {
+        let (mut t, mut a) = (f64::INFINITY, 3usize);
+        for i in 0..3 {
+            let (step, q, s) = (walk.step[i], walk.q[i], self.brick_shift[i]);
+            if step == 0 {
                 continue;
             }
-            let (s, b) = (self.brick_shift[a], walk.q[a] >> self.brick_shift[a]);
-            let lo = ((b - r) << s).max(0);
-            let hi = (((b + r + 1) << s) - 1).min(self.dims[a] - 1);
-            span[a] = if walk.step[a] > 0 { hi + 1 - walk.q[a] } else { walk.q[a] - lo + 1 };
-            let t = walk.crossing(a, walk.crossed[a] + (span[a] - 1) as f64);
-            if t.is_nan() {
+            let b = q >> s;
+            span[i] = if step > 0 {
+                ((b + r + 1) << s).min(self.dims[i]) - q
+            } else {
+                q - ((b - r) << s).max(0) + 1
+            };
+            let ti = walk.crossing(i, walk.crossed[i] + (span[i] - 1) as f64);
+            if ti.is_nan() {
                 return Skip::Step;
             }
-            if exit.1 == 3 || t < exit.0 {
-                exit = (t, a);
+            if a == 3 || ti < t {
+                (t, a) = (ti, i);
             }
         }
-        let (t, a) = exit;
         if a == 3 || t > t1 {
             return Skip::End;
         }
@@ -363,23 +400,10 @@ impl Grid {
         if qa < 0 || qa >= self.dims[a] {
             return Skip::End;
         }
-        for b in (0..3).filter(|&b| b != a && walk.step[b] != 0) {
-            let before = |m: f64| {
-                let tb = walk.crossing(b, m);
-                tb < t || (tb == t && b < a)
-            };
-            let (lo, hi) = (walk.crossed[b], walk.crossed[b] + (span[b] - 1) as f64);
-            let guess = ((t - walk.t_first[b]) / walk.t_delta[b]).ceil();
-            let mut m = if guess.is_nan() { lo } else { guess.clamp(lo, hi) };
-            while m > lo && !before(m - 1.0) {
-                m -= 1.0;
+        for b in 0..3 {
+            if b != a && walk.step[b] != 0 {
+                walk.catch_up(b, span[b], (t, a));
             }
-            while m < hi && before(m) {
-                m += 1.0;
-            }
-            walk.q[b] += walk.step[b] * (m - walk.crossed[b]) as i64;
-            walk.crossed[b] = m;
-            walk.t_next[b] = walk.crossing(b, m);
         }
         walk.q[a] = qa;
         walk.crossed[a] += span[a] as f64;
@@ -458,6 +482,15 @@ impl Grid {
     }
 }
 
+/// `x.floor() as i64` without the library call (`as` truncates toward zero and
+/// saturates; NaN gives 0 either way).
+#[inline]
+#[must_use]
+pub(crate) fn floor_i64(x: f64) -> i64 {
+    let t = x as i64;
+    t.saturating_sub(i64::from((t as f64) > x))
+}
+
 /// The queue of found hits, keyed by the bits of their (non-negative) key, then index.
 pub(crate) type HitQueue = BinaryHeap<Reverse<(u64, u32)>>;
 
@@ -489,4 +522,20 @@ where
         })?;
     }
     ControlFlow::Continue(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::floor_i64;
+
+    #[test]
+    fn floor_i64_is_the_library_floor() {
+        let xs = [
+            0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.7, -2.7, 1e-300, -1e-300, 4503599627370495.5, -4503599627370495.5,
+            9.3e18, -9.3e18, 1e30, -1e30, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, f64::MAX, f64::MIN,
+        ];
+        for x in xs {
+            assert_eq!(floor_i64(x), x.floor() as i64, "{x}");
+        }
+    }
 }

@@ -4,7 +4,8 @@
 use super::bounder::{Bounder, FatElements};
 use super::box_overlap::{boxes_overlap, points_bbox, polygon_overlaps_box, segment_overlaps_box};
 use super::fat_probe::{
-    HalfLine, ProbeRay, point_closest, point_key, polygon_closest, polygon_key, segment_closest, segment_key,
+    HalfLine, ProbeRay, point_closest, point_key, polygon_closest, polygon_key_in_box, polygon_probe_box,
+    segment_closest, segment_key,
 };
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use glam::DVec3;
@@ -60,6 +61,9 @@ pub struct SceneElements<'s> {
     /// Per face (in index order): the start of its corners, then its normal, in `face_points`.
     face_starts: Vec<u32>,
     face_points: Vec<DVec3>,
+    /// Per face, the box its probe tests first ([`polygon_probe_box`]), kept apart so
+    /// that most misses are rejected without reading the corners.
+    face_probe_boxes: Vec<(DVec3, DVec3)>,
     bounds: (DVec3, DVec3),
     /// Every element's inflated box, in index order (computed once: the casting tests
     /// it for every candidate the grid proposes).
@@ -103,6 +107,10 @@ impl<'s> SceneElements<'s> {
             }
         }
         face_starts.push(face_points.len() as u32);
+        let face_probe_boxes = face_starts
+            .windows(2)
+            .map(|w| polygon_probe_box(&face_points[w[0] as usize..w[1] as usize - 1], eps))
+            .collect();
         let first_edge = vertices.len() as u32;
         let first_face = first_edge + edges.len() as u32;
         let mut elements = SceneElements {
@@ -118,6 +126,7 @@ impl<'s> SceneElements<'s> {
             edges,
             face_starts,
             face_points,
+            face_probe_boxes,
             bounds: (lo, hi),
             boxes: Vec::new(),
         };
@@ -335,8 +344,7 @@ impl FatElements for SceneElements<'_> {
         } else if i < self.first_face {
             self.edges[(i - self.first_edge) as usize][0].x
         } else {
-            let f = (i - self.first_face) as usize;
-            self.face_points.get(self.face_starts[f] as usize).map_or(0.0, |p| p.x)
+            self.face_probe_boxes[(i - self.first_face) as usize].0.x
         }
     }
 
@@ -347,10 +355,16 @@ impl FatElements for SceneElements<'_> {
 
     #[inline]
     fn probe(&self, i: usize, ray: &ProbeRay) -> Option<f64> {
+        if i as u32 >= self.first_face {
+            let (lo, hi) = self.face_probe_boxes[i - self.first_face as usize];
+            if !ray.meets_box(lo, hi) {
+                return None;
+            }
+        }
         match self.geometry(i) {
             Geometry::Point(p) => point_key(ray, p, self.eps),
             Geometry::Segment(a, b) => segment_key(ray, a, b, self.eps),
-            Geometry::Polygon(pts, n) => polygon_key(ray, pts, n, self.eps),
+            Geometry::Polygon(pts, n) => polygon_key_in_box(ray, pts, n, self.eps),
         }
     }
 }
