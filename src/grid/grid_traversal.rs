@@ -525,8 +525,104 @@ where
 }
 
 #[cfg(test)]
+impl Grid {
+    /// The cells of non-empty bricks that the walk enters, with their entry parameters,
+    /// with or without the skipping of empty bricks.
+    fn walk_trace(&self, ray: &HalfLine, skipping: bool) -> Vec<(u64, [i64; 3], u64)> {
+        let Some((t0, t1)) = clip_to_box(ray, self.bounds.0, self.bounds.1) else {
+            return Vec::new();
+        };
+        let mut walk = self.start(ray, t0);
+        let (mut t, mut out) = (t0, Vec::new());
+        loop {
+            let distance = self.brick_distance(&walk.q);
+            let next = if distance == 0 || !skipping {
+                if distance == 0 {
+                    out.push((walk.code, walk.q, t.to_bits()));
+                }
+                self.advance(&mut walk, t1)
+            } else {
+                match self.skip_box(&mut walk, distance, t1) {
+                    Skip::To(t) => Some(t),
+                    Skip::End => None,
+                    Skip::Step => self.advance(&mut walk, t1),
+                }
+            };
+            let Some(next) = next else { break };
+            t = next;
+        }
+        out
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::floor_i64;
+    use crate::grid::bounder::Bounder;
+    use crate::grid::box_overlap::boxes_overlap;
+    use crate::grid::fat_probe::HalfLine;
+    use crate::grid::grid_build::Grid;
+    use crate::grid::grid_sizing::GridSizing;
+    use crate::grid::ray_sets::SplitMix64;
+    use glam::DVec3;
+
+    /// Boxes as elements.
+    struct Boxes(Vec<(DVec3, DVec3)>);
+
+    impl Bounder for Boxes {
+        fn count(&self) -> usize {
+            self.0.len()
+        }
+
+        fn bbox(&self, i: usize) -> (DVec3, DVec3) {
+            self.0[i]
+        }
+
+        fn intersects_box(&self, i: usize, lo: DVec3, hi: DVec3) -> bool {
+            boxes_overlap(self.0[i].0, self.0[i].1, lo, hi)
+        }
+    }
+
+    /// The walk that jumps over empty bricks enters exactly the cells of non-empty
+    /// bricks that the cell-by-cell walk enters, in the same order and at the same
+    /// parameters, on rays of every kind (axis-parallel ones, sources inside the grid,
+    /// through the clusters and the space between them).
+    #[test]
+    fn skipping_enters_the_cells_of_the_plain_walk() {
+        let mut rng = SplitMix64(7);
+        let (lo, hi) = (DVec3::splat(-1.0), DVec3::splat(1.0));
+        let mut boxes = Vec::new();
+        for _ in 0..6 {
+            let centre = rng.in_box(lo * 0.8, hi * 0.8);
+            for _ in 0..40 {
+                let c = centre + (rng.in_box(lo, hi) * 0.15);
+                boxes.push((c - DVec3::splat(0.01), c + DVec3::splat(0.01)));
+            }
+        }
+        boxes.push((lo, lo + DVec3::splat(0.01)));
+        boxes.push((hi - DVec3::splat(0.01), hi));
+        let targets: Vec<DVec3> = boxes.iter().map(|b| 0.5 * (b.0 + b.1)).collect();
+        let grid = Grid::build(&Boxes(boxes), GridSizing::Bits(18));
+        let mut nonempty = 0;
+        for i in 0..3000 {
+            let a = rng.in_box(lo * 1.5, hi * 1.5);
+            let mut dir = if i % 2 == 0 {
+                targets[i % targets.len()] - a
+            } else {
+                rng.in_box(lo, hi)
+            };
+            for axis in 0..3 {
+                if i % 2 == 1 && (i / 2 + axis) % 4 == 0 {
+                    dir[axis] = 0.0;
+                }
+            }
+            let ray = HalfLine::new(a, dir, 0.5 + rng.next_f64() * 1.5);
+            let plain = grid.walk_trace(&ray, false);
+            assert_eq!(grid.walk_trace(&ray, true), plain, "ray {i}: {ray:?}");
+            nonempty += usize::from(!plain.is_empty());
+        }
+        assert!(nonempty > 1000, "{nonempty} rays met a non-empty brick");
+    }
 
     #[test]
     fn floor_i64_is_the_library_floor() {
