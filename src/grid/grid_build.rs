@@ -8,8 +8,8 @@
 //! element"); an element whose box lies in one cell skips the test.
 
 use super::bounder::Bounder;
-use super::grid_skip::{brick_dims, brick_distances, brick_shifts};
 use super::grid_sizing::{GridSizing, MAX_GRID_BITS, SizeClass, distribute_bits, report_bits};
+use super::grid_skip::{brick_dims, brick_distances, brick_shifts};
 use super::grid_sparse::{CellIndexKind, SparseCells};
 use glam::DVec3;
 use std::time::Instant;

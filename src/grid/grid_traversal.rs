@@ -627,8 +627,27 @@ mod tests {
     #[test]
     fn floor_i64_is_the_library_floor() {
         let xs = [
-            0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.7, -2.7, 1e-300, -1e-300, 4503599627370495.5, -4503599627370495.5,
-            9.3e18, -9.3e18, 1e30, -1e30, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, f64::MAX, f64::MIN,
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.7,
+            -2.7,
+            1e-300,
+            -1e-300,
+            4503599627370495.5,
+            -4503599627370495.5,
+            9.3e18,
+            -9.3e18,
+            1e30,
+            -1e30,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            f64::MAX,
+            f64::MIN,
         ];
         for x in xs {
             assert_eq!(floor_i64(x), x.floor() as i64, "{x}");
