@@ -321,13 +321,14 @@ fn measure_set(
         let per = |x: u64| x as f64 / s.rays as f64;
         let _ = writeln!(
             out,
-            "{label} {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} cells, {:.1} occupied, {:.1} references, \
-             {:.1} probes, {:.2} hits, {:.2} reported; {} blocked",
+            "{label} {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} cells entered, {:.1} jumps over \
+             empty bricks, {:.1} occupied, {:.1} references, {:.1} probes, {:.2} hits, {:.2} reported; {} blocked",
             t.rate(),
             t.rays,
             t.seconds,
             t.batches,
             per(s.cells),
+            per(s.skips),
             per(s.occupied),
             per(s.references),
             per(s.probes),
