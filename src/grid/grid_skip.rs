@@ -40,8 +40,8 @@ pub(crate) fn brick_distances(occupied: &[bool], dims: [usize; 3]) -> Vec<u8> {
     let mut next = covered.clone();
     let strides = [1, dims[0], dims[0] * dims[1]];
     for r in 1..=BRICK_SKIP_CAP {
-        for a in 0..3 {
-            dilate_axis(&covered, &mut next, dims, strides[a], a);
+        for (a, &stride) in strides.iter().enumerate() {
+            dilate_axis(&covered, &mut next, dims, stride, a);
             std::mem::swap(&mut covered, &mut next);
         }
         let mut grew = false;

@@ -286,19 +286,15 @@ impl Grid {
                 return CastEnd::Stopped;
             }
             let distance = self.brick_distance(&walk.q);
-            let next = if distance == 0 {
+            if distance == 0 {
                 cells += 1;
                 self.gather(scratch, elements, walk.code, &probe_ray);
-                self.advance(&mut walk, t1)
             } else {
                 skips += 1;
-                match self.skip_box(&mut walk, distance, t1) {
-                    Skip::To(t) => Some(t),
-                    Skip::End => None,
-                    Skip::Step => self.advance(&mut walk, t1),
-                }
+            }
+            let Some(t) = self.leave(&mut walk, distance, t1) else {
+                break;
             };
-            let Some(t) = next else { break };
             t_cell = t;
         }
         scratch.stats.cells += cells;
@@ -363,6 +359,21 @@ impl Grid {
         self.brick_skip[b as usize]
     }
 
+    /// Leaves the walk's cell, whose brick has skip distance `distance`: one step
+    /// ([`Grid::advance`]), or for an empty brick the jump over the empty cube around it
+    /// ([`Grid::skip_box`]); the entry parameter of the next cell, or `None` at the end.
+    #[inline]
+    fn leave(&self, walk: &mut Walk, distance: u8, t1: f64) -> Option<f64> {
+        if distance == 0 {
+            return self.advance(walk, t1);
+        }
+        match self.skip_box(walk, distance, t1) {
+            Skip::To(t) => Some(t),
+            Skip::End => None,
+            Skip::Step => self.advance(walk, t1),
+        }
+    }
+
     /// Jumps over the empty cube of bricks of radius `distance − 1` around the walk's
     /// brick: to the state the cell-by-cell walk reaches when it leaves the cube (the
     /// cells in between are empty). The walk's crossings, merged in increasing
@@ -374,18 +385,18 @@ impl Grid {
         let r = i64::from(distance) - 1;
         let mut span = [0i64; 3];
         let (mut t, mut a) = (f64::INFINITY, 3usize);
-        for i in 0..3 {
+        for (i, span_i) in span.iter_mut().enumerate() {
             let (step, q, s) = (walk.step[i], walk.q[i], self.brick_shift[i]);
             if step == 0 {
                 continue;
             }
             let b = q >> s;
-            span[i] = if step > 0 {
+            *span_i = if step > 0 {
                 ((b + r + 1) << s).min(self.dims[i]) - q
             } else {
                 q - ((b - r) << s).max(0) + 1
             };
-            let ti = walk.crossing(i, walk.crossed[i] + (span[i] - 1) as f64);
+            let ti = walk.crossing(i, walk.crossed[i] + (*span_i - 1) as f64);
             if ti.is_nan() {
                 return Skip::Step;
             }
@@ -400,9 +411,9 @@ impl Grid {
         if qa < 0 || qa >= self.dims[a] {
             return Skip::End;
         }
-        for b in 0..3 {
+        for (b, &span_b) in span.iter().enumerate() {
             if b != a && walk.step[b] != 0 {
-                walk.catch_up(b, span[b], (t, a));
+                walk.catch_up(b, span_b, (t, a));
             }
         }
         walk.q[a] = qa;
@@ -536,19 +547,12 @@ impl Grid {
         let (mut t, mut out) = (t0, Vec::new());
         loop {
             let distance = self.brick_distance(&walk.q);
-            let next = if distance == 0 || !skipping {
-                if distance == 0 {
-                    out.push((walk.code, walk.q, t.to_bits()));
-                }
-                self.advance(&mut walk, t1)
-            } else {
-                match self.skip_box(&mut walk, distance, t1) {
-                    Skip::To(t) => Some(t),
-                    Skip::End => None,
-                    Skip::Step => self.advance(&mut walk, t1),
-                }
+            if distance == 0 {
+                out.push((walk.code, walk.q, t.to_bits()));
+            }
+            let Some(next) = self.leave(&mut walk, if skipping { distance } else { 0 }, t1) else {
+                break;
             };
-            let Some(next) = next else { break };
             t = next;
         }
         out
