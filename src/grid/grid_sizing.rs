@@ -21,7 +21,8 @@
 //! of 32 bits (4G cells). [`GridSizing::TargetPerCell`] instead picks the finest grid
 //! whose occupied cells still hold a target number of element references on average, and
 //! is the default: `k = 21` on the bunny (5.2 cells per face, 4.3 MB, 0.5 s, 58 and 213
-//! cells crossed per ray), about twelve times faster to cast through.
+//! cells crossed per ray, of which the walk enters 9 and 28, jumping over the empty
+//! bricks), 2.6 times faster to cast through (both ray sets, `epsvis bench cast`).
 
 use glam::DVec3;
 
@@ -47,7 +48,11 @@ pub const MEDIUM_LIMIT: usize = 1_000_000;
 /// random fat rays on the bunny over targets 4–24 (`epsvis bench cast --target T`): the
 /// throughput is flat within ~10% for targets 8–24 (`k` = 21…19) and falls off for finer
 /// grids (targets 6 and 4, `k` = 23 and 26: −25% and −50%), where the walk's cell steps
-/// dominate.
+/// dominate. Measured again once the walk jumps over empty bricks (`grid_skip`): target
+/// 5 (`k` = 24) probes half as many elements and executes 12% fewer instructions per
+/// light-to-vertex ray, but is no faster (306k against 340k light-to-vertex and 95k
+/// against 153k random rays/s side by side, on a loaded machine) with three times the
+/// memory, so the target stays.
 pub const DEFAULT_TARGET_PER_CELL: f64 = 10.0;
 
 /// How the number of cells of a grid is chosen (report §7.1).

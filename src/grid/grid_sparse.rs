@@ -7,7 +7,8 @@
 //! `u64` (the report's 32-bit numbers, widened). Three indexes are provided and measured
 //! (`epsvis bench cast --index …`, bunny, default grid `k = 21`, light-to-vertex / random
 //! rays per second: rank 368k / 114k, hash 323k / 82k, sorted 297k / 75k; the grid's
-//! brick bitmap already spares the index every cell of an empty 4×4×4 brick):
+//! brick field (`grid_skip`) already spares the index every cell of an empty 4×4×4 brick;
+//! measured before the walk jumped over empty bricks):
 //!
 //! * [`CellIndexKind::RankBitmap`]: one bit per cell of the full grid and, per 64-bit
 //!   word, the number of occupied cells before it; a lookup is one word, a mask and a

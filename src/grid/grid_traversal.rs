@@ -10,6 +10,12 @@
 //! has been found: such an element's inflated region contains the ray point at its key,
 //! whose cell has already been visited. A visitor can thus stop at the first blocker
 //! without the rest of the ray being walked.
+//!
+//! Empty space is jumped over (`grid_skip`): in a brick of cells with no occupied
+//! neighbour within `d − 1` bricks, the walk moves at once to the state in which the
+//! cell-by-cell walk leaves that empty cube. The cells it does not enter hold nothing,
+//! so the cells probed, the keys and the order of the hits are those of the plain walk;
+//! the release merely happens at the next cell entered, with a larger limit.
 
 use super::bounder::{CastEnd, FatElements, RayHit};
 use super::box_overlap::ray_box_span;
