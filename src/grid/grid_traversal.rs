@@ -10,6 +10,12 @@
 //! has been found: such an element's inflated region contains the ray point at its key,
 //! whose cell has already been visited. A visitor can thus stop at the first blocker
 //! without the rest of the ray being walked.
+//!
+//! Empty space is jumped over (`grid_skip`): in a brick of cells with no occupied
+//! neighbour within `d − 1` bricks, the walk moves at once to the state in which the
+//! cell-by-cell walk leaves that empty cube. The cells it does not enter hold nothing,
+//! so the cells probed, the keys and the order of the hits are those of the plain walk;
+//! the release merely happens at the next cell entered, with a larger limit.
 
 use super::bounder::{CastEnd, FatElements, RayHit};
 use super::box_overlap::ray_box_span;
@@ -35,8 +41,10 @@ const FRESH_BATCH: usize = 64;
 pub struct CastStats {
     /// Casts.
     pub rays: u64,
-    /// Cells entered by the walk (empty or not).
+    /// Cells entered by the walk (empty or not), not counting those jumped over.
     pub cells: u64,
+    /// Jumps over empty bricks (`grid_skip`).
+    pub skips: u64,
     /// Occupied cells entered.
     pub occupied: u64,
     /// Element references read in those cells.
@@ -180,6 +188,57 @@ struct Walk {
     code: u64,
 }
 
+impl Walk {
+    /// Makes along axis `b` every crossing that comes before `exit` in `(parameter,
+    /// axis)` order, knowing that there are fewer than `span` of them: the first count
+    /// `m` whose crossing does not come before, searched upwards (from the estimate
+    /// `(t − t_first) / t_delta`, truncated, when the span is long; the search makes it
+    /// exact).
+    #[inline]
+    fn catch_up(&mut self, b: usize, span: i64, (t, a): (f64, usize)) {
+        let (first, delta) = (self.t_first[b], self.t_delta[b]);
+        let before = |m: i64| {
+            let tb = first + m as f64 * delta;
+            tb < t || (tb == t && b < a)
+        };
+        let lo = self.crossed[b] as i64;
+        let hi = lo + span - 1;
+        let mut m = lo;
+        if span > CATCH_UP_LINEAR {
+            m = (((t - first) / delta) as i64).clamp(lo, hi);
+            while m > lo && !before(m - 1) {
+                m -= 1;
+            }
+        }
+        while m < hi && before(m) {
+            m += 1;
+        }
+        self.q[b] += self.step[b] * (m - lo);
+        self.crossed[b] = m as f64;
+        self.t_next[b] = first + m as f64 * delta;
+    }
+
+    /// The parameter of the crossing along axis `a` after `m` of them (`t_first` for the
+    /// first; [`Grid::start`] keeps `t_delta` finite, so that `m = 0` gives `t_first`).
+    #[inline]
+    fn crossing(&self, a: usize, m: f64) -> f64 {
+        self.t_first[a] + m * self.t_delta[a]
+    }
+}
+
+/// [`Walk::catch_up`] searches a span of at most this many crossings linearly.
+const CATCH_UP_LINEAR: i64 = 6;
+
+/// The outcome of [`Grid::skip_box`].
+enum Skip {
+    /// The walk stands in the cell after the empty cube, entered at this parameter.
+    To(f64),
+    /// The walk ends in the cube (past `t1` or out of the grid).
+    End,
+    /// A parameter is not a number: take one plain step instead.
+    Step,
+}
+
 impl Grid {
     /// Casts the half-line `origin + t dir`, `0 ≤ t ≤ t_max` (`t_max` may be `+∞`)
     /// against `elements` (those the grid was built from), calling `visit` with every
@@ -216,9 +275,8 @@ impl Grid {
         let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
         let mut walk = self.start(ray, t0);
         let mut t_cell = t0;
-        let mut cells = 0u64;
+        let (mut cells, mut skips) = (0u64, 0u64);
         loop {
-            cells += 1;
             if !scratch.heap.is_empty()
                 && release(
                     &mut scratch.heap,
@@ -230,15 +288,23 @@ impl Grid {
                 .is_break()
             {
                 scratch.stats.cells += cells;
+                scratch.stats.skips += skips;
                 return CastEnd::Stopped;
             }
-            if self.brick_occupied(&walk.q) {
+            let distance = self.brick_distance(&walk.q);
+            if distance == 0 {
+                cells += 1;
                 self.gather(scratch, elements, walk.code, &probe_ray);
+            } else {
+                skips += 1;
             }
-            let Some(t) = self.advance(&mut walk, t1) else { break };
+            let Some(t) = self.leave(&mut walk, distance, t1) else {
+                break;
+            };
             t_cell = t;
         }
         scratch.stats.cells += cells;
+        scratch.stats.skips += skips;
         match release(
             &mut scratch.heap,
             &mut scratch.stats.reported,
@@ -257,7 +323,7 @@ impl Grid {
     fn start(&self, ray: &HalfLine, t0: f64) -> Walk {
         let p = ray.at(t0);
         let f = (p - self.lo) * self.inv_cell;
-        let q = [0, 1, 2].map(|a| (f[a].floor() as i64).clamp(0, self.dims[a] - 1));
+        let q = [0, 1, 2].map(|a| floor_i64(f[a]).clamp(0, self.dims[a] - 1));
         let mut walk = Walk {
             q,
             step: [0; 3],
@@ -273,22 +339,94 @@ impl Grid {
                 continue;
             }
             let inv = 1.0 / u;
+            let t_delta = self.cell[a] * inv.abs();
+            if !t_delta.is_finite() {
+                // A component so small that `1/u` overflows: its crossing parameters
+                // would be infinite or NaN; the line is taken as parallel to the
+                // axis's planes.
+                continue;
+            }
             let (step, boundary) = if u > 0.0 { (1, qa + 1) } else { (-1, qa) };
             walk.step[a] = step;
             walk.t_first[a] = (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) * inv;
-            walk.t_delta[a] = self.cell[a] * inv.abs();
+            walk.t_delta[a] = t_delta;
             walk.t_next[a] = walk.t_first[a];
         }
         walk
     }
 
-    /// Whether the 4×4×4 brick of cell `q` holds an occupied cell.
+    /// The skip distance of the brick of cell `q` (`grid_skip`): `0` when the brick holds
+    /// an occupied cell.
     #[inline]
-    fn brick_occupied(&self, q: &[i64; 3]) -> bool {
+    fn brick_distance(&self, q: &[i64; 3]) -> u8 {
         let b = (0..3)
             .map(|a| ((q[a] as u64) >> self.brick_shift[a]) * self.brick_strides[a])
             .sum::<u64>();
-        self.bricks[(b >> 6) as usize] & (1u64 << (b & 63)) != 0
+        self.brick_skip[b as usize]
+    }
+
+    /// Leaves the walk's cell, whose brick has skip distance `distance`: one step
+    /// ([`Grid::advance`]), or for an empty brick the jump over the empty cube around it
+    /// ([`Grid::skip_box`]); the entry parameter of the next cell, or `None` at the end.
+    #[inline]
+    fn leave(&self, walk: &mut Walk, distance: u8, t1: f64) -> Option<f64> {
+        if distance == 0 {
+            return self.advance(walk, t1);
+        }
+        match self.skip_box(walk, distance, t1) {
+            Skip::To(t) => Some(t),
+            Skip::End => None,
+            Skip::Step => self.advance(walk, t1),
+        }
+    }
+
+    /// Jumps over the empty cube of bricks of radius `distance − 1` around the walk's
+    /// brick: to the state the cell-by-cell walk reaches when it leaves the cube (the
+    /// cells in between are empty). The walk's crossings, merged in increasing
+    /// `(parameter, axis)`, are those of [`Grid::advance`]; the one leaving the cube is
+    /// the least over the axes of the crossing that leaves its side, and every other
+    /// axis has made the crossings before it, found by a search from an estimate
+    /// with the very parameters [`Grid::advance`] computes.
+    fn skip_box(&self, walk: &mut Walk, distance: u8, t1: f64) -> Skip {
+        let r = i64::from(distance) - 1;
+        let mut span = [0i64; 3];
+        let (mut t, mut a) = (f64::INFINITY, 3usize);
+        for (i, span_i) in span.iter_mut().enumerate() {
+            let (step, q, s) = (walk.step[i], walk.q[i], self.brick_shift[i]);
+            if step == 0 {
+                continue;
+            }
+            let b = q >> s;
+            *span_i = if step > 0 {
+                ((b + r + 1) << s).min(self.dims[i]) - q
+            } else {
+                q - ((b - r) << s).max(0) + 1
+            };
+            let ti = walk.crossing(i, walk.crossed[i] + (*span_i - 1) as f64);
+            if ti.is_nan() {
+                return Skip::Step;
+            }
+            if a == 3 || ti < t {
+                (t, a) = (ti, i);
+            }
+        }
+        if a == 3 || t > t1 {
+            return Skip::End;
+        }
+        let qa = walk.q[a] + walk.step[a] * span[a];
+        if qa < 0 || qa >= self.dims[a] {
+            return Skip::End;
+        }
+        for (b, &span_b) in span.iter().enumerate() {
+            if b != a && walk.step[b] != 0 {
+                walk.catch_up(b, span_b, (t, a));
+            }
+        }
+        walk.q[a] = qa;
+        walk.crossed[a] += span[a] as f64;
+        walk.t_next[a] = walk.crossing(a, walk.crossed[a]);
+        walk.code = (0..3).map(|i| walk.q[i] as u64 * self.strides[i]).sum();
+        Skip::To(t)
     }
 
     /// Steps into the next cell; its entry parameter, or `None` past `t1` or the grid.
@@ -317,7 +455,7 @@ impl Grid {
             walk.code - self.strides[a]
         };
         walk.crossed[a] += 1.0;
-        walk.t_next[a] = walk.t_first[a] + walk.crossed[a] * walk.t_delta[a];
+        walk.t_next[a] = walk.crossing(a, walk.crossed[a]);
         Some(t)
     }
 
@@ -361,6 +499,15 @@ impl Grid {
     }
 }
 
+/// `x.floor() as i64` without the library call (`as` truncates toward zero and
+/// saturates; NaN gives 0 either way).
+#[inline]
+#[must_use]
+pub(crate) fn floor_i64(x: f64) -> i64 {
+    let t = x as i64;
+    t.saturating_sub(i64::from((t as f64) > x))
+}
+
 /// The queue of found hits, keyed by the bits of their (non-negative) key, then index.
 pub(crate) type HitQueue = BinaryHeap<Reverse<(u64, u32)>>;
 
@@ -392,4 +539,128 @@ where
         })?;
     }
     ControlFlow::Continue(())
+}
+
+#[cfg(test)]
+impl Grid {
+    /// The cells of non-empty bricks that the walk enters, with their entry parameters,
+    /// with or without the skipping of empty bricks.
+    fn walk_trace(&self, ray: &HalfLine, skipping: bool) -> Vec<(u64, [i64; 3], u64)> {
+        let Some((t0, t1)) = clip_to_box(ray, self.bounds.0, self.bounds.1) else {
+            return Vec::new();
+        };
+        let mut walk = self.start(ray, t0);
+        let (mut t, mut out) = (t0, Vec::new());
+        loop {
+            let distance = self.brick_distance(&walk.q);
+            if distance == 0 {
+                out.push((walk.code, walk.q, t.to_bits()));
+            }
+            let Some(next) = self.leave(&mut walk, if skipping { distance } else { 0 }, t1) else {
+                break;
+            };
+            t = next;
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::floor_i64;
+    use crate::grid::bounder::Bounder;
+    use crate::grid::box_overlap::boxes_overlap;
+    use crate::grid::fat_probe::HalfLine;
+    use crate::grid::grid_build::Grid;
+    use crate::grid::grid_sizing::GridSizing;
+    use crate::grid::ray_sets::SplitMix64;
+    use glam::DVec3;
+
+    /// Boxes as elements.
+    struct Boxes(Vec<(DVec3, DVec3)>);
+
+    impl Bounder for Boxes {
+        fn count(&self) -> usize {
+            self.0.len()
+        }
+
+        fn bbox(&self, i: usize) -> (DVec3, DVec3) {
+            self.0[i]
+        }
+
+        fn intersects_box(&self, i: usize, lo: DVec3, hi: DVec3) -> bool {
+            boxes_overlap(self.0[i].0, self.0[i].1, lo, hi)
+        }
+    }
+
+    /// The walk that jumps over empty bricks enters exactly the cells of non-empty
+    /// bricks that the cell-by-cell walk enters, in the same order and at the same
+    /// parameters, on rays of every kind (axis-parallel ones, sources inside the grid,
+    /// through the clusters and the space between them).
+    #[test]
+    fn skipping_enters_the_cells_of_the_plain_walk() {
+        let mut rng = SplitMix64(7);
+        let (lo, hi) = (DVec3::splat(-1.0), DVec3::splat(1.0));
+        let mut boxes = Vec::new();
+        for _ in 0..6 {
+            let centre = rng.in_box(lo * 0.8, hi * 0.8);
+            for _ in 0..40 {
+                let c = centre + (rng.in_box(lo, hi) * 0.15);
+                boxes.push((c - DVec3::splat(0.01), c + DVec3::splat(0.01)));
+            }
+        }
+        boxes.push((lo, lo + DVec3::splat(0.01)));
+        boxes.push((hi - DVec3::splat(0.01), hi));
+        let targets: Vec<DVec3> = boxes.iter().map(|b| 0.5 * (b.0 + b.1)).collect();
+        let grid = Grid::build(&Boxes(boxes), GridSizing::Bits(18));
+        let mut nonempty = 0;
+        for i in 0..3000 {
+            let a = rng.in_box(lo * 1.5, hi * 1.5);
+            let mut dir = if i % 2 == 0 {
+                targets[i % targets.len()] - a
+            } else {
+                rng.in_box(lo, hi)
+            };
+            for axis in 0..3 {
+                if i % 2 == 1 && (i / 2 + axis) % 4 == 0 {
+                    dir[axis] = 0.0;
+                }
+            }
+            let ray = HalfLine::new(a, dir, 0.5 + rng.next_f64() * 1.5);
+            let plain = grid.walk_trace(&ray, false);
+            assert_eq!(grid.walk_trace(&ray, true), plain, "ray {i}: {ray:?}");
+            nonempty += usize::from(!plain.is_empty());
+        }
+        assert!(nonempty > 1000, "{nonempty} rays met a non-empty brick");
+    }
+
+    #[test]
+    fn floor_i64_is_the_library_floor() {
+        let xs = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.7,
+            -2.7,
+            1e-300,
+            -1e-300,
+            4503599627370495.5,
+            -4503599627370495.5,
+            9.3e18,
+            -9.3e18,
+            1e30,
+            -1e30,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            f64::MAX,
+            f64::MIN,
+        ];
+        for x in xs {
+            assert_eq!(floor_i64(x), x.floor() as i64, "{x}");
+        }
+    }
 }
