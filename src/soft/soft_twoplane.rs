@@ -143,8 +143,41 @@ fn two_plane_midline<K: Kernel + ?Sized>(k: &K, scene: &Scene, w: &TwoPlaneSwath
         .unwrap_or(line)
 }
 
+/// Whether node `n` cuts the two-plane swath `w` (§5.2, fig. 5.9): a pseudo-ESL from
+/// the swath's apex (its origin within `eps` of it) in the swath's plane, either
+/// through the swath's edge and another edge (a cut of [`two_plane_candidates`], in
+/// the plane of the swath's face) or through a vertex of the plane other than the
+/// edge's endpoints (the pseudo-ESL of that vertex, within `eps` of the plane) whose
+/// line passes within `eps` of the edge (the edge need not be a generator of it: seen
+/// edge-on, it is joined to the vertex by the faces between them, definition 15). The second kind is where the lines of the pencil, which
+/// cross the edge-on faces of the plane from the edge, stop leaving them through one
+/// edge and leave through another (a quad of a tessellated surface seen edge-on: the
+/// lines through its front edge leave through one back edge or the other of the
+/// vertex between them), so the sub-swaths on either side have different receivers.
+fn cuts_swath<K: Kernel + ?Sized>(k: &K, scene: &Scene, w: &TwoPlaneSwath, n: &SoftNode, eps: f64) -> bool {
+    let (le, ge) = (Generator::LightEdge(w.light_edge as u32), Generator::Edge(w.edge));
+    if n.kind != EslKind::Pseudo || n.line.origin.distance(w.apex) > eps {
+        return false;
+    }
+    match n.generators.as_slice() {
+        [Generator::LightEdge(j), Generator::Vertex(x)] => {
+            let (p0, normal) = face_plane(scene, w.face);
+            *j as usize == w.light_edge
+                && !scene.edge_vertices(w.edge).contains(x)
+                && {
+                    let [a, b] = scene.edge_points(w.edge);
+                    k.edge_hit(a, b, n.line, eps)
+                }
+                && normal
+                    .try_normalize()
+                    .is_some_and(|u| (scene.vertex(*x) - p0).dot(u).abs() <= eps)
+        }
+        g => n.plane_face == Some(w.face) && g.len() == 3 && g.contains(&le) && g.contains(&ge),
+    }
+}
+
 /// The validated sub-swaths of the two-plane swaths (§5.2): each swath's nodes (its two
-/// pseudo-ESL ends and the pseudo-ESLs of its face and edge from its apex) sorted along
+/// pseudo-ESL ends and the pseudo-ESLs cutting it, [`cuts_swath`]) sorted along
 /// its edge and taken pairwise, each pair validated by casting the line from the apex
 /// through the middle of their span on the edge.
 pub fn two_plane_swaths<K, H>(
@@ -168,14 +201,7 @@ where
             nodes
                 .iter()
                 .enumerate()
-                .filter(|(_, n)| {
-                    n.kind == EslKind::Pseudo
-                        && n.plane_face == Some(w.face)
-                        && n.generators.len() == 3
-                        && n.generators.contains(&le)
-                        && n.generators.contains(&ge)
-                        && n.line.origin.distance(w.apex) <= eps
-                })
+                .filter(|(_, n)| cuts_swath(k, scene, &w, n, eps))
                 .map(|(i, n)| (edge_parameter(n.line, pa, pb), i)),
         );
         placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
