@@ -16,7 +16,7 @@ use crate::casting::{GridHits, HitSource};
 use crate::kernel::{Direction, Kernel};
 use crate::lines::Line;
 use crate::predicates::{EdgeClass, Viewer, edge_silhouette};
-use crate::scene::{EdgeId, FaceId, Scene, VertexId};
+use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
 use crate::shadows::{edge_pair_candidates, edge_parameter, face_plane};
 use crate::stabbing::{EslKind, Generator, Light};
 
@@ -130,17 +130,33 @@ pub const TWO_PLANE_TILT_EPS: f64 = 1e-3;
 fn two_plane_midline<K: Kernel + ?Sized>(k: &K, scene: &Scene, w: &TwoPlaneSwath, through: DVec3, eps: f64) -> Line {
     let blocks = |l: Line| edge_silhouette(k, scene, w.edge, Viewer::Dir(Direction::of_line(l))) == EdgeClass::Block;
     let line = Line::new(w.apex, through);
-    let Some(n) = face_plane(scene, w.face).1.try_normalize() else {
-        return line;
-    };
     if !blocks(line) {
         return line;
     }
+    tilted_midlines(scene, w, through, eps)
+        .into_iter()
+        .find(|&l| !blocks(l))
+        .unwrap_or(line)
+}
+
+/// The midlines from the apex moved [`TWO_PLANE_TILT_EPS`] ε along the normal of the
+/// swath's face, to its positive side then its negative side, through `through`
+/// (none for a degenerate face).
+fn tilted_midlines(scene: &Scene, w: &TwoPlaneSwath, through: DVec3, eps: f64) -> Vec<Line> {
+    let Some(n) = face_plane(scene, w.face).1.try_normalize() else {
+        return Vec::new();
+    };
     [1.0, -1.0]
         .into_iter()
         .map(|side| Line::new(w.apex + n * (side * TWO_PLANE_TILT_EPS * eps), through))
-        .find(|&l| !blocks(l))
-        .unwrap_or(line)
+        .collect()
+}
+
+/// Whether every vertex of face `f` lies within `eps` of the plane of face `plane`.
+fn face_in_plane(scene: &Scene, f: FaceId, plane: FaceId, eps: f64) -> bool {
+    let (p0, n) = face_plane(scene, plane);
+    n.try_normalize()
+        .is_some_and(|u| scene.face_points(f).all(|p| (p - p0).dot(u).abs() <= eps))
 }
 
 /// Whether node `n` cuts the two-plane swath `w` (§5.2, fig. 5.9): a pseudo-ESL from
@@ -209,7 +225,7 @@ where
         crate::shadows::order_coincident(&mut placed, eps / (pb - pa).length().max(f64::MIN_POSITIVE));
         for pair in placed.windows(2) {
             let [(s0, i0), (s1, i1)] = [pair[0], pair[1]];
-            let sub = SubSwath {
+            let sub = |midline: Line| SubSwath {
                 kind: SwathKind::TwoPlane,
                 swath: vec![le, ge],
                 natives: vec![ge],
@@ -217,9 +233,27 @@ where
                 apex_edges: Vec::new(),
                 ends: [i0, i1],
                 span: [s0, s1],
-                midline: two_plane_midline(k, scene, &w, pa + (pb - pa) * (0.5 * (s0 + s1)), eps),
+                midline,
             };
-            out.extend(validated(k, scene, hits, light, nodes, sub, eps));
+            let through = pa + (pb - pa) * (0.5 * (s0 + s1));
+            let first = two_plane_midline(k, scene, &w, through, eps);
+            let arc = validated(k, scene, hits, light, nodes, sub(first), eps);
+            let in_plane = |a: &SoftArc| matches!(a.receiver, Element::Face(f) if face_in_plane(scene, f, w.face, eps));
+            if !arc.as_ref().is_some_and(in_plane) {
+                out.extend(arc);
+                continue;
+            }
+            // A receiver in the swath's own plane is one the exact lines of the swath
+            // cannot have (definition 5: a line in a face's plane does not cross it; the
+            // swath would meet it along its whole plane, drawing no curve): rounding of
+            // the f64 line crossed it, or closed the fan with the flat sectors of the
+            // edge-on faces. The midline tilted off the plane decides those signs.
+            let retry = tilted_midlines(scene, &w, through, eps)
+                .into_iter()
+                .filter(|&l| l != first)
+                .filter_map(|l| validated(k, scene, hits, light, nodes, sub(l), eps))
+                .find(|a| !in_plane(a));
+            out.extend(retry.or(arc));
         }
     }
     out
