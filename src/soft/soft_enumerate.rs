@@ -7,7 +7,8 @@ use glam::DVec3;
 
 use super::soft_graph::SoftNode;
 use super::soft_light::AreaLight;
-use crate::casting::{GridHits, HitSource};
+use super::soft_twoplane::TWO_PLANE_TILT_EPS;
+use crate::casting::{CastMode, GridHits, HitSource, cast_esl};
 use crate::kernel::Kernel;
 use crate::lines::Line;
 use crate::predicates::{Viewer, edge_silhouette};
@@ -211,9 +212,51 @@ pub fn pseudo_candidates(scene: &Scene, light: &AreaLight, v: VertexId, eps: f64
 }
 
 /// Casts a candidate (§5.1) through `hits` (the light's support faces removed) and
-/// makes it a node when it is valid or crossing ([`cast_candidate`]).
+/// makes it a node when it is valid or crossing ([`cast_candidate`]). A pseudo-ESL lies
+/// in the plane of its face, where exactly no face of that plane is crossed (definition
+/// 5) and no edge of a face of that plane is `Block` (its σ is 0 there, definition 10);
+/// the f64 line lies in it only up to rounding, whose signs alone can make such an
+/// element block it (an edge-on quad's front edge stopping the line to its back
+/// vertex). When the cast is invalid and its blocker lies within `eps` of the plane, the
+/// line tilted off the plane by [`TWO_PLANE_TILT_EPS`] ε at its origin, about its
+/// `through` point, to one side then the other, decides those signs; the first tilt that
+/// gives a node is kept.
 #[must_use]
 pub fn cast_soft_candidate<K, H>(k: &K, scene: &Scene, hits: &H, c: &SoftCandidate, eps: f64) -> Option<SoftNode>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    if let Some(node) = cast_line(k, scene, hits, c, c.line, eps) {
+        return Some(node);
+    }
+    let (EslKind::Pseudo, Some(f)) = (c.kind, c.plane_face) else {
+        return None;
+    };
+    let (p0, n) = face_plane(scene, f);
+    let u = n.try_normalize()?;
+    let in_plane = |e: Element| element_points(scene, e).iter().all(|p| (*p - p0).dot(u).abs() <= eps);
+    let cast = cast_esl(k, scene, hits, c.line, &c.natives, eps, CastMode::Epsilon);
+    if !cast.blocker.is_some_and(|b| in_plane(b.element)) {
+        return None;
+    }
+    [1.0, -1.0].into_iter().find_map(|side| {
+        let line = Line::new(c.line.origin + u * (side * TWO_PLANE_TILT_EPS * eps), c.line.through);
+        cast_line(k, scene, hits, c, line, eps)
+    })
+}
+
+/// The points of an element (a vertex's, an edge's endpoints, a face's vertices).
+fn element_points(scene: &Scene, e: Element) -> Vec<DVec3> {
+    match e {
+        Element::Vertex(v) => vec![scene.vertex(v)],
+        Element::Edge(x) => scene.edge_points(x).to_vec(),
+        Element::Face(f) => scene.face_points(f).collect(),
+    }
+}
+
+/// The node of candidate `c` cast along `line`, if it is valid or crossing.
+fn cast_line<K, H>(k: &K, scene: &Scene, hits: &H, c: &SoftCandidate, line: Line, eps: f64) -> Option<SoftNode>
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
@@ -222,7 +265,7 @@ where
         kind: c.kind,
         generators: c.natives.clone(),
         root: c.root,
-        line: c.line,
+        line,
     };
     let (cast, crossing) = match cast_candidate(k, scene, hits, &point, eps) {
         Outcome::Valid(cast) => (cast, false),
@@ -235,7 +278,7 @@ where
         plane_face: c.plane_face,
         root: c.root,
         crossing,
-        line: c.line,
+        line,
         met: cast.generators,
         blocker: cast.blocker.as_ref().map(|b| b.element),
         receiver_point: cast.blocker.map(|b| b.point),
