@@ -175,13 +175,16 @@ const HEADER: &str = "\
 # light of side 0.2 diagonals), one a line:
 #   <scene> | <kind> at <end node kind> | arc <generators> | node <generators> plane <face> | face <receiver>
 # The test fails when a listed line disappears or an unlisted one appears
-# (EPSVIS_BLESS=1 rewrites this file). All are on the torus standing on the floor:
-# - TwoPlane / EsV at a crossing pseudo-ESL: the line from the light edge through a saddle
-#   vertex in a face's plane is blocked by the vertex itself; the two-plane swath of a
-#   face edge at the vertex lands on a receiver beyond, but the other swaths through the
-#   vertex do not continue it there (the other face edge's two-plane swath is received
-#   by the face whose plane it lies in, the lines grazing it within rounding).
-# - EsV at a (non-crossing) pseudo-ESL or an EsVE crossing node on the floor: not analysed.
+# (EPSVIS_BLESS=1 rewrites this file). The one left is on the torus standing on the floor:
+# - EsV at an EsVE crossing node on the floor: the EsV swath of a vertex lands on the floor
+#   on one side of the node and on an edge of the torus (the receiver a grazed edge) on the
+#   other; nothing else ends there on the floor. Not analysed further.
+# The torus's pseudo-ESLs through saddle vertices, which a quad of the surface seen
+# edge-on leaves blocked by the vertex itself, no longer leave open ends: the two-plane
+# swath of the quad's front edge is cut at the pseudo-ESLs of the quad's other vertices
+# (its lines leave the quad through one back edge or the other), and lines in a face's
+# plane that rounding alone had blocked (or received) by an element of that plane are
+# decided by the line tilted off the plane.
 ";
 
 fn known_list() -> std::path::PathBuf {
