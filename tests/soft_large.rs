@@ -226,7 +226,8 @@ fn violations_are_the_known_ones() {
 
 /// The Stanford bunny standing on a floor (margin 0.5 diagonals) under the default
 /// square light (`SQUARE_LIGHT_SIDE_DIAGONALS`), as `bench soft --floor` builds it:
-/// prints its violation histogram (a minute or two).
+/// prints its violation histogram and a few examples of its largest kind (a minute or
+/// two).
 #[test]
 #[ignore = "diagnostic: the bunny's violation histogram, slow"]
 fn bunny_on_floor_histogram() {
@@ -245,5 +246,15 @@ fn bunny_on_floor_histogram() {
     );
     for (k, n) in &hist {
         println!("  {n:6} {k}");
+    }
+    let Some((largest, _)) = hist.iter().max_by_key(|(k, n)| (**n, std::cmp::Reverse(*k))) else {
+        return;
+    };
+    println!("  examples of {largest}:");
+    for x in v.iter().filter(|x| &kind_of(&graph, x) == largest).take(6) {
+        println!("    {}", describe(&graph, x));
+        if let Violation::OpenEnd { node, .. } = *x {
+            print_around(&graph, node);
+        }
     }
 }

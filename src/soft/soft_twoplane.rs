@@ -29,16 +29,21 @@ pub struct TwoPlaneSwath {
     pub light_edge: usize,
     /// The face edge.
     pub edge: EdgeId,
-    /// The pseudo-ESL nodes at its two endpoints.
-    pub ends: [usize; 2],
+    /// The pseudo-ESL nodes at its two endpoints; `None` where the pseudo-ESL of that
+    /// endpoint is not a node (its line is blocked before the vertex).
+    pub ends: [Option<usize>; 2],
     /// Where the plane crosses the light edge (the pencil's apex).
     pub apex: DVec3,
     /// The plane's face.
     pub face: FaceId,
 }
 
-/// The two-plane swaths of the pseudo-ESL nodes: pairs of pseudo-ESLs of the same light
-/// edge at the two endpoints of a scene edge lying (within `eps`) in both their planes.
+/// The two-plane swaths of the pseudo-ESL nodes: pseudo-ESLs of the same light edge from
+/// the same point of it (within `eps`) at the two endpoints of a scene edge lying
+/// (within `eps`) in both their planes; and, where only one endpoint's pseudo-ESL is a
+/// node, the swath from that one (§5.2: the pencil exists whatever blocks the other
+/// end's line; its sub-swaths then run between the nodes on it, the cuts of
+/// [`two_plane_candidates`], and the part reaching the blocked end has no end node).
 #[must_use]
 pub fn two_plane_pairs(scene: &Scene, nodes: &[SoftNode], eps: f64) -> Vec<TwoPlaneSwath> {
     let mut at: BTreeMap<(u32, VertexId), Vec<(usize, FaceId)>> = BTreeMap::new();
@@ -57,21 +62,29 @@ pub fn two_plane_pairs(scene: &Scene, nodes: &[SoftNode], eps: f64) -> Vec<TwoPl
     let mut out = Vec::new();
     for (&(j, a), list) in &at {
         for e in scene.vertex_edges(a) {
-            let [first, b] = scene.edge_vertices(e);
-            if first != a {
-                continue;
-            }
-            let Some(others) = at.get(&(j, b)) else { continue };
-            for &(ia, fa) in list {
-                for &(ib, fb) in others {
-                    if in_plane(e, fa) && in_plane(e, fb) {
-                        out.push(TwoPlaneSwath {
-                            light_edge: j as usize,
-                            edge: e,
-                            ends: [ia, ib],
-                            apex: 0.5 * (nodes[ia].line.origin + nodes[ib].line.origin),
-                            face: fa.min(fb),
-                        });
+            let [first, second] = scene.edge_vertices(e);
+            let b = if first == a { second } else { first };
+            let others = at.get(&(j, b)).map_or(&[][..], Vec::as_slice);
+            for &(ia, fa) in list.iter().filter(|x| in_plane(e, x.1)) {
+                let origin = nodes[ia].line.origin;
+                let partners: Vec<&(usize, FaceId)> = others
+                    .iter()
+                    .filter(|(ib, fb)| in_plane(e, *fb) && nodes[*ib].line.origin.distance(origin) <= eps)
+                    .collect();
+                let swath = |ends, apex, face| TwoPlaneSwath {
+                    light_edge: j as usize,
+                    edge: e,
+                    ends,
+                    apex,
+                    face,
+                };
+                if partners.is_empty() {
+                    let ends = if first == a { [Some(ia), None] } else { [None, Some(ia)] };
+                    out.push(swath(ends, origin, fa));
+                } else if first == a {
+                    for &&(ib, fb) in &partners {
+                        let apex = 0.5 * (origin + nodes[ib].line.origin);
+                        out.push(swath([Some(ia), Some(ib)], apex, fa.min(fb)));
                     }
                 }
             }
@@ -192,7 +205,7 @@ fn cuts_swath<K: Kernel + ?Sized>(k: &K, scene: &Scene, w: &TwoPlaneSwath, n: &S
     }
 }
 
-/// The validated sub-swaths of the two-plane swaths (§5.2): each swath's nodes (its two
+/// The validated sub-swaths of the two-plane swaths (§5.2): each swath's nodes (its
 /// pseudo-ESL ends and the pseudo-ESLs cutting it, [`cuts_swath`]) sorted along
 /// its edge and taken pairwise, each pair validated by casting the line from the apex
 /// through the middle of their span on the edge.
@@ -212,7 +225,11 @@ where
     for w in two_plane_pairs(scene, nodes, eps) {
         let [pa, pb] = scene.edge_points(w.edge);
         let (le, ge) = (Generator::LightEdge(w.light_edge as u32), Generator::Edge(w.edge));
-        let mut placed: Vec<(f64, usize)> = vec![(0.0, w.ends[0]), (1.0, w.ends[1])];
+        let mut placed: Vec<(f64, usize)> = [0.0, 1.0]
+            .into_iter()
+            .zip(w.ends)
+            .filter_map(|(t, n)| Some((t, n?)))
+            .collect();
         placed.extend(
             nodes
                 .iter()
