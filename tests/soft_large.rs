@@ -175,16 +175,14 @@ const HEADER: &str = "\
 # light of side 0.2 diagonals), one a line:
 #   <scene> | <kind> at <end node kind> | arc <generators> | node <generators> plane <face> | face <receiver>
 # The test fails when a listed line disappears or an unlisted one appears
-# (EPSVIS_BLESS=1 rewrites this file). The one left is on the torus standing on the floor:
-# - EsV at an EsVE crossing node on the floor: the EsV swath of a vertex lands on the floor
-#   on one side of the node and on an edge of the torus (the receiver a grazed edge) on the
-#   other; nothing else ends there on the floor. Not analysed further.
-# The torus's pseudo-ESLs through saddle vertices, which a quad of the surface seen
-# edge-on leaves blocked by the vertex itself, no longer leave open ends: the two-plane
-# swath of the quad's front edge is cut at the pseudo-ESLs of the quad's other vertices
-# (its lines leave the quad through one back edge or the other), and lines in a face's
-# plane that rounding alone had blocked (or received) by an element of that plane are
-# decided by the line tilted off the plane.
+# (EPSVIS_BLESS=1 rewrites this file). None is left: the torus standing on the floor had
+# 54, open ends at pseudo-ESLs through saddle vertices, which a quad of the surface seen
+# edge-on leaves blocked by the vertex itself. The two-plane swath of the quad's front
+# edge is cut at the pseudo-ESLs of the quad's other vertices (its lines leave the quad
+# through one back edge or the other); lines in a face's plane that rounding alone had
+# blocked (or received) by an element of that plane are decided by the line tilted off
+# the plane; and a two-plane swath whose other end's pseudo-ESL is blocked runs from
+# its one end.
 ";
 
 fn known_list() -> std::path::PathBuf {
