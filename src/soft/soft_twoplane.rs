@@ -124,12 +124,13 @@ pub fn two_plane_candidates<K: Kernel + ?Sized>(
     out
 }
 
-/// The tilt of a two-plane swath's midline out of its face's plane, in ε at the apex:
-/// far above the rounding of the apex and of the point on the edge, which alone puts the
-/// f64 line off the plane (a few ulps of the coordinates, about 1e-16 of the diagonal,
-/// against the smallest ε used, 1e-7 of it in the ε sweeps), and far below ε, so that
-/// the cast's ε-tests do not see it (the line moves by at most 1e-3 ε per apex-to-edge
-/// distance travelled).
+/// The tilt of a line lying in a face's plane (a two-plane swath's midline, a
+/// pseudo-ESL candidate, §5.2) out of that plane, in ε at its origin on the light edge,
+/// when rounding decides its cast: far above the rounding of the origin and of the
+/// point it passes through, which alone puts the f64 line off the plane (a few ulps of
+/// the coordinates, about 1e-16 of the diagonal, against the smallest ε used, 1e-7 of
+/// it in the ε sweeps), and far below ε, so that the cast's ε-tests do not see it (the
+/// line moves by at most 1e-3 ε per origin-to-through distance travelled).
 pub const TWO_PLANE_TILT_EPS: f64 = 1e-3;
 
 /// The midline of a two-plane sub-swath from the swath's apex through `through` on its
@@ -224,7 +225,6 @@ where
     let mut out = Vec::new();
     for w in two_plane_pairs(scene, nodes, eps) {
         let [pa, pb] = scene.edge_points(w.edge);
-        let (le, ge) = (Generator::LightEdge(w.light_edge as u32), Generator::Edge(w.edge));
         let mut placed: Vec<(f64, usize)> = [0.0, 1.0]
             .into_iter()
             .zip(w.ends)
@@ -241,37 +241,54 @@ where
         placed.dedup_by_key(|x| x.1);
         crate::shadows::order_coincident(&mut placed, eps / (pb - pa).length().max(f64::MIN_POSITIVE));
         for pair in placed.windows(2) {
-            let [(s0, i0), (s1, i1)] = [pair[0], pair[1]];
-            let sub = |midline: Line| SubSwath {
-                kind: SwathKind::TwoPlane,
-                swath: vec![le, ge],
-                natives: vec![ge],
-                light_edges: vec![w.light_edge],
-                apex_edges: Vec::new(),
-                ends: [i0, i1],
-                span: [s0, s1],
-                midline,
-            };
-            let through = pa + (pb - pa) * (0.5 * (s0 + s1));
-            let first = two_plane_midline(k, scene, &w, through, eps);
-            let arc = validated(k, scene, hits, light, nodes, sub(first), eps);
-            let in_plane = |a: &SoftArc| matches!(a.receiver, Element::Face(f) if face_in_plane(scene, f, w.face, eps));
-            if !arc.as_ref().is_some_and(in_plane) {
-                out.extend(arc);
-                continue;
-            }
-            // A receiver in the swath's own plane is one the exact lines of the swath
-            // cannot have (definition 5: a line in a face's plane does not cross it; the
-            // swath would meet it along its whole plane, drawing no curve): rounding of
-            // the f64 line crossed it, or closed the fan with the flat sectors of the
-            // edge-on faces. The midline tilted off the plane decides those signs.
-            let retry = tilted_midlines(scene, &w, through, eps)
-                .into_iter()
-                .filter(|&l| l != first)
-                .filter_map(|l| validated(k, scene, hits, light, nodes, sub(l), eps))
-                .find(|a| !in_plane(a));
-            out.extend(retry.or(arc));
+            out.extend(sub_swath(k, scene, hits, (light, nodes), &w, [pair[0], pair[1]], eps));
         }
     }
     out
+}
+
+/// The two-plane sub-swath of `w` between two consecutive nodes (parameter along the
+/// edge, node), if its midline is valid and blocked. A receiver in the swath's own plane
+/// is one the exact lines of the swath cannot have (definition 5: a line in a face's
+/// plane does not cross it; the swath would meet it along its whole plane, drawing no
+/// curve): rounding of the f64 line crossed it, or closed the fan with the flat sectors
+/// of the edge-on faces. The midline tilted off the plane then decides those signs.
+fn sub_swath<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, nodes): (&AreaLight, &[SoftNode]),
+    w: &TwoPlaneSwath,
+    [(s0, i0), (s1, i1)]: [(f64, usize); 2],
+    eps: f64,
+) -> Option<SoftArc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let (le, ge) = (Generator::LightEdge(w.light_edge as u32), Generator::Edge(w.edge));
+    let sub = |midline: Line| SubSwath {
+        kind: SwathKind::TwoPlane,
+        swath: vec![le, ge],
+        natives: vec![ge],
+        light_edges: vec![w.light_edge],
+        apex_edges: Vec::new(),
+        ends: [i0, i1],
+        span: [s0, s1],
+        midline,
+    };
+    let [pa, pb] = scene.edge_points(w.edge);
+    let through = pa + (pb - pa) * (0.5 * (s0 + s1));
+    let first = two_plane_midline(k, scene, w, through, eps);
+    let arc = validated(k, scene, hits, light, nodes, sub(first), eps);
+    let in_plane = |a: &SoftArc| matches!(a.receiver, Element::Face(f) if face_in_plane(scene, f, w.face, eps));
+    if !arc.as_ref().is_some_and(in_plane) {
+        return arc;
+    }
+    let retry = tilted_midlines(scene, w, through, eps)
+        .into_iter()
+        .filter(|&l| l != first)
+        .filter_map(|l| validated(k, scene, hits, light, nodes, sub(l), eps))
+        .find(|a| !in_plane(a));
+    retry.or(arc)
 }
