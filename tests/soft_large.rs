@@ -189,9 +189,10 @@ fn known_list() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/known_soft_large_failures.txt")
 }
 
-/// The violations of the tessellated scenes are exactly those listed (the spheres over
-/// a floor and the sphere standing on one have none): the test fails when a listed one
-/// disappears or an unlisted one appears. `EPSVIS_BLESS=1` rewrites the list.
+/// The violations of the tessellated scenes are exactly those listed (none is listed:
+/// the spheres over a floor, the sphere and the torus standing on one are well formed):
+/// the test fails when a listed one disappears or an unlisted one appears, and whenever
+/// a sphere scene has one. `EPSVIS_BLESS=1` rewrites the list.
 #[test]
 fn violations_are_the_known_ones() {
     let mut found: Vec<String> = Vec::new();
