@@ -175,22 +175,24 @@ const HEADER: &str = "\
 # light of side 0.2 diagonals), one a line:
 #   <scene> | <kind> at <end node kind> | arc <generators> | node <generators> plane <face> | face <receiver>
 # The test fails when a listed line disappears or an unlisted one appears
-# (EPSVIS_BLESS=1 rewrites this file). All are on the torus standing on the floor:
-# - TwoPlane / EsV at a crossing pseudo-ESL: the line from the light edge through a saddle
-#   vertex in a face's plane is blocked by the vertex itself; the two-plane swath of a
-#   face edge at the vertex lands on a receiver beyond, but the other swaths through the
-#   vertex do not continue it there (the other face edge's two-plane swath is received
-#   by the face whose plane it lies in, the lines grazing it within rounding).
-# - EsV at a (non-crossing) pseudo-ESL or an EsVE crossing node on the floor: not analysed.
+# (EPSVIS_BLESS=1 rewrites this file). None is left: the torus standing on the floor had
+# 54, open ends at pseudo-ESLs through saddle vertices, which a quad of the surface seen
+# edge-on leaves blocked by the vertex itself. The two-plane swath of the quad's front
+# edge is cut at the pseudo-ESLs of the quad's other vertices (its lines leave the quad
+# through one back edge or the other); lines in a face's plane that rounding alone had
+# blocked (or received) by an element of that plane are decided by the line tilted off
+# the plane; and a two-plane swath whose other end's pseudo-ESL is blocked runs from
+# its one end.
 ";
 
 fn known_list() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/known_soft_large_failures.txt")
 }
 
-/// The violations of the tessellated scenes are exactly those listed (the spheres over
-/// a floor and the sphere standing on one have none): the test fails when a listed one
-/// disappears or an unlisted one appears. `EPSVIS_BLESS=1` rewrites the list.
+/// The violations of the tessellated scenes are exactly those listed (none is listed:
+/// the spheres over a floor, the sphere and the torus standing on one are well formed):
+/// the test fails when a listed one disappears or an unlisted one appears, and whenever
+/// a sphere scene has one. `EPSVIS_BLESS=1` rewrites the list.
 #[test]
 fn violations_are_the_known_ones() {
     let mut found: Vec<String> = Vec::new();
@@ -223,7 +225,8 @@ fn violations_are_the_known_ones() {
 
 /// The Stanford bunny standing on a floor (margin 0.5 diagonals) under the default
 /// square light (`SQUARE_LIGHT_SIDE_DIAGONALS`), as `bench soft --floor` builds it:
-/// prints its violation histogram (a minute or two).
+/// prints its violation histogram and a few examples of its largest kind (a minute or
+/// two).
 #[test]
 #[ignore = "diagnostic: the bunny's violation histogram, slow"]
 fn bunny_on_floor_histogram() {
@@ -242,5 +245,15 @@ fn bunny_on_floor_histogram() {
     );
     for (k, n) in &hist {
         println!("  {n:6} {k}");
+    }
+    let Some((largest, _)) = hist.iter().max_by_key(|(k, n)| (**n, std::cmp::Reverse(*k))) else {
+        return;
+    };
+    println!("  examples of {largest}:");
+    for x in v.iter().filter(|x| &kind_of(&graph, x) == largest).take(6) {
+        println!("    {}", describe(&graph, x));
+        if let Violation::OpenEnd { node, .. } = *x {
+            print_around(&graph, node);
+        }
     }
 }
