@@ -243,12 +243,16 @@ fn a_box_under_a_square_light_has_its_events() {
             assert_eq!(arcs[0].receiver, epsvis::Element::Face(FaceId(6)));
         }
     }
-    // Every box vertex on the outline from some light point gives EsVE or VsV nodes
-    // with a light edge or vertex, and EsV arcs through it.
+    // Every box vertex on the outline from some light point gives VsV nodes with a
+    // light vertex and pseudo-ESLs with a light edge in the planes of its faces, and
+    // EsV arcs through it. On a single convex box a valid EsVE line through a vertex
+    // and an edge would lie in the plane of a face holding both: that event is the
+    // face's pseudo-ESL, so there is no EsVE node.
     let kinds: Vec<EslKind> = g.nodes.iter().map(|n| n.kind).collect();
-    for kind in [EslKind::VsV, EslKind::EsVE, EslKind::Pseudo] {
+    for kind in [EslKind::VsV, EslKind::Pseudo] {
         assert!(kinds.contains(&kind), "no {kind:?}");
     }
+    assert!(!kinds.contains(&EslKind::EsVE), "an EsVE on a single box");
     assert!(g.arcs.iter().any(|a| a.kind == SwathKind::EsV));
 }
 

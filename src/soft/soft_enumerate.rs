@@ -146,6 +146,9 @@ pub fn edge_vertex_candidates<K: Kernel + ?Sized>(
     };
     let mut out = Vec::new();
     for x in polygon.edges(hits, v) {
+        if on_a_face_of(scene, x, v) {
+            continue;
+        }
         let Stabbing::Lines(lines) = vee(k, apex, es, scene.edge_points(x), eps) else {
             continue;
         };
@@ -167,6 +170,17 @@ pub fn edge_vertex_candidates<K: Kernel + ?Sized>(
         }
     }
     out
+}
+
+/// Whether edge `x` lies on a face around vertex `v`. The plane of `v` and `x` is then
+/// that face's plane, and the EsVE line through them is the pseudo-ESL of the face
+/// (fig. 5.9, [`pseudo_candidates`]), which records the face and is cast as a line of
+/// that plane. As an EsVE it would lie exactly in the face's plane, and whether `x`
+/// generates or blocks it (definition 15) would follow the rounding of its point on
+/// the light edge, so that exact symmetries of the scene could change the graph.
+fn on_a_face_of(scene: &Scene, x: EdgeId, v: VertexId) -> bool {
+    let around = scene.vertex_faces(v);
+    scene.edge_faces(x).iter().any(|f| around.contains(f))
 }
 
 /// The pseudo-ESL candidates of vertex `v` (§6.4, fig. 5.9): for each plane of a face
