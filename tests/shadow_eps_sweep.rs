@@ -26,26 +26,9 @@ fn feature_scenes() -> Vec<(String, Scene, Light)> {
         .collect()
 }
 
-/// The number of loops: connected components of the arcs (through shared nodes).
 fn loops(g: &Graph) -> usize {
-    let mut parent: Vec<usize> = (0..g.nodes.len()).collect();
-    fn find(p: &mut [usize], x: usize) -> usize {
-        let mut r = x;
-        while p[r] != r {
-            r = p[r];
-        }
-        p[x] = r;
-        r
-    }
-    for a in &g.arcs {
-        let (x, y) = (find(&mut parent, a.ends[0]), find(&mut parent, a.ends[1]));
-        parent[x] = y;
-    }
-    let used: BTreeSet<usize> = g.arcs.iter().flat_map(|a| a.ends).collect();
-    used.iter()
-        .map(|&n| find(&mut parent, n))
-        .collect::<BTreeSet<_>>()
-        .len()
+    let ends: Vec<[usize; 2]> = g.arcs.iter().map(|a| a.ends).collect();
+    common::eps_features::loops(g.nodes.len(), &ends)
 }
 
 fn node_set(g: &Graph) -> BTreeSet<Vec<Generator>> {
@@ -90,12 +73,7 @@ fn sweep(name: &str, scene: &Scene, light: Light, violations: &mut Vec<(String, 
 fn growth_events(name: &str, steps: &[Step]) -> Vec<String> {
     let mut out = Vec::new();
     for w in steps.windows(2) {
-        let grew: Vec<&str> = ["nodes", "arcs", "loops"]
-            .iter()
-            .zip(w[0].counts.iter().zip(&w[1].counts))
-            .filter(|(_, (a, b))| b > a)
-            .map(|(n, _)| *n)
-            .collect();
+        let grew = common::eps_features::grown(&w[0].counts, &w[1].counts);
         if !grew.is_empty() {
             let new: Vec<_> = w[1].nodes.difference(&w[0].nodes).take(4).collect();
             out.push(format!(
@@ -112,32 +90,13 @@ fn growth_events(name: &str, steps: &[Step]) -> Vec<String> {
 }
 
 fn keep_case(name: &str, scene: &Scene, light: Light, events: &[String]) {
-    let path = common::corpus_dir()
-        .join("found")
-        .join(format!("eps-growth-{name}.obj"));
-    if path.exists() {
-        return;
-    }
-    let mut text = String::from("# check: eps-sweep-growth\n");
     let l = match light {
         Light::Point(p) => format!("point:{:?},{:?},{:?}", p.x, p.y, p.z),
         Light::Directional(d) => format!("dir:{:?},{:?},{:?}", d.x, d.y, d.z),
     };
-    text.push_str(&format!("# light {l}\n"));
-    for e in events {
-        text.push_str(&format!("# {e}\n"));
-    }
-    for p in scene.vertices() {
-        text.push_str(&format!("v {:?} {:?} {:?}\n", p.x, p.y, p.z));
-    }
-    for f in scene.face_ids() {
-        let idx: Vec<String> = scene.face(f).iter().map(|v| (v.0 + 1).to_string()).collect();
-        text.push_str(&format!("f {}\n", idx.join(" ")));
-    }
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text)
-        .and_then(|()| std::fs::rename(&tmp, &path))
-        .expect("corpus is writable");
+    let mut header = vec!["check: eps-sweep-growth".to_owned(), format!("light {l}")];
+    header.extend(events.iter().cloned());
+    common::eps_features::keep_case(&format!("eps-growth-{name}.obj"), &header, scene);
 }
 
 #[test]
@@ -155,33 +114,8 @@ fn graphs_stay_consistent_as_eps_grows() {
         let e = sweep(&s.name, &s.scene, s.light, &mut violations);
         events.insert(s.name.clone(), e);
     }
-    let total: usize = events.values().map(Vec::len).sum();
-    println!("{total} growth events:");
-    for e in events.values().flatten() {
-        println!("  {e}");
-    }
-    let known = known_failures();
-    let failing: BTreeMap<String, String> = violations.into_iter().collect();
-    let unlisted: Vec<_> = failing.iter().filter(|(k, _)| !known.contains_key(*k)).collect();
-    let fixed: Vec<_> = known.keys().filter(|k| !failing.contains_key(*k)).collect();
-    println!(
-        "{} (scene, ε) pairs with violations, {} of them listed as known",
-        failing.len(),
-        failing.len() - unlisted.len()
-    );
-    assert!(
-        unlisted.is_empty(),
-        "invariant violations not in {KNOWN}: {unlisted:#?}"
-    );
-    assert!(
-        fixed.is_empty(),
-        "listed in {KNOWN} but consistent now (take them off): {fixed:?}"
-    );
+    common::eps_features::check_sweep(&events, violations, KNOWN_FILE);
 }
 
 /// The (scene, ε) pairs whose graphs are known to break an invariant, with the reason.
-const KNOWN: &str = "corpus/known_sweep_failures.txt";
-
-fn known_failures() -> BTreeMap<String, String> {
-    common::known_list("known_sweep_failures.txt")
-}
+const KNOWN_FILE: &str = "known_sweep_failures.txt";

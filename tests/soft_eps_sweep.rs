@@ -50,26 +50,9 @@ fn scenes() -> Vec<(String, Scene, AreaLight)> {
     out
 }
 
-/// The number of loops: connected components of the arcs (through shared nodes).
 fn loops(g: &SoftGraph) -> usize {
-    fn find(p: &mut [usize], x: usize) -> usize {
-        let mut r = x;
-        while p[r] != r {
-            r = p[r];
-        }
-        p[x] = r;
-        r
-    }
-    let mut parent: Vec<usize> = (0..g.nodes.len()).collect();
-    for a in &g.arcs {
-        let (x, y) = (find(&mut parent, a.ends[0]), find(&mut parent, a.ends[1]));
-        parent[x] = y;
-    }
-    let used: BTreeSet<usize> = g.arcs.iter().flat_map(|a| a.ends).collect();
-    used.iter()
-        .map(|&n| find(&mut parent, n))
-        .collect::<BTreeSet<_>>()
-        .len()
+    let ends: Vec<[usize; 2]> = g.arcs.iter().map(|a| a.ends).collect();
+    common::eps_features::loops(g.nodes.len(), &ends)
 }
 
 /// The nodes by kind and generator ids (and plane face, for pseudo-ESLs).
@@ -169,12 +152,7 @@ fn sweep(name: &str, scene: &Scene, light: &AreaLight, violations: &mut Vec<(Str
 fn growth_events(name: &str, steps: &[Step]) -> Vec<String> {
     let mut out = Vec::new();
     for w in steps.windows(2) {
-        let grew: Vec<&str> = ["nodes", "arcs", "loops"]
-            .iter()
-            .zip(w[0].counts.iter().zip(&w[1].counts))
-            .filter(|(_, (a, b))| b > a)
-            .map(|(n, _)| *n)
-            .collect();
+        let grew = common::eps_features::grown(&w[0].counts, &w[1].counts);
         if grew.is_empty() {
             continue;
         }
@@ -196,35 +174,19 @@ fn growth_events(name: &str, steps: &[Step]) -> Vec<String> {
     out
 }
 
-/// Keeps a generated scene that grows, with its light and events, written atomically.
+/// Keeps a generated scene that grows, with its light and events.
 fn keep_case(name: &str, scene: &Scene, light: &AreaLight, events: &[String]) {
-    let path = common::corpus_dir()
-        .join("found")
-        .join(format!("eps-growth-soft-{name}.obj"));
-    if path.exists() {
-        return;
-    }
     let corners: Vec<String> = light
         .vertices()
         .iter()
         .map(|p| format!("{:?},{:?},{:?}", p.x, p.y, p.z))
         .collect();
-    let mut text = String::from("# check: soft-eps-sweep-growth\n");
-    text.push_str(&format!("# light area:{}\n", corners.join(";")));
-    for e in events {
-        text.push_str(&format!("# {e}\n"));
-    }
-    for p in scene.vertices() {
-        text.push_str(&format!("v {:?} {:?} {:?}\n", p.x, p.y, p.z));
-    }
-    for f in scene.face_ids() {
-        let idx: Vec<String> = scene.face(f).iter().map(|v| (v.0 + 1).to_string()).collect();
-        text.push_str(&format!("f {}\n", idx.join(" ")));
-    }
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text)
-        .and_then(|()| std::fs::rename(&tmp, &path))
-        .expect("corpus is writable");
+    let mut header = vec![
+        "check: soft-eps-sweep-growth".to_owned(),
+        format!("light area:{}", corners.join(";")),
+    ];
+    header.extend(events.iter().cloned());
+    common::eps_features::keep_case(&format!("eps-growth-soft-{name}.obj"), &header, scene);
 }
 
 #[test]
@@ -244,26 +206,5 @@ fn soft_graphs_stay_consistent_as_eps_grows() {
         }
         events.insert(name.clone(), e);
     }
-    let total: usize = events.values().map(Vec::len).sum();
-    println!("{total} growth events:");
-    for e in events.values().flatten() {
-        println!("  {e}");
-    }
-    let known = common::known_list(KNOWN);
-    let failing: BTreeMap<String, String> = violations.into_iter().collect();
-    let unlisted: Vec<_> = failing.iter().filter(|(k, _)| !known.contains_key(*k)).collect();
-    let fixed: Vec<_> = known.keys().filter(|k| !failing.contains_key(*k)).collect();
-    println!(
-        "{} (scene, ε) pairs with violations, {} of them listed as known",
-        failing.len(),
-        failing.len() - unlisted.len()
-    );
-    assert!(
-        unlisted.is_empty(),
-        "invariant violations not in corpus/{KNOWN}: {unlisted:#?}"
-    );
-    assert!(
-        fixed.is_empty(),
-        "listed in corpus/{KNOWN} but consistent now (take them off): {fixed:?}"
-    );
+    common::eps_features::check_sweep(&events, violations, KNOWN);
 }

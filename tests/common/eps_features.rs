@@ -82,3 +82,93 @@ pub fn feature_scenes() -> Vec<(String, Scene)> {
     }
     out
 }
+
+/// The number of loops of a graph of `nodes` nodes whose arcs join `ends`: connected
+/// components of the arcs (through shared nodes).
+pub fn loops(nodes: usize, ends: &[[usize; 2]]) -> usize {
+    fn find(p: &mut [usize], x: usize) -> usize {
+        let mut r = x;
+        while p[r] != r {
+            r = p[r];
+        }
+        p[x] = r;
+        r
+    }
+    let mut parent: Vec<usize> = (0..nodes).collect();
+    for &[a, b] in ends {
+        let (x, y) = (find(&mut parent, a), find(&mut parent, b));
+        parent[x] = y;
+    }
+    let used: std::collections::BTreeSet<usize> = ends.iter().flatten().copied().collect();
+    used.iter()
+        .map(|&n| find(&mut parent, n))
+        .collect::<std::collections::BTreeSet<_>>()
+        .len()
+}
+
+/// The names of the counts (nodes, arcs, loops) that grow from `before` to `after`.
+pub fn grown(before: &[usize; 3], after: &[usize; 3]) -> Vec<&'static str> {
+    ["nodes", "arcs", "loops"]
+        .iter()
+        .zip(before.iter().zip(after))
+        .filter(|(_, (a, b))| b > a)
+        .map(|(n, _)| *n)
+        .collect()
+}
+
+/// Keeps a generated scene that grows as `corpus/found/<file>` (unless it is there),
+/// with the `header` lines (the check, the light, the events) as comments, written
+/// atomically.
+pub fn keep_case(file: &str, header: &[String], scene: &Scene) {
+    let path = super::corpus_dir().join("found").join(file);
+    if path.exists() {
+        return;
+    }
+    let mut text = String::new();
+    for h in header {
+        text.push_str(&format!("# {h}\n"));
+    }
+    for p in scene.vertices() {
+        text.push_str(&format!("v {:?} {:?} {:?}\n", p.x, p.y, p.z));
+    }
+    for f in scene.face_ids() {
+        let idx: Vec<String> = scene.face(f).iter().map(|v| (v.0 + 1).to_string()).collect();
+        text.push_str(&format!("f {}\n", idx.join(" ")));
+    }
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, text)
+        .and_then(|()| std::fs::rename(&tmp, &path))
+        .expect("corpus is writable");
+}
+
+/// Prints the growth events and checks the (scene, ε) pairs with violations against
+/// the list `corpus/<known>`: an unlisted pair breaking an invariant, or a listed one
+/// consistent now, fails.
+pub fn check_sweep(
+    events: &std::collections::BTreeMap<String, Vec<String>>,
+    violations: Vec<(String, String)>,
+    known: &str,
+) {
+    let total: usize = events.values().map(Vec::len).sum();
+    println!("{total} growth events:");
+    for e in events.values().flatten() {
+        println!("  {e}");
+    }
+    let listed = super::known_list(known);
+    let failing: std::collections::BTreeMap<String, String> = violations.into_iter().collect();
+    let unlisted: Vec<_> = failing.iter().filter(|(k, _)| !listed.contains_key(*k)).collect();
+    let fixed: Vec<_> = listed.keys().filter(|k| !failing.contains_key(*k)).collect();
+    println!(
+        "{} (scene, ε) pairs with violations, {} of them listed as known",
+        failing.len(),
+        failing.len() - unlisted.len()
+    );
+    assert!(
+        unlisted.is_empty(),
+        "invariant violations not in corpus/{known}: {unlisted:#?}"
+    );
+    assert!(
+        fixed.is_empty(),
+        "listed in corpus/{known} but consistent now (take them off): {fixed:?}"
+    );
+}
