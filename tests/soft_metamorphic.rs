@@ -140,15 +140,12 @@ fn name(sym: &Symmetry) -> String {
 }
 
 /// The (scene, symmetry) pairs whose graphs differ, not explained yet: under the
-/// mirror x → −x, the Cornell box's pseudo-ESLs and two-plane swaths in the plane of the
-/// tall block's face 7, and on the two boxes the EsV sub-swaths of light edge 2 through
-/// vertices 8 and 11 (D1, an edge coplanar with the light edge), whose ends are paired
-/// differently among nodes at one light vertex (a VsV and a VsEE there) when the
-/// mirror reverses the light edge's direction.
-const KNOWN_ASYMMETRIC: &[(&str, &str)] = &[
-    ("Cornell box", "perm [0, 1, 2] flips [true, false, false] scale 2^0"),
-    ("two boxes", "perm [0, 1, 2] flips [true, false, false] scale 2^0"),
-];
+/// mirror x → −x, the Cornell box's two-plane swaths in the plane of the tall block's
+/// face 7. (The two boxes under that mirror differed while nodes within ε at one point
+/// of an EsV swath were taken in key order with zero-length sub-swaths between them:
+/// the mirror reverses the light edge, not that order, so its sub-swaths through
+/// vertices 8 and 11 paired other ends there; the point is one node now.)
+const KNOWN_ASYMMETRIC: &[(&str, &str)] = &[("Cornell box", "perm [0, 1, 2] flips [true, false, false] scale 2^0")];
 
 #[test]
 fn symmetric_scenes_give_the_same_graph() {

@@ -130,9 +130,9 @@ pub fn coplanar_edges([p, q]: [DVec3; 2], [x, y]: [DVec3; 2], eps: f64) -> bool 
     (near - p).dot(n).abs() <= eps
 }
 
-/// Nodes placed along light edge `j` (parameter, node), sorted by parameter then node,
-/// each node once, runs closer than ε along the edge ordered by node
-/// ([`order_coincident`](crate::shadows::order_coincident)).
+/// Nodes placed along light edge `j` (parameter, node), sorted by parameter, each node
+/// once, each run of nodes closer than ε along the edge one point of the swath
+/// ([`coincident_as_one`]).
 pub(crate) fn along_light_edge(
     light: &AreaLight,
     j: usize,
@@ -143,8 +143,30 @@ pub(crate) fn along_light_edge(
     let mut seen = std::collections::BTreeSet::new();
     placed.retain(|x| seen.insert(x.1));
     let [p, q] = light.edge(j);
-    crate::shadows::order_coincident(&mut placed, eps / (q - p).length().max(f64::MIN_POSITIVE));
-    placed
+    coincident_as_one(&placed, eps / (q - p).length().max(f64::MIN_POSITIVE))
+}
+
+/// The points of a swath partition from its nodes sorted by parameter (parameter,
+/// node): each run of nodes closer than `tol` in parameter (consecutive gaps at most
+/// `tol`, ε along the reference element) is one event at this ε (§5.2), kept as its
+/// first node in key order at that node's parameter. No zero-length sub-swath is made
+/// between coincident nodes, and which node ends the sub-swaths on either side of such
+/// a point does not depend on the direction in which the reference element is
+/// traversed (a mirror reverses the light's vertex order, hence each light edge's
+/// direction), which ordering a run by key would.
+#[must_use]
+pub(crate) fn coincident_as_one(placed: &[(f64, usize)], tol: f64) -> Vec<(f64, usize)> {
+    let mut points = Vec::new();
+    let mut start = 0;
+    while start < placed.len() {
+        let mut end = start + 1;
+        while end < placed.len() && placed[end].0 - placed[end - 1].0 <= tol {
+            end += 1;
+        }
+        points.extend(placed[start..end].iter().min_by_key(|x| x.1).copied());
+        start = end;
+    }
+    points
 }
 
 /// An EsV swath: its light edge and scene vertex.
