@@ -140,8 +140,8 @@ fn name(sym: &Symmetry) -> String {
 }
 
 /// The (scene, symmetry) pairs whose graphs differ, not explained yet: under the
-/// mirror x → −x, the Cornell box's two-plane swaths in the plane of the tall block's
-/// face 7. (The two boxes under that mirror differed while nodes within ε at one point
+/// mirror x → −x, the Cornell box's pseudo-ESLs and two-plane swaths in the plane of
+/// the tall block's face 7. (The two boxes under that mirror differed while nodes within ε at one point
 /// of an EsV swath were taken in key order with zero-length sub-swaths between them:
 /// the mirror reverses the light edge, not that order, so its sub-swaths through
 /// vertices 8 and 11 paired other ends there; the point is one node now.)
