@@ -341,3 +341,59 @@ where
         samples: Vec::new(),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The nodes of a swath traversed the other way: parameter `1 − t`, sorted again.
+    fn reversed(placed: &[(f64, usize)]) -> Vec<(f64, usize)> {
+        let mut out: Vec<(f64, usize)> = placed.iter().map(|&(t, n)| (1.0 - t, n)).collect();
+        out.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        out
+    }
+
+    fn nodes(points: &[(f64, usize)]) -> Vec<usize> {
+        points.iter().map(|x| x.1).collect()
+    }
+
+    #[test]
+    fn a_run_is_one_point_kept_as_its_first_node_in_key_order() {
+        let placed = [(0.0, 7), (0.0, 3), (1e-9, 5), (0.4, 1), (1.0, 2), (1.0, 0)];
+        assert_eq!(nodes(&coincident_as_one(&placed, 1e-6)), vec![3, 1, 0]);
+        assert_eq!(nodes(&coincident_as_one(&placed, 0.0)), vec![3, 5, 1, 0]);
+    }
+
+    #[test]
+    fn the_partition_does_not_depend_on_the_direction() {
+        let mut placed: Vec<(f64, usize)> = vec![
+            (0.0, 4),
+            (0.0, 9),
+            (0.25, 2),
+            (0.5, 6),
+            (0.5 + 1e-9, 1),
+            (1.0, 3),
+            (1.0, 8),
+        ];
+        placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        let forward = nodes(&coincident_as_one(&placed, 1e-6));
+        let mut backward = nodes(&coincident_as_one(&reversed(&placed), 1e-6));
+        backward.reverse();
+        assert_eq!(forward, vec![4, 2, 1, 3]);
+        assert_eq!(forward, backward);
+    }
+
+    #[test]
+    fn ordering_a_run_by_key_depends_on_the_direction() {
+        let mut placed: Vec<(f64, usize)> = vec![(0.0, 4), (0.0, 9), (0.25, 2), (1.0, 3), (1.0, 8)];
+        placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        let key_ordered = |mut p: Vec<(f64, usize)>| {
+            crate::shadows::order_coincident(&mut p, 1e-6);
+            nodes(&p)
+        };
+        let forward = key_ordered(placed.clone());
+        let mut backward = key_ordered(reversed(&placed));
+        backward.reverse();
+        assert_ne!(forward, backward);
+    }
+}
