@@ -762,3 +762,52 @@ fn corpus_scenes_under_a_square_light_are_well_formed() {
         insta::assert_snapshot!(format!("soft-corpus-{}", name.replace('/', "__")), soft_readable(&g));
     }
 }
+
+/// The inner EsEE arcs of the crossing bars (inside the penumbra, where the visible
+/// fraction changes along them) are sampled until the fraction changes by at most
+/// [`QUADRIC_FRACTION_STEP`] between consecutive points (§6.5), or to the point cap;
+/// the chord-refined points are kept.
+#[test]
+fn inner_quadric_traces_follow_the_visible_light() {
+    use epsvis::{
+        ESEE_MAX_TRACE_POINTS, IMesh, LightHits, LightSamples, QUADRIC_FRACTION_STEP, VERTEX_SAMPLES_PER_SIDE,
+        soft_shadows, visible_fraction,
+    };
+    let scene = crossing_bars();
+    let light = square_light(1.0, 3.0);
+    let (k, eps) = (FilteredKernel::new(), scene.default_eps());
+    let hits = GridHits::new(&scene, &k, eps);
+    let contacts = IMesh::build(&scene, eps).segments_by_face();
+    let run = soft_shadows(&k, &hits, &light, eps, &contacts, VERTEX_SAMPLES_PER_SIDE, &()).expect("a light");
+    let (plain, _) = skeleton(&scene, &light);
+    let samples = LightSamples::new(light.vertices(), VERTEX_SAMPLES_PER_SIDE).expect("a light");
+    let lhits = LightHits::new(&hits, run.graph.support.clone());
+    let inner: Vec<&epsvis::SoftArc> = run
+        .graph
+        .arcs
+        .iter()
+        .filter(|a| a.kind == SwathKind::EsEE && a.boundary == Some(Boundary::Inner))
+        .collect();
+    assert!(!inner.is_empty(), "no inner EsEE arc");
+    println!(
+        inner.len(),
+        run.trace_points_added
+    );
+    println!("{} inner EsEE arcs, {} trace points added", inner.len(), run.trace_points_added);
+    assert!(run.trace_points_added > 0, "nothing to refine on the crossing bars");
+    for a in inner {
+        let epsvis::Element::Face(f) = a.receiver else { continue };
+        let fraction = |p: DVec3| visible_fraction(&k, &scene, &lhits, &samples, f, p, eps);
+        let capped = a.samples.len() >= ESEE_MAX_TRACE_POINTS;
+        for w in a.samples.windows(2) {
+            let change = (fraction(w[1]) - fraction(w[0])).abs();
+            assert!(capped || change <= QUADRIC_FRACTION_STEP, "{change} on {a:?}");
+        }
+        let before = plain
+            .arcs
+            .iter()
+            .find(|b| b.swath == a.swath && b.span == a.span)
+            .expect("same arc");
+        assert!(before.samples.iter().all(|p| a.samples.contains(p)), "{a:?}");
+    }
+}

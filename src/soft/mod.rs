@@ -17,6 +17,7 @@ mod soft_quadric;
 mod soft_receiver;
 mod soft_serialize;
 mod soft_swath;
+mod soft_trace;
 mod soft_twoplane;
 mod soft_validate;
 
@@ -54,5 +55,6 @@ pub use soft_quadric::{
 pub use soft_receiver::{receiver_faces, soft_arc_pieces, soft_constraints};
 pub use soft_serialize::{soft_readable, soft_to_json};
 pub use soft_swath::{coplanar_edges, light_edge_swaths, light_vertex_swaths};
+pub use soft_trace::{QUADRIC_FRACTION_STEP, refine_by_value, refine_inner_traces};
 pub use soft_twoplane::{TWO_PLANE_TILT_EPS, TwoPlaneSwath, two_plane_candidates, two_plane_pairs, two_plane_swaths};
 pub use soft_validate::{assert_soft_well_formed, check_soft_graph};

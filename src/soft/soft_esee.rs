@@ -12,7 +12,7 @@ use super::soft_enumerate::SoftCandidate;
 use super::soft_graph::{SoftArc, SoftNode, SwathKind};
 use super::soft_hourglass::eseee_silhouettes;
 use super::soft_light::AreaLight;
-use super::soft_quadric::{esee_line, quadric_polyline};
+use super::soft_quadric::{QuadricPolyline, esee_line, quadric_polyline};
 use super::soft_swath::coplanar_edges;
 use super::soft_swath::{SubSwath, along_light_edge, validated};
 use crate::casting::{GridHits, HitSource};
@@ -238,14 +238,25 @@ where
         midline,
     };
     let mut arc = validated(k, scene, hits, light, nodes, sub, eps)?;
-    if let Element::Face(f) = arc.receiver
-        && t1 > t0
-    {
-        let (p0, n) = face_plane(scene, f);
-        let tol = ESEE_TRACE_TOL_EPS * eps;
-        if let Ok(poly) = quadric_polyline(es, e1, e2, [t0, t1], (p0, n), tol, ESEE_MAX_TRACE_POINTS) {
-            arc.samples = poly.points;
-        }
+    if let Some(poly) = esee_trace(scene, light, &arc, eps) {
+        arc.samples = poly.points;
     }
     Some(arc)
+}
+
+/// The trace of an EsEE arc on its receiver face's plane, sampled within
+/// [`ESEE_TRACE_TOL_EPS`] ε ([`quadric_polyline`]); `None` for another kind of arc, a
+/// receiver that is not a face, an empty span, or a trace that cannot be sampled.
+pub(crate) fn esee_trace(scene: &Scene, light: &AreaLight, arc: &SoftArc, eps: f64) -> Option<QuadricPolyline> {
+    let [Generator::LightEdge(j), Generator::Edge(x), Generator::Edge(y)] = arc.swath[..] else {
+        return None;
+    };
+    let (Element::Face(f), SwathKind::EsEE) = (arc.receiver, arc.kind) else {
+        return None;
+    };
+    let [t0, t1] = arc.span;
+    (t1 > t0 && (j as usize) < light.len()).then_some(())?;
+    let (es, e1, e2) = (light.edge(j as usize), scene.edge_points(x), scene.edge_points(y));
+    let tol = ESEE_TRACE_TOL_EPS * eps;
+    quadric_polyline(es, e1, e2, [t0, t1], face_plane(scene, f), tol, ESEE_MAX_TRACE_POINTS).ok()
 }

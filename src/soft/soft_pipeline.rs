@@ -27,6 +27,7 @@ use super::soft_fraction::{
 use super::soft_graph::SoftGraph;
 use super::soft_light::{AreaLight, AreaLightError, LightHits};
 use super::soft_receiver::soft_constraints;
+use super::soft_trace::refine_inner_traces;
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
@@ -77,8 +78,11 @@ pub struct SoftRun {
     pub shades: Vec<Vec<Shade>>,
     /// The visible fraction of the light at each vertex of each mesh.
     pub fractions: Vec<Vec<f64>>,
-    /// Time spent tagging the arcs' boundaries.
+    /// Time spent tagging the arcs' boundaries and refining the inner quadric arcs'
+    /// traces by the change of visible light ([`refine_inner_traces`]).
     pub tagging: Duration,
+    /// Points added to inner quadric arcs' traces by that refinement.
+    pub trace_points_added: usize,
     /// Time spent meshing and shading the regions.
     pub meshing: Duration,
     /// Time spent on the vertices' visible fractions.
@@ -214,6 +218,7 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
     };
     let start = Instant::now();
     tag_boundaries(scene, &mut graph, &|f, p| shader.shade_value(f, p));
+    let trace_points_added = refine_inner_traces(scene, light, &mut graph, eps, &|f, p| shader.fraction(f, p));
     let tagging = start.elapsed();
     let start = Instant::now();
     let constraints = soft_face_constraints(scene, &graph, contacts);
@@ -250,6 +255,7 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         shades,
         fractions: lit.into_iter().map(|l| l.0).collect(),
         tagging,
+        trace_points_added,
         meshing,
         lighting,
         leaking_regions,

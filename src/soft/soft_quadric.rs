@@ -190,6 +190,8 @@ pub fn is_planar(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2], eps: f64) -> bo
 pub struct QuadricPolyline {
     /// The points, in increasing light-edge parameter, from `span[0]` to `span[1]`.
     pub points: Vec<DVec3>,
+    /// The light-edge parameter of each point.
+    pub params: Vec<f64>,
     /// True when `max_points` stopped the refinement before every piece met the
     /// tolerance (the polyline is then coarser than asked).
     pub capped: bool,
@@ -296,7 +298,9 @@ pub fn quadric_polyline(
     done.sort_by(|a, b| a.s[0].total_cmp(&b.s[0]));
     let mut points: Vec<DVec3> = done.iter().map(|p| p.ends[0]).collect();
     points.extend(done.last().map(|p| p.ends[1]));
-    Ok(QuadricPolyline { points, capped })
+    let mut params: Vec<f64> = done.iter().map(|p| p.s[0]).collect();
+    params.extend(done.last().map(|p| p.s[1]));
+    Ok(QuadricPolyline { points, params, capped })
 }
 
 fn check_quadric_inputs(
@@ -321,7 +325,13 @@ fn check_quadric_inputs(
 }
 
 /// The EsEE line at `s` crossing the plane, when both exist.
-fn trace_point(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2], s: f64, (q, n): (DVec3, DVec3)) -> Option<DVec3> {
+pub(crate) fn trace_point(
+    es: [DVec3; 2],
+    e1: [DVec3; 2],
+    e2: [DVec3; 2],
+    s: f64,
+    (q, n): (DVec3, DVec3),
+) -> Option<DVec3> {
     let l = esee_line(es, e1, e2, s)?;
     let r = l.dir();
     let den = n.dot(r);
