@@ -139,13 +139,17 @@ fn name(sym: &Symmetry) -> String {
     format!("perm {:?} flips {:?} scale 2^{}", sym.perm, sym.flips, sym.scale_exp)
 }
 
-/// The (scene, symmetry) pairs whose graphs differ, not explained yet: under the
-/// mirror x → −x, the Cornell box's pseudo-ESLs and two-plane swaths in the plane of
-/// the tall block's face 7. (The two boxes under that mirror differed while nodes within ε at one point
-/// of an EsV swath were taken in key order with zero-length sub-swaths between them:
-/// the mirror reverses the light edge, not that order, so its sub-swaths through
-/// vertices 8 and 11 paired other ends there; the point is one node now.)
-const KNOWN_ASYMMETRIC: &[(&str, &str)] = &[("Cornell box", "perm [0, 1, 2] flips [true, false, false] scale 2^0")];
+/// The (scene, symmetry) pairs whose graphs differ: none. Under the mirror x → −x the
+/// Cornell box's graph differed in the plane of the short block's face 7 (whose bottom
+/// edge lies on the floor): a pseudo-ESL from a light-edge point through the face's top
+/// and bottom edges, both in the plane of the pencil (so their crossing point is not
+/// defined and rounding made one), and the bottom edge's two-plane sub-swath, blocked by
+/// rounding in one scene; both are decided off the plane now (`two_plane_candidates`,
+/// the tilted midlines). The two boxes under that mirror differed while nodes within ε
+/// at one point of an EsV swath were taken in key order with zero-length sub-swaths
+/// between them: the mirror reverses the light edge, not that order, so its sub-swaths
+/// through vertices 8 and 11 paired other ends there; the point is one node now.
+const KNOWN_ASYMMETRIC: &[(&str, &str)] = &[];
 
 #[test]
 fn symmetric_scenes_give_the_same_graph() {

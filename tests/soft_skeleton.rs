@@ -790,10 +790,10 @@ fn inner_quadric_traces_follow_the_visible_light() {
         .collect();
     assert!(!inner.is_empty(), "no inner EsEE arc");
     println!(
+        "{} inner EsEE arcs, {} trace points added",
         inner.len(),
         run.trace_points_added
     );
-    println!("{} inner EsEE arcs, {} trace points added", inner.len(), run.trace_points_added);
     assert!(run.trace_points_added > 0, "nothing to refine on the crossing bars");
     for a in inner {
         let epsvis::Element::Face(f) = a.receiver else { continue };

@@ -54,11 +54,7 @@ pub fn two_plane_pairs(scene: &Scene, nodes: &[SoftNode], eps: f64) -> Vec<TwoPl
             at.entry((*j, *v)).or_default().push((i, f));
         }
     }
-    let in_plane = |e: EdgeId, f: FaceId| {
-        let (p0, n) = face_plane(scene, f);
-        n.try_normalize()
-            .is_some_and(|u| scene.edge_points(e).iter().all(|p| (*p - p0).dot(u).abs() <= eps))
-    };
+    let in_plane = |e: EdgeId, f: FaceId| edge_in_plane(scene, e, f, eps);
     let mut out = Vec::new();
     for (&(j, a), list) in &at {
         for e in scene.vertex_edges(a) {
@@ -93,9 +89,23 @@ pub fn two_plane_pairs(scene: &Scene, nodes: &[SoftNode], eps: f64) -> Vec<TwoPl
     out
 }
 
+/// Whether both endpoints of edge `e` lie within `eps` of the plane of face `f`.
+fn edge_in_plane(scene: &Scene, e: EdgeId, f: FaceId, eps: f64) -> bool {
+    let (p0, n) = face_plane(scene, f);
+    n.try_normalize()
+        .is_some_and(|u| scene.edge_points(e).iter().all(|p| (*p - p0).dot(u).abs() <= eps))
+}
+
 /// The pseudo-ESLs that cut the two-plane swaths: the SEE candidates of the point light
 /// at each swath's apex and its face edge (the swath-casting traversal of fig. 6.3),
 /// relabelled with the light edge and the plane's face, leaving on the emitting side.
+/// A candidate whose other edge lies (within `eps`) in the swath's plane is dropped:
+/// every line of the pencil meets such an edge's line, so the point where the edge
+/// crosses the plane of the apex and the swath's edge is not defined, and the f64
+/// construction gives one by rounding alone (the Cornell box's short block, whose face
+/// 7 has its bottom edge on the floor, got such a node under the mirror x → −x and not
+/// in the original); the pencil's changes along that edge are at its endpoints, the
+/// pseudo-ESLs through the plane's vertices.
 #[must_use]
 pub fn two_plane_candidates<K: Kernel + ?Sized>(
     k: &K,
@@ -104,10 +114,15 @@ pub fn two_plane_candidates<K: Kernel + ?Sized>(
     nodes: &[SoftNode],
     eps: f64,
 ) -> Vec<SoftCandidate> {
+    let scene = hits.scene();
     let mut out = Vec::new();
-    for w in two_plane_pairs(hits.scene(), nodes, eps) {
+    for w in two_plane_pairs(scene, nodes, eps) {
         for c in edge_pair_candidates(k, hits, Light::Point(w.apex), w.edge, eps) {
-            if light.emits_along(c.line) {
+            let in_plane = c.generators.iter().any(|g| match g {
+                Generator::Edge(x) => *x != w.edge && edge_in_plane(scene, *x, w.face, eps),
+                _ => false,
+            });
+            if !in_plane && light.emits_along(c.line) {
                 let mut generators = vec![Generator::LightEdge(w.light_edge as u32)];
                 generators.extend(&c.generators);
                 out.push(SoftCandidate {
@@ -252,7 +267,12 @@ where
 /// is one the exact lines of the swath cannot have (definition 5: a line in a face's
 /// plane does not cross it; the swath would meet it along its whole plane, drawing no
 /// curve): rounding of the f64 line crossed it, or closed the fan with the flat sectors
-/// of the edge-on faces. The midline tilted off the plane then decides those signs.
+/// of the edge-on faces. The midline tilted off the plane then decides those signs; so
+/// it does when the midline is not valid, which rounding alone can also cause (an edge
+/// of a face of that plane blocking it, exactly not `Block`, definition 10: the Cornell
+/// box's short block, whose face 7 has its bottom edge on the floor, lost that edge's
+/// swath in the original scene and kept it under the mirror x → −x). An element off the
+/// plane blocks the tilted lines as it does the midline, the tilt being far below ε.
 fn sub_swath<K, H>(
     k: &K,
     scene: &Scene,
@@ -282,7 +302,7 @@ where
     let first = two_plane_midline(k, scene, w, through, eps);
     let arc = validated(k, scene, hits, light, nodes, sub(first), eps);
     let in_plane = |a: &SoftArc| matches!(a.receiver, Element::Face(f) if face_in_plane(scene, f, w.face, eps));
-    if !arc.as_ref().is_some_and(in_plane) {
+    if arc.as_ref().is_some_and(|a| !in_plane(a)) {
         return arc;
     }
     let retry = tilted_midlines(scene, w, through, eps)
