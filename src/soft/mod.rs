@@ -13,6 +13,7 @@ mod soft_graph;
 mod soft_hourglass;
 mod soft_light;
 mod soft_pipeline;
+mod soft_pyramid;
 mod soft_quadric;
 mod soft_receiver;
 mod soft_serialize;
@@ -31,8 +32,8 @@ pub use soft_esee::{
     quadric_swaths,
 };
 pub use soft_fraction::{
-    DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_fully_visible,
-    light_fully_visible_ignoring, light_partly_visible, shade_of_fraction, visible_fraction,
+    DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_partly_visible,
+    shade_of_fraction, visible_fraction,
 };
 pub use soft_graph::{Boundary, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind};
 pub use soft_hourglass::{
@@ -48,6 +49,7 @@ pub use soft_pipeline::{
     SQUARE_LIGHT_SIDE_DIAGONALS, SoftRun, VERTEX_SAMPLES_PER_SIDE, soft_face_constraints, soft_shadows,
     square_light_above,
 };
+pub use soft_pyramid::{light_fully_visible, light_fully_visible_ignoring};
 pub use soft_quadric::{
     ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, QUADRIC_NOISE_REL, QuadricError, QuadricPolyline, esee_line,
     esee_span, esee_spans, is_planar, quadric_polyline,

@@ -21,11 +21,10 @@ use rayon::prelude::*;
 use super::soft_build::{SoftStats, soft_skeleton, tag_boundaries};
 #[cfg(doc)]
 use super::soft_fraction::shade_of_fraction;
-use super::soft_fraction::{
-    LightError, LightSamples, light_fully_visible_ignoring, light_partly_visible, visible_fraction,
-};
+use super::soft_fraction::{LightError, LightSamples, light_partly_visible, visible_fraction};
 use super::soft_graph::SoftGraph;
 use super::soft_light::{AreaLight, AreaLightError, LightHits};
+use super::soft_pyramid::light_fully_visible_ignoring;
 use super::soft_receiver::soft_constraints;
 use super::soft_trace::refine_inner_traces;
 use crate::casting::GridHits;
