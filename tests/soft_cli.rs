@@ -60,6 +60,17 @@ fn the_cornell_box_under_its_lamp() {
         .sum();
     assert_eq!(count, colours.len(), "one fraction per vertex of mesh.obj");
     assert!(json["arcs"].as_array().is_some_and(|a| !a.is_empty()));
+    // The two blocks stand on the floor (f0): their four bottom edges each are contact
+    // arcs (D0), under the blocks no light at all, so each bounds the umbra or lies in
+    // it; on each block's lit side the floor next to it sees part of the lamp.
+    let contacts = json["contacts"].as_array().expect("contact arcs");
+    assert_eq!(contacts.len(), 8, "{contacts:?}");
+    for c in contacts {
+        assert_eq!((c["discontinuity"].as_str(), c["receiver"].as_str()), (Some("D0"), Some("f0")), "{c}");
+        assert!(matches!(c["boundary"].as_str(), Some("Umbra" | "InUmbra")), "{c}");
+    }
+    let umbra = contacts.iter().filter(|c| c["boundary"] == "Umbra").count();
+    assert!(umbra >= 2, "{contacts:?}");
     assert!(
         std::fs::read_to_string(out.join("shadows.svg"))
             .expect("svg")

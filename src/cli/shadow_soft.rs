@@ -177,11 +177,13 @@ fn summary(
     };
     let d = args.out.display();
     let tagged = |b: epsvis::Boundary| run.graph.arcs.iter().filter(|a| a.boundary == Some(b)).count();
+    let contact = |b: epsvis::Boundary| run.graph.contacts.iter().filter(|c| c.boundary == Some(b)).count();
     format!(
         "{}: area light of {} vertices ({removed} light face(s) taken out of the scene, {} face(s) supporting it \
          ignored); {} faces, {} edges; eps = {eps:.3e} ({eps_source}). {} VsV/VsEE, {} EsVE and {} pseudo-ESL \
-         candidates cast; graph of {} nodes and {} arcs ({} umbra, {} penumbra, {} inner boundaries), {violations} \
-         invariant violation(s); {iedges} i-edges of contacts and intersections; mesh of {} triangles ({lit} lit, \
+         candidates cast; graph of {} nodes and {} arcs ({} umbra, {} penumbra, {} inner boundaries, {} inside the umbra, \
+         {} inside the lit region), {violations} invariant violation(s); {iedges} i-edges of contacts and \
+         intersections ({} contact arcs D0 on receivers: {} umbra, {} penumbra boundaries); mesh of {} triangles ({lit} lit, \
          {penumbra} penumbra, {umbra} umbra), {} constraint(s) refused, {} region(s) leaking; {} vertex fraction(s) \
          sampled at {} light samples. Time: setup {}, enumeration {}, casting {}, swaths {}, tagging {}, meshing and \
          shading {}, vertex fractions {}, output {}, total {}. Open {d}/shadows.svg for the picture, {d}/mesh.obj \
@@ -199,6 +201,11 @@ fn summary(
         tagged(epsvis::Boundary::Umbra),
         tagged(epsvis::Boundary::Penumbra),
         tagged(epsvis::Boundary::Inner),
+        tagged(epsvis::Boundary::InUmbra),
+        tagged(epsvis::Boundary::InLit),
+        run.graph.contacts.len(),
+        contact(epsvis::Boundary::Umbra),
+        contact(epsvis::Boundary::Penumbra),
         lit + penumbra + umbra,
         run.constraints_refused(),
         run.leaking_regions,

@@ -12,7 +12,7 @@ use super::soft_enumerate::{
     pseudo_candidates,
 };
 use super::soft_esee::{eseee_soft_candidates, quadric_pseudo_candidates, quadric_swaths};
-use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
+use super::soft_graph::{Boundary, ContactArc, SoftArc, SoftGraph, SoftNode};
 use super::soft_light::{AreaLight, LightHits, support_faces};
 use super::soft_receiver::in_face;
 use super::soft_swath::{light_edge_swaths, light_vertex_swaths};
@@ -145,6 +145,7 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
         support,
         nodes,
         arcs: Vec::new(),
+        contacts: Vec::new(),
     };
     arcs.sort_by_cached_key(|a| graph.arc_key(a));
     arcs.dedup_by(|x, y| graph.arc_key(x) == graph.arc_key(y));
@@ -210,8 +211,10 @@ pub const BOUNDARY_FRACTION_TOL: f64 = 1e-9;
 /// evaluated [`BOUNDARY_PROBE_LIGHT_REL`] light diagonals on each side of the arc's
 /// receiver point, across the arc within its receiver face: the whole light on one
 /// side and not on the other is the penumbra boundary, nothing on one side and some
-/// on the other the umbra boundary, anything else inner. Arcs received by an edge or a
-/// vertex, or whose probes leave the face, keep `None`. Parallel over arcs.
+/// on the other the umbra boundary, some but not all on both sides inner, and nothing
+/// (everything) on both sides inside the umbra (the lit region). Arcs received by an edge or a
+/// vertex, or whose probes leave the face, keep `None`. The contact arcs are tagged the
+/// same way, probed across their segment at its middle. Parallel over arcs.
 pub fn tag_boundaries(scene: &Scene, graph: &mut SoftGraph, fraction: &(dyn Fn(FaceId, DVec3) -> f64 + Sync)) {
     let delta = BOUNDARY_PROBE_LIGHT_REL * graph.light.diagonal();
     let tags: Vec<Option<Boundary>> = graph
@@ -222,6 +225,28 @@ pub fn tag_boundaries(scene: &Scene, graph: &mut SoftGraph, fraction: &(dyn Fn(F
     for (a, t) in graph.arcs.iter_mut().zip(tags) {
         a.boundary = t;
     }
+    let tags: Vec<Option<Boundary>> = graph
+        .contacts
+        .par_iter()
+        .map(|c| contact_boundary(scene, c, delta, fraction))
+        .collect();
+    for (c, t) in graph.contacts.iter_mut().zip(tags) {
+        c.boundary = t;
+    }
+}
+
+/// The boundary a contact segment is, from probes across it at its middle, in its
+/// receiver's plane.
+fn contact_boundary(
+    scene: &Scene,
+    c: &ContactArc,
+    delta: f64,
+    fraction: &(dyn Fn(FaceId, DVec3) -> f64 + Sync),
+) -> Option<Boundary> {
+    let n = face_plane(scene, c.receiver).1.try_normalize()?;
+    let [a, b] = c.segment;
+    let across = n.cross(b - a).try_normalize()?;
+    boundary_across(scene, c.receiver, 0.5 * (a + b), across, delta, fraction)
 }
 
 fn arc_boundary(
@@ -239,6 +264,20 @@ fn arc_boundary(
     let swath = swath_normal(scene, light, arc)?;
     let across = (swath - n * swath.dot(n)).try_normalize()?;
     let r = arc.receiver_point - n * (arc.receiver_point - p0).dot(n);
+    boundary_across(scene, f, r, across, delta, fraction)
+}
+
+/// The boundary at `r` on face `f` from the fractions `delta` away on each side along
+/// `across`; `None` when a probe leaves the face.
+fn boundary_across(
+    scene: &Scene,
+    f: FaceId,
+    r: DVec3,
+    across: DVec3,
+    delta: f64,
+    fraction: &(dyn Fn(FaceId, DVec3) -> f64 + Sync),
+) -> Option<Boundary> {
+    let n = face_plane(scene, f).1.try_normalize()?;
     let (a, b) = (r + across * delta, r - across * delta);
     let pts: Vec<DVec3> = scene.face_points(f).collect();
     if !in_face(&pts, n, a) || !in_face(&pts, n, b) {
@@ -251,6 +290,10 @@ fn arc_boundary(
         Boundary::Penumbra
     } else if dark(fa) != dark(fb) {
         Boundary::Umbra
+    } else if dark(fa) {
+        Boundary::InUmbra
+    } else if lit(fa) {
+        Boundary::InLit
     } else {
         Boundary::Inner
     })

@@ -103,8 +103,13 @@ pub enum Boundary {
     Umbra,
     /// Between the penumbra and the lit region (all the light seen).
     Penumbra,
-    /// Inside the penumbra.
+    /// Inside the penumbra: part of the light seen on both sides.
     Inner,
+    /// Inside the umbra: none of the light seen on either side (an event hidden by other
+    /// occluders, or a contact in the shadow).
+    InUmbra,
+    /// Inside the lit region: the whole light seen on both sides.
+    InLit,
 }
 
 /// An arc: a validated sub-swath between two nodes.
@@ -154,6 +159,22 @@ pub struct SoftArcKey {
     pub receiver: Element,
 }
 
+/// A contact arc (§6.1 D0, §6.2): a contact or intersection i-edge's segment on a
+/// receiver face, where an occluder stands on or passes through the receiver and the
+/// radiance itself jumps. Its ends are i-vertices, not ESLs: the skeleton's arcs that
+/// reach a contact end on its segment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactArc {
+    /// The face the segment lies on.
+    pub receiver: FaceId,
+    /// The segment's two ends.
+    pub segment: [DVec3; 2],
+    /// Its order of discontinuity: always [`Discontinuity::D0`].
+    pub discontinuity: Discontinuity,
+    /// The boundary it is, once tagged ([`tag_boundaries`](super::tag_boundaries)).
+    pub boundary: Option<Boundary>,
+}
+
 /// The soft-shadow skeleton of one area light.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SoftGraph {
@@ -167,6 +188,9 @@ pub struct SoftGraph {
     pub nodes: Vec<SoftNode>,
     /// The arcs, ordered by key.
     pub arcs: Vec<SoftArc>,
+    /// The contact arcs (D0), by receiver face then in the i-mesh's order; empty until
+    /// the pipeline adds the i-mesh's segments ([`soft_shadows`](super::soft_shadows)).
+    pub contacts: Vec<ContactArc>,
 }
 
 impl SoftGraph {

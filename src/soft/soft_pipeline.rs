@@ -22,7 +22,7 @@ use super::soft_build::{SoftStats, soft_skeleton, tag_boundaries};
 #[cfg(doc)]
 use super::soft_fraction::shade_of_fraction;
 use super::soft_fraction::{LightError, LightSamples, light_partly_visible, visible_fraction};
-use super::soft_graph::SoftGraph;
+use super::soft_graph::{ContactArc, Discontinuity, SoftGraph};
 use super::soft_light::{AreaLight, AreaLightError, LightHits};
 use super::soft_pyramid::light_fully_visible_ignoring;
 use super::soft_receiver::soft_constraints;
@@ -185,7 +185,8 @@ impl<K: Kernel + ?Sized> Shader<'_, K> {
 }
 
 /// Runs the soft-shadow pipeline for `light` at `eps` over the scene of `hits` (which
-/// must not hold the light itself), with the contact segments of each face and
+/// must not hold the light itself), with the contact segments of each face (the
+/// graph's contact arcs, D0, and constraints of the receivers) and
 /// `per_side` light samples per side of each triangle of the light for the vertices'
 /// fractions ([`LightSamples::new`]; [`VERTEX_SAMPLES_PER_SIDE`] by default). Parallel over faces; the output is the same for any thread
 /// count.
@@ -205,6 +206,7 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
     let samples = LightSamples::new(light.vertices(), super::DEFAULT_SAMPLES_PER_SIDE)?;
     let vertex_samples = LightSamples::new(light.vertices(), per_side)?;
     let (mut graph, stats) = soft_skeleton(k, hits, light, eps, progress);
+    graph.contacts = contact_arcs(contacts);
     let shader = Shader {
         k,
         scene,
@@ -261,6 +263,21 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         sampled_vertices,
         samples: vertex_samples.len(),
     })
+}
+
+/// The contact arcs (D0) of the segments of each face, in face order.
+fn contact_arcs(contacts: &BTreeMap<FaceId, Vec<[DVec3; 2]>>) -> Vec<ContactArc> {
+    contacts
+        .iter()
+        .flat_map(|(&receiver, segs)| {
+            segs.iter().map(move |&segment| ContactArc {
+                receiver,
+                segment,
+                discontinuity: Discontinuity::D0,
+                boundary: None,
+            })
+        })
+        .collect()
 }
 
 /// The visible fraction at each vertex of `m`: 1 (0) when every triangle around it is

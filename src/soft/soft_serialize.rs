@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 
 use serde_json::{Value, json};
 
-use super::soft_graph::{SoftArc, SoftGraph, SoftNode};
+use super::soft_graph::{Boundary, SoftArc, SoftGraph, SoftNode};
 use crate::shadows::{element_name, ending_text, generator_name, rounded_point};
 use crate::stabbing::Generator;
 
@@ -34,13 +34,17 @@ fn node_text(n: &SoftNode, eps: f64) -> String {
     s
 }
 
+fn boundary_text(b: Option<Boundary>) -> String {
+    b.map_or_else(|| "untagged".to_owned(), |b| format!("{b:?}"))
+}
+
 fn arc_tags(a: &SoftArc) -> String {
-    let boundary = a.boundary.map_or_else(|| "untagged".to_owned(), |b| format!("{b:?}"));
-    format!("{:?} {:?} {boundary}", a.kind, a.discontinuity)
+    format!("{:?} {:?} {}", a.kind, a.discontinuity, boundary_text(a.boundary))
 }
 
 /// The readable form: the light, the counts, one line per node (`n0`, `n1`, … in key
-/// order) and per arc (kind, generators, ends, receiver, order and boundary).
+/// order), per arc (kind, generators, ends, receiver, order and boundary) and per
+/// contact arc (order, boundary, receiver, segment).
 #[must_use]
 pub fn soft_readable(graph: &SoftGraph) -> String {
     let eps = graph.eps;
@@ -68,11 +72,22 @@ pub fn soft_readable(graph: &SoftGraph) -> String {
             element_name(a.receiver)
         );
     }
+    for c in &graph.contacts {
+        let _ = writeln!(
+            s,
+            "contact {:?} {} on f{} from {} to {}",
+            c.discontinuity,
+            boundary_text(c.boundary),
+            c.receiver.0,
+            rounded_point(c.segment[0], eps),
+            rounded_point(c.segment[1], eps)
+        );
+    }
     s
 }
 
 /// The JSON form: light, ε, support faces, nodes and arcs with their keys, receivers,
-/// rounded receiver points and tags.
+/// rounded receiver points and tags, and the contact arcs (D0).
 #[must_use]
 pub fn soft_to_json(graph: &SoftGraph) -> Value {
     let eps = graph.eps;
@@ -112,11 +127,24 @@ pub fn soft_to_json(graph: &SoftGraph) -> Value {
             })
         })
         .collect();
+    let contacts: Vec<Value> = graph
+        .contacts
+        .iter()
+        .map(|c| {
+            json!({
+                "receiver": format!("f{}", c.receiver.0),
+                "segment": c.segment.map(|p| rounded_point(p, eps)),
+                "discontinuity": format!("{:?}", c.discontinuity),
+                "boundary": c.boundary.map(|b| format!("{b:?}")),
+            })
+        })
+        .collect();
     json!({
         "light": light_text(graph),
         "eps": eps,
         "support_faces": graph.support.iter().map(|f| format!("f{}", f.0)).collect::<Vec<_>>(),
         "nodes": nodes,
         "arcs": arcs,
+        "contacts": contacts,
     })
 }
