@@ -66,7 +66,11 @@ fn the_cornell_box_under_its_lamp() {
     let contacts = json["contacts"].as_array().expect("contact arcs");
     assert_eq!(contacts.len(), 8, "{contacts:?}");
     for c in contacts {
-        assert_eq!((c["discontinuity"].as_str(), c["receiver"].as_str()), (Some("D0"), Some("f0")), "{c}");
+        assert_eq!(
+            (c["discontinuity"].as_str(), c["receiver"].as_str()),
+            (Some("D0"), Some("f0")),
+            "{c}"
+        );
         assert!(matches!(c["boundary"].as_str(), Some("Umbra" | "InUmbra")), "{c}");
     }
     let umbra = contacts.iter().filter(|c| c["boundary"] == "Umbra").count();

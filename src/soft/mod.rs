@@ -35,7 +35,9 @@ pub use soft_fraction::{
     DEFAULT_SAMPLES_PER_SIDE, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL, LightError, LightSamples, light_partly_visible,
     shade_of_fraction, visible_fraction,
 };
-pub use soft_graph::{Boundary, ContactArc, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind};
+pub use soft_graph::{
+    Boundary, ContactArc, Discontinuity, SoftArc, SoftArcKey, SoftGraph, SoftNode, SoftNodeKey, SwathKind,
+};
 pub use soft_hourglass::{
     EseeeCandidate, EseeeError, HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass,
     SILHOUETTE_FILTER_SLACK_REL, eseee_all, eseee_candidates, eseee_silhouettes, eseee_triple, hourglass_edges,
