@@ -38,7 +38,7 @@ struct Timing {
     setup: Duration,
     phases: [Duration; 6],
     total: Duration,
-    counts: [usize; 5],
+    counts: [usize; 6],
 }
 
 fn time_run(scene: &Scene, light: &AreaLight, eps: f64, threads: usize) -> Result<Timing, CliError> {
@@ -72,6 +72,7 @@ fn time_run(scene: &Scene, light: &AreaLight, eps: f64, threads: usize) -> Resul
                 check_soft_graph(scene, &run.graph).len(),
                 run.leaking_regions,
                 run.sampled_vertices,
+                run.trace_points_added,
             ],
         })
     })
@@ -80,12 +81,13 @@ fn time_run(scene: &Scene, light: &AreaLight, eps: f64, threads: usize) -> Resul
 fn row(out: &mut String, threads: usize, t: &Timing) {
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
     let [e, c, s, tag, m, l] = t.phases.map(ms);
-    let [nodes, arcs, violations, leaking, sampled] = t.counts;
+    let [nodes, arcs, violations, leaking, sampled, traced] = t.counts;
     let _ = writeln!(
         out,
         "soft shadows  threads {threads}  setup {:8.1} ms  enumeration {e:8.1} ms  casting {c:8.1} ms  swaths {s:8.1} ms  \
          tagging {tag:8.1} ms  meshing and shading {m:8.1} ms  vertex fractions {l:8.1} ms  total {:8.1} ms  \
-         nodes {nodes} arcs {arcs} invariant violations {violations} leaking regions {leaking} sampled vertices {sampled}",
+         nodes {nodes} arcs {arcs} invariant violations {violations} leaking regions {leaking} sampled vertices {sampled} \
+         trace points added {traced}",
         ms(t.setup),
         ms(t.total),
     );
