@@ -246,6 +246,10 @@ fn bunny_on_floor_histogram() {
     for (k, n) in &hist {
         println!("  {n:6} {k}");
     }
+    println!("  EsV arcs open at pseudo-ESLs that are not crossing, by their other end:");
+    for (k, n) in &pseudo_partners(&scene, &graph, &v) {
+        println!("  {n:6} {k}");
+    }
     let Some((largest, _)) = hist.iter().max_by_key(|(k, n)| (**n, std::cmp::Reverse(*k))) else {
         return;
     };
@@ -256,4 +260,114 @@ fn bunny_on_floor_histogram() {
             print_around(&graph, node);
         }
     }
+}
+
+/// The EsV arcs open at a pseudo-ESL that is not crossing, counted by the node at their
+/// other end: a pseudo-ESL whose face shares an edge with the first one's (on the EsV
+/// swath of their common vertex, the two planes crossed one after the other along the
+/// light edge), any other pseudo-ESL, or the other node's kind.
+fn pseudo_partners(scene: &Scene, graph: &SoftGraph, v: &[Violation]) -> BTreeMap<String, usize> {
+    let mut out: BTreeMap<String, usize> = BTreeMap::new();
+    for x in v {
+        let Violation::OpenEnd { arc, node, .. } = *x else {
+            continue;
+        };
+        let (a, n) = (&graph.arcs[arc], &graph.nodes[node]);
+        let (epsvis::SwathKind::EsV, epsvis::EslKind::Pseudo, false, Some(f)) =
+            (a.kind, n.kind, n.crossing, n.plane_face)
+        else {
+            continue;
+        };
+        let other = &graph.nodes[if a.ends[0] == node { a.ends[1] } else { a.ends[0] }];
+        let adjacent = |g: epsvis::FaceId| scene.face_edges(f).any(|e| scene.edge_faces(e).contains(&g));
+        let key = match (other.kind, other.plane_face) {
+            (epsvis::EslKind::Pseudo, Some(g)) if adjacent(g) => "pseudo-ESL of an adjacent face".to_owned(),
+            (epsvis::EslKind::Pseudo, _) => "another pseudo-ESL".to_owned(),
+            (kind, _) => format!("{kind:?}"),
+        };
+        *out.entry(key).or_default() += 1;
+    }
+    out
+}
+
+/// Five faces of the bunny on its floor, cut around one of its open ends of an EsV arc
+/// at a pseudo-ESL (the largest kind of `bunny_on_floor_histogram`) and reduced face by
+/// face while that open end stays: the coordinates are the bunny's, the light is the
+/// bunny scene's square light (`square_light_above` at `SQUARE_LIGHT_SIDE_DIAGONALS`)
+/// and ε its default, written out. Face 2 is seen edge-on from the point where its
+/// plane crosses light edge 1; face 4 crosses that plane at vertex 3, its edge 4
+/// (vertices 3 and 5) rising 4.2 ε above it over about 300 ε. Exactly, the lines of
+/// the two-plane sub-swath of edge 8 between the pseudo-ESLs of vertices 4 and 3 all
+/// cross face 4, the pseudo-ESL of vertex 4 included. At this ε that pseudo-ESL
+/// passes within ε of edge 4, meets it as a generator (the face is hit along that
+/// edge only and passes, fig. 4.6) and lands on face 0, as the lines of the EsV
+/// sub-swath of vertex 4 before it do (all within ε of edge 4); the two-plane
+/// midline, a few ε from vertex 3, meets edges 4 and 6 within ε too, but there the
+/// multiface of faces 4 and 1 closes the BlockerFan (and edge 6, between them, is
+/// `Block`): it lands on face 4. The receiver changes between the end node and the
+/// midline where the swath's line meets face 4 at ε from edge 4, which is no ESL, so
+/// no node separates the two receivers, and the EsV arc's end on face 0 is closed by
+/// nothing.
+fn bunny_fold() -> (Scene, AreaLight, f64) {
+    let points: [[f64; 3]; 12] = [
+        [-0.004511, 0.078806, 0.058132],
+        [-0.004504, 0.080151, 0.057723],
+        [-0.005507, 0.078785, 0.057984],
+        [-0.004502, 0.085656, 0.057277],
+        [-0.004498, 0.087036, 0.057127],
+        [-0.005501, 0.087033, 0.057134],
+        [-0.005496, 0.092566, 0.056262],
+        [-0.004508, 0.084274, 0.057286],
+        [-0.005499, 0.085642, 0.057091],
+        [-0.0035, 0.085669, 0.057293],
+        [-0.006499, 0.092559, 0.056342],
+        [-0.006498, 0.093928, 0.05565],
+    ];
+    let faces = vec![
+        vec![0, 1, 2],
+        vec![7, 3, 8],
+        vec![3, 9, 4],
+        vec![10, 6, 11],
+        vec![8, 3, 5],
+    ];
+    let scene = from_mesh((points.iter().map(|p| DVec3::from_array(*p)).collect(), faces));
+    let (y, x0, x1, z0, z1) = (
+        0.472_887_521_897_682_46,
+        -0.045_397_152_189_768_24,
+        0.011_716_152_189_768_25,
+        -0.030_093_652_189_768_24,
+        0.027_019_652_189_768_248,
+    );
+    let light = AreaLight::new(vec![
+        DVec3::new(x0, y, z0),
+        DVec3::new(x1, y, z0),
+        DVec3::new(x1, y, z1),
+        DVec3::new(x0, y, z1),
+    ])
+    .expect("a light");
+    (scene, light, 5.711_330_437_953_649e-6)
+}
+
+/// The reduced bunny fold ([`bunny_fold`]) has exactly its one known violation, the
+/// open end of the EsV arc of vertex 4 at the pseudo-ESL of face 2 on face 0: the test
+/// fails when it goes (the mechanism is fixed: update this test and the README) or
+/// when another appears.
+#[test]
+fn bunny_fold_open_end_is_the_known_one() {
+    let (scene, light, eps) = bunny_fold();
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, eps);
+    let graph = soft_skeleton(&k, &hits, &light, eps, &()).0;
+    let found: Vec<String> = check_soft_graph(&scene, &graph)
+        .iter()
+        .map(|v| entry("bunny-fold", &graph, v))
+        .collect();
+    assert_eq!(
+        found,
+        vec![
+            "bunny-fold | OpenEnd EsV at Pseudo | arc [LightEdge(1), Vertex(VertexId(4)), Edge(EdgeId(4))] \
+             | node [LightEdge(1), Vertex(VertexId(4))] plane Some(FaceId(2)) | face 0"
+                .to_owned()
+        ]
+    );
 }
