@@ -3,81 +3,16 @@
 
 mod common;
 
+use common::soft_scenes::{
+    Builder, crossing_bars, floor, print_kinds, skeleton, square_light, three_bars, turned_box, v,
+};
+
 use epsvis::{
     AreaLight, AreaLightError, Boundary, Discontinuity, EslKind, FaceId, FilteredKernel, Generator, GridHits,
-    LoadOptions, Scene, SceneObject, SoftGraph, SwathKind, Violation, check_soft_graph, soft_constraints,
-    soft_readable, soft_skeleton, soft_to_json, tag_boundaries,
+    LoadOptions, Scene, SoftGraph, SwathKind, Violation, check_soft_graph, soft_constraints, soft_readable,
+    soft_to_json, tag_boundaries,
 };
 use glam::DVec3;
-
-fn v(x: f64, y: f64, z: f64) -> DVec3 {
-    DVec3::new(x, y, z)
-}
-
-/// A square light of side `side` at height `y`, centred on the y axis, facing down.
-fn square_light(side: f64, y: f64) -> AreaLight {
-    let h = 0.5 * side;
-    AreaLight::new(vec![v(-h, y, -h), v(h, y, -h), v(h, y, h), v(-h, y, h)]).expect("a square light")
-}
-
-/// A scene builder: objects of convex faces given by their corner points.
-#[derive(Default)]
-struct Builder {
-    vertices: Vec<DVec3>,
-    faces: Vec<Vec<u32>>,
-    objects: Vec<SceneObject>,
-}
-
-impl Builder {
-    fn object(mut self, name: &str, vertices: &[DVec3], faces: &[Vec<u32>]) -> Builder {
-        let base = self.vertices.len() as u32;
-        let start = self.faces.len() as u32;
-        self.vertices.extend_from_slice(vertices);
-        self.faces
-            .extend(faces.iter().map(|f| f.iter().map(|i| i + base).collect()));
-        self.objects.push(SceneObject {
-            name: name.into(),
-            faces: start..self.faces.len() as u32,
-        });
-        self
-    }
-
-    fn build(self) -> Scene {
-        Scene::from_objects(self.vertices, self.faces, self.objects).expect("a valid scene")
-    }
-}
-
-/// A floor quad at y = 0, facing up.
-fn floor(half: f64) -> (Vec<DVec3>, Vec<Vec<u32>>) {
-    let h = half;
-    (
-        vec![v(-h, 0., -h), v(-h, 0., h), v(h, 0., h), v(h, 0., -h)],
-        vec![vec![0, 1, 2, 3]],
-    )
-}
-
-/// A box of half-size `h` centred at `c`, turned by `turn` radians about the y axis,
-/// faces outwards.
-fn turned_box(c: DVec3, h: DVec3, turn: f64) -> (Vec<DVec3>, Vec<Vec<u32>>) {
-    let (s, co) = turn.sin_cos();
-    let rot = |p: DVec3| v(co * p.x + s * p.z, p.y, -s * p.x + co * p.z);
-    let mut vs = Vec::new();
-    for i in 0..8 {
-        let sx = if i & 1 == 0 { -1.0 } else { 1.0 };
-        let sy = if i & 2 == 0 { -1.0 } else { 1.0 };
-        let sz = if i & 4 == 0 { -1.0 } else { 1.0 };
-        vs.push(c + rot(v(sx * h.x, sy * h.y, sz * h.z)));
-    }
-    let faces = vec![
-        vec![0, 4, 6, 2], // -x
-        vec![1, 3, 7, 5], // +x
-        vec![0, 1, 5, 4], // -y
-        vec![2, 6, 7, 3], // +y
-        vec![0, 2, 3, 1], // -z
-        vec![4, 5, 7, 6], // +z
-    ];
-    (vs, faces)
-}
 
 /// A box turned by 0.3 rad floating over a floor, under a unit square light.
 fn box_scene() -> (Scene, AreaLight) {
@@ -88,13 +23,6 @@ fn box_scene() -> (Scene, AreaLight) {
         .object("floor", &fv, &ff)
         .build();
     (scene, square_light(1.0, 3.0))
-}
-
-fn skeleton(scene: &Scene, light: &AreaLight) -> (SoftGraph, epsvis::SoftStats) {
-    let k = FilteredKernel::new();
-    let eps = scene.default_eps();
-    let hits = GridHits::new(scene, &k, eps);
-    soft_skeleton(&k, &hits, light, eps, &())
 }
 
 /// The fraction of the light seen from `x`, by `n × n` samples on the light (its border
@@ -185,18 +113,6 @@ fn light_vertex_silhouette_vertices(scene: &Scene, light: &AreaLight, i: usize) 
     let k = FilteredKernel::new();
     let sil = epsvis::silhouette_edges(&k, scene, epsvis::Light::Point(light.vertex(i)));
     epsvis::silhouette_vertices(scene, &sil)
-}
-
-fn print_kinds(g: &SoftGraph) {
-    let mut nodes = std::collections::BTreeMap::new();
-    for n in &g.nodes {
-        *nodes.entry(format!("{:?}", n.kind)).or_insert(0) += 1;
-    }
-    let mut arcs = std::collections::BTreeMap::new();
-    for a in &g.arcs {
-        *arcs.entry(format!("{:?} {:?}", a.kind, a.discontinuity)).or_insert(0) += 1;
-    }
-    println!("nodes {nodes:?}\narcs {arcs:?}");
 }
 
 fn has_node(g: &SoftGraph, kind: EslKind, generators: &[Generator]) -> bool {
@@ -498,73 +414,6 @@ fn the_check_finds_open_ends_missing_nodes_and_disorder() {
     assert!(check_soft_graph(&scene, &bad).contains(&Violation::NodeOrder { node: 1 }));
 }
 
-/// Two thin bars crossing at different heights under the light: the shadow of the
-/// upper bar's edges crosses the lower bar's edges, and as the light point slides
-/// along a light edge the line through both edges sweeps a quadric (EsEE, §6.4).
-fn crossing_bars() -> Scene {
-    let (av, af) = turned_box(v(0.0, 2.0, 0.0), v(1.2, 0.05, 0.08), 0.2);
-    let (bv, bf) = turned_box(v(0.1, 1.0, 0.05), v(0.08, 0.05, 1.2), -0.15);
-    let (fv, ff) = floor(8.0);
-    Builder::default()
-        .object("upper", &av, &af)
-        .object("lower", &bv, &bf)
-        .object("floor", &fv, &ff)
-        .build()
-}
-
-#[test]
-fn crossing_bars_give_quadric_swaths_sampled_on_their_receivers() {
-    let scene = crossing_bars();
-    let light = square_light(1.0, 3.0);
-    let (g, stats) = skeleton(&scene, &light);
-    println!("{stats:?}");
-    print_kinds(&g);
-    let violations = check_soft_graph(&scene, &g);
-    assert!(violations.is_empty(), "{violations:?}\n{}", soft_readable(&g));
-    let quadric: Vec<_> = g.arcs.iter().filter(|a| a.kind == SwathKind::EsEE).collect();
-    assert!(!quadric.is_empty(), "no EsEE arc");
-    // Each bar's shadow crosses the other's: some EsEE swath has an edge of each bar
-    // (the upper bar's vertices are 0..8, the lower's 8..16).
-    let bar = |e: epsvis::EdgeId| scene.edge_vertices(e)[0].0 / 8;
-    assert!(quadric.iter().any(|a| match a.swath[..] {
-        [_, Generator::Edge(x), Generator::Edge(y)] => bar(x) != bar(y),
-        _ => false,
-    }));
-    for a in quadric {
-        let [Generator::LightEdge(j), Generator::Edge(x), Generator::Edge(y)] = a.swath[..] else {
-            panic!("{a:?}")
-        };
-        // A quadric: the light edge and the two scene edges pairwise skew.
-        let eps = scene.default_eps();
-        assert!(!epsvis::is_planar(
-            light.edge(j as usize),
-            scene.edge_points(x),
-            scene.edge_points(y),
-            eps
-        ));
-        // Its end nodes lie on the swath: on the light edge or at one of its vertices.
-        for n in a.ends {
-            let gens = &g.nodes[n].generators;
-            let on = [
-                Generator::LightEdge(j),
-                Generator::LightVertex(j),
-                Generator::LightVertex((j + 1) % 4),
-            ];
-            assert!(gens.iter().any(|x| on.contains(x)), "{gens:?}");
-        }
-        if let epsvis::Element::Face(f) = a.receiver
-            && a.span[1] > a.span[0]
-        {
-            assert!(a.samples.len() >= 2, "{a:?}");
-            let (p0, n) = epsvis::face_plane(&scene, f);
-            let n = n.normalize();
-            for p in &a.samples {
-                assert!((*p - p0).dot(n).abs() <= 1e-9 * scene.diagonal(), "{p} off f{}", f.0);
-            }
-        }
-    }
-}
-
 #[test]
 fn rays_from_the_lamp_pass_the_ceiling_only_without_its_support_faces() {
     let (scene, light) = cornell();
@@ -591,57 +440,6 @@ fn rays_from_the_lamp_pass_the_ceiling_only_without_its_support_faces() {
     // ...unless the faces supporting the light are ignored: it reaches the floor.
     let lhits = epsvis::LightHits::new(&hits, ceiling);
     assert_eq!(cast(&lhits), Some(epsvis::Element::Face(FaceId(floor))));
-}
-
-/// Three thin bars crossing above one another in three directions: for some points
-/// of the light edges, the lines through two bars' edges meet the third bar's edge
-/// (EsEEE, §6.4: the hourglass of the light edge and an edge, E4 through the four).
-fn three_bars() -> Scene {
-    let (av, af) = turned_box(v(0.0, 2.2, 0.0), v(0.04, 0.03, 1.5), 0.0);
-    let (bv, bf) = turned_box(v(0.0, 1.6, 0.0), v(0.04, 0.03, 1.5), 1.0);
-    let (cv, cf) = turned_box(v(0.0, 1.0, 0.0), v(0.04, 0.03, 1.5), 2.0);
-    let (fv, ff) = floor(8.0);
-    Builder::default()
-        .object("a", &av, &af)
-        .object("b", &bv, &bf)
-        .object("c", &cv, &cf)
-        .object("floor", &fv, &ff)
-        .build()
-}
-
-#[test]
-fn three_crossing_bars_give_eseee_nodes_on_quadric_arcs() {
-    let scene = three_bars();
-    let light = square_light(1.0, 3.0);
-    let (g, stats) = skeleton(&scene, &light);
-    println!("{stats:?}");
-    print_kinds(&g);
-    let violations = check_soft_graph(&scene, &g);
-    assert!(violations.is_empty(), "{violations:?}");
-    let k = FilteredKernel::new();
-    let eps = scene.default_eps();
-    let bar = |e: epsvis::EdgeId| scene.edge_vertices(e)[0].0 / 8;
-    let mut three_bars = 0;
-    for (i, n) in g.nodes.iter().enumerate().filter(|(_, n)| n.kind == EslKind::EsEEE) {
-        let [
-            Generator::LightEdge(j),
-            Generator::Edge(a),
-            Generator::Edge(b),
-            Generator::Edge(c),
-        ] = n.generators[..]
-        else {
-            panic!("{n:?}")
-        };
-        let [p, q] = light.edge(j as usize);
-        assert!(epsvis::Kernel::edge_hit(&k, p, q, n.line, eps), "{n:?}");
-        for e in [a, b, c] {
-            let [x, y] = scene.edge_points(e);
-            assert!(epsvis::Kernel::edge_hit(&k, x, y, n.line, eps), "{n:?}");
-        }
-        three_bars += usize::from(bar(a) != bar(b) && bar(b) != bar(c) && bar(a) != bar(c));
-        assert!(g.arcs.iter().any(|x| x.ends.contains(&i)), "n{i} ends no arc");
-    }
-    assert!(three_bars > 0, "no EsEEE through the three bars");
 }
 
 /// The intervals of segments along `dir` from `o`, each sorted.
@@ -760,54 +558,5 @@ fn corpus_scenes_under_a_square_light_are_well_formed() {
         );
         assert!(violations.is_empty(), "{name}: {violations:?}");
         insta::assert_snapshot!(format!("soft-corpus-{}", name.replace('/', "__")), soft_readable(&g));
-    }
-}
-
-/// The inner EsEE arcs of the crossing bars (inside the penumbra, where the visible
-/// fraction changes along them) are sampled until the fraction changes by at most
-/// [`QUADRIC_FRACTION_STEP`] between consecutive points (§6.5), or to the point cap;
-/// the chord-refined points are kept.
-#[test]
-fn inner_quadric_traces_follow_the_visible_light() {
-    use epsvis::{
-        ESEE_MAX_TRACE_POINTS, IMesh, LightHits, LightSamples, QUADRIC_FRACTION_STEP, VERTEX_SAMPLES_PER_SIDE,
-        soft_shadows, visible_fraction,
-    };
-    let scene = crossing_bars();
-    let light = square_light(1.0, 3.0);
-    let (k, eps) = (FilteredKernel::new(), scene.default_eps());
-    let hits = GridHits::new(&scene, &k, eps);
-    let contacts = IMesh::build(&scene, eps).segments_by_face();
-    let run = soft_shadows(&k, &hits, &light, eps, &contacts, VERTEX_SAMPLES_PER_SIDE, &()).expect("a light");
-    let (plain, _) = skeleton(&scene, &light);
-    let samples = LightSamples::new(light.vertices(), VERTEX_SAMPLES_PER_SIDE).expect("a light");
-    let lhits = LightHits::new(&hits, run.graph.support.clone());
-    let inner: Vec<&epsvis::SoftArc> = run
-        .graph
-        .arcs
-        .iter()
-        .filter(|a| a.kind == SwathKind::EsEE && a.boundary == Some(Boundary::Inner))
-        .collect();
-    assert!(!inner.is_empty(), "no inner EsEE arc");
-    println!(
-        "{} inner EsEE arcs, {} trace points added",
-        inner.len(),
-        run.trace_points_added
-    );
-    assert!(run.trace_points_added > 0, "nothing to refine on the crossing bars");
-    for a in inner {
-        let epsvis::Element::Face(f) = a.receiver else { continue };
-        let fraction = |p: DVec3| visible_fraction(&k, &scene, &lhits, &samples, f, p, eps);
-        let capped = a.samples.len() >= ESEE_MAX_TRACE_POINTS;
-        for w in a.samples.windows(2) {
-            let change = (fraction(w[1]) - fraction(w[0])).abs();
-            assert!(capped || change <= QUADRIC_FRACTION_STEP, "{change} on {a:?}");
-        }
-        let before = plain
-            .arcs
-            .iter()
-            .find(|b| b.swath == a.swath && b.span == a.span)
-            .expect("same arc");
-        assert!(before.samples.iter().all(|p| a.samples.contains(p)), "{a:?}");
     }
 }

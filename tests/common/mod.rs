@@ -4,6 +4,7 @@
 
 pub mod eps_features;
 pub mod shadow;
+pub mod soft_scenes;
 
 use epsvis::{Direction, Line};
 use epsvis_generators as generators;
