@@ -65,8 +65,13 @@ pub struct ProbeRay {
     pub inv_dir: DVec3,
     /// `|dir|²`.
     pub dir_len2: f64,
-    unit: DVec3,
-    scale: f64,
+    pub(super) unit: DVec3,
+    pub(super) scale: f64,
+    /// Whether [`ProbeRay::box_entry`] may take its straight-line form
+    /// ([`ProbeRay::box_entry_regular`]): the origin, `t_max` and every component of `dir`
+    /// and of its reciprocal finite and non-zero (`dir`), so that no slab parameter is a
+    /// NaN.
+    regular: bool,
 }
 
 impl ProbeRay {
@@ -74,12 +79,19 @@ impl ProbeRay {
     #[must_use]
     pub fn new(line: HalfLine) -> ProbeRay {
         let scale = unit_scale(line.dir);
+        let inv_dir = DVec3::ONE / line.dir;
+        let regular = line.origin.is_finite()
+            && line.t_max.is_finite()
+            && line.dir.is_finite()
+            && inv_dir.is_finite()
+            && line.dir.cmpne(DVec3::ZERO).all();
         ProbeRay {
             line,
-            inv_dir: DVec3::ONE / line.dir,
+            inv_dir,
             dir_len2: line.dir.length_squared(),
             unit: line.dir * scale,
             scale,
+            regular,
         }
     }
 
@@ -90,10 +102,38 @@ impl ProbeRay {
         self.box_entry(lo, hi).is_some()
     }
 
-    /// The first parameter of `[0, t_max]` in the closed box `[lo, hi]`, if any.
+    /// The first parameter of `[0, t_max]` in the closed box `[lo, hi]`, if any (a zero
+    /// entry may come as `-0.0` or `+0.0`). The box must hold no NaN.
     #[inline]
     #[must_use]
     pub fn box_entry(&self, lo: DVec3, hi: DVec3) -> Option<f64> {
+        if self.regular {
+            self.box_entry_regular(lo, hi)
+        } else {
+            self.box_entry_general(lo, hi)
+        }
+    }
+
+    /// [`ProbeRay::box_entry`] for a regular ray, without branches on the axes: every
+    /// slab parameter `(lo − o) · (1/u)` is a product of a non-NaN number and a finite
+    /// non-zero one, never a NaN, so the comparisons below pick the same minima and
+    /// maxima as `f64::min` and `f64::max` in [`ProbeRay::box_entry_general`] (up to
+    /// the sign of a zero, which compares equal), over the axes in any order.
+    #[inline]
+    fn box_entry_regular(&self, lo: DVec3, hi: DVec3) -> Option<f64> {
+        let (o, inv) = (self.line.origin, self.inv_dir);
+        let (x0, x1) = ordered((lo.x - o.x) * inv.x, (hi.x - o.x) * inv.x);
+        let (y0, y1) = ordered((lo.y - o.y) * inv.y, (hi.y - o.y) * inv.y);
+        let (z0, z1) = ordered((lo.z - o.z) * inv.z, (hi.z - o.z) * inv.z);
+        let t0 = larger(larger(0.0, x0), larger(y0, z0));
+        let t1 = smaller(smaller(self.line.t_max, x1), smaller(y1, z1));
+        (t0 <= t1).then_some(t0)
+    }
+
+    /// [`ProbeRay::box_entry`] for any ray: per axis, a zero component keeps the line in
+    /// that slab for every parameter or for none.
+    #[inline]
+    pub(crate) fn box_entry_general(&self, lo: DVec3, hi: DVec3) -> Option<f64> {
         let (o, u) = (self.line.origin, self.line.dir);
         let (mut t0, mut t1) = (0.0f64, self.line.t_max);
         for a in 0..3 {
@@ -117,6 +157,25 @@ impl std::ops::Deref for ProbeRay {
     fn deref(&self) -> &HalfLine {
         &self.line
     }
+}
+
+/// `(a, b)` in increasing order (for numbers that are not NaN).
+#[inline]
+fn ordered(a: f64, b: f64) -> (f64, f64) {
+    if a < b { (a, b) } else { (b, a) }
+}
+
+/// The larger of two numbers that are not NaN (one instruction, where `f64::max` needs
+/// the NaN cases).
+#[inline]
+fn larger(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
+}
+
+/// The smaller of two numbers that are not NaN.
+#[inline]
+fn smaller(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
 }
 
 /// `t` as a key: positive values as they are, anything else (including `-0.0`) as `+0.0`,
@@ -210,11 +269,12 @@ pub fn segment_key(ray: &ProbeRay, a: DVec3, b: DVec3, eps: f64) -> Option<f64> 
 /// ε-slab and in every side's half-space pushed out by ε: clipping the ray by those
 /// (Cyrus–Beck) rejects most misses at once. When the slab's entry is already inside the
 /// prism it is the key; otherwise the capsules of the sides that the clipped ray comes
-/// within ε of (in the plane) decide. The polygon's box grown by `eps` is tested first.
+/// within ε of (in the plane) decide. The polygon's box grown by `eps` is tested first (by the
+/// general slab test of [`ProbeRay`], the reference of its straight-line form).
 #[must_use]
 pub fn polygon_key(ray: &ProbeRay, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
     let (lo, hi) = polygon_probe_box(points, eps);
-    if !ray.meets_box(lo, hi) {
+    if ray.box_entry_general(lo, hi).is_none() {
         return None;
     }
     polygon_key_in_box(ray, points, normal, eps)
@@ -283,7 +343,7 @@ fn side_out_of_reach(o: DVec3, u: DVec3, a: DVec3, b: DVec3, n: DVec3, reach: (f
 /// The parameters for which the line is within `eps` of the plane through `p0` with unit
 /// normal `n`: `None` when never, `(-∞, +∞)` when always.
 #[inline]
-fn slab(o: DVec3, u: DVec3, p0: DVec3, n: DVec3, eps: f64) -> Option<(f64, f64)> {
+pub(super) fn slab(o: DVec3, u: DVec3, p0: DVec3, n: DVec3, eps: f64) -> Option<(f64, f64)> {
     let h0 = n.dot(o - p0);
     let hu = n.dot(u);
     if hu == 0.0 {
@@ -294,11 +354,11 @@ fn slab(o: DVec3, u: DVec3, p0: DVec3, n: DVec3, eps: f64) -> Option<(f64, f64)>
 }
 
 /// The clip of a slab interval by the side planes of a polygon.
-struct PrismClip {
+pub(super) struct PrismClip {
     /// By the side planes themselves: `(start, end, whether the start moved)`, or `None`.
-    inner: Option<(f64, f64, bool)>,
+    pub(super) inner: Option<(f64, f64, bool)>,
     /// By the side planes pushed out by ε (non-empty).
-    outer: (f64, f64),
+    pub(super) outer: (f64, f64),
 }
 
 /// Clips `[t0, t1]` by the planes through the sides orthogonal to the polygon (inward

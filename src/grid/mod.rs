@@ -10,12 +10,14 @@
 //! * [`grid_sparse`], [`grid_build`]: the hollow array and the grid;
 //! * [`grid_traversal`], [`grid_skip`]: the fat-ray walk with ordered, lazy release,
 //!   and its empty-space skipping;
-//! * [`ray_sphere`], [`ray_cylinder`], [`fat_probe`]: the geometric tests;
+//! * [`ray_sphere`], [`ray_cylinder`], [`fat_probe`]: the geometric tests, and
+//!   `face_probe`: the faces' records for them;
 //! * [`cast_brute`], [`grid_bvh`], [`ray_sets`]: references and benchmarks.
 
 pub mod bounder;
 pub mod box_overlap;
 pub mod cast_brute;
+mod face_probe;
 pub mod fat_probe;
 pub mod grid_build;
 pub mod grid_bvh;
@@ -25,6 +27,8 @@ pub mod grid_skip;
 pub mod grid_sparse;
 pub mod grid_traversal;
 pub mod homogeneous;
+#[cfg(test)]
+mod probe_equivalence;
 pub mod ray_cylinder;
 pub mod ray_sets;
 pub mod ray_sphere;

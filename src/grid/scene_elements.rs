@@ -3,10 +3,8 @@
 
 use super::bounder::{Bounder, FatElements};
 use super::box_overlap::{boxes_overlap, points_bbox, polygon_overlaps_box, segment_overlaps_box};
-use super::fat_probe::{
-    HalfLine, ProbeRay, point_closest, point_key, polygon_closest, polygon_key_in_box, polygon_probe_box,
-    segment_closest, segment_key,
-};
+use super::face_probe::FaceRecords;
+use super::fat_probe::{HalfLine, ProbeRay, point_closest, point_key, segment_closest, segment_key};
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use glam::DVec3;
 
@@ -61,9 +59,10 @@ pub struct SceneElements<'s> {
     /// Per face (in index order): the start of its corners, then its normal, in `face_points`.
     face_starts: Vec<u32>,
     face_points: Vec<DVec3>,
-    /// Per face, the box its probe tests first ([`polygon_probe_box`]), kept apart so
-    /// that most misses are rejected without reading the corners.
-    face_probe_boxes: Vec<(DVec3, DVec3)>,
+    /// Per face, the record its probe reads (`face_probe`): the box it tests first,
+    /// so that most misses are rejected without reading the corners, then the normal
+    /// and the sides with their planes.
+    face_records: FaceRecords,
     bounds: (DVec3, DVec3),
     /// Every element's inflated box, in index order (computed once: the casting tests
     /// it for every candidate the grid proposes).
@@ -107,10 +106,11 @@ impl<'s> SceneElements<'s> {
             }
         }
         face_starts.push(face_points.len() as u32);
-        let face_probe_boxes = face_starts
-            .windows(2)
-            .map(|w| polygon_probe_box(&face_points[w[0] as usize..w[1] as usize - 1], eps))
-            .collect();
+        let mut face_records = FaceRecords::default();
+        for w in face_starts.windows(2) {
+            let (s, e) = (w[0] as usize, w[1] as usize);
+            face_records.push(&face_points[s..e - 1], face_points[e - 1], eps);
+        }
         let first_edge = vertices.len() as u32;
         let first_face = first_edge + edges.len() as u32;
         let mut elements = SceneElements {
@@ -126,7 +126,7 @@ impl<'s> SceneElements<'s> {
             edges,
             face_starts,
             face_points,
-            face_probe_boxes,
+            face_records,
             bounds: (lo, hi),
             boxes: Vec::new(),
         };
@@ -183,13 +183,17 @@ impl<'s> SceneElements<'s> {
     /// smallest distance (the crossing, when the ray crosses the face), at or after the key.
     #[must_use]
     pub fn closest_approach(&self, e: Element, ray: &HalfLine) -> (f64, f64) {
-        match self.geometry(self.index_of(e) as usize) {
+        let i = self.index_of(e);
+        if i >= self.first_face {
+            return self.face_records.closest((i - self.first_face) as usize, ray);
+        }
+        match self.geometry(i as usize) {
             Geometry::Point(p) => point_closest(ray, p),
             Geometry::Segment(a, b) => {
                 let (t, _, d2) = segment_closest(ray, a, b);
                 (t, d2)
             }
-            Geometry::Polygon(pts, n) => polygon_closest(ray, pts, n),
+            Geometry::Polygon(..) => unreachable!("a vertex or edge index"),
         }
     }
 
@@ -225,6 +229,37 @@ impl<'s> SceneElements<'s> {
             let (a, b) = self.bbox(i);
             (lo.min(a), hi.max(b))
         })
+    }
+}
+
+#[cfg(test)]
+impl SceneElements<'_> {
+    /// The probe of element `i` by the reference tests of `fat_probe` on its geometry
+    /// (the faces' corners and normal, not their records).
+    pub(crate) fn reference_probe(&self, i: usize, ray: &ProbeRay) -> Option<f64> {
+        match self.geometry(i) {
+            Geometry::Point(p) => super::fat_probe::point_key(ray, p, self.eps),
+            Geometry::Segment(a, b) => super::fat_probe::segment_key(ray, a, b, self.eps),
+            Geometry::Polygon(pts, n) => super::fat_probe::polygon_key(ray, pts, n, self.eps),
+        }
+    }
+
+    /// The closest approach of the ray to face index `i` by the reference
+    /// [`polygon_closest`](crate::polygon_closest).
+    pub(crate) fn reference_face_closest(&self, i: usize, ray: &HalfLine) -> (f64, f64) {
+        match self.geometry(i) {
+            Geometry::Polygon(pts, n) => super::fat_probe::polygon_closest(ray, pts, n),
+            _ => unreachable!("a face index"),
+        }
+    }
+
+    /// The corners of element `i` (one for a vertex, two for an edge).
+    pub(crate) fn corners(&self, i: usize) -> Vec<DVec3> {
+        match self.geometry(i) {
+            Geometry::Point(p) => vec![p],
+            Geometry::Segment(a, b) => vec![a, b],
+            Geometry::Polygon(pts, _) => pts.to_vec(),
+        }
     }
 }
 
@@ -344,7 +379,7 @@ impl FatElements for SceneElements<'_> {
         } else if i < self.first_face {
             self.edges[(i - self.first_edge) as usize][0].x
         } else {
-            self.face_probe_boxes[(i - self.first_face) as usize].0.x
+            self.face_records.touch((i - self.first_face) as usize)
         }
     }
 
@@ -355,16 +390,14 @@ impl FatElements for SceneElements<'_> {
 
     #[inline]
     fn probe(&self, i: usize, ray: &ProbeRay) -> Option<f64> {
-        if i as u32 >= self.first_face {
-            let (lo, hi) = self.face_probe_boxes[i - self.first_face as usize];
-            if !ray.meets_box(lo, hi) {
-                return None;
-            }
-        }
-        match self.geometry(i) {
-            Geometry::Point(p) => point_key(ray, p, self.eps),
-            Geometry::Segment(a, b) => segment_key(ray, a, b, self.eps),
-            Geometry::Polygon(pts, n) => polygon_key_in_box(ray, pts, n, self.eps),
+        let i = i as u32;
+        if i < self.first_edge {
+            point_key(ray, self.vertices[i as usize], self.eps)
+        } else if i < self.first_face {
+            let [a, b] = self.edges[(i - self.first_edge) as usize];
+            segment_key(ray, a, b, self.eps)
+        } else {
+            self.face_records.probe((i - self.first_face) as usize, ray, self.eps)
         }
     }
 }
