@@ -5,9 +5,10 @@
 //! inside and outside the grid). The BVH baseline must agree too.
 
 use epsvis::{
-    Bounder, BvhBaseline, BvhScratch, CastEnd, CastScratch, CellIndexKind, Element, FatElements, Grid, GridOptions,
-    GridSizing, HalfLine, ProbeRay, RayHit, Scene, SceneElements, SplitMix64, brute_hits, cast_brute, polygon_key,
-    random_lines,
+    BatchOutcome, Bounder, BvhBaseline, BvhCaster, BvhScratch, CastEnd, CastScratch, CellIndexKind, Element,
+    FatElements, Grid, GridCaster, GridOptions, GridSizing, HalfLine, LoadOptions, ProbeRay, RayHit, Scene,
+    SceneElements, SplitMix64, brute_hits, cast_all_hits, cast_brute, cast_light_to_vertices, light_above,
+    light_to_vertex_rays, polygon_key, random_lines, stand_in_blocker,
 };
 use glam::DVec3;
 use std::ops::ControlFlow;
@@ -340,4 +341,69 @@ fn inflated_boxes_contain_the_key_points() {
         }
     }
     assert!(n > 100);
+}
+
+/// The random lines of [`bench_random_lines_through_grid_and_bvh`]: the first 20,000 of
+/// the 100,000 of `epsvis bench cast` (same seed), a fifth, to keep callgrind runs short.
+const BENCH_RANDOM_PREFIX: usize = 20_000;
+
+/// The Stanford bunny of `epsvis bench cast`, its elements for ε = 1e-4 of the
+/// diagonal, the default grid and the BVH.
+fn bench_setup(run: impl FnOnce(&Scene, &SceneElements, &Grid, &BvhBaseline)) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/corpus/real/stanford-bunny.obj");
+    let (scene, _) = Scene::load_obj(path, &LoadOptions::default()).expect("the bunny loads");
+    let elements = SceneElements::new(&scene, 1e-4 * scene.diagonal());
+    let grid = Grid::build(&elements, GridSizing::default());
+    run(&scene, &elements, &grid, &BvhBaseline::build(&elements));
+}
+
+/// The light-to-vertex rays of `epsvis bench cast` (stand-in blocker, early exit),
+/// cast once through the default grid, then through the BVH: the same outcome. Under
+/// callgrind, the driver of the instruction counts of the README ("Speed of fat-ray
+/// casting"): `cargo test --release --test grid_cast --no-run`, then
+/// `valgrind --tool=callgrind --toggle-collect='*Grid*cast_with*'
+/// target/release/deps/grid_cast-… --ignored --exact bench_light_rays_through_grid_and_bvh`
+/// counts the grid's casts alone.
+#[test]
+#[ignore = "the whole bunny bench set: run with --release"]
+fn bench_light_rays_through_grid_and_bvh() {
+    bench_setup(|scene, elements, grid, bvh| {
+        let rays = light_to_vertex_rays(scene, light_above(scene));
+        let blocker = |r: &HalfLine, h: &RayHit<Element>| stand_in_blocker(elements, r, h);
+        let mut g = GridCaster {
+            grid,
+            scratch: CastScratch::new(),
+        };
+        let through_grid: BatchOutcome = cast_light_to_vertices(&mut g, elements, &rays, blocker);
+        let mut b = BvhCaster {
+            bvh,
+            scratch: BvhScratch::default(),
+        };
+        assert_eq!(through_grid, cast_light_to_vertices(&mut b, elements, &rays, blocker));
+        assert!(
+            through_grid.blocked > 0 && through_grid.blocked < rays.len(),
+            "{through_grid:?}"
+        );
+    });
+}
+
+/// [`bench_light_rays_through_grid_and_bvh`] for the random lines (every hit).
+#[test]
+#[ignore = "a fifth of the bunny bench set: run with --release"]
+fn bench_random_lines_through_grid_and_bvh() {
+    bench_setup(|scene, elements, grid, bvh| {
+        let (lo, hi) = scene.bbox();
+        let rays = random_lines(lo, hi, BENCH_RANDOM_PREFIX, 1);
+        let mut g = GridCaster {
+            grid,
+            scratch: CastScratch::new(),
+        };
+        let through_grid = cast_all_hits(&mut g, elements, &rays);
+        let mut b = BvhCaster {
+            bvh,
+            scratch: BvhScratch::default(),
+        };
+        assert_eq!(through_grid, cast_all_hits(&mut b, elements, &rays));
+        assert!(through_grid.hits > 0, "{through_grid:?}");
+    });
 }

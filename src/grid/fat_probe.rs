@@ -274,9 +274,7 @@ pub fn segment_key(ray: &ProbeRay, a: DVec3, b: DVec3, eps: f64) -> Option<f64> 
 #[must_use]
 pub fn polygon_key(ray: &ProbeRay, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
     let (lo, hi) = polygon_probe_box(points, eps);
-    if ray.box_entry_general(lo, hi).is_none() {
-        return None;
-    }
+    ray.box_entry_general(lo, hi)?;
     polygon_key_in_box(ray, points, normal, eps)
 }
 

@@ -472,10 +472,11 @@ impl Grid {
         // overlap (the probes themselves are long and would take them one at a time).
         let mut fresh = [0u32; FRESH_BATCH];
         let mut n = 0;
-        let mut touched = 0.0;
+        // Combined by exclusive or, not added: no chain of floating-point latencies.
+        let mut touched = 0u64;
         for &e in list {
             if n < FRESH_BATCH && scratch.first_sight(e) {
-                touched += elements.touch(e as usize);
+                touched ^= elements.touch(e as usize).to_bits();
                 fresh[n] = e;
                 n += 1;
             } else if n == FRESH_BATCH && scratch.first_sight(e) {

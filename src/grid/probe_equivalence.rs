@@ -64,6 +64,11 @@ fn orthogonal(u: DVec3, e: DVec3) -> DVec3 {
     u.any_orthogonal_vector().normalize()
 }
 
+/// `+1` or `-1`, at random.
+fn sign(rng: &mut SplitMix64) -> f64 {
+    if rng.next_u64() & 1 == 0 { 1.0 } else { -1.0 }
+}
+
 /// A random direction scaled by a power of two from 2⁻⁸ to 2⁸.
 fn direction(rng: &mut SplitMix64) -> DVec3 {
     let d = (rng.in_box(DVec3::NEG_ONE, DVec3::ONE)).normalize_or(DVec3::X);
@@ -146,8 +151,8 @@ fn offset(
     let w = match kind {
         0 => return (Some(orthogonal(u, side)), u),
         1 if normal != DVec3::ZERO && side != DVec3::ZERO => -normal.cross(side).normalize(),
-        1 if normal != DVec3::ZERO => normal * if rng.next_u64() % 2 == 0 { 1.0 } else { -1.0 },
-        2 => DVec3::AXES[(rng.next_u64() % 3) as usize] * if rng.next_u64() % 2 == 0 { 1.0 } else { -1.0 },
+        1 if normal != DVec3::ZERO => normal * sign(rng),
+        2 => DVec3::AXES[(rng.next_u64() % 3) as usize] * sign(rng),
         _ => return (None, u),
     };
     let u = u - w * u.dot(w);
@@ -155,7 +160,7 @@ fn offset(
     // Tilted by 2⁻⁵⁰ (over the ray's length its height over the face of the boxes
     // changes by about 1e-15), so that the axis is not parallel: the boxes' slab test
     // without zero components decides.
-    let tilt = if rng.next_u64() % 2 == 0 { 1.0 } else { -1.0 } * 2f64.powi(-50);
+    let tilt = sign(rng) * 2f64.powi(-50);
     (Some(w), u + w * (u.length() * tilt))
 }
 
