@@ -9,7 +9,7 @@ use super::shadow_enumerate::{
     Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, vertex_candidates,
 };
 use super::shadow_graph::{Graph, Node};
-use super::shadow_swath::{edge_parameter, sub_swaths};
+use super::shadow_swath::{Coincident, edge_parameter, sub_swaths};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::predicates::{EdgeClass, edge_silhouette};
@@ -104,7 +104,16 @@ pub fn skeleton<K: Kernel + ?Sized>(
         nodes,
         arcs: Vec::new(),
     };
-    let mut arcs = sub_swaths(k, scene, hits, light, &graph.nodes, &graph.silhouettes, eps);
+    let mut arcs = sub_swaths(
+        k,
+        scene,
+        hits,
+        light,
+        &graph.nodes,
+        &graph.silhouettes,
+        eps,
+        Coincident::OnePoint,
+    );
     arcs.sort_by_cached_key(|a| graph.arc_key(a));
     // Swaths of edges within ε of each other (seen from the light) are enriched with
     // each other's edge and give the same sub-swath twice: keep one.

@@ -47,7 +47,20 @@ pub fn edge_parameter(line: Line, a: DVec3, b: DVec3) -> f64 {
     s.clamp(0.0, 1.0)
 }
 
-/// Every validated sub-swath of the silhouette edges, in edge order, then along each.
+/// How a swath partition treats a run of nodes closer than ε along the edge (§5.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Coincident {
+    /// The run ordered by node key at its first position, with zero-length sub-swaths
+    /// between its nodes ([`order_coincident`]; the soft pipeline's SE swaths).
+    OrderedByKey,
+    /// The run one point of the partition, its first node in key order
+    /// ([`coincident_as_one`]; the sharp graph).
+    OnePoint,
+}
+
+/// Every validated sub-swath of the silhouette edges, in edge order, then along each,
+/// runs of coincident nodes treated as `runs` says.
+#[allow(clippy::too_many_arguments)]
 pub fn sub_swaths<K, H>(
     k: &K,
     scene: &Scene,
@@ -56,6 +69,7 @@ pub fn sub_swaths<K, H>(
     nodes: &[Node],
     edges: &[EdgeId],
     eps: f64,
+    runs: Coincident,
 ) -> Vec<Arc>
 where
     K: Kernel + ?Sized,
@@ -64,19 +78,14 @@ where
     let on = nodes_by_generator(nodes);
     let per_edge: Vec<Vec<Arc>> = edges
         .par_iter()
-        .map(|&e| edge_sub_swaths(k, scene, hits, light, nodes, &on, e, eps))
+        .map(|&e| edge_sub_swaths(k, scene, hits, light, nodes, &on, e, (eps, runs)))
         .collect();
     per_edge.into_iter().flatten().collect()
 }
 
-/// The nodes on the swath of `e`, sorted along it (ties by node order).
-fn sorted_on_edge(
-    scene: &Scene,
-    nodes: &[Node],
-    on: &BTreeMap<Generator, Vec<usize>>,
-    e: EdgeId,
-    eps: f64,
-) -> Vec<(f64, usize)> {
+/// The nodes on the swath of `e` (parameter along `e`, node), sorted along it (ties by
+/// node order), each node once.
+fn placed_on_edge(scene: &Scene, nodes: &[Node], on: &BTreeMap<Generator, Vec<usize>>, e: EdgeId) -> Vec<(f64, usize)> {
     let [va, vb] = scene.edge_vertices(e);
     let [a, b] = scene.edge_points(e);
     let mut list: Vec<usize> = [Generator::Edge(e), Generator::Vertex(va), Generator::Vertex(vb)]
@@ -99,8 +108,95 @@ fn sorted_on_edge(
         })
         .collect();
     placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-    order_coincident(&mut placed, eps / (b - a).length().max(f64::MIN_POSITIVE));
     placed
+}
+
+/// ε along edge `e` as a parameter tolerance along it.
+fn edge_tol(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
+    let [a, b] = scene.edge_points(e);
+    eps / (b - a).length().max(f64::MIN_POSITIVE)
+}
+
+/// The points partitioning the swath of `e` (§5.2): its nodes sorted along it, each
+/// run of nodes closer than ε along the edge one point ([`coincident_as_one`]) or
+/// ordered by key ([`order_coincident`]).
+fn sorted_on_edge(
+    scene: &Scene,
+    nodes: &[Node],
+    on: &BTreeMap<Generator, Vec<usize>>,
+    e: EdgeId,
+    (eps, runs): (f64, Coincident),
+) -> Vec<(f64, usize)> {
+    let mut placed = placed_on_edge(scene, nodes, on, e);
+    let tol = edge_tol(scene, e, eps);
+    match runs {
+        Coincident::OnePoint => coincident_as_one(&placed, tol),
+        Coincident::OrderedByKey => {
+            order_coincident(&mut placed, tol);
+            placed
+        }
+    }
+}
+
+/// The runs of nodes sorted by parameter (parameter, node) whose consecutive gaps are
+/// at most `tol` in parameter: the nodes closer than ε along the reference element,
+/// one event at this ε (§5.2).
+fn coincident_runs(placed: &[(f64, usize)], tol: f64) -> Vec<&[(f64, usize)]> {
+    let mut runs = Vec::new();
+    let mut start = 0;
+    while start < placed.len() {
+        let mut end = start + 1;
+        while end < placed.len() && placed[end].0 - placed[end - 1].0 <= tol {
+            end += 1;
+        }
+        runs.push(&placed[start..end]);
+        start = end;
+    }
+    runs
+}
+
+/// The points of a swath partition from its nodes sorted by parameter (parameter,
+/// node): each run of nodes closer than `tol` in parameter (consecutive gaps at most
+/// `tol`, ε along the reference element) is one event at this ε (§5.2), kept as its
+/// first node in key order at that node's parameter. No zero-length sub-swath is made
+/// between coincident nodes, and which node ends the sub-swaths on either side of such
+/// a point does not depend on the direction in which the reference element is
+/// traversed (a mirror reverses the light's vertex order, hence each light edge's
+/// direction), which ordering a run by key would.
+#[must_use]
+pub(crate) fn coincident_as_one(placed: &[(f64, usize)], tol: f64) -> Vec<(f64, usize)> {
+    coincident_runs(placed, tol)
+        .into_iter()
+        .filter_map(|run| run.iter().min_by_key(|x| x.1).copied())
+        .collect()
+}
+
+/// For each node, the node standing for it in the partitions of the silhouette edges'
+/// swaths ([`sorted_on_edge`]): nodes in one run on some swath are one point of that
+/// swath at this ε, and the relation is closed transitively (a node in runs on two
+/// swaths joins both). Each class is named by its first node in key order, the one the
+/// partition keeps.
+#[must_use]
+pub(crate) fn coincident_classes(scene: &Scene, nodes: &[Node], silhouettes: &[EdgeId], eps: f64) -> Vec<usize> {
+    let on = nodes_by_generator(nodes);
+    let mut parent: Vec<usize> = (0..nodes.len()).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for &e in silhouettes {
+        let placed = placed_on_edge(scene, nodes, &on, e);
+        for run in coincident_runs(&placed, edge_tol(scene, e, eps)) {
+            for pair in run.windows(2) {
+                let (x, y) = (root(&mut parent, pair[0].1), root(&mut parent, pair[1].1));
+                parent[x.max(y)] = x.min(y);
+            }
+        }
+    }
+    (0..nodes.len()).map(|i| root(&mut parent, i)).collect()
 }
 
 /// Nodes closer than ε along the edge are one event at this ε: within each run of
@@ -133,13 +229,13 @@ fn edge_sub_swaths<K, H>(
     nodes: &[Node],
     on: &BTreeMap<Generator, Vec<usize>>,
     e: EdgeId,
-    eps: f64,
+    (eps, runs): (f64, Coincident),
 ) -> Vec<Arc>
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let placed = sorted_on_edge(scene, nodes, on, e, eps);
+    let placed = sorted_on_edge(scene, nodes, on, e, (eps, runs));
     placed
         .windows(2)
         .filter_map(|pair| validate(k, scene, hits, (light, e, eps), nodes, [pair[0], pair[1]]))

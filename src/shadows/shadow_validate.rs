@@ -10,6 +10,7 @@ use glam::DVec3;
 
 use super::shadow_graph::{Arc, Graph, Node};
 use super::shadow_receiver::{arc_pieces, face_plane, line_plane, swath_line};
+use super::shadow_swath::coincident_classes;
 use crate::kernel::{EPS_TEST_ETA, FilteredKernel, Kernel};
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use crate::stabbing::Generator;
@@ -130,12 +131,25 @@ fn same_within_eps(scene: &Scene, a: &Node, b: &Node, eps: f64) -> bool {
     })
 }
 
+/// The boundaries ending at one point of a receiver face: how many, the first arc and
+/// node seen there, whether one of them leaves the face there, and the nodes they end at.
+#[derive(Default)]
+struct EndPoint {
+    degree: usize,
+    first: Option<(usize, usize)>,
+    leaves: bool,
+    nodes: Vec<usize>,
+}
+
 /// Arc ends on a receiver face not closed by another boundary on that face, the face's
 /// border, or a contact. An arc enriched with several silhouette edges stands for that
 /// many boundaries merged within ε (a sliver's two sides), so it counts once per
-/// silhouette edge among its generators.
+/// silhouette edge among its generators. Nodes closer than ε along a silhouette edge
+/// are one point of its swath's partition (§5.2, [`coincident_classes`]): the arcs
+/// ending at any of them end at that one point, so they are counted together.
 fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
-    let mut degree: BTreeMap<(FaceId, usize), (usize, usize, bool)> = BTreeMap::new();
+    let class = coincident_classes(scene, &graph.nodes, &graph.silhouettes, graph.eps);
+    let mut points: BTreeMap<(FaceId, usize), EndPoint> = BTreeMap::new();
     for (i, a) in graph.arcs.iter().enumerate() {
         let merged = a
             .generators
@@ -145,24 +159,26 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
             .max(1);
         for (end, f) in end_faces(scene, graph, a) {
             let n = a.ends[end];
-            let leaves = leaves_face(scene, graph, a, end, f);
-            let entry = degree.entry((f, n)).or_insert((0, i, false));
-            entry.0 += merged;
-            entry.2 |= leaves;
+            let point = points.entry((f, class[n])).or_default();
+            point.degree += merged;
+            point.first.get_or_insert((i, n));
+            point.leaves |= leaves_face(scene, graph, a, end, f);
+            point.nodes.push(n);
         }
     }
-    degree
+    points
         .into_iter()
-        .filter(|&((f, n), (d, _, leaves))| {
-            let node = &graph.nodes[n];
-            d < 2
-                && !leaves
-                && !on_border(scene, node, f)
-                && !line_meets_border(scene, node, f, graph.eps)
-                && !at_contact(scene, node, f, graph.eps)
+        .filter(|((f, _), p)| {
+            p.degree < 2 && !p.leaves && !p.nodes.iter().any(|&n| closed_at(scene, graph, &graph.nodes[n], *f))
         })
-        .map(|((f, n), (_, arc, _))| Violation::OpenEnd { arc, node: n, face: f })
+        .filter_map(|((f, _), p)| p.first.map(|(arc, node)| Violation::OpenEnd { arc, node, face: f }))
         .collect()
+}
+
+/// Whether a boundary ending at `node` on face `f` is closed there without another
+/// boundary: on the face's border or at a contact.
+fn closed_at(scene: &Scene, graph: &Graph, node: &Node, f: FaceId) -> bool {
+    on_border(scene, node, f) || line_meets_border(scene, node, f, graph.eps) || at_contact(scene, node, f, graph.eps)
 }
 
 /// The face each end of an arc lands on (end index, face): for a receiver face, the faces of its pieces at the arc's two

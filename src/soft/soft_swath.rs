@@ -14,7 +14,7 @@ use crate::casting::{CastMode, HitSource, cast_esl};
 use crate::kernel::Kernel;
 use crate::lines::Line;
 use crate::scene::{EdgeId, Scene, VertexId};
-use crate::shadows::{Node, sub_swaths, was_met};
+use crate::shadows::{Coincident, Node, coincident_as_one, sub_swaths, was_met};
 use crate::stabbing::{EslKind, Generator, Light};
 
 /// The VsE sub-swaths of light vertex `i` (§6.4: "exactly the same way as for point
@@ -40,7 +40,16 @@ where
         .filter(|&n| matches!(nodes[n].kind, EslKind::VsV | EslKind::VsEE) && nodes[n].generators.contains(&lv))
         .collect();
     let point: Vec<Node> = index.iter().map(|&n| point_node(&nodes[n])).collect();
-    let arcs = sub_swaths(k, scene, hits, Light::Point(light.vertex(i)), &point, silhouettes, eps);
+    let arcs = sub_swaths(
+        k,
+        scene,
+        hits,
+        Light::Point(light.vertex(i)),
+        &point,
+        silhouettes,
+        eps,
+        Coincident::OrderedByKey,
+    );
     arcs.into_iter()
         .filter(|a| light.emits_along(a.midline))
         .map(|a| {
@@ -144,29 +153,6 @@ pub(crate) fn along_light_edge(
     placed.retain(|x| seen.insert(x.1));
     let [p, q] = light.edge(j);
     coincident_as_one(&placed, eps / (q - p).length().max(f64::MIN_POSITIVE))
-}
-
-/// The points of a swath partition from its nodes sorted by parameter (parameter,
-/// node): each run of nodes closer than `tol` in parameter (consecutive gaps at most
-/// `tol`, ε along the reference element) is one event at this ε (§5.2), kept as its
-/// first node in key order at that node's parameter. No zero-length sub-swath is made
-/// between coincident nodes, and which node ends the sub-swaths on either side of such
-/// a point does not depend on the direction in which the reference element is
-/// traversed (a mirror reverses the light's vertex order, hence each light edge's
-/// direction), which ordering a run by key would.
-#[must_use]
-pub(crate) fn coincident_as_one(placed: &[(f64, usize)], tol: f64) -> Vec<(f64, usize)> {
-    let mut points = Vec::new();
-    let mut start = 0;
-    while start < placed.len() {
-        let mut end = start + 1;
-        while end < placed.len() && placed[end].0 - placed[end - 1].0 <= tol {
-            end += 1;
-        }
-        points.extend(placed[start..end].iter().min_by_key(|x| x.1).copied());
-        start = end;
-    }
-    points
 }
 
 /// An EsV swath: its light edge and scene vertex.
