@@ -4,11 +4,12 @@
 //! The ε-test of a convex polygon ([`polygon_key`](crate::polygon_key)) clips the ray by
 //! the plane of every side orthogonal to the polygon, whose inward normal is
 //! `m = n × (b − a)`, pushed out by `ε |b − a|`; the stand-in blocker's closest approach
-//! ([`polygon_closest`](crate::polygon_closest)) clips by the same planes. Both compute
-//! `m` and the square root `|b − a|` again for every ray. Here they are computed once
-//! per side, by the very same operations, so that the probes below, which follow
-//! `polygon_key_in_box` and `polygon_closest` step by step, give the same bits (a unit
-//! test compares them on many rays, among them rays grazing the ε-neighbourhoods).
+//! ([`polygon_closest`](crate::polygon_closest)) clips by the same planes. Both
+//! computed `m` and the square root `|b − a|` again for every ray; the faces' records
+//! here keep them, computed once per side by the very same operations, and one body of
+//! each test ([`Sides`]) runs on the records or on sides computed from the corners, so
+//! that both give the same bits (a unit test compares them on many rays, among them
+//! rays grazing the ε-neighbourhoods).
 //! A face's record starts with the box its probe tests first, then its normal, so that
 //! a ray missing the box reads one record of 80 bytes.
 
@@ -49,14 +50,8 @@ impl FaceRecords {
     pub(crate) fn push(&mut self, points: &[DVec3], normal: DVec3, eps: f64) {
         let (lo, hi) = polygon_probe_box(points, eps);
         let start = self.sides.len() as u32;
-        for (i, &a) in points.iter().enumerate() {
-            let e = points[(i + 1) % points.len()] - a;
-            self.sides.push(FaceSide {
-                a,
-                m: normal.cross(e),
-                len: e.length(),
-            });
-        }
+        self.sides
+            .extend((0..points.len()).map(|i| FaceSide::of(points, normal, i)));
         self.heads.push(FaceHead {
             lo,
             hi,
@@ -101,20 +96,74 @@ impl FaceRecords {
     }
 }
 
-/// The corner after side `i`'s first one.
-#[inline]
-fn next_corner(sides: &[FaceSide], i: usize) -> DVec3 {
-    sides[if i + 1 == sides.len() { 0 } else { i + 1 }].a
+impl FaceSide {
+    /// Side `i` of the polygon `points` with unit normal `normal`, computed as
+    /// [`FaceRecords::push`] does.
+    #[inline]
+    pub(crate) fn of(points: &[DVec3], normal: DVec3, i: usize) -> FaceSide {
+        let a = points[i];
+        let e = points[(i + 1) % points.len()] - a;
+        FaceSide {
+            a,
+            m: normal.cross(e),
+            len: e.length(),
+        }
+    }
 }
 
-/// `polygon_key_in_box` on prepared sides (the ray meets the probe box).
-fn polygon_key_sides(ray: &ProbeRay, sides: &[FaceSide], normal: DVec3, eps: f64) -> Option<f64> {
+/// The sides of a face, kept in its record or computed from its corners on demand
+/// (the general [`polygon_key`](crate::polygon_key) and
+/// [`polygon_closest`](crate::polygon_closest)): one body of the tests for both.
+pub(crate) trait Sides {
+    /// The number of sides (corners).
+    fn count(&self) -> usize;
+    /// Side `i`.
+    fn side(&self, i: usize) -> FaceSide;
+    /// The corner after side `i`'s first one.
+    #[inline]
+    fn next_corner(&self, i: usize) -> DVec3 {
+        self.side(if i + 1 == self.count() { 0 } else { i + 1 }).a
+    }
+}
+
+impl Sides for [FaceSide] {
+    #[inline]
+    fn count(&self) -> usize {
+        self.len()
+    }
+    #[inline]
+    fn side(&self, i: usize) -> FaceSide {
+        self[i]
+    }
+}
+
+/// The sides of a polygon given by its corners and unit normal.
+pub(crate) struct CornerSides<'a>(pub(crate) &'a [DVec3], pub(crate) DVec3);
+
+impl Sides for CornerSides<'_> {
+    #[inline]
+    fn count(&self) -> usize {
+        self.0.len()
+    }
+    #[inline]
+    fn side(&self, i: usize) -> FaceSide {
+        FaceSide::of(self.0, self.1, i)
+    }
+    #[inline]
+    fn next_corner(&self, i: usize) -> DVec3 {
+        self.0[(i + 1) % self.0.len()]
+    }
+}
+
+/// The ε-test of a convex polygon whose probe box the ray meets, on its sides: the key
+/// of [`polygon_key`](crate::polygon_key).
+pub(crate) fn polygon_key_sides<S: Sides + ?Sized>(ray: &ProbeRay, sides: &S, normal: DVec3, eps: f64) -> Option<f64> {
     let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
     let mut span = (f64::INFINITY, f64::NEG_INFINITY);
     let mut reach = (f64::NEG_INFINITY, f64::INFINITY);
     let flat = normal != DVec3::ZERO;
     if flat {
-        let (t0, t1) = slab(o, u, sides[0].a, normal, eps)?;
+        let (t0, t1) = slab(o, u, sides.side(0).a, normal, eps)?;
         if t1 < 0.0 || t0 > tm {
             return None;
         }
@@ -131,18 +180,21 @@ fn polygon_key_sides(ray: &ProbeRay, sides: &[FaceSide], normal: DVec3, eps: f64
         reach = (clip.outer.0.max(0.0), clip.outer.1.min(tm));
     }
     let (scale, su) = (ray.scale, ray.unit);
-    for (i, side) in sides.iter().enumerate() {
-        if flat && side_out_of_reach(o, u, side, reach, eps) {
+    for i in 0..sides.count() {
+        let side = sides.side(i);
+        if flat && side_out_of_reach(o, u, &side, reach, eps) {
             continue;
         }
-        if let Some(s) = ray_capsule_unit(o, su, side.a, next_corner(sides, i), eps) {
+        if let Some(s) = ray_capsule_unit(o, su, side.a, sides.next_corner(i), eps) {
             span = (span.0.min(s.enter.value() * scale), span.1.max(s.exit.value() * scale));
         }
     }
     (span.0 <= span.1 && span.1 >= 0.0 && span.0 <= tm).then(|| key(span.0))
 }
 
-/// `side_out_of_reach` of `fat_probe` on a prepared side.
+/// Whether the ray, over `reach` (the part of `[0, t_max]` that can be within ε),
+/// stays at least `eps` inside the line of the side in the plane, so that the side's
+/// capsule cannot be met there.
 #[inline]
 fn side_out_of_reach(o: DVec3, u: DVec3, side: &FaceSide, reach: (f64, f64), eps: f64) -> bool {
     let (alpha, beta) = (side.m.dot(o - side.a), side.m.dot(u));
@@ -153,12 +205,14 @@ fn side_out_of_reach(o: DVec3, u: DVec3, side: &FaceSide, reach: (f64, f64), eps
     reach.0.is_finite() && reach.1.is_finite() && alpha + beta * reach.0 > margin && alpha + beta * reach.1 > margin
 }
 
-/// `prism_clip` of `fat_probe` on prepared sides.
+/// The ray's parameters inside the prism over the polygon (each side's plane, pushed
+/// out by `eps` times the side's length for `outer`), within `[t0, t1]`.
 #[inline]
-fn prism_clip_sides(o: DVec3, u: DVec3, sides: &[FaceSide], t0: f64, t1: f64, eps: f64) -> Option<PrismClip> {
+fn prism_clip_sides<S: Sides + ?Sized>(o: DVec3, u: DVec3, sides: &S, t0: f64, t1: f64, eps: f64) -> Option<PrismClip> {
     let (mut p0, mut p1, mut raised, mut inner_empty) = (t0, t1, false, false);
     let (mut q0, mut q1) = (t0, t1);
-    for side in sides {
+    for i in 0..sides.count() {
+        let side = sides.side(i);
         let alpha = side.m.dot(o - side.a);
         let beta = side.m.dot(u);
         let slack = eps * side.len;
@@ -188,10 +242,11 @@ fn prism_clip_sides(o: DVec3, u: DVec3, sides: &[FaceSide], t0: f64, t1: f64, ep
     Some(PrismClip { inner, outer: (q0, q1) })
 }
 
-/// `polygon_closest` on prepared sides.
-fn polygon_closest_sides(ray: &HalfLine, sides: &[FaceSide], normal: DVec3) -> (f64, f64) {
+/// The closest approach of the ray to a convex polygon, on its sides: the answer of
+/// [`polygon_closest`](crate::polygon_closest).
+pub(crate) fn polygon_closest_sides<S: Sides + ?Sized>(ray: &HalfLine, sides: &S, normal: DVec3) -> (f64, f64) {
     let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
-    let p0 = sides[0].a;
+    let p0 = sides.side(0).a;
     if normal != DVec3::ZERO {
         let h0 = normal.dot(o - p0);
         let hu = normal.dot(u);
@@ -213,15 +268,18 @@ fn polygon_closest_sides(ray: &HalfLine, sides: &[FaceSide], normal: DVec3) -> (
             best = (t, d2);
         }
     };
-    for (i, side) in sides.iter().enumerate() {
-        let (t, _, d2) = segment_closest(ray, side.a, next_corner(sides, i));
+    for i in 0..sides.count() {
+        let (t, _, d2) = segment_closest(ray, sides.side(i).a, sides.next_corner(i));
         consider(t, d2);
     }
     if normal != DVec3::ZERO {
         for t in [0.0, tm] {
             let p = ray.at(t);
             let h = normal.dot(p - p0);
-            if sides.iter().all(|s| s.m.dot(p - s.a) >= 0.0) {
+            if (0..sides.count())
+                .map(|i| sides.side(i))
+                .all(|s| s.m.dot(p - s.a) >= 0.0)
+            {
                 consider(t, h * h);
             }
         }

@@ -14,8 +14,8 @@
 //! In every case the point `O + key·u` lies within ε of the element, hence inside its
 //! ε-inflated box: the property the grid's ordered release relies on.
 
+use super::face_probe::CornerSides;
 use super::homogeneous::unit_scale;
-use super::ray_cylinder::ray_capsule_unit;
 use glam::DVec3;
 
 /// A half-line `origin + t dir`, `0 ≤ t ≤ t_max` (`t_max` may be `+∞`).
@@ -291,51 +291,7 @@ pub(crate) fn polygon_probe_box(points: &[DVec3], eps: f64) -> (DVec3, DVec3) {
 /// [`polygon_key`] for a ray known to meet [`polygon_probe_box`]: the same answer.
 #[must_use]
 pub(crate) fn polygon_key_in_box(ray: &ProbeRay, points: &[DVec3], normal: DVec3, eps: f64) -> Option<f64> {
-    let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
-    let mut span = (f64::INFINITY, f64::NEG_INFINITY);
-    let mut reach = (f64::NEG_INFINITY, f64::INFINITY);
-    if normal != DVec3::ZERO {
-        let (t0, t1) = slab(o, u, points[0], normal, eps)?;
-        if t1 < 0.0 || t0 > tm {
-            return None;
-        }
-        let clip = prism_clip(o, u, points, normal, t0, t1, eps)?;
-        if clip.outer.1 < 0.0 || clip.outer.0 > tm {
-            return None;
-        }
-        if let Some((p0, p1, raised)) = clip.inner {
-            if !raised && p1 >= 0.0 {
-                return Some(key(p0));
-            }
-            span = (p0, p1);
-        }
-        reach = (clip.outer.0.max(0.0), clip.outer.1.min(tm));
-    }
-    let (scale, su) = (ray.scale, ray.unit);
-    for (i, &a) in points.iter().enumerate() {
-        let b = points[(i + 1) % points.len()];
-        if normal != DVec3::ZERO && side_out_of_reach(o, u, a, b, normal, reach, eps) {
-            continue;
-        }
-        if let Some(s) = ray_capsule_unit(o, su, a, b, eps) {
-            span = (span.0.min(s.enter.value() * scale), span.1.max(s.exit.value() * scale));
-        }
-    }
-    (span.0 <= span.1 && span.1 >= 0.0 && span.0 <= tm).then(|| key(span.0))
-}
-
-/// Whether the ray, over `reach` (the part of `[0, t_max]` that can be within ε), stays at least `eps` inside the line of
-/// the side `[a, b]` in the plane, so that the side's capsule cannot be met there.
-#[inline]
-fn side_out_of_reach(o: DVec3, u: DVec3, a: DVec3, b: DVec3, n: DVec3, reach: (f64, f64), eps: f64) -> bool {
-    let e = b - a;
-    let m = n.cross(e);
-    let (alpha, beta) = (m.dot(o - a), m.dot(u));
-    let margin = eps * e.length();
-    if beta == 0.0 {
-        return alpha > margin;
-    }
-    reach.0.is_finite() && reach.1.is_finite() && alpha + beta * reach.0 > margin && alpha + beta * reach.1 > margin
+    super::face_probe::polygon_key_sides(ray, &CornerSides(points, normal), normal, eps)
 }
 
 /// The parameters for which the line is within `eps` of the plane through `p0` with unit
@@ -359,95 +315,12 @@ pub(super) struct PrismClip {
     pub(super) outer: (f64, f64),
 }
 
-/// Clips `[t0, t1]` by the planes through the sides orthogonal to the polygon (inward
-/// normals `n × side`), and by the same planes pushed out by `eps`; `None` when the
-/// latter is empty (no point of the interval is within `eps` of the polygon).
-#[inline]
-fn prism_clip(o: DVec3, u: DVec3, points: &[DVec3], n: DVec3, t0: f64, t1: f64, eps: f64) -> Option<PrismClip> {
-    let (mut p0, mut p1, mut raised, mut inner_empty) = (t0, t1, false, false);
-    let (mut q0, mut q1) = (t0, t1);
-    for (i, &a) in points.iter().enumerate() {
-        let e = points[(i + 1) % points.len()] - a;
-        let m = n.cross(e);
-        let alpha = m.dot(o - a);
-        let beta = m.dot(u);
-        let slack = eps * e.length();
-        if beta == 0.0 {
-            inner_empty |= alpha < 0.0;
-            if alpha < -slack {
-                return None;
-            }
-            continue;
-        }
-        let (t, t_out) = (-alpha / beta, -(alpha + slack) / beta);
-        if beta > 0.0 {
-            if t > p0 {
-                p0 = t;
-                raised = true;
-            }
-            q0 = q0.max(t_out);
-        } else {
-            p1 = p1.min(t);
-            q1 = q1.min(t_out);
-        }
-    }
-    if q0 > q1 {
-        return None;
-    }
-    let inner = (!inner_empty && p0 <= p1).then_some((p0, p1, raised));
-    Some(PrismClip { inner, outer: (q0, q1) })
-}
-
-/// Whether `p` projects inside the polygon (on the inner side of every side plane).
-#[inline]
-fn projects_inside(p: DVec3, points: &[DVec3], n: DVec3) -> bool {
-    points
-        .iter()
-        .enumerate()
-        .all(|(i, &a)| n.cross(points[(i + 1) % points.len()] - a).dot(p - a) >= 0.0)
-}
-
 /// The closest approach of the ray (clamped to `[0, t_max]`, finite) to a convex
 /// polygon: `(t, dist²)`, the first such parameter when the ray crosses or lies on the
 /// polygon.
 #[must_use]
 pub fn polygon_closest(ray: &HalfLine, points: &[DVec3], normal: DVec3) -> (f64, f64) {
-    let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
-    if normal != DVec3::ZERO {
-        let h0 = normal.dot(o - points[0]);
-        let hu = normal.dot(u);
-        let crossing = if hu != 0.0 {
-            Some((-h0 / hu, -h0 / hu))
-        } else {
-            (h0 == 0.0).then_some((0.0, tm))
-        };
-        if let Some((c0, c1)) = crossing.filter(|&(c0, c1)| c1 >= 0.0 && c0 <= tm) {
-            let clip = prism_clip(o, u, points, normal, c0.max(0.0), c1.min(tm), 0.0);
-            if let Some((p0, _, _)) = clip.and_then(|c| c.inner) {
-                return (key(p0), 0.0);
-            }
-        }
-    }
-    let mut best = (f64::INFINITY, f64::INFINITY);
-    let mut consider = |t: f64, d2: f64| {
-        if d2 < best.1 || (d2 == best.1 && t < best.0) {
-            best = (t, d2);
-        }
-    };
-    for (i, &a) in points.iter().enumerate() {
-        let (t, _, d2) = segment_closest(ray, a, points[(i + 1) % points.len()]);
-        consider(t, d2);
-    }
-    if normal != DVec3::ZERO {
-        for t in [0.0, tm] {
-            let p = ray.at(t);
-            let h = normal.dot(p - points[0]);
-            if projects_inside(p, points, normal) {
-                consider(t, h * h);
-            }
-        }
-    }
-    best
+    super::face_probe::polygon_closest_sides(ray, &CornerSides(points, normal), normal)
 }
 
 #[cfg(test)]

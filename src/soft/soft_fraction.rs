@@ -282,8 +282,8 @@ fn faces_away_from(scene: &Scene, f: FaceId, vertices: &[DVec3], eps: f64) -> bo
 /// The visible fraction of the light at point `p` of face `f` (§6.4), estimated on the
 /// samples: the total weight of the samples `q` that light `p` as a point light would
 /// ([`point_shade`]: `q` on the front side of `f` by more than ε, and the fat ray from
-/// `q` to `p`, cast in [`CastMode::Epsilon`], not blocked farther than
-/// [`SHADE_END_MARGIN_EPS`]·ε before `p` by an element that is not part of `f`).
+/// `q` to `p`, cast in [`CastMode::Epsilon`](crate::CastMode::Epsilon), not blocked farther than
+/// [`SHADE_END_MARGIN_EPS`](crate::SHADE_END_MARGIN_EPS)·ε before `p` by an element that is not part of `f`).
 /// 0 when `p` is not in front of the light's plane by more than ε, or when `f`'s front
 /// side holds no light vertex. The error bound is [`LightSamples`]'s. Generic over the
 /// hit source, so that a wrapper ignoring some faces can be passed.
@@ -350,7 +350,7 @@ where
 }
 
 /// The shade of a point from its light visibility (§6.5): [`Shade::Lit`] iff the whole
-/// light is visible (`full`, from [`light_fully_visible`]); [`Shade::Umbra`] iff the
+/// light is visible (`full`, from [`light_fully_visible`](crate::light_fully_visible)); [`Shade::Umbra`] iff the
 /// fraction is 0 (or not a number) — the fraction is sampled, so a visible part smaller
 /// than every sample's cell may be missed; [`Shade::Penumbra`] otherwise.
 #[must_use]
