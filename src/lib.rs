@@ -60,6 +60,10 @@ pub use grid::{
     },
     grid_build::{CELL_RANGE_SLACK, Grid, GridOptions, GridStats, TARGET_SIZING_MAX_REFS_PER_ELEMENT},
     grid_bvh::{BvhBaseline, BvhScratch, BvhStats},
+    grid_light::{
+        LIGHT_BUFFER_MARGIN_REL, LIGHT_BUFFER_MAX_SIDE, LIGHT_BUFFER_WIDE_CELLS, LightBuffer, LightBufferStats,
+        LightCastStats, LightScratch,
+    },
     grid_sizing::{
         DEFAULT_TARGET_PER_CELL, GridSizing, MAX_AXIS_BITS, MAX_GRID_BITS, MEDIUM_LIMIT, REPORT_FACTOR, SizeClass,
         TINY_LIMIT, distribute_bits, report_bits,
@@ -69,8 +73,9 @@ pub use grid::{
     homogeneous::RayParam,
     ray_cylinder::{CylinderEnd, CylinderHit, CylinderPart, ParamSpan, ray_capsule, ray_cylinder},
     ray_sets::{
-        BatchOutcome, BruteCaster, BvhCaster, FatCaster, GridCaster, LIGHT_HEIGHT_FRACTION, LIGHT_UP_AXIS, SplitMix64,
-        cast_all_hits, cast_light_to_vertices, light_above, light_to_vertex_rays, random_lines, stand_in_blocker,
+        BatchOutcome, BruteCaster, BvhCaster, FatCaster, GridCaster, LIGHT_HEIGHT_FRACTION, LIGHT_UP_AXIS, LightCaster,
+        SplitMix64, cast_all_hits, cast_light_to_vertices, light_above, light_to_vertex_rays, random_lines,
+        stand_in_blocker,
     },
     ray_sphere::{ClosestApproach, SphereHit, ray_point_closest, ray_sphere},
     scene_elements::{INFLATION_EPS_REL, INFLATION_SCENE_REL, SceneElements},

@@ -6,9 +6,9 @@
 
 use epsvis::{
     BatchOutcome, Bounder, BvhBaseline, BvhCaster, BvhScratch, CastEnd, CastScratch, CellIndexKind, Element,
-    FatElements, Grid, GridCaster, GridOptions, GridSizing, HalfLine, LoadOptions, ProbeRay, RayHit, Scene,
-    SceneElements, SplitMix64, brute_hits, cast_all_hits, cast_brute, cast_light_to_vertices, light_above,
-    light_to_vertex_rays, polygon_key, random_lines, stand_in_blocker,
+    FatElements, Grid, GridCaster, GridOptions, GridSizing, HalfLine, LightBuffer, LightCaster, LightScratch,
+    LoadOptions, ProbeRay, RayHit, Scene, SceneElements, SplitMix64, brute_hits, cast_all_hits, cast_brute,
+    cast_light_to_vertices, light_above, light_to_vertex_rays, polygon_key, random_lines, stand_in_blocker,
 };
 use glam::DVec3;
 use std::ops::ControlFlow;
@@ -358,12 +358,14 @@ fn bench_setup(run: impl FnOnce(&Scene, &SceneElements, &Grid, &BvhBaseline)) {
 }
 
 /// The light-to-vertex rays of `epsvis bench cast` (stand-in blocker, early exit),
-/// cast once through the default grid, then through the BVH: the same outcome. Under
+/// cast once through the default grid, then through the BVH and the light buffer: the
+/// same outcome. Under
 /// callgrind, the driver of the instruction counts of the README ("Speed of fat-ray
 /// casting"): `cargo test --release --test grid_cast --no-run`, then
 /// `valgrind --tool=callgrind --toggle-collect='*Grid*cast_with*'
 /// target/release/deps/grid_cast-… --ignored --exact bench_light_rays_through_grid_and_bvh`
-/// counts the grid's casts alone.
+/// counts the grid's casts alone (`'*BvhBaseline*cast_with*'` the BVH's and
+/// `'*LightBuffer*try_cast_with*'` the light buffer's).
 #[test]
 #[ignore = "the whole bunny bench set: run with --release"]
 fn bench_light_rays_through_grid_and_bvh() {
@@ -380,6 +382,13 @@ fn bench_light_rays_through_grid_and_bvh() {
             scratch: BvhScratch::default(),
         };
         assert_eq!(through_grid, cast_light_to_vertices(&mut b, elements, &rays, blocker));
+        let buffer = LightBuffer::build(elements, light_above(scene));
+        let mut l = LightCaster {
+            buffer: &buffer,
+            scratch: LightScratch::default(),
+        };
+        assert_eq!(through_grid, cast_light_to_vertices(&mut l, elements, &rays, blocker));
+        assert_eq!(l.scratch.stats.refused, 0);
         assert!(
             through_grid.blocked > 0 && through_grid.blocked < rays.len(),
             "{through_grid:?}"

@@ -9,8 +9,10 @@ use std::ops::ControlFlow;
 use super::cast_hits::{Hit, HitSource, hit_of};
 use crate::grid::bounder::{Bounder, FatElements};
 use crate::grid::box_overlap::ray_box_meets_inv;
+use crate::grid::fat_probe::HalfLine;
 use crate::grid::fat_probe::ProbeRay;
 use crate::grid::grid_build::Grid;
+use crate::grid::grid_light::LightBuffer;
 use crate::grid::grid_sizing::GridSizing;
 use crate::grid::scene_elements::SceneElements;
 use crate::kernel::Kernel;
@@ -35,6 +37,12 @@ pub struct GridHits<'s, K: Kernel + ?Sized> {
     /// The largest face diameter: bounds how far an element's depth interval can
     /// start before its key along the ray.
     reach: f64,
+    /// The light buffer of a point light, once [`GridHits::prepare_point_light`] has
+    /// built it: the lines from that point are cast through it instead of the grid
+    /// (the same hits in the same order, `grid_light`).
+    light_buffer: std::sync::OnceLock<LightBuffer>,
+    /// Whether [`GridHits::prepare_point_light`] builds it ([`GridHits::grid_only`]).
+    light_buffer_allowed: bool,
 }
 
 impl<'s, K: Kernel + ?Sized> GridHits<'s, K> {
@@ -59,7 +67,34 @@ impl<'s, K: Kernel + ?Sized> GridHits<'s, K> {
             elements,
             grid,
             reach,
+            light_buffer: std::sync::OnceLock::new(),
+            light_buffer_allowed: true,
         }
+    }
+
+    /// The same, casting every line through the grid: [`GridHits::prepare_point_light`]
+    /// builds nothing (for side-by-side measurements and checks).
+    #[must_use]
+    pub fn grid_only(mut self) -> Self {
+        self.light_buffer_allowed = false;
+        self
+    }
+
+    /// Builds the light buffer of the point `light` (once: a later call, for any
+    /// point, keeps the first buffer), through which the lines with `light` as their
+    /// origin are then cast; nothing for [`GridHits::grid_only`].
+    pub fn prepare_point_light(&self, light: DVec3) {
+        if !self.light_buffer_allowed {
+            return;
+        }
+        self.light_buffer
+            .get_or_init(|| LightBuffer::build(&self.elements, light));
+    }
+
+    /// The light buffer, once built.
+    #[must_use]
+    pub fn light_buffer(&self) -> Option<&LightBuffer> {
+        self.light_buffer.get()
     }
 
     /// The grid.
@@ -168,7 +203,7 @@ impl<K: Kernel + ?Sized> HitSource for GridHits<'_, K> {
             shift: window,
             found: Default::default(),
         };
-        self.grid.cast(&probe, start, r, f64::INFINITY, |rh| {
+        let mut on_hit = |rh: crate::grid::bounder::RayHit<Element>| {
             let key = rh.t - window;
             let taken = {
                 let mut found = probe.found.borrow_mut();
@@ -188,7 +223,15 @@ impl<K: Kernel + ?Sized> HitSource for GridHits<'_, K> {
                 }
             }
             ControlFlow::Continue(())
-        });
+        };
+        let through_light = self
+            .light_buffer
+            .get()
+            .filter(|b| line.origin == b.light())
+            .and_then(|b| b.try_cast(&probe, &HalfLine::new(start, r, f64::INFINITY), &mut on_hit));
+        if through_light.is_none() {
+            self.grid.cast(&probe, start, r, f64::INFINITY, &mut on_hit);
+        }
         while !stopped {
             let Some(Reverse(Ordered(h))) = heap.pop() else { break };
             stopped = visit(h).is_break();

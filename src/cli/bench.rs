@@ -1,13 +1,15 @@
 //! `epsvis bench cast SCENE.obj [--eps E] [--rays N] [--seed S]`: the fat-ray
 //! acceleration structure of report §7.1 measured on a scene — the grid under both
 //! sizings, the BVH baseline and brute force, on light-to-vertex rays (early exit at the
-//! first blocker) and on random lines (every hit), single-threaded.
+//! first blocker; also through the light buffer, `grid_light`) and on random lines
+//! (every hit), single-threaded.
 
 use super::{CliError, emit, positive_number};
 use epsvis::{
     BatchOutcome, BruteCaster, BvhBaseline, BvhCaster, BvhScratch, CastScratch, CellIndexKind, FatCaster, Grid,
-    GridCaster, GridOptions, GridSizing, GridStats, HalfLine, LoadOptions, Scene, SceneElements, cast_all_hits,
-    cast_light_to_vertices, light_above, light_to_vertex_rays, random_lines, stand_in_blocker,
+    GridCaster, GridOptions, GridSizing, GridStats, HalfLine, LightBuffer, LightCaster, LightScratch, LoadOptions,
+    Scene, SceneElements, cast_all_hits, cast_light_to_vertices, light_above, light_to_vertex_rays, random_lines,
+    stand_in_blocker,
 };
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -67,6 +69,10 @@ pub struct CastArgs {
     /// The cell index of the hollow array: auto, rank, hash or sorted.
     #[arg(long, value_name = "I", default_value = "auto", value_parser = parse_index)]
     pub index: CellIndexKind,
+    /// Cells per cube-face side of the light buffer [default: its sizing rule; at most
+    /// 1024].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub light_side: Option<u32>,
     /// Skip the grid sized by the report's rule (its build takes seconds on large scenes).
     #[arg(long)]
     pub no_report: bool,
@@ -176,6 +182,19 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
         bvh.memory_bytes() as f64 / 1e6
     );
     let light = light_above(&scene);
+    let buffer = LightBuffer::build_with_side(&elements, light, args.light_side.map(|n| n as usize));
+    let b = buffer.stats();
+    let _ = writeln!(
+        out,
+        "light buffer: {} x {} cells per cube face, {} occupied, {} references, {} wide, build {:.3} s, memory {:.1} MB",
+        b.side,
+        b.side,
+        b.occupied_cells,
+        b.references,
+        b.wide,
+        b.build_seconds,
+        b.memory_bytes as f64 / 1e6
+    );
     let sets = [
         ("light-to-vertex", light_to_vertex_rays(&scene, light), true),
         (
@@ -202,7 +221,7 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
             (name, rays, *early),
             &elements,
             &grids,
-            &bvh,
+            (&bvh, early.then_some(&buffer)),
             args.min_seconds,
         );
     }
@@ -307,9 +326,10 @@ fn measure_set(
     (name, rays, early): (&str, &[HalfLine], bool),
     elements: &SceneElements,
     grids: &[(&str, &Grid)],
-    bvh: &BvhBaseline,
+    (bvh, buffer): (&BvhBaseline, Option<&LightBuffer>),
     min_seconds: f64,
 ) {
+    let light_rate = buffer.map(|b| measure_light(out, name, rays, early, elements, b, min_seconds));
     let mut rows = Vec::new();
     for &(label, grid) in grids {
         let mut caster = GridCaster {
@@ -379,7 +399,15 @@ fn measure_set(
         brute.seconds,
         brute.batches
     );
-    agreement(out, name, &sampled, early, elements, grids, bvh, brute.outcome);
+    agreement(
+        out,
+        name,
+        &sampled,
+        early,
+        elements,
+        (grids, bvh, buffer),
+        brute.outcome,
+    );
     let bvh_rate = rows[rows.len() - 1].rate();
     let mut line = format!(
         "ratios {name}: grid/bvh {:.2}, grid/brute {:.0}",
@@ -389,19 +417,59 @@ fn measure_set(
     if rows.len() == 3 {
         line += &format!(", grid/grid[report] {:.2}", rows[0].rate() / rows[1].rate());
     }
+    if let Some(rate) = light_rate {
+        line += &format!(
+            ", light-buffer/bvh {:.2}, light-buffer/grid {:.2}",
+            rate / bvh_rate,
+            rate / rows[0].rate()
+        );
+    }
     let _ = writeln!(summary, "{line}");
 }
 
-/// Checks that the grids and the BVH give brute force's outcome on the sampled rays.
-#[allow(clippy::too_many_arguments)]
+/// Times the light buffer on a ray set through its light; the rate.
+fn measure_light(
+    out: &mut String,
+    name: &str,
+    rays: &[HalfLine],
+    early: bool,
+    elements: &SceneElements,
+    buffer: &LightBuffer,
+    min_seconds: f64,
+) -> f64 {
+    let mut caster = LightCaster {
+        buffer,
+        scratch: LightScratch::default(),
+    };
+    let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
+    let s = caster.scratch.stats;
+    let per = |x: u64| x as f64 / s.rays.max(1) as f64;
+    let _ = writeln!(
+        out,
+        "light-buffer {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} candidates, {:.1} probes, \
+         {:.2} reported; {} blocked; {} rays refused (not through the light)",
+        t.rate(),
+        t.rays,
+        t.seconds,
+        t.batches,
+        per(s.candidates),
+        per(s.probes),
+        per(s.reported),
+        t.outcome.blocked,
+        s.refused
+    );
+    t.rate()
+}
+
+/// Checks that the grids, the BVH and the light buffer give brute force's outcome on
+/// the sampled rays.
 fn agreement(
     out: &mut String,
     name: &str,
     sampled: &[HalfLine],
     early: bool,
     elements: &SceneElements,
-    grids: &[(&str, &Grid)],
-    bvh: &BvhBaseline,
+    (grids, bvh, buffer): (&[(&str, &Grid)], &BvhBaseline, Option<&LightBuffer>),
     brute: BatchOutcome,
 ) {
     let mut same = true;
@@ -417,10 +485,22 @@ fn agreement(
         scratch: BvhScratch::default(),
     };
     same &= batch(&mut c, elements, sampled, early) == brute;
+    if let Some(buffer) = buffer {
+        let mut c = LightCaster {
+            buffer,
+            scratch: LightScratch::default(),
+        };
+        same &= batch(&mut c, elements, sampled, early) == brute && c.scratch.stats.refused == 0;
+    }
     let verdict = if same { "agree" } else { "DISAGREE" };
+    let who = if buffer.is_some() {
+        "the grids, the bvh and the light buffer"
+    } else {
+        "the grids and the bvh"
+    };
     let _ = writeln!(
         out,
-        "check {name}: the grids and the bvh {verdict} with brute on the {} sampled rays ({} hits, {} blocked)",
+        "check {name}: {who} {verdict} with brute on the {} sampled rays ({} hits, {} blocked)",
         sampled.len(),
         brute.hits,
         brute.blocked

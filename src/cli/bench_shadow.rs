@@ -37,16 +37,19 @@ pub struct ShadowArgs {
     /// may be shared: the fastest run is the least disturbed one).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_REPEAT)]
     pub repeat: usize,
+    /// Cast every line through the grid, without the point light's light buffer.
+    #[arg(long)]
+    pub grid_only: bool,
 }
 
 /// The default of `--repeat`.
 const DEFAULT_REPEAT: usize = 3;
 
 /// The run with the fastest graph among `repeat` runs.
-fn best_run(scene: &Scene, light: Light, eps: f64, threads: usize, repeat: usize) -> Result<Timing, CliError> {
+fn best_run(scene: &Scene, light: Light, eps: f64, threads: usize, args: &ShadowArgs) -> Result<Timing, CliError> {
     let mut best: Option<Timing> = None;
-    for _ in 0..repeat.max(1) {
-        let t = time_run(scene, light, eps, threads)?;
+    for _ in 0..args.repeat.max(1) {
+        let t = time_run(scene, light, eps, threads, args.grid_only)?;
         let graph = |t: &Timing| t.enumeration + t.casting + t.swaths;
         if best.as_ref().is_none_or(|b| graph(&t) < graph(b)) {
             best = Some(t);
@@ -69,7 +72,7 @@ struct Timing {
     leaking: usize,
 }
 
-fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize) -> Result<Timing, CliError> {
+fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize, grid_only: bool) -> Result<Timing, CliError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -78,6 +81,10 @@ fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize) -> Result<Tim
         let start = Instant::now();
         let k = FilteredKernel::new();
         let hits = GridHits::new(scene, &k, eps);
+        let hits = if grid_only { hits.grid_only() } else { hits };
+        if let Light::Point(l) = light {
+            hits.prepare_point_light(l);
+        }
         let imesh = IMesh::build(scene, eps);
         let contacts = imesh.segments_by_face();
         let setup = start.elapsed();
@@ -138,15 +145,20 @@ pub fn run(args: &ShadowArgs) -> Result<(), CliError> {
     let eps = args.eps.unwrap_or_else(|| scene.default_eps());
     let light = Light::Point(light_above(&scene));
     let mut out = format!(
-        "{}{}: {} faces, eps {eps:.3e}, point light above at {}; the fastest of {} runs each\n",
+        "{}{}: {} faces, eps {eps:.3e}, point light above at {}; {}; the fastest of {} runs each\n",
         path.display(),
         if args.floor { " on a floor" } else { "" },
         scene.face_count(),
         light_above(&scene),
+        if args.grid_only {
+            "every line cast through the grid"
+        } else {
+            "the lines from the light cast through its light buffer"
+        },
         args.repeat.max(1)
     );
     for threads in [1, 2] {
-        let t = best_run(&scene, light, eps, threads, args.repeat)?;
+        let t = best_run(&scene, light, eps, threads, args)?;
         row(&mut out, "sharp shadows", threads, &t);
     }
     emit(&out)
@@ -159,7 +171,7 @@ fn scaling(args: &ShadowArgs) -> Result<(), CliError> {
         let scene = spheres_over_floor(n);
         let eps = args.eps.unwrap_or_else(|| scene.default_eps());
         let light = Light::Point(light_above(&scene));
-        let t = best_run(&scene, light, eps, 1, args.repeat)?;
+        let t = best_run(&scene, light, eps, 1, args)?;
         row(&mut out, &format!("{} triangles", scene.face_count()), 1, &t);
         points.push((scene.face_count() as f64, t.total.as_secs_f64()));
     }

@@ -138,6 +138,9 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     let k = FilteredKernel::new();
     let t = Instant::now();
     let hits = GridHits::new(&scene, &k, eps);
+    if let Light::Point(l) = light {
+        hits.prepare_point_light(l);
+    }
     let imesh = IMesh::build(&scene, eps);
     let setup = t.elapsed();
     let contacts = imesh.segments_by_face();

@@ -12,6 +12,7 @@
 //!   and its empty-space skipping;
 //! * [`ray_sphere`], [`ray_cylinder`], [`fat_probe`]: the geometric tests, and
 //!   `face_probe`: the faces' records for them;
+//! * [`grid_light`]: the light buffer, for the rays through a point light;
 //! * [`cast_brute`], [`grid_bvh`], [`ray_sets`]: references and benchmarks.
 
 pub mod bounder;
@@ -21,6 +22,7 @@ mod face_probe;
 pub mod fat_probe;
 pub mod grid_build;
 pub mod grid_bvh;
+pub mod grid_light;
 mod grid_region;
 pub mod grid_sizing;
 pub mod grid_skip;

@@ -13,6 +13,7 @@ use super::cast_brute::cast_brute;
 use super::fat_probe::HalfLine;
 use super::grid_build::Grid;
 use super::grid_bvh::{BvhBaseline, BvhScratch};
+use super::grid_light::{LightBuffer, LightScratch};
 use super::grid_traversal::CastScratch;
 use super::scene_elements::SceneElements;
 use crate::scene::Element;
@@ -135,6 +136,30 @@ impl<E: FatElements + ?Sized> FatCaster<E> for BvhCaster<'_> {
         visit: F,
     ) -> CastEnd {
         self.bvh.cast_with(&mut self.scratch, elements, ray, visit)
+    }
+}
+
+/// The light buffer with its scratch, for rays through its light (a ray off the light
+/// is cast by brute force, and counted as refused in the scratch's counters).
+#[derive(Debug)]
+pub struct LightCaster<'b> {
+    /// The light buffer.
+    pub buffer: &'b LightBuffer,
+    /// Its scratch (and counters).
+    pub scratch: LightScratch,
+}
+
+impl<E: FatElements + ?Sized> FatCaster<E> for LightCaster<'_> {
+    fn cast_ray<F: FnMut(RayHit<E::Element>) -> ControlFlow<()>>(
+        &mut self,
+        elements: &E,
+        ray: &HalfLine,
+        mut visit: F,
+    ) -> CastEnd {
+        match self.buffer.try_cast_with(&mut self.scratch, elements, ray, &mut visit) {
+            Some(end) => end,
+            None => cast_brute(elements, ray.origin, ray.dir, ray.t_max, visit),
+        }
     }
 }
 

@@ -76,6 +76,10 @@ pub fn skeleton<K: Kernel + ?Sized>(
     let scene = hits.scene();
     let mut stats = SkeletonStats::default();
     let start = Instant::now();
+    if let Light::Point(l) = light {
+        // Every cast of the skeleton runs along a line from the light.
+        hits.prepare_point_light(l);
+    }
     let silhouettes = silhouette_edges(k, scene, light);
     let candidates = enumerate(k, hits, light, &silhouettes, eps, progress, &mut stats);
     stats.times.enumeration = start.elapsed();
