@@ -231,29 +231,44 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
 }
 
 /// The whole ESL casting of §5.1 (ε-predicates with filtered exact signs, multiface,
-/// BlockerFan) on the light-to-vertex rays, through the grid: every SV candidate of
-/// the light, validated.
+/// BlockerFan) on the light-to-vertex rays, through the grid and through the light
+/// buffer: every SV candidate of the light, validated.
 fn measure_esl(out: &mut String, scene: &Scene, light: glam::DVec3, eps: f64) {
     let k = epsvis::FilteredKernel::new();
-    let (hits, build) = timed(|| epsvis::GridHits::new(scene, &k, eps));
-    let ((valid, blocked), seconds) = timed(|| {
-        let (mut valid, mut blocked) = (0usize, 0usize);
-        for i in 0..scene.vertex_count() as u32 {
-            let v = epsvis::VertexId(i);
-            let line = epsvis::Line::new(light, scene.vertex(v));
-            let natives = [epsvis::Generator::Vertex(v)];
-            let c = epsvis::cast_esl(&k, scene, &hits, line, &natives, eps, epsvis::CastMode::Epsilon);
-            valid += usize::from(c.valid);
-            blocked += usize::from(c.blocker.is_some());
-        }
-        (valid, blocked)
-    });
-    let n = scene.vertex_count();
-    let _ = writeln!(
-        out,
-        "esl light-to-vertex (grid, filtered kernel, multiface and BlockerFan): {:.0} rays/s ({n} rays, {seconds:.3} s, one pass; grid build {build:.3} s); {valid} valid SV, {blocked} blocked",
-        n as f64 / seconds
-    );
+    for through_buffer in [false, true] {
+        let (hits, build) = timed(|| {
+            let hits = epsvis::GridHits::new(scene, &k, eps);
+            if through_buffer {
+                hits.prepare_point_light(light);
+                hits
+            } else {
+                hits.grid_only()
+            }
+        });
+        let ((valid, blocked), seconds) = timed(|| {
+            let (mut valid, mut blocked) = (0usize, 0usize);
+            for i in 0..scene.vertex_count() as u32 {
+                let v = epsvis::VertexId(i);
+                let line = epsvis::Line::new(light, scene.vertex(v));
+                let natives = [epsvis::Generator::Vertex(v)];
+                let c = epsvis::cast_esl(&k, scene, &hits, line, &natives, eps, epsvis::CastMode::Epsilon);
+                valid += usize::from(c.valid);
+                blocked += usize::from(c.blocker.is_some());
+            }
+            (valid, blocked)
+        });
+        let n = scene.vertex_count();
+        let (what, built) = if through_buffer {
+            ("light buffer", "grid and light buffer")
+        } else {
+            ("grid", "grid")
+        };
+        let _ = writeln!(
+            out,
+            "esl light-to-vertex ({what}, filtered kernel, multiface and BlockerFan): {:.0} rays/s ({n} rays, {seconds:.3} s, one pass; {built} build {build:.3} s); {valid} valid SV, {blocked} blocked",
+            n as f64 / seconds
+        );
+    }
 }
 
 fn header(out: &mut String, args: &CastArgs, scene: &Scene, elements: &SceneElements) {
