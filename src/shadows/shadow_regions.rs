@@ -22,7 +22,7 @@ pub const LEAK_PROBES: usize = 8;
 /// not agree. A leaking region keeps its sample's shade: splitting it per triangle was
 /// measured worse on the bunny (its large triangles straddle the missing boundary), so
 /// the count is a diagnostic of gaps in the boundaries, reported with the run. Only
-/// clear shades are compared, the sample's and the probes' ([`judged_shade`]): a point
+/// clear shades are compared, the sample's and the probes' (`judged_shade`): a point
 /// whose ray passes within ε of a vertex or an edge lies in the ε-band of a boundary,
 /// where both shades are admissible (a thin triangle along a boundary has its incenter
 /// there).

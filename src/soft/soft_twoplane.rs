@@ -222,7 +222,7 @@ fn cuts_swath<K: Kernel + ?Sized>(k: &K, scene: &Scene, w: &TwoPlaneSwath, n: &S
 }
 
 /// The validated sub-swaths of the two-plane swaths (§5.2): each swath's nodes (its
-/// pseudo-ESL ends and the pseudo-ESLs cutting it, [`cuts_swath`]) sorted along
+/// pseudo-ESL ends and the pseudo-ESLs cutting it, `cuts_swath`) sorted along
 /// its edge and taken pairwise, each pair validated by casting the line from the apex
 /// through the middle of their span on the edge.
 pub fn two_plane_swaths<K, H>(

@@ -43,7 +43,7 @@ const DIRECTIONAL_SOURCE_DIAGONALS: f64 = 2.0;
 impl Light {
     /// The ray of this light that reaches `p`: from the point light, or, for a
     /// directional light, from the point `p − 2^m d`, with `2^m` the smallest power of
-    /// two putting it at least [`DIRECTIONAL_SOURCE_DIAGONALS`] scene sizes before `p`
+    /// two putting it at least `DIRECTIONAL_SOURCE_DIAGONALS` scene sizes before `p`
     /// (outside the scene; the size is the larger of the diagonal and the largest
     /// coordinate, so that the rounding of the source point stays relative to the
     /// offset and the direction is exact to about one ulp). The offset is a power-of-two multiple of `d`, so the
