@@ -3,14 +3,16 @@
 //! bit for bit (rays to every vertex, rays starting behind the light as the skeleton's
 //! casts do, rays in the planes of faces and along cell boundaries); and the sharp-shadow
 //! graph of a point light, whose casts go through the buffer, is the graph cast through
-//! the grid alone, byte for byte.
+//! the grid alone, byte for byte, as are the soft shadows cast through the buffers of an
+//! area light's vertices.
 
 mod common;
 
 use common::shadow::{contacts, corpus_shadow_scenes};
 use epsvis::{
-    CastScratch, FilteredKernel, Grid, GridHits, GridSizing, HalfLine, Light, LightBuffer, LightScratch, LoadOptions,
-    Scene, SceneElements, SplitMix64, light_above, readable, sharp_shadows,
+    AreaLight, CastScratch, FilteredKernel, Grid, GridHits, GridSizing, HalfLine, Light, LightBuffer, LightScratch,
+    LoadOptions, SQUARE_LIGHT_SIDE_DIAGONALS, Scene, SceneElements, SplitMix64, VERTEX_SAMPLES_PER_SIDE, light_above,
+    readable, sharp_shadows, soft_readable, soft_shadows, square_light_above,
 };
 use glam::DVec3;
 use std::ops::ControlFlow;
@@ -168,4 +170,39 @@ fn sharp_graphs_are_the_same_through_the_light_buffer() {
         compared += 1;
     }
     assert!(compared >= 6, "{compared} scenes");
+}
+
+/// The soft shadows of the Cornell box under its lamp and of the bunny's corpus scenes
+/// under a square light, with the light buffers of the light's vertices (which the soft
+/// skeleton builds) and with the grid alone: the same graph, shades and vertex
+/// fractions.
+#[test]
+fn soft_shadows_are_the_same_through_the_light_buffers() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/corpus/real/cornell-box.obj");
+    let (scene, _) = Scene::load_obj(std::path::Path::new(path), &LoadOptions::default()).unwrap();
+    let lo = AreaLight::from_object(&scene, "light").unwrap();
+    let mut cases = vec![("cornell-box".to_string(), lo.scene, lo.light)];
+    for s in corpus_shadow_scenes(600) {
+        let light = square_light_above(&s.scene, SQUARE_LIGHT_SIDE_DIAGONALS).unwrap();
+        cases.push((s.name, s.scene, light));
+    }
+    let mut compared = 0;
+    for (name, scene, light) in &cases {
+        let eps = scene.default_eps();
+        let k = FilteredKernel::new();
+        let contacts = contacts(scene, eps);
+        let with = GridHits::new(scene, &k, eps);
+        let Ok(run) = soft_shadows(&k, &with, light, eps, &contacts, VERTEX_SAMPLES_PER_SIDE, &()) else {
+            continue;
+        };
+        assert!(with.light_buffer().is_some(), "{name}: no light buffer");
+        let without = GridHits::new(scene, &k, eps).grid_only();
+        let reference = soft_shadows(&k, &without, light, eps, &contacts, VERTEX_SAMPLES_PER_SIDE, &()).unwrap();
+        assert_eq!(soft_readable(&run.graph), soft_readable(&reference.graph), "{name}");
+        assert_eq!(run.shades, reference.shades, "{name}");
+        let bits = |f: &[Vec<f64>]| f.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&run.fractions), bits(&reference.fractions), "{name}");
+        compared += 1;
+    }
+    assert!(compared >= 5, "{compared} scenes");
 }

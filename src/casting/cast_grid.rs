@@ -19,6 +19,7 @@ use crate::kernel::Kernel;
 use crate::lines::Line;
 use crate::scene::{Element, Scene};
 use glam::DVec3;
+use rayon::prelude::*;
 
 /// The grid is built for a radius this much larger than the casting ε, so that it
 /// proposes every element the kernel's ε-tests (within η of exact, far below this)
@@ -37,10 +38,11 @@ pub struct GridHits<'s, K: Kernel + ?Sized> {
     /// The largest face diameter: bounds how far an element's depth interval can
     /// start before its key along the ray.
     reach: f64,
-    /// The light buffer of a point light, once [`GridHits::prepare_point_light`] has
-    /// built it: the lines from that point are cast through it instead of the grid
-    /// (the same hits in the same order, `grid_light`).
-    light_buffer: std::sync::OnceLock<LightBuffer>,
+    /// The light buffers of a few points (a point light, an area light's vertices),
+    /// once [`GridHits::prepare_point_lights`] has built them: the lines from those
+    /// points are cast through them instead of the grid (the same hits in the same
+    /// order, `grid_light`).
+    light_buffers: std::sync::OnceLock<Vec<LightBuffer>>,
     /// Whether [`GridHits::prepare_point_light`] builds it ([`GridHits::grid_only`]).
     light_buffer_allowed: bool,
 }
@@ -67,7 +69,7 @@ impl<'s, K: Kernel + ?Sized> GridHits<'s, K> {
             elements,
             grid,
             reach,
-            light_buffer: std::sync::OnceLock::new(),
+            light_buffers: std::sync::OnceLock::new(),
             light_buffer_allowed: true,
         }
     }
@@ -80,21 +82,44 @@ impl<'s, K: Kernel + ?Sized> GridHits<'s, K> {
         self
     }
 
-    /// Builds the light buffer of the point `light` (once: a later call, for any
-    /// point, keeps the first buffer), through which the lines with `light` as their
-    /// origin are then cast; nothing for [`GridHits::grid_only`].
+    /// Builds the light buffer of the point `light`: [`GridHits::prepare_point_lights`]
+    /// of that one point.
     pub fn prepare_point_light(&self, light: DVec3) {
+        self.prepare_point_lights(&[light]);
+    }
+
+    /// Builds the light buffers of the distinct `points` (once: a later call keeps the
+    /// first buffers), through which the lines with one of them as their origin are
+    /// then cast; nothing for [`GridHits::grid_only`]. Each buffer holds every element
+    /// at least once (29 MB on the bunny): for a few points only.
+    pub fn prepare_point_lights(&self, points: &[DVec3]) {
         if !self.light_buffer_allowed {
             return;
         }
-        self.light_buffer
-            .get_or_init(|| LightBuffer::build(&self.elements, light));
+        self.light_buffers.get_or_init(|| {
+            let mut distinct: Vec<DVec3> = Vec::new();
+            for &p in points {
+                if !distinct.contains(&p) {
+                    distinct.push(p);
+                }
+            }
+            distinct
+                .par_iter()
+                .map(|&p| LightBuffer::build(&self.elements, p))
+                .collect()
+        });
     }
 
-    /// The light buffer, once built.
+    /// The light buffer of the first prepared point, once built.
     #[must_use]
     pub fn light_buffer(&self) -> Option<&LightBuffer> {
-        self.light_buffer.get()
+        self.light_buffers.get().and_then(|b| b.first())
+    }
+
+    /// The light buffer of `origin`, when one was prepared.
+    #[inline]
+    fn light_buffer_of(&self, origin: DVec3) -> Option<&LightBuffer> {
+        self.light_buffers.get()?.iter().find(|b| b.light() == origin)
     }
 
     /// The grid.
@@ -225,9 +250,7 @@ impl<K: Kernel + ?Sized> HitSource for GridHits<'_, K> {
             ControlFlow::Continue(())
         };
         let through_light = self
-            .light_buffer
-            .get()
-            .filter(|b| line.origin == b.light())
+            .light_buffer_of(line.origin)
             .and_then(|b| b.try_cast(&probe, &HalfLine::new(start, r, f64::INFINITY), &mut on_hit));
         if through_light.is_none() {
             self.grid.cast(&probe, start, r, f64::INFINITY, &mut on_hit);

@@ -31,6 +31,10 @@ pub struct SoftArgs {
     /// Runs per configuration; the fastest is reported.
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub repeat: usize,
+    /// Cast every line through the grid, without the light buffers of the light's
+    /// vertices.
+    #[arg(long)]
+    pub grid_only: bool,
 }
 
 /// Times and counts of one run.
@@ -41,7 +45,12 @@ struct Timing {
     counts: [usize; 6],
 }
 
-fn time_run(scene: &Scene, light: &AreaLight, eps: f64, threads: usize) -> Result<Timing, CliError> {
+fn time_run(
+    scene: &Scene,
+    light: &AreaLight,
+    eps: f64,
+    (threads, grid_only): (usize, bool),
+) -> Result<Timing, CliError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -50,6 +59,8 @@ fn time_run(scene: &Scene, light: &AreaLight, eps: f64, threads: usize) -> Resul
         let start = Instant::now();
         let k = FilteredKernel::new();
         let hits = GridHits::new(scene, &k, eps);
+        let hits = if grid_only { hits.grid_only() } else { hits };
+        hits.prepare_point_lights(light.vertices());
         let contacts = IMesh::build(scene, eps).segments_by_face();
         let setup = start.elapsed();
         let run = soft_shadows(&k, &hits, light, eps, &contacts, VERTEX_SAMPLES_PER_SIDE, &())
@@ -117,17 +128,22 @@ pub fn run(args: &SoftArgs) -> Result<(), CliError> {
     let (light, scene, what) = light_and_scene(scene, side)?;
     let eps = args.eps.unwrap_or_else(|| scene.default_eps());
     let mut out = format!(
-        "{}{}: {} faces, eps {eps:.3e}, lit by {what}; {} light samples per vertex fraction; the fastest of {} run(s)\n",
+        "{}{}: {} faces, eps {eps:.3e}, lit by {what}; {} light samples per vertex fraction; {}; the fastest of {} run(s)\n",
         args.scene.display(),
         if args.floor { " on a floor" } else { "" },
         scene.face_count(),
         (light.len() - 2) * (VERTEX_SAMPLES_PER_SIDE * VERTEX_SAMPLES_PER_SIDE) as usize,
+        if args.grid_only {
+            "every line cast through the grid"
+        } else {
+            "the lines from the light's vertices cast through their light buffers (built in setup)"
+        },
         args.repeat.max(1)
     );
     for threads in [1, 2] {
         let mut best: Option<Timing> = None;
         for _ in 0..args.repeat.max(1) {
-            let t = time_run(&scene, &light, eps, threads)?;
+            let t = time_run(&scene, &light, eps, (threads, args.grid_only))?;
             if best.as_ref().is_none_or(|b| t.total < b.total) {
                 best = Some(t);
             }

@@ -37,6 +37,7 @@ pub fn run(args: &Args, scene: Scene, spec: &LightSpec, start: Instant) -> Resul
     let k = FilteredKernel::new();
     let t = Instant::now();
     let hits = GridHits::new(&scene, &k, eps);
+    hits.prepare_point_lights(light.vertices());
     let imesh = IMesh::build(&scene, eps);
     let setup = t.elapsed();
     let contacts = imesh.segments_by_face();

@@ -71,6 +71,9 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
 ) -> (SoftGraph, SoftStats) {
     let scene = hits.scene();
     let mut stats = SoftStats::default();
+    // The skeletons of the light's vertices (VsV, VsEE) and the lit and umbra tests
+    // cast along lines from those vertices.
+    hits.prepare_point_lights(light.vertices());
     let support = support_faces(scene, light, eps);
     stats.support_faces = support.len();
     let lhits = LightHits::new(hits, support.clone());
