@@ -43,7 +43,7 @@ pub use campaign::{
 };
 pub use casting::{
     Blocker, BlockerFan, BruteHits, CastMode, DEPTH_TIE_ULPS, EslCast, GridHits, Hit, HitSource, Slice, cast_esl,
-    hit_of,
+    cast_swath_midline, hit_of,
 };
 #[cfg(feature = "harness")]
 pub use chart::{

@@ -66,6 +66,41 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
+    cast_walk(k, scene, hits, (line, natives, eps), mode, false)
+}
+
+/// Casts the midline of a sub-swath of the silhouette edge `edge` (§5.2) as
+/// [`cast_esl`] with `edge` the native, except that a silhouette edge within ε of the
+/// line that a multiface joins to a face of `edge` (faces within ε of the line between
+/// them, definition 13) is met without adding a partial blocker. At this ε the two are
+/// one silhouette (definition 15, the rule that keeps such a `Block` edge from
+/// blocking): their half-pies (fig. 5.3), with the strip's faces between them, would
+/// close the fan and make the joined edge the receiver of swath lines that, like the
+/// line through the silhouette's vertex (whose fan holds the vertex's own sectors, the
+/// wedges of its faces around it, with a gap), pass it. The joined edge is still met,
+/// so it enriches the arc (a merged boundary).
+pub fn cast_swath_midline<K, H>(k: &K, scene: &Scene, hits: &H, line: Line, edge: EdgeId, eps: f64) -> EslCast
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let natives = [Generator::Edge(edge)];
+    cast_walk(k, scene, hits, (line, &natives, eps), CastMode::Epsilon, true)
+}
+
+/// The walk of [`cast_esl`]; `join_silhouettes` as in [`cast_swath_midline`].
+fn cast_walk<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (line, natives, eps): (Line, &[Generator], f64),
+    mode: CastMode,
+    join_silhouettes: bool,
+) -> EslCast
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
     let mut walk = Walk {
         k,
         scene,
@@ -77,6 +112,7 @@ where
         met: Vec::new(),
         blocker: None,
         natives,
+        join_silhouettes,
     };
     let mut ties = TieRun::new();
     hits.for_each_hit(line, eps, &mut |h| ties.push(h, &mut |h| walk.visit(h)));
@@ -149,6 +185,9 @@ struct Walk<'a, K: Kernel + ?Sized> {
     met: Vec<Generator>,
     blocker: Option<Blocker>,
     natives: &'a [Generator],
+    /// Whether a silhouette edge joined to a native is met without a partial blocker
+    /// ([`cast_swath_midline`]).
+    join_silhouettes: bool,
 }
 
 /// What one element does to the ray.
@@ -159,6 +198,9 @@ enum Effect {
     Generates(Option<Generator>, Vec<Sector>, Vec<Element>),
     /// A blocker by itself.
     Blocks(Vec<Element>),
+    /// A generator adding no partial blocker (a silhouette edge joined to a native,
+    /// [`cast_swath_midline`]).
+    Joined(Generator),
 }
 
 impl<K: Kernel + ?Sized> Walk<'_, K> {
@@ -166,6 +208,10 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
         let t = h.t;
         match self.effect(h.element) {
             Effect::Pass => ControlFlow::Continue(()),
+            Effect::Joined(g) => {
+                self.met.push(g);
+                ControlFlow::Continue(())
+            }
             Effect::Blocks(closing) => self.stop(h.element, closing, t),
             Effect::Generates(g, sectors, members) => {
                 if self.mode == CastMode::Epsilon {
@@ -231,6 +277,9 @@ impl<K: Kernel + ?Sized> Walk<'_, K> {
                 return Effect::Pass;
             }
             return Effect::Blocks(vec![Element::Edge(e)]);
+        }
+        if self.join_silhouettes && self.joins_native(e) {
+            return Effect::Joined(Generator::Edge(e));
         }
         Effect::Generates(
             Some(Generator::Edge(e)),

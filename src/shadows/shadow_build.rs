@@ -9,7 +9,7 @@ use super::shadow_enumerate::{
     Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, vertex_candidates,
 };
 use super::shadow_graph::{Graph, Node};
-use super::shadow_swath::{Coincident, edge_parameter, sub_swaths};
+use super::shadow_swath::{Coincident, Midlines, edge_parameter, sub_swaths};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::predicates::{EdgeClass, edge_silhouette};
@@ -112,7 +112,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
         &graph.nodes,
         &graph.silhouettes,
         eps,
-        Coincident::OnePoint,
+        (Coincident::OnePoint, Midlines::JoinedSilhouettes),
     );
     arcs.sort_by_cached_key(|a| graph.arc_key(a));
     // Swaths of edges within ε of each other (seen from the light) are enriched with

@@ -9,7 +9,7 @@ use rayon::prelude::*;
 
 use super::shadow_enumerate::was_met;
 use super::shadow_graph::{Arc, Node};
-use crate::casting::{CastMode, HitSource, cast_esl};
+use crate::casting::{CastMode, HitSource, cast_esl, cast_swath_midline};
 use crate::kernel::Kernel;
 use crate::lines::Line;
 use crate::scene::{EdgeId, Scene};
@@ -58,8 +58,18 @@ pub enum Coincident {
     OnePoint,
 }
 
+/// How a sub-swath's midline is cast (§5.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Midlines {
+    /// As an ESL of the reference edge ([`cast_esl`]; the soft pipeline's VsE swaths).
+    Plain,
+    /// With the silhouette edges joined to the reference edge by a multiface met
+    /// without a partial blocker ([`cast_swath_midline`]; the sharp graph).
+    JoinedSilhouettes,
+}
+
 /// Every validated sub-swath of the silhouette edges, in edge order, then along each,
-/// runs of coincident nodes treated as `runs` says.
+/// runs of coincident nodes treated as `runs` says, midlines cast as `midlines` says.
 #[allow(clippy::too_many_arguments)]
 pub fn sub_swaths<K, H>(
     k: &K,
@@ -69,7 +79,7 @@ pub fn sub_swaths<K, H>(
     nodes: &[Node],
     edges: &[EdgeId],
     eps: f64,
-    runs: Coincident,
+    (runs, midlines): (Coincident, Midlines),
 ) -> Vec<Arc>
 where
     K: Kernel + ?Sized,
@@ -78,7 +88,7 @@ where
     let on = nodes_by_generator(nodes);
     let per_edge: Vec<Vec<Arc>> = edges
         .par_iter()
-        .map(|&e| edge_sub_swaths(k, scene, hits, light, nodes, &on, e, (eps, runs)))
+        .map(|&e| edge_sub_swaths(k, scene, hits, light, nodes, &on, e, (eps, runs, midlines)))
         .collect();
     per_edge.into_iter().flatten().collect()
 }
@@ -229,7 +239,7 @@ fn edge_sub_swaths<K, H>(
     nodes: &[Node],
     on: &BTreeMap<Generator, Vec<usize>>,
     e: EdgeId,
-    (eps, runs): (f64, Coincident),
+    (eps, runs, midlines): (f64, Coincident, Midlines),
 ) -> Vec<Arc>
 where
     K: Kernel + ?Sized,
@@ -238,7 +248,7 @@ where
     let placed = sorted_on_edge(scene, nodes, on, e, (eps, runs));
     placed
         .windows(2)
-        .filter_map(|pair| validate(k, scene, hits, (light, e, eps), nodes, [pair[0], pair[1]]))
+        .filter_map(|pair| validate(k, scene, hits, (light, e, eps, midlines), nodes, [pair[0], pair[1]]))
         .collect()
 }
 
@@ -249,7 +259,7 @@ fn validate<K, H>(
     k: &K,
     scene: &Scene,
     hits: &H,
-    (light, e, eps): (Light, EdgeId, f64),
+    (light, e, eps, midlines): (Light, EdgeId, f64, Midlines),
     nodes: &[Node],
     [(s0, i0), (s1, i1)]: [(f64, usize); 2],
 ) -> Option<Arc>
@@ -262,7 +272,10 @@ where
     if !midline.is_valid() {
         return None;
     }
-    let cast = cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon);
+    let cast = match midlines {
+        Midlines::Plain => cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon),
+        Midlines::JoinedSilhouettes => cast_swath_midline(k, scene, hits, midline, e, eps),
+    };
     let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
         return None;
     };

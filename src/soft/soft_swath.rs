@@ -14,7 +14,7 @@ use crate::casting::{CastMode, HitSource, cast_esl};
 use crate::kernel::Kernel;
 use crate::lines::Line;
 use crate::scene::{EdgeId, Scene, VertexId};
-use crate::shadows::{Coincident, Node, coincident_as_one, sub_swaths, was_met};
+use crate::shadows::{Coincident, Midlines, Node, coincident_as_one, sub_swaths, was_met};
 use crate::stabbing::{EslKind, Generator, Light};
 
 /// The VsE sub-swaths of light vertex `i` (§6.4: "exactly the same way as for point
@@ -48,7 +48,7 @@ where
         &point,
         silhouettes,
         eps,
-        Coincident::OrderedByKey,
+        (Coincident::OrderedByKey, Midlines::Plain),
     );
     arcs.into_iter()
         .filter(|a| light.emits_along(a.midline))
