@@ -146,7 +146,9 @@ struct EndPoint {
 /// many boundaries merged within ε (a sliver's two sides), so it counts once per
 /// silhouette edge among its generators. Nodes closer than ε along a silhouette edge
 /// are one point of its swath's partition (§5.2, [`coincident_classes`]): the arcs
-/// ending at any of them end at that one point, so they are counted together.
+/// ending at any of them end at that one point, so they are counted together, and an
+/// arc with both ends at one point of one face (the classes chain nodes across swaths)
+/// is not counted there: it cannot close another boundary's end.
 fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
     let class = coincident_classes(scene, &graph.nodes, &graph.silhouettes, graph.eps);
     let mut points: BTreeMap<(FaceId, usize), EndPoint> = BTreeMap::new();
@@ -157,7 +159,15 @@ fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
             .filter(|g| matches!(g, Generator::Edge(e) if graph.silhouettes.binary_search(e).is_ok()))
             .count()
             .max(1);
-        for (end, f) in end_faces(scene, graph, a) {
+        let ends = end_faces(scene, graph, a);
+        if let [(_, f0), (_, f1)] = ends[..]
+            && f0 == f1
+            && class[a.ends[0]] == class[a.ends[1]]
+        {
+            // Both ends at one point of one face: the arc closes nothing there.
+            continue;
+        }
+        for (end, f) in ends {
             let n = a.ends[end];
             let point = points.entry((f, class[n])).or_default();
             point.degree += merged;
