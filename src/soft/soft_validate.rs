@@ -79,7 +79,9 @@ fn within_eps(scene: &Scene, graph: &SoftGraph, a: &SoftNode, b: &SoftNode) -> b
 type Ends = BTreeMap<(FaceId, usize), (usize, usize, bool)>;
 
 /// Arc ends on a receiver face closed by no other boundary ending there, no border,
-/// no contact and no other boundary passing there.
+/// no contact and no other boundary passing there. An arc that lies within ε of one
+/// point of its face (a sub-swath between nodes within ε) is no boundary there: it
+/// would close the ends at that point by itself.
 fn open_ends(scene: &Scene, graph: &SoftGraph) -> Vec<Violation> {
     let mut ends: Ends = BTreeMap::new();
     let mut segments: BTreeMap<FaceId, Vec<(usize, [DVec3; 2])>> = BTreeMap::new();
@@ -89,11 +91,18 @@ fn open_ends(scene: &Scene, graph: &SoftGraph) -> Vec<Violation> {
         let mut by_face: BTreeMap<FaceId, Vec<&Piece>> = BTreeMap::new();
         for p in &pieces {
             by_face.entry(p.face).or_default().push(p);
-            segments.entry(p.face).or_default().push((i, p.points));
         }
         for (f, ps) in by_face {
             let first = ps.first().map(|p| p.points[0]);
             let last = ps.last().map(|p| p.points[1]);
+            if let (Some(x), Some(y)) = (first, last)
+                && ps.len() == pieces.len()
+                && x.distance(y) <= wide
+            {
+                // The whole arc within ε of one point of the face: it closes nothing.
+                continue;
+            }
+            segments.entry(f).or_default().extend(ps.iter().map(|p| (i, p.points)));
             for (end, x) in [(0, first), (1, last)] {
                 let Some(x) = x else { continue };
                 let leaves = leaves_face(scene, f, x, wide);
@@ -185,4 +194,81 @@ fn at_contact(scene: &Scene, node: &SoftNode, f: FaceId, wide: f64) -> bool {
         _ => Vec::new(),
     };
     through || blocker.into_iter().any(on_plane)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::casting::GridHits;
+    use crate::soft::{AreaLight, soft_skeleton};
+
+    /// A box over a floor under a square light.
+    fn box_scene() -> (Scene, AreaLight) {
+        let v = DVec3::new;
+        let mut vs: Vec<DVec3> = (0..8)
+            .map(|i| {
+                let s = |bit: i32| if i & bit == 0 { -1.0 } else { 1.0 };
+                v(0.1 + 0.5 * s(1), 1.5 + 0.25 * s(2), 0.05 + 0.4 * s(4))
+            })
+            .collect();
+        let mut faces: Vec<Vec<u32>> = vec![
+            vec![0, 2, 3, 1],
+            vec![4, 5, 7, 6],
+            vec![0, 1, 5, 4],
+            vec![2, 6, 7, 3],
+            vec![0, 4, 6, 2],
+            vec![1, 3, 7, 5],
+        ];
+        vs.extend([v(-6., 0., -6.), v(-6., 0., 6.), v(6., 0., 6.), v(6., 0., -6.)]);
+        faces.push(vec![8, 9, 10, 11]);
+        let scene = Scene::from_faces(vs, faces).expect("a box over a floor");
+        let light = AreaLight::new(vec![
+            v(-0.5, 3., -0.5),
+            v(0.5, 3., -0.5),
+            v(0.5, 3., 0.5),
+            v(-0.5, 3., 0.5),
+        ])
+        .expect("a square light");
+        (scene, light)
+    }
+
+    /// An open end stays open when an arc lying at its point (from the point back to
+    /// it) is added: such an arc closes nothing.
+    #[test]
+    fn an_arc_at_one_point_closes_nothing() {
+        let (scene, light) = box_scene();
+        let k = FilteredKernel::new();
+        let eps = scene.default_eps();
+        let hits = GridHits::new(&scene, &k, eps);
+        let (g, _) = soft_skeleton(&k, &hits, &light, eps, &());
+        assert!(open_ends(&scene, &g).is_empty());
+        let mut tried = 0;
+        for n in 0..g.nodes.len() {
+            let at: Vec<usize> = (0..g.arcs.len()).filter(|&a| g.arcs[a].ends.contains(&n)).collect();
+            let (Some(&keep), true) = (at.first(), at.len() >= 2) else {
+                continue;
+            };
+            let mut cut = g.clone();
+            cut.arcs = (0..g.arcs.len())
+                .filter(|a| *a == keep || !at.contains(a))
+                .map(|a| g.arcs[a].clone())
+                .collect();
+            let open_at = |graph: &SoftGraph| {
+                open_ends(&scene, graph)
+                    .iter()
+                    .any(|x| matches!(x, Violation::OpenEnd { node, .. } if *node == n))
+            };
+            if !open_at(&cut) {
+                continue;
+            }
+            let mut point = g.arcs[keep].clone();
+            let end = usize::from(point.ends[1] == n);
+            point.ends = [n, n];
+            point.span = [point.span[end]; 2];
+            cut.arcs.push(point);
+            assert!(open_at(&cut), "n{n}: closed by an arc at its own point");
+            tried += 1;
+        }
+        assert!(tried >= 3, "{tried} ends tried");
+    }
 }
