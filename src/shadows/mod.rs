@@ -10,6 +10,7 @@ mod shadow_receiver;
 mod shadow_regions;
 mod shadow_serialize;
 mod shadow_shade;
+mod shadow_split;
 mod shadow_swath;
 mod shadow_validate;
 

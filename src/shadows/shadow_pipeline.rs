@@ -1,6 +1,6 @@
 //! Sharp shadows end to end (§6.3, §6.5): the graph, each arc's segment on its
 //! receiver, the contacts' i-edges, every face meshed along them, and each region
-//! shaded.
+//! shaded (a leaking region per part, [`split_leaking`]).
 
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
@@ -11,7 +11,9 @@ use rayon::prelude::*;
 use super::shadow_build::{Progress, SkeletonStats, skeleton};
 use super::shadow_graph::Graph;
 use super::shadow_receiver::arc_pieces;
-use super::shadow_regions::shade_regions;
+use super::shadow_regions::shade_regions_judged;
+use super::shadow_shade::judged_shade;
+use super::shadow_split::split_leaking;
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
@@ -31,9 +33,14 @@ pub struct ShadowRun {
     pub shades: Vec<Vec<Shade>>,
     /// Time spent meshing and shading.
     pub meshing: Duration,
-    /// Regions whose probes disagreed: a boundary around them has a gap
-    /// ([`shade_regions`]).
+    /// Regions whose probes disagreed, counted before they are split: a boundary
+    /// around them has a gap ([`shade_regions`](super::shade_regions)).
     pub leaking_regions: usize,
+    /// The regions of each face (in face order, indices increasing) that are leaking
+    /// regions or parts of one: a leaking region is shaded per part, split where the
+    /// shades at its triangles' incenters differ (the gap stays; `leaking_regions`
+    /// counts the regions before the split).
+    pub leaking: Vec<Vec<u32>>,
 }
 
 impl ShadowRun {
@@ -47,10 +54,17 @@ impl ShadowRun {
     /// triangle that holds it (the nearest triangle when rounding puts it outside all).
     #[must_use]
     pub fn shade_at(&self, f: FaceId, p: DVec3) -> Option<Shade> {
+        let r = self.region_at(f, p)?;
+        self.shades.get(f.index())?.get(r).copied()
+    }
+
+    /// The region of face `f`'s mesh that holds the point `p`: that of the mesh triangle
+    /// holding it (the nearest triangle when rounding puts it outside all).
+    #[must_use]
+    pub fn region_at(&self, f: FaceId, p: DVec3) -> Option<usize> {
         let m = self.meshes.get(f.index())?;
         let t = nearest_triangle(m, p)?;
-        let r = *m.triangle_region.get(t)? as usize;
-        self.shades.get(f.index())?.get(r).copied()
+        m.triangle_region.get(t).map(|&r| r as usize)
     }
 }
 
@@ -112,7 +126,9 @@ pub fn face_constraints(
 }
 
 /// Runs the sharp-shadow pipeline for `light` at `eps` over the scene of `hits`, with
-/// the contact segments of each face (the i-mesh, §6.2).
+/// the contact segments of each face (the i-mesh, §6.2). Each region is shaded from its
+/// sample and probed for leaks ([`shade_regions`](super::shade_regions)); a leaking
+/// region is split into the parts over which its triangles' shades agree.
 pub fn sharp_shadows<K: Kernel + ?Sized>(
     k: &K,
     hits: &GridHits<'_, K>,
@@ -128,17 +144,22 @@ pub fn sharp_shadows<K: Kernel + ?Sized>(
     progress.phase("mesh", scene.face_count() as u64);
     let empty = Vec::new();
     let faces: Vec<FaceId> = scene.face_ids().collect();
-    let (meshes, shades): (Vec<FaceMesh>, Vec<(Vec<Shade>, usize)>) = faces
+    let shaded: Vec<ShadedFace> = faces
         .par_iter()
         .map(|&f| {
             progress.tick(1);
             let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
-            let shaded = shade_regions(k, scene, hits, light, &m, eps);
-            (m, shaded)
+            shade_face(m, &|p| judged_shade(k, scene, hits, light, (f, p), eps))
         })
-        .unzip();
-    let leaking_regions = shades.iter().map(|(_, l)| l).sum();
-    let shades = shades.into_iter().map(|(s, _)| s).collect();
+        .collect();
+    let leaking_regions = shaded.iter().map(|s| s.leaks).sum();
+    let mut meshes = Vec::with_capacity(shaded.len());
+    let (mut shades, mut leaking) = (Vec::with_capacity(shaded.len()), Vec::with_capacity(shaded.len()));
+    for s in shaded {
+        meshes.push(s.mesh);
+        shades.push(s.shades);
+        leaking.push(s.parts);
+    }
     ShadowRun {
         graph,
         stats,
@@ -146,5 +167,30 @@ pub fn sharp_shadows<K: Kernel + ?Sized>(
         shades,
         meshing: start.elapsed(),
         leaking_regions,
+        leaking,
+    }
+}
+
+/// A meshed face with its regions shaded.
+struct ShadedFace {
+    /// The mesh, its leaking regions split into parts.
+    mesh: FaceMesh,
+    /// The shade of each region.
+    shades: Vec<Shade>,
+    /// How many regions leaked before the split.
+    leaks: usize,
+    /// The regions that are leaking regions or parts of one.
+    parts: Vec<u32>,
+}
+
+/// Shades the regions of `m` by `shade` and splits its leaking ones into parts.
+fn shade_face(mut m: FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) -> ShadedFace {
+    let (mut shades, leaking) = shade_regions_judged(&m, shade);
+    let parts = split_leaking(&mut m, &mut shades, &leaking, shade);
+    ShadedFace {
+        mesh: m,
+        shades,
+        leaks: leaking.len(),
+        parts,
     }
 }

@@ -19,9 +19,9 @@ pub const LEAK_PROBES: usize = 8;
 
 /// The shade of every region of `m` (one cast from its sample point), and the number of
 /// regions found leaking: probed at up to [`LEAK_PROBES`] of their triangles, they do
-/// not agree. A leaking region keeps its sample's shade: splitting it per triangle was
-/// measured worse on the bunny (its large triangles straddle the missing boundary), so
-/// the count is a diagnostic of gaps in the boundaries, reported with the run. Only
+/// not agree. A leaking region keeps its sample's shade here; the pipeline then shades
+/// it per part ([`sharp_shadows`](super::sharp_shadows)). The count is a diagnostic of
+/// gaps in the boundaries, reported with the run. Only
 /// clear shades are compared, the sample's and the probes' (`judged_shade`): a point
 /// whose ray passes within ε of a vertex or an edge lies in the ε-band of a boundary,
 /// where both shades are admissible (a thin triangle along a boundary has its incenter
@@ -31,31 +31,34 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    shade_regions_judged(m, &|p| judged_shade(k, scene, hits, light, (m.face, p), eps))
+    let (shades, leaking) = shade_regions_judged(m, &|p| judged_shade(k, scene, hits, light, (m.face, p), eps));
+    (shades, leaking.len())
 }
 
 /// The shade of every region of `m` by `shade` at its sample point, and the number of
 /// regions whose probes (up to [`LEAK_PROBES`] of their triangles) disagree, as
 /// [`shade_regions`] does for a point or directional light (every probe judged).
 pub(crate) fn shade_regions_by(m: &FaceMesh, shade: &dyn Fn(DVec3) -> Shade) -> (Vec<Shade>, usize) {
-    shade_regions_judged(m, &|p| (shade(p), true))
+    let (shades, leaking) = shade_regions_judged(m, &|p| (shade(p), true));
+    (shades, leaking.len())
 }
 
-/// The shade of every region by `shade` at its sample point, and the number of regions
-/// whose clear shades (the sample's and the probes') disagree.
-fn shade_regions_judged(m: &FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) -> (Vec<Shade>, usize) {
+/// The shade of every region by `shade` at its sample point, and the regions whose
+/// clear shades (the sample's and the probes') disagree.
+pub(super) fn shade_regions_judged(m: &FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) -> (Vec<Shade>, Vec<u32>) {
     let mut members: Vec<Vec<u32>> = vec![Vec::new(); m.regions.len()];
     for (t, &r) in m.triangle_region.iter().enumerate() {
         if let Some(list) = members.get_mut(r as usize) {
             list.push(t as u32);
         }
     }
-    let mut leaking = 0;
+    let mut leaking = Vec::new();
     let shades = m
         .regions
         .iter()
         .zip(&members)
-        .map(|(region, list)| {
+        .enumerate()
+        .map(|(i, (region, list))| {
             let (first, clear) = shade(region.sample);
             let probes = probe_triangles(list, region.sample_triangle);
             let mut judged = probes.iter().filter_map(|&t| match shade(incenter(m, t)) {
@@ -66,7 +69,7 @@ fn shade_regions_judged(m: &FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) ->
             if let Some(r) = reference
                 && judged.any(|s| s != r)
             {
-                leaking += 1;
+                leaking.push(i as u32);
             }
             first
         })
@@ -83,7 +86,7 @@ fn probe_triangles(members: &[u32], sample: u32) -> Vec<u32> {
 }
 
 /// The incenter of triangle `t`.
-fn incenter(m: &FaceMesh, t: u32) -> DVec3 {
+pub(super) fn incenter(m: &FaceMesh, t: u32) -> DVec3 {
     let [a, b, c] = m.triangles[t as usize].map(|i| m.vertices[i as usize]);
     let (la, lb, lc) = ((b - c).length(), (c - a).length(), (a - b).length());
     let perimeter = la + lb + lc;
