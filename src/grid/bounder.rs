@@ -46,6 +46,25 @@ pub trait Bounder {
     }
 }
 
+/// The box that clips every cast over the elements (the union of their boxes; the
+/// origin for none) and the scale of its coordinates (the largest magnitude or extent),
+/// which sizes the release margins.
+#[must_use]
+pub(crate) fn cast_bounds<B: Bounder + ?Sized>(elements: &B) -> ((DVec3, DVec3), f64) {
+    let bounds = if elements.count() == 0 {
+        (DVec3::ZERO, DVec3::ZERO)
+    } else {
+        elements.bounds()
+    };
+    let scale = bounds
+        .0
+        .abs()
+        .max(bounds.1.abs())
+        .max_element()
+        .max((bounds.1 - bounds.0).max_element());
+    (bounds, scale)
+}
+
 /// Elements a fat ray can be cast against: a [`Bounder`] whose boxes contain the
 /// ε-neighbourhoods of the elements, with the precise ε-test.
 pub trait FatElements: Bounder {

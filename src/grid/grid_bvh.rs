@@ -7,7 +7,7 @@
 //! key is below the entry of every waiting node (minus the same margin as the grid's),
 //! since an element's box, and so every ancestor's, contains the ray point at its key.
 
-use super::bounder::{Bounder, CastEnd, FatElements, RayHit};
+use super::bounder::{Bounder, CastEnd, FatElements, RayHit, cast_bounds};
 use super::fat_probe::{HalfLine, ProbeRay, key};
 use super::grid_traversal::{HitQueue, RELEASE_MARGIN_REL, clip_to_box, release};
 use bvh::aabb::{Aabb, Bounded};
@@ -97,17 +97,7 @@ impl BvhBaseline {
             })
             .collect();
         let bvh = Bvh::build(&mut shapes);
-        let bounds = if count == 0 {
-            (DVec3::ZERO, DVec3::ZERO)
-        } else {
-            elements.bounds()
-        };
-        let scale = bounds
-            .0
-            .abs()
-            .max(bounds.1.abs())
-            .max_element()
-            .max((bounds.1 - bounds.0).max_element());
+        let (bounds, scale) = cast_bounds(elements);
         BvhBaseline {
             bvh,
             bounds,

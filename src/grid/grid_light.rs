@@ -30,7 +30,7 @@
 //! in the *wide* list, which every cast reads (with the elements whose box would cover
 //! more than [`LIGHT_BUFFER_WIDE_CELLS`] cells: large faces near the light).
 
-use super::bounder::{Bounder, CastEnd, FatElements, RayHit};
+use super::bounder::{Bounder, CastEnd, FatElements, RayHit, cast_bounds};
 use super::fat_probe::{HalfLine, ProbeRay};
 use super::grid_traversal::{RELEASE_MARGIN_REL, clip_to_box};
 use glam::DVec3;
@@ -279,18 +279,8 @@ impl LightBuffer {
     pub fn build_with_side<B: Bounder + ?Sized>(elements: &B, light: DVec3, side: Option<usize>) -> LightBuffer {
         let start = Instant::now();
         let count = elements.count();
-        let bounds = if count == 0 {
-            (DVec3::ZERO, DVec3::ZERO)
-        } else {
-            elements.bounds()
-        };
-        let scale = bounds
-            .0
-            .abs()
-            .max(bounds.1.abs())
-            .max(light.abs())
-            .max_element()
-            .max((bounds.1 - bounds.0).max_element());
+        let (bounds, scale) = cast_bounds(elements);
+        let scale = scale.max(light.abs().max_element());
         let margin = LIGHT_BUFFER_MARGIN_REL * scale;
         let boxes: Vec<(DVec3, DVec3)> = (0..count)
             .map(|e| {
