@@ -746,6 +746,40 @@ mod tests {
         assert!(!lb.can_cast(&HalfLine::new(light, DVec3::ZERO, 10.0)));
     }
 
+    /// Lights that are not numbers, infinite or far beyond the scene, on a vertex, and
+    /// degenerate rays: no panic; every ray answered gives the grid's hits.
+    #[test]
+    fn odd_lights_and_rays_do_not_panic() {
+        let scene = spheres_over_floor(200);
+        let el = SceneElements::new(&scene, 1e-3 * scene.diagonal());
+        let grid = Grid::build(&el, GridSizing::default());
+        let lights = [
+            DVec3::splat(f64::NAN),
+            DVec3::new(f64::INFINITY, 0.0, 0.0),
+            DVec3::splat(1e300),
+            DVec3::new(-1e-300, 1e-300, 0.0),
+            scene.vertices()[0],
+        ];
+        for light in lights {
+            let lb = LightBuffer::build(&el, light);
+            let dirs = [
+                scene.vertices()[3] - light,
+                DVec3::ZERO,
+                DVec3::new(f64::NAN, 1.0, 0.0),
+                DVec3::new(0.0, -1.0, 0.0),
+                DVec3::new(1e-300, -1e-300, 0.0),
+            ];
+            for dir in dirs {
+                for t_max in [1.0, f64::INFINITY, 0.0] {
+                    let ray = HalfLine::new(light, dir, t_max);
+                    if let Some(got) = light_trace(&lb, &el, &ray, usize::MAX) {
+                        assert_eq!(got, grid_trace(&grid, &el, &ray, usize::MAX), "{light} {ray:?}");
+                    }
+                }
+            }
+        }
+    }
+
     /// The projected rectangle of a box holds the direction of every point of it that
     /// its face sees (sampled points of random boxes).
     #[test]
