@@ -407,22 +407,6 @@ impl LightBuffer {
         })
     }
 
-    /// [`LightBuffer::try_cast_with`] for a ray that must pass through the light.
-    ///
-    /// # Panics
-    ///
-    /// When the ray's line does not pass through the light ([`LightBuffer::can_cast`]).
-    pub fn cast_with<E, F>(&self, scratch: &mut LightScratch, elements: &E, ray: &HalfLine, visit: F) -> CastEnd
-    where
-        E: FatElements + ?Sized,
-        F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
-    {
-        match self.try_cast_with(scratch, elements, ray, visit) {
-            Some(end) => end,
-            None => panic!("the ray {ray:?} does not pass through the light {:?}", self.light),
-        }
-    }
-
     /// The same query as [`Grid::cast_with`](crate::Grid::cast_with) (the same hits,
     /// keys and order) for a ray whose line passes through the light; `None`, with
     /// nothing visited, for any other ray.
@@ -519,13 +503,15 @@ impl LightBuffer {
         let inv_len = 1.0 / ray.dir_len2.sqrt();
         let release_margin = RELEASE_MARGIN_REL * self.scale * inv_len;
         let (cell, u, v) = self.cell_list(ray.line.dir);
-        let (mut a, mut b) = (0, 0);
+        let (mut cell, mut wide) = (cell.iter().peekable(), self.wide.iter().peekable());
         loop {
-            let x = match (cell.get(a), self.wide.get(b)) {
-                (Some(x), Some(y)) if x.near <= y.near => &cell[post_inc(&mut a)],
-                (Some(_), None) => &cell[post_inc(&mut a)],
-                (_, Some(_)) => &self.wide[post_inc(&mut b)],
-                (None, None) => break ControlFlow::Continue(()),
+            let next = match (cell.peek(), wide.peek()) {
+                (Some(x), Some(y)) if x.near > y.near => wide.next(),
+                (Some(_), _) => cell.next(),
+                (None, _) => wide.next(),
+            };
+            let Some(x) = next else {
+                break ControlFlow::Continue(());
             };
             let bound = w + f64::from(x.near) * inv_len - release_margin;
             if bound > ray.line.t_max {
@@ -543,13 +529,6 @@ impl LightBuffer {
             }
         }
     }
-}
-
-/// `*i`, then `*i + 1` into `i`.
-#[inline]
-fn post_inc(i: &mut usize) -> usize {
-    *i += 1;
-    *i - 1
 }
 
 /// Probes one element, queueing a hit (in decreasing order: it is inserted after the
