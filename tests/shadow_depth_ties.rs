@@ -90,6 +90,9 @@ fn the_graphs_of_both_orientations_have_the_same_arc() {
         let arcs: Vec<(EdgeId, Element)> = run.graph.arcs.iter().map(|a| (a.edge, a.receiver)).collect();
         let (first, second) = collinear(&scene);
         assert_eq!(arcs, [(first, Element::Edge(second))]);
-        assert_eq!(run.graph.nodes.len(), 8);
+        // The SV nodes of the six vertices; the edge-pair lines through the collinear
+        // edges' endpoints are merged into those (`merge_at_vertices`).
+        let kinds: Vec<epsvis::EslKind> = run.graph.nodes.iter().map(|n| n.kind).collect();
+        assert_eq!(kinds, [epsvis::EslKind::SV; 6], "{:?}", run.graph.nodes);
     }
 }

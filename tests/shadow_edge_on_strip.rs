@@ -13,9 +13,10 @@
 //! edge's shadow on the floor reaches the vertex's.
 
 use epsvis::{
-    BruteHits, CastMode, Element, FaceId, FilteredKernel, Generator, Line, Scene, VertexId, cast_esl,
-    cast_swath_midline,
+    BruteHits, CastMode, Element, FaceId, FilteredKernel, Generator, Line, Scene, VertexId, cast_esl, cast_joined,
+    cast_swath_midline, oracle_line, oracle_mesh,
 };
+use epsvis_oracle as oracle;
 use glam::DVec3;
 
 /// The light above the bunny on its floor, and ε (1e-5 of that scene's diagonal).
@@ -110,4 +111,34 @@ fn a_midline_along_the_strip_passes_the_joined_silhouette_edge_as_the_vertex_lin
     assert!(sv.valid, "{sv:?}");
     assert!(sv.generators.contains(&Generator::Edge(lower)), "{sv:?}");
     assert_eq!(sv.blocker.map(|b| b.element), Some(floor));
+}
+
+/// The oracle decides the strip's casts as the engine does, exactly: the plain cast of
+/// the upper edge's line is valid but stopped at the strip's diagonal, the same cast
+/// with the joined-silhouette rule (`cast_joined`, as the sharp skeleton casts its
+/// candidates and midlines) reaches the floor, meeting the lower edge; and the engine's
+/// `cast_joined` of the same line lands on the floor too.
+#[test]
+fn the_oracle_casts_the_strip_as_the_engine_does_with_and_without_the_joined_rule() {
+    let vertices = POINTS.iter().map(|&p| DVec3::from(p)).collect();
+    let scene = Scene::from_faces(vertices, FACES.iter().map(|f| f.to_vec()).collect()).expect("a valid scene");
+    let mesh = oracle_mesh(&scene);
+    let line = Line::new(DVec3::from(LIGHT), DVec3::from(POINT));
+    let natives = [oracle::Gen::Edge(3, 4)];
+    let plain = oracle::cast(&mesh, oracle_line(line), &natives, EPS).expect("valid input");
+    assert!(plain.valid, "{plain:?}");
+    assert_eq!(plain.blocker.map(|b| b.element), Some(oracle::Elem::Edge(2, 3)));
+    let joined = oracle::cast_joined(&mesh, oracle_line(line), &natives, EPS).expect("valid input");
+    assert!(joined.valid, "{joined:?}");
+    assert!(joined.generators.contains(&oracle::Gen::Edge(1, 2)), "{joined:?}");
+    assert_eq!(joined.blocker.map(|b| b.element), Some(oracle::Elem::Face(10)));
+
+    let k = FilteredKernel::new();
+    let hits = BruteHits {
+        scene: &scene,
+        kernel: &k,
+    };
+    let upper = scene.edge_between(VertexId(3), VertexId(4)).expect("the upper edge");
+    let engine = cast_joined(&k, &scene, &hits, line, &[Generator::Edge(upper)], EPS);
+    assert_eq!(engine.blocker.map(|b| b.element), Some(Element::Face(FaceId(10))));
 }

@@ -60,7 +60,21 @@ pub struct ExactCast {
 /// blocker, by itself (definition 15) or by the BlockerFan (definition 16).
 /// The generator that closes the fan is the blocker, not a generator met.
 pub fn cast(mesh: &Mesh, line: Line, natives: &[Gen], eps: f64) -> Result<ExactCast, OracleError> {
+    cast_with(mesh, line, natives, eps, false)
+}
+
+/// Definition 17 with the joined-silhouette rule of definition 15, as the sharp
+/// skeleton casts its candidates and its sub-swaths' midlines: a silhouette edge
+/// (not `Block`), not native, that a multiface joins to a native generator is met
+/// as a generator without a slice, so it neither blocks nor closes the fan. At this
+/// ε the two are one silhouette, as for a joined `Block` edge.
+pub fn cast_joined(mesh: &Mesh, line: Line, natives: &[Gen], eps: f64) -> Result<ExactCast, OracleError> {
+    cast_with(mesh, line, natives, eps, true)
+}
+
+fn cast_with(mesh: &Mesh, line: Line, natives: &[Gen], eps: f64, join: bool) -> Result<ExactCast, OracleError> {
     let mut query = Query::new(mesh, line, eps)?;
+    query.join_silhouettes = join;
     for g in natives {
         match *g {
             Gen::Vertex(v) => {
@@ -120,6 +134,9 @@ enum Effect {
     Generates(Gen, Vec<DirSector>),
     /// A special face whose multiface does not block: its virtual sectors.
     Contributes(Vec<DirSector>),
+    /// A generator adding no slice: a silhouette edge joined to a native generator
+    /// ([`cast_joined`]).
+    Joined(Gen),
 }
 
 /// The walk of definition 17.
@@ -147,6 +164,10 @@ fn walk(query: &mut Query<'_>) -> Walk {
             }
             Effect::Generates(g, s) => (Some(g), s),
             Effect::Contributes(s) => (None, s),
+            Effect::Joined(g) => {
+                out.generators.push(g);
+                continue;
+            }
         };
         if let Some(closing) = add_slice(&mut fan, &m, sectors) {
             out.blocker = Some(blocker(&m, closing));
@@ -212,8 +233,9 @@ fn vertex_effect(query: &Query<'_>, v: u32) -> Effect {
 /// An edge: nothing with an ε-hit endpoint; else its class (definition 10)
 /// decides — a `Block` edge blocks, unless it shares an endpoint with one of the
 /// candidate's native edges or a multiface joins it to a native generator (then
-/// nothing); a generator gets one half-turn per face of
-/// side σ ≠ 0.
+/// nothing); with the joined-silhouette rule ([`cast_joined`]) a silhouette edge so
+/// joined is a generator without sectors; any other generator gets one half-turn per
+/// face of side σ ≠ 0.
 fn edge_effect(query: &mut Query<'_>, a: u32, b: u32) -> Effect {
     let em = &query.em;
     let (pa, pb) = (em.point(a), em.point(b));
@@ -236,8 +258,11 @@ fn edge_effect(query: &mut Query<'_>, a: u32, b: u32) -> Effect {
         }
         return Effect::Blocks;
     }
-    let ab = sub(pb, pa);
-    let ba = sub(pa, pb);
+    let (ab, ba) = (sub(pb, pa), sub(pa, pb));
+    let native = query.native_edges.contains(&(a.min(b), a.max(b)));
+    if query.join_silhouettes && !native && joins_native(query, a, b) {
+        return Effect::Joined(Gen::Edge(a, b));
+    }
     let sectors = sigmas
         .iter()
         .filter_map(|s| match s {

@@ -66,7 +66,7 @@ pub mod cases;
 
 pub use rug::Rational;
 
-pub use cast_walk::{Elem, ExactBlocker, ExactCast, Gen, cast, segment_blocked};
+pub use cast_walk::{Elem, ExactBlocker, ExactCast, Gen, cast, cast_joined, segment_blocked};
 pub use coverage::covers;
 pub use crossing::{crosses_polygon, crosses_triangle};
 pub use distance::{dist_ratio, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band};

@@ -104,6 +104,9 @@ pub(crate) struct Query<'m> {
     /// The candidate's native vertices: a `Block` edge joined to a face of a native
     /// edge or vertex by a multiface does not block either (definition 15).
     pub(crate) native_vertices: Vec<u32>,
+    /// Whether a silhouette edge joined to a native generator by a multiface is met
+    /// without a slice (definition 15's joined-silhouette rule, [`cast_joined`](crate::cast_joined)).
+    pub(crate) join_silhouettes: bool,
 }
 
 impl<'m> Query<'m> {
@@ -116,6 +119,7 @@ impl<'m> Query<'m> {
             native_edges: Vec::new(),
             native_ends: Vec::new(),
             native_vertices: Vec::new(),
+            join_silhouettes: false,
         })
     }
 

@@ -69,26 +69,37 @@ where
     cast_walk(k, scene, hits, (line, natives, eps), mode, false)
 }
 
-/// Casts the midline of a sub-swath of the silhouette edge `edge` (§5.2) as
-/// [`cast_esl`] with `edge` the native, except that a silhouette edge within ε of the
-/// line that a multiface joins to a face of `edge` (faces within ε of the line between
-/// them, definition 13) is met without adding a partial blocker. At this ε the two are
-/// one silhouette (definition 15, the rule that keeps such a `Block` edge from
+/// Casts the ray `line` as [`cast_esl`] in [`CastMode::Epsilon`], with the
+/// joined-silhouette rule of definition 15: a silhouette edge within ε of the line,
+/// not native, that a multiface joins to a face of a native generator (faces within ε
+/// of the line between them, definition 13) is met without adding a partial blocker.
+/// At this ε the two are one silhouette (the rule that keeps such a `Block` edge from
 /// blocking): their half-pies (fig. 5.3), with the strip's faces between them, would
-/// close the fan and make the joined edge the receiver of swath lines that, like the
-/// line through the silhouette's vertex (whose fan holds the vertex's own sectors, the
+/// close the fan and make the joined edge the receiver of lines that, like the line
+/// through the silhouette's vertex (whose fan holds the vertex's own sectors, the
 /// wedges of its faces around it, with a gap), pass it. The joined edge is still met,
-/// so it enriches the arc (a merged boundary).
+/// so it enriches the arcs (a merged boundary). The sharp skeleton casts its
+/// candidates and its sub-swaths' midlines so; the oracle's `cast_joined` is the same
+/// rule exactly.
+pub fn cast_joined<K, H>(k: &K, scene: &Scene, hits: &H, line: Line, natives: &[Generator], eps: f64) -> EslCast
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    cast_walk(k, scene, hits, (line, natives, eps), CastMode::Epsilon, true)
+}
+
+/// Casts the midline of a sub-swath of the silhouette edge `edge` (§5.2):
+/// [`cast_joined`] with `edge` the native.
 pub fn cast_swath_midline<K, H>(k: &K, scene: &Scene, hits: &H, line: Line, edge: EdgeId, eps: f64) -> EslCast
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let natives = [Generator::Edge(edge)];
-    cast_walk(k, scene, hits, (line, &natives, eps), CastMode::Epsilon, true)
+    cast_joined(k, scene, hits, line, &[Generator::Edge(edge)], eps)
 }
 
-/// The walk of [`cast_esl`]; `join_silhouettes` as in [`cast_swath_midline`].
+/// The walk of [`cast_esl`]; `join_silhouettes` as in [`cast_joined`].
 fn cast_walk<K, H>(
     k: &K,
     scene: &Scene,
@@ -186,7 +197,7 @@ struct Walk<'a, K: Kernel + ?Sized> {
     blocker: Option<Blocker>,
     natives: &'a [Generator],
     /// Whether a silhouette edge joined to a native is met without a partial blocker
-    /// ([`cast_swath_midline`]).
+    /// ([`cast_joined`]).
     join_silhouettes: bool,
 }
 
@@ -199,7 +210,7 @@ enum Effect {
     /// A blocker by itself.
     Blocks(Vec<Element>),
     /// A generator adding no partial blocker (a silhouette edge joined to a native,
-    /// [`cast_swath_midline`]).
+    /// [`cast_joined`]).
     Joined(Generator),
 }
 

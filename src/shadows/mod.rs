@@ -13,12 +13,13 @@ mod shadow_shade;
 mod shadow_split;
 mod shadow_swath;
 mod shadow_validate;
+mod shadow_vertex_merge;
 
 pub use shadow_build::{PhaseTimes, Progress, SkeletonStats, skeleton};
 pub(crate) use shadow_enumerate::point_segment_distance;
 pub use shadow_enumerate::{
-    Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, swath_edges,
-    vertex_candidates, viewer_of, was_met,
+    Candidate, Outcome, cast_candidate, cast_candidate_plain, edge_pair_candidates, silhouette_edges,
+    silhouette_vertices, swath_edges, vertex_candidates, viewer_of, was_met,
 };
 pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
 pub(crate) use shadow_pipeline::nearest_triangle;

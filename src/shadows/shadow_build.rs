@@ -10,6 +10,7 @@ use super::shadow_enumerate::{
 };
 use super::shadow_graph::{Graph, Node};
 use super::shadow_swath::{Coincident, Midlines, edge_parameter, sub_swaths};
+use super::shadow_vertex_merge::merge_at_vertices;
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
 use crate::predicates::{EdgeClass, edge_silhouette};
@@ -95,6 +96,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
         .collect();
     nodes.sort_by_cached_key(Node::key);
     nodes.dedup_by_key(|n| n.key());
+    let nodes = merge_at_vertices(k, scene, nodes, eps);
     stats.valid = nodes.iter().filter(|n| !n.crossing).count();
     stats.crossing = nodes.len() - stats.valid;
     stats.times.casting = start.elapsed();

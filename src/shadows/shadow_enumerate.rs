@@ -5,7 +5,7 @@
 use glam::DVec3;
 use rayon::prelude::*;
 
-use crate::casting::{CastMode, EslCast, GridHits, HitSource, cast_esl, hit_of};
+use crate::casting::{CastMode, EslCast, GridHits, HitSource, cast_esl, cast_joined, hit_of};
 use crate::kernel::{Direction, Kernel};
 use crate::lines::Line;
 use crate::predicates::{EdgeClass, Viewer, edge_silhouette, sectors_cover, vertex_sectors};
@@ -282,14 +282,40 @@ pub enum Outcome {
     Invalid,
 }
 
-/// Casts a candidate (§5.1) and decides its outcome.
+/// Casts a candidate of the sharp skeleton (§5.1) and decides its outcome: cast with
+/// the joined-silhouette rule of definition 15 ([`cast_joined`]), as the sub-swaths'
+/// midlines are, so that a node and the sub-swaths it bounds see a silhouette edge
+/// joined to theirs by faces seen edge-on within ε alike.
 #[must_use]
 pub fn cast_candidate<K, H>(k: &K, scene: &Scene, hits: &H, c: &Candidate, eps: f64) -> Outcome
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
+    outcome(
+        k,
+        scene,
+        c,
+        cast_joined(k, scene, hits, c.line, &c.generators, eps),
+        eps,
+    )
+}
+
+/// [`cast_candidate`] without the joined-silhouette rule ([`cast_esl`] in
+/// [`CastMode::Epsilon`]): the soft skeleton's casts, whose sub-swaths' midlines are
+/// plain casts too.
+#[must_use]
+pub fn cast_candidate_plain<K, H>(k: &K, scene: &Scene, hits: &H, c: &Candidate, eps: f64) -> Outcome
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
     let cast = cast_esl(k, scene, hits, c.line, &c.generators, eps, CastMode::Epsilon);
+    outcome(k, scene, c, cast, eps)
+}
+
+/// The outcome of candidate `c` from its cast.
+fn outcome<K: Kernel + ?Sized>(k: &K, scene: &Scene, c: &Candidate, cast: EslCast, eps: f64) -> Outcome {
     if cast.valid {
         return Outcome::Valid(cast);
     }

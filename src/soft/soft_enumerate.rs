@@ -14,7 +14,7 @@ use crate::lines::Line;
 use crate::predicates::{Viewer, edge_silhouette};
 use crate::scene::{EdgeId, Element, Scene, VertexId};
 use crate::shadows::{
-    Candidate, Outcome, cast_candidate, edge_pair_candidates, edge_parameter, face_plane, silhouette_edges,
+    Candidate, Outcome, cast_candidate_plain, edge_pair_candidates, edge_parameter, face_plane, silhouette_edges,
     silhouette_vertices, vertex_candidates,
 };
 use crate::stabbing::{EslKind, Generator, Light, Stabbing, vee};
@@ -226,7 +226,7 @@ pub fn pseudo_candidates(scene: &Scene, light: &AreaLight, v: VertexId, eps: f64
 }
 
 /// Casts a candidate (§5.1) through `hits` (the light's support faces removed) and
-/// makes it a node when it is valid or crossing ([`cast_candidate`]). A pseudo-ESL lies
+/// makes it a node when it is valid or crossing ([`cast_candidate_plain`]). A pseudo-ESL lies
 /// in the plane of its face, where exactly no face of that plane is crossed (definition
 /// 5) and no edge of a face of that plane is `Block` (its σ is 0 there, definition 10);
 /// the f64 line lies in it only up to rounding, whose signs alone can make such an
@@ -281,7 +281,7 @@ where
         root: c.root,
         line,
     };
-    let (cast, crossing) = match cast_candidate(k, scene, hits, &point, eps) {
+    let (cast, crossing) = match cast_candidate_plain(k, scene, hits, &point, eps) {
         Outcome::Valid(cast) => (cast, false),
         Outcome::Crossing(cast) => (cast, true),
         Outcome::Invalid => return None,
