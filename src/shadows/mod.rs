@@ -5,6 +5,7 @@
 mod shadow_build;
 mod shadow_enumerate;
 mod shadow_graph;
+mod shadow_overlap;
 mod shadow_pipeline;
 mod shadow_receiver;
 mod shadow_regions;
@@ -21,6 +22,7 @@ pub use shadow_enumerate::{
     vertex_candidates, viewer_of, was_met,
 };
 pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
+pub use shadow_overlap::OverlapStats;
 pub(crate) use shadow_pipeline::nearest_triangle;
 pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
 pub use shadow_receiver::{MAX_PIECE_FACES, Piece, arc_pieces, face_plane, line_plane, swath_line};

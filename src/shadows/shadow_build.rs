@@ -9,6 +9,7 @@ use super::shadow_enumerate::{
     Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, vertex_candidates,
 };
 use super::shadow_graph::{Graph, Node};
+use super::shadow_overlap::{Context, OverlapStats, merge_overlaps};
 use super::shadow_swath::{Coincident, Midlines, edge_parameter, sub_swaths};
 use crate::casting::GridHits;
 use crate::kernel::Kernel;
@@ -58,13 +59,18 @@ pub struct SkeletonStats {
     pub crossing: usize,
     /// Arcs (validated sub-swaths).
     pub arcs: usize,
+    /// The merge of overlapping swaths of silhouette edges coplanar with the light
+    /// (§5.2, fig. 5.8).
+    pub overlaps: OverlapStats,
     /// Time per phase.
     pub times: PhaseTimes,
 }
 
 /// The sharp-shadow graph of `light` over the scene of `hits` at `eps` (fig. 6.4):
 /// nested enumeration and casting of SV and SEE candidates from the silhouette, then
-/// the silhouette edges' swaths partitioned and validated. Parallel over candidates;
+/// the silhouette edges' swaths partitioned and validated, and the overlapping swaths
+/// of silhouette edges coplanar with the light merged per receiver (§5.2, fig. 5.8,
+/// [`OverlapStats`]). Parallel over candidates;
 /// the output is the same for any thread count.
 pub fn skeleton<K: Kernel + ?Sized>(
     k: &K,
@@ -108,7 +114,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
         nodes,
         arcs: Vec::new(),
     };
-    let mut arcs = sub_swaths(
+    let arcs = sub_swaths(
         k,
         scene,
         hits,
@@ -118,6 +124,17 @@ pub fn skeleton<K: Kernel + ?Sized>(
         eps,
         (Coincident::OnePoint, Midlines::JoinedSilhouettes),
     );
+    let context = Context {
+        k,
+        scene,
+        hits,
+        light,
+        nodes: &graph.nodes,
+        silhouettes: &graph.silhouettes,
+        eps,
+    };
+    let (mut arcs, overlaps) = merge_overlaps(&context, arcs);
+    stats.overlaps = overlaps;
     arcs.sort_by_cached_key(|a| graph.arc_key(a));
     // Swaths of edges within ε of each other (seen from the light) are enriched with
     // each other's edge and give the same sub-swath twice: keep one.

@@ -255,7 +255,7 @@ where
 /// The sub-swath of `e` between two consecutive nodes (position along the edge, node
 /// index), if its midline is valid (§5.2): its generators (the edge, enriched with the
 /// generators the midline and both end nodes meet) and receiver.
-fn validate<K, H>(
+pub(crate) fn validate<K, H>(
     k: &K,
     scene: &Scene,
     hits: &H,
