@@ -71,8 +71,10 @@ pub struct SkeletonStats {
 /// nested enumeration and casting of SV and SEE candidates from the silhouette, then
 /// the silhouette edges' swaths partitioned and validated, and the overlapping swaths
 /// of silhouette edges coplanar with the light merged per receiver (§5.2, fig. 5.8,
-/// [`OverlapStats`]). Parallel over candidates;
-/// the output is the same for any thread count.
+/// [`OverlapStats`]). The candidates are cast with the joined-silhouette rule of
+/// definition 15 ([`cast_candidate`]), and an edge-pair node through a vertex whose
+/// node stands for it is merged into that node (`merge_at_vertices`). Parallel over
+/// candidates; the output is the same for any thread count.
 pub fn skeleton<K: Kernel + ?Sized>(
     k: &K,
     hits: &GridHits<'_, K>,

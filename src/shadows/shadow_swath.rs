@@ -51,10 +51,10 @@ pub fn edge_parameter(line: Line, a: DVec3, b: DVec3) -> f64 {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Coincident {
     /// The run ordered by node key at its first position, with zero-length sub-swaths
-    /// between its nodes ([`order_coincident`]; the soft pipeline's SE swaths).
+    /// between its nodes (`order_coincident`; the soft pipeline's SE swaths).
     OrderedByKey,
     /// The run one point of the partition, its first node in key order
-    /// ([`coincident_as_one`]; the sharp graph).
+    /// (`coincident_as_one`; the sharp graph).
     OnePoint,
 }
 
