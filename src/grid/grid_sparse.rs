@@ -104,7 +104,7 @@ impl SparseCells {
     }
 
     /// The elements of the cell `code`, empty when the cell is not stored.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn cell(&self, code: u64) -> &[u32] {
         match self.slot(code) {
             Some(s) => &self.elements[self.offsets[s] as usize..self.offsets[s + 1] as usize],
@@ -113,7 +113,7 @@ impl SparseCells {
     }
 
     /// The slot of `code` among the occupied cells.
-    #[inline]
+    #[inline(always)]
     fn slot(&self, code: u64) -> Option<usize> {
         match &self.index {
             CellIndex::Rank(words) => {

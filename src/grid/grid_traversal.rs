@@ -57,20 +57,14 @@ pub struct CastStats {
     pub reported: u64,
 }
 
-/// The slots of the per-cast set of seen elements (a power of two); a cast that sees
-/// more than half as many elements switches to the per-element stamps.
-const SEEN_SLOTS: usize = 256;
-
-/// Per-thread working memory of a cast: the dedupe set (a small open-addressing table,
-/// L1-resident, backed by per-element stamps for the rare long casts), the heap and the
-/// counters.
+/// Per-thread working memory of a cast: the mailbox of seen elements (per element the
+/// number of the last cast that saw it), the heap and the counters.
 #[derive(Debug)]
 pub struct CastScratch {
-    seen: [u64; SEEN_SLOTS],
-    seen_count: usize,
-    generation: u32,
     stamps: Vec<u32>,
     stamp: u32,
+    /// The new elements of a cell, probed once all are found.
+    fresh: [u32; FRESH_BATCH],
     heap: HitQueue,
     /// The counters, accumulated over the casts.
     pub stats: CastStats,
@@ -79,11 +73,9 @@ pub struct CastScratch {
 impl Default for CastScratch {
     fn default() -> Self {
         CastScratch {
-            seen: [0; SEEN_SLOTS],
-            seen_count: 0,
-            generation: 0,
             stamps: Vec::new(),
             stamp: 0,
+            fresh: [0; FRESH_BATCH],
             heap: BinaryHeap::new(),
             stats: CastStats::default(),
         }
@@ -97,69 +89,32 @@ impl CastScratch {
         CastScratch::default()
     }
 
-    /// Starts a cast over `count` elements: a fresh generation, an empty heap.
+    /// Starts a cast over `count` elements: a fresh stamp, an empty heap.
     fn begin(&mut self, count: usize) {
         if self.stamps.len() != count {
             self.stamps = vec![0; count];
             self.stamp = 0;
         }
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.seen = [0; SEEN_SLOTS];
-            self.generation = 1;
-        }
-        self.seen_count = 0;
-        self.heap.clear();
-        self.stats.rays += 1;
-    }
-
-    /// Marks element `e` seen; whether it was new.
-    #[inline]
-    fn first_sight(&mut self, e: u32) -> bool {
-        if self.seen_count > SEEN_SLOTS / 2 {
-            return self.first_stamp(e);
-        }
-        let tag = (u64::from(self.generation) << 32) | u64::from(e);
-        let mut h = (u64::from(e).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 56) as usize & (SEEN_SLOTS - 1);
-        loop {
-            let slot = self.seen[h];
-            if slot == tag {
-                return false;
-            }
-            if (slot >> 32) as u32 != self.generation {
-                self.seen[h] = tag;
-                self.seen_count += 1;
-                if self.seen_count > SEEN_SLOTS / 2 {
-                    self.spill();
-                }
-                return true;
-            }
-            h = (h + 1) & (SEEN_SLOTS - 1);
-        }
-    }
-
-    /// Moves the table to the stamps.
-    #[cold]
-    fn spill(&mut self) {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.stamps.fill(0);
             self.stamp = 1;
         }
-        for slot in self.seen {
-            if (slot >> 32) as u32 == self.generation {
-                self.stamps[(slot & 0xffff_ffff) as usize] = self.stamp;
-            }
-        }
+        self.heap.clear();
+        self.stats.rays += 1;
     }
 
-    /// The stamp test, once the table has spilled.
-    #[inline]
-    fn first_stamp(&mut self, e: u32) -> bool {
-        let s = &mut self.stamps[e as usize];
-        let new = *s != self.stamp;
-        *s = self.stamp;
-        new
+    /// Marks element `e` seen; whether it was new. An index past the elements (which
+    /// the grid never stores) counts as seen.
+    #[inline(always)]
+    fn first_sight(&mut self, e: u32) -> bool {
+        match self.stamps.get_mut(e as usize) {
+            Some(s) if *s != self.stamp => {
+                *s = self.stamp;
+                true
+            }
+            _ => false,
+        }
     }
 }
 
@@ -181,11 +136,22 @@ pub fn clip_to_box(ray: &HalfLine, lo: DVec3, hi: DVec3) -> Option<(f64, f64)> {
 struct Walk {
     q: [i64; 3],
     step: [i64; 3],
-    crossed: [f64; 3],
+    crossed: [i64; 3],
     t_first: [f64; 3],
     t_delta: [f64; 3],
     t_next: [f64; 3],
     code: u64,
+    /// The change of the code by a step along each axis (`±stride`, wrapping).
+    code_step: [u64; 3],
+    /// Per axis the cells of a brick less one (a mask of the low bits).
+    brick_mask: [i64; 3],
+    /// The index of the cell's brick in the skip field, kept up with the steps.
+    brick: u64,
+    /// The change of `brick` by a step into the next brick along each axis.
+    brick_step: [u64; 3],
+    /// Per axis the low bits of the coordinate of a cell entered from the previous
+    /// brick (`0` going up, the mask going down, `−1`, never met, without steps).
+    brick_entry: [i64; 3],
 }
 
 impl Walk {
@@ -201,7 +167,7 @@ impl Walk {
             let tb = first + m as f64 * delta;
             tb < t || (tb == t && b < a)
         };
-        let lo = self.crossed[b] as i64;
+        let lo = self.crossed[b];
         let hi = lo + span - 1;
         let mut m = lo;
         if span > CATCH_UP_LINEAR {
@@ -214,15 +180,15 @@ impl Walk {
             m += 1;
         }
         self.q[b] += self.step[b] * (m - lo);
-        self.crossed[b] = m as f64;
+        self.crossed[b] = m;
         self.t_next[b] = first + m as f64 * delta;
     }
 
     /// The parameter of the crossing along axis `a` after `m` of them (`t_first` for the
     /// first; [`Grid::start`] keeps `t_delta` finite, so that `m = 0` gives `t_first`).
     #[inline]
-    fn crossing(&self, a: usize, m: f64) -> f64 {
-        self.t_first[a] + m * self.t_delta[a]
+    fn crossing(&self, a: usize, m: i64) -> f64 {
+        self.t_first[a] + m as f64 * self.t_delta[a]
     }
 }
 
@@ -291,14 +257,19 @@ impl Grid {
                 scratch.stats.skips += skips;
                 return CastEnd::Stopped;
             }
-            let distance = self.brick_distance(&walk.q);
-            if distance == 0 {
+            let distance = self.brick_distance(&walk);
+            let next = if distance == 0 {
                 cells += 1;
-                self.gather(scratch, elements, walk.code, &probe_ray);
+                let list = self.cells.cell(walk.code);
+                if !list.is_empty() {
+                    self.gather(scratch, elements, list, &probe_ray);
+                }
+                self.advance(&mut walk, t1)
             } else {
                 skips += 1;
-            }
-            let Some(t) = self.leave(&mut walk, distance, t1) else {
+                self.jump(&mut walk, distance, t1)
+            };
+            let Some(t) = next else {
                 break;
             };
             t_cell = t;
@@ -327,11 +298,16 @@ impl Grid {
         let mut walk = Walk {
             q,
             step: [0; 3],
-            crossed: [0.0; 3],
+            crossed: [0; 3],
             t_first: [f64::INFINITY; 3],
             t_delta: [0.0; 3],
             t_next: [f64::INFINITY; 3],
             code: (0..3).map(|a| q[a] as u64 * self.strides[a]).sum(),
+            code_step: [0; 3],
+            brick_mask: self.brick_shift.map(|s| (1i64 << s) - 1),
+            brick: self.brick_of(&q),
+            brick_step: [0; 3],
+            brick_entry: [-1; 3],
         };
         for (a, &qa) in q.iter().enumerate() {
             let u = ray.dir[a];
@@ -348,6 +324,17 @@ impl Grid {
             }
             let (step, boundary) = if u > 0.0 { (1, qa + 1) } else { (-1, qa) };
             walk.step[a] = step;
+            walk.code_step[a] = if step > 0 {
+                self.strides[a]
+            } else {
+                self.strides[a].wrapping_neg()
+            };
+            walk.brick_step[a] = if step > 0 {
+                self.brick_strides[a]
+            } else {
+                self.brick_strides[a].wrapping_neg()
+            };
+            walk.brick_entry[a] = if step > 0 { 0 } else { walk.brick_mask[a] };
             walk.t_first[a] = (self.lo[a] + boundary as f64 * self.cell[a] - ray.origin[a]) * inv;
             walk.t_delta[a] = t_delta;
             walk.t_next[a] = walk.t_first[a];
@@ -355,23 +342,39 @@ impl Grid {
         walk
     }
 
-    /// The skip distance of the brick of cell `q` (`grid_skip`): `0` when the brick holds
-    /// an occupied cell.
+    /// The index in the skip field of the brick of cell `q`.
     #[inline]
-    fn brick_distance(&self, q: &[i64; 3]) -> u8 {
-        let b = (0..3)
+    fn brick_of(&self, q: &[i64; 3]) -> u64 {
+        (0..3)
             .map(|a| ((q[a] as u64) >> self.brick_shift[a]) * self.brick_strides[a])
-            .sum::<u64>();
-        self.brick_skip[b as usize]
+            .sum::<u64>()
+    }
+
+    /// The skip distance of the brick of the walk's cell (`grid_skip`): `0` when the
+    /// brick holds an occupied cell.
+    #[inline(always)]
+    fn brick_distance(&self, walk: &Walk) -> u8 {
+        self.brick_skip[walk.brick as usize]
     }
 
     /// Leaves the walk's cell, whose brick has skip distance `distance`: one step
     /// ([`Grid::advance`]), or for an empty brick the jump over the empty cube around it
     /// ([`Grid::skip_box`]); the entry parameter of the next cell, or `None` at the end.
-    #[inline]
+    #[cfg(test)]
     fn leave(&self, walk: &mut Walk, distance: u8, t1: f64) -> Option<f64> {
         if distance == 0 {
             return self.advance(walk, t1);
+        }
+        self.jump(walk, distance, t1)
+    }
+
+    /// Leaves an empty brick (`distance ≥ 1`): by plain steps when its neighbours may
+    /// be occupied (`distance = 1`, [`Grid::exit_brick_stepwise`]), else by the jump of
+    /// [`Grid::skip_box`] out of the empty cube around it; the entry parameter of the next cell, or `None` at the end.
+    #[inline(always)]
+    fn jump(&self, walk: &mut Walk, distance: u8, t1: f64) -> Option<f64> {
+        if distance == 1 {
+            return self.exit_brick_stepwise(walk, t1);
         }
         match self.skip_box(walk, distance, t1) {
             Skip::To(t) => Some(t),
@@ -387,30 +390,31 @@ impl Grid {
     /// the least over the axes of the crossing that leaves its side, and every other
     /// axis has made the crossings before it, found by a search from an estimate
     /// with the very parameters [`Grid::advance`] computes.
+    #[inline(never)]
     fn skip_box(&self, walk: &mut Walk, distance: u8, t1: f64) -> Skip {
         let r = i64::from(distance) - 1;
+        // Per axis the crossings left in the cube, and the parameter of the one leaving
+        // it (none for an axis without steps).
         let mut span = [0i64; 3];
-        let (mut t, mut a) = (f64::INFINITY, 3usize);
-        for (i, span_i) in span.iter_mut().enumerate() {
-            let (step, q, s) = (walk.step[i], walk.q[i], self.brick_shift[i]);
-            if step == 0 {
-                continue;
-            }
+        let mut exit = [f64::INFINITY; 3];
+        for i in 0..3 {
+            let (q, s) = (walk.q[i], self.brick_shift[i]);
             let b = q >> s;
-            *span_i = if step > 0 {
-                ((b + r + 1) << s).min(self.dims[i]) - q
-            } else {
-                q - ((b - r) << s).max(0) + 1
+            span[i] = match walk.step[i] {
+                1 => ((b + r + 1) << s).min(self.dims[i]) - q,
+                -1 => q - ((b - r) << s).max(0) + 1,
+                _ => continue,
             };
-            let ti = walk.crossing(i, walk.crossed[i] + (*span_i - 1) as f64);
-            if ti.is_nan() {
-                return Skip::Step;
-            }
-            if a == 3 || ti < t {
-                (t, a) = (ti, i);
-            }
+            exit[i] = walk.crossing(i, walk.crossed[i] + span[i] - 1);
         }
-        if a == 3 || t > t1 {
+        if exit.iter().any(|t| t.is_nan()) {
+            return Skip::Step;
+        }
+        // The least `(parameter, axis)`; an axis without steps comes first only when no
+        // crossing is finite.
+        let a = next_axis(&exit);
+        let t = exit[a];
+        if t > t1 || walk.step[a] == 0 {
             return Skip::End;
         }
         let qa = walk.q[a] + walk.step[a] * span[a];
@@ -418,29 +422,60 @@ impl Grid {
             return Skip::End;
         }
         for (b, &span_b) in span.iter().enumerate() {
-            if b != a && walk.step[b] != 0 {
+            if b != a && span_b > 1 {
                 walk.catch_up(b, span_b, (t, a));
             }
         }
         walk.q[a] = qa;
-        walk.crossed[a] += span[a] as f64;
+        walk.crossed[a] += span[a];
         walk.t_next[a] = walk.crossing(a, walk.crossed[a]);
         walk.code = (0..3).map(|i| walk.q[i] as u64 * self.strides[i]).sum();
+        walk.brick = self.brick_of(&walk.q);
         Skip::To(t)
     }
 
+    /// Leaves the walk's brick, empty, by the plain steps of [`Grid::advance`] (so
+    /// through the very same states), without looking at the cells on the way: the walk
+    /// stops in the first cell outside the brick; its entry parameter, or `None` when
+    /// the walk ends first (past `t1` or out of the grid, as [`Grid::advance`] would).
+    #[inline(always)]
+    fn exit_brick_stepwise(&self, walk: &mut Walk, t1: f64) -> Option<f64> {
+        // Per axis the coordinate just past the brick in the walk's direction: the
+        // brick's last coordinate plus one, or its first minus one (bricks tile the grid,
+        // so that coordinate is at most one past the grid). An axis without steps is
+        // never stepped along.
+        let mut exit = [0i64; 3];
+        for (i, e) in exit.iter_mut().enumerate() {
+            let flip = walk.step[i] >> 1;
+            *e = (((walk.q[i] ^ flip) | walk.brick_mask[i]) ^ flip) + walk.step[i];
+        }
+        loop {
+            let a = next_axis(&walk.t_next);
+            let t = walk.t_next[a];
+            // An axis without steps comes first only when no crossing is finite: the
+            // plain walk would stand still; this one ends.
+            if t > t1 || walk.step[a] == 0 {
+                return None;
+            }
+            walk.q[a] += walk.step[a];
+            walk.crossed[a] += 1;
+            walk.t_next[a] = walk.crossing(a, walk.crossed[a]);
+            if walk.q[a] == exit[a] {
+                if walk.q[a] < 0 || walk.q[a] >= self.dims[a] {
+                    return None;
+                }
+                walk.code = (0..3).map(|i| walk.q[i] as u64 * self.strides[i]).sum();
+                walk.brick = walk.brick.wrapping_add(walk.brick_step[a]);
+                return Some(t);
+            }
+        }
+    }
+
     /// Steps into the next cell; its entry parameter, or `None` past `t1` or the grid.
-    #[inline]
+    #[inline(always)]
     fn advance(&self, walk: &mut Walk, t1: f64) -> Option<f64> {
-        let tn = walk.t_next;
-        let a = if tn[0] <= tn[1] {
-            if tn[0] <= tn[2] { 0 } else { 2 }
-        } else if tn[1] <= tn[2] {
-            1
-        } else {
-            2
-        };
-        let t = tn[a];
+        let a = next_axis(&walk.t_next);
+        let t = walk.t_next[a];
         if t > t1 {
             return None;
         }
@@ -449,42 +484,39 @@ impl Grid {
             return None;
         }
         walk.q[a] = q;
-        walk.code = if walk.step[a] > 0 {
-            walk.code + self.strides[a]
-        } else {
-            walk.code - self.strides[a]
-        };
-        walk.crossed[a] += 1.0;
+        walk.code = walk.code.wrapping_add(walk.code_step[a]);
+        if q & walk.brick_mask[a] == walk.brick_entry[a] {
+            walk.brick = walk.brick.wrapping_add(walk.brick_step[a]);
+        }
+        walk.crossed[a] += 1;
         walk.t_next[a] = walk.crossing(a, walk.crossed[a]);
         Some(t)
     }
 
-    /// Probes the not yet seen elements of a cell, queueing the hits.
-    #[inline]
-    fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, code: u64, ray: &ProbeRay) {
-        let list = self.cells.cell(code);
-        if list.is_empty() {
-            return;
-        }
+    /// Probes the not yet seen elements of an occupied cell's `list`, queueing the hits.
+    fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, list: &[u32], ray: &ProbeRay) {
         scratch.stats.occupied += 1;
         scratch.stats.references += list.len() as u64;
         // First the new elements, touching their geometry so that its cache misses
         // overlap (the probes themselves are long and would take them one at a time).
-        let mut fresh = [0u32; FRESH_BATCH];
         let mut n = 0;
         // Combined by exclusive or, not added: no chain of floating-point latencies.
         let mut touched = 0u64;
         for &e in list {
-            if n < FRESH_BATCH && scratch.first_sight(e) {
+            if !scratch.first_sight(e) {
+                continue;
+            }
+            if n < FRESH_BATCH {
                 touched ^= elements.touch(e as usize).to_bits();
-                fresh[n] = e;
+                scratch.fresh[n] = e;
                 n += 1;
-            } else if n == FRESH_BATCH && scratch.first_sight(e) {
+            } else {
                 self.probe_one(scratch, elements, e, ray);
             }
         }
         std::hint::black_box(touched);
-        for &e in &fresh[..n] {
+        for k in 0..n {
+            let e = scratch.fresh[k];
             self.probe_one(scratch, elements, e, ray);
         }
     }
@@ -497,6 +529,18 @@ impl Grid {
             scratch.stats.hits += 1;
             scratch.heap.push(Reverse((t.to_bits(), e)));
         }
+    }
+}
+
+/// The axis of the walk's next crossing: the least parameter, ties to the lower axis.
+#[inline(always)]
+fn next_axis(tn: &[f64; 3]) -> usize {
+    if tn[0] <= tn[1] {
+        if tn[0] <= tn[2] { 0 } else { 2 }
+    } else if tn[1] <= tn[2] {
+        1
+    } else {
+        2
     }
 }
 
@@ -553,7 +597,8 @@ impl Grid {
         let mut walk = self.start(ray, t0);
         let (mut t, mut out) = (t0, Vec::new());
         loop {
-            let distance = self.brick_distance(&walk.q);
+            assert_eq!(walk.brick, self.brick_of(&walk.q), "the brick kept up with the steps");
+            let distance = self.brick_distance(&walk);
             if distance == 0 {
                 out.push((walk.code, walk.q, t.to_bits()));
             }
@@ -594,13 +639,32 @@ mod tests {
         }
     }
 
-    /// The walk that jumps over empty bricks enters exactly the cells of non-empty
-    /// bricks that the cell-by-cell walk enters, in the same order and at the same
-    /// parameters, on rays of every kind (axis-parallel ones, sources inside the grid,
-    /// through the clusters and the space between them).
+    /// The walk that jumps over empty bricks (plain steps out of a brick of distance 1,
+    /// the jump out of the empty cube around a farther one) enters exactly the cells of
+    /// non-empty bricks that the cell-by-cell walk enters, in the same order and at the
+    /// same parameters, on rays of every kind (axis-parallel ones, sources inside the
+    /// grid, through the clusters and the space between them).
     #[test]
     fn skipping_enters_the_cells_of_the_plain_walk() {
-        let mut rng = SplitMix64(7);
+        let nonempty = skipping_against_plain_walk(GridSizing::Bits(18), 7);
+        assert!(nonempty > 1000, "{nonempty} rays met a non-empty brick");
+    }
+
+    /// [`skipping_enters_the_cells_of_the_plain_walk`] on coarse grids, a few bricks
+    /// wide (7 bits: 2×1×1 bricks, 9 and 12 bits: 2 and 4 per axis), where most jumps
+    /// and brick exits end at the grid's faces.
+    #[test]
+    fn skipping_enters_the_cells_of_the_plain_walk_on_coarse_grids() {
+        for (bits, seed) in [(7, 11), (9, 12), (12, 13)] {
+            let nonempty = skipping_against_plain_walk(GridSizing::Bits(bits), seed);
+            assert!(nonempty > 1000, "{bits} bits: {nonempty} rays met a non-empty brick");
+        }
+    }
+
+    /// Compares the two walks on 3000 rays through clusters of small boxes; the number of
+    /// rays that met a non-empty brick.
+    fn skipping_against_plain_walk(sizing: GridSizing, seed: u64) -> usize {
+        let mut rng = SplitMix64(seed);
         let (lo, hi) = (DVec3::splat(-1.0), DVec3::splat(1.0));
         let mut boxes = Vec::new();
         for _ in 0..6 {
@@ -613,7 +677,7 @@ mod tests {
         boxes.push((lo, lo + DVec3::splat(0.01)));
         boxes.push((hi - DVec3::splat(0.01), hi));
         let targets: Vec<DVec3> = boxes.iter().map(|b| 0.5 * (b.0 + b.1)).collect();
-        let grid = Grid::build(&Boxes(boxes), GridSizing::Bits(18));
+        let grid = Grid::build(&Boxes(boxes), sizing);
         let mut nonempty = 0;
         for i in 0..3000 {
             let a = rng.in_box(lo * 1.5, hi * 1.5);
@@ -629,10 +693,10 @@ mod tests {
             }
             let ray = HalfLine::new(a, dir, 0.5 + rng.next_f64() * 1.5);
             let plain = grid.walk_trace(&ray, false);
-            assert_eq!(grid.walk_trace(&ray, true), plain, "ray {i}: {ray:?}");
+            assert_eq!(grid.walk_trace(&ray, true), plain, "{sizing:?}, ray {i}: {ray:?}");
             nonempty += usize::from(!plain.is_empty());
         }
-        assert!(nonempty > 1000, "{nonempty} rays met a non-empty brick");
+        nonempty
     }
 
     #[test]
