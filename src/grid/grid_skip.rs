@@ -3,9 +3,10 @@
 //! every brick records its chessboard distance, in bricks, to the nearest brick holding
 //! an occupied cell ("proximity clouds"). A walk standing in a brick of distance `d ≥ 1`
 //! knows that the cube of `(2d − 1)³` bricks around it is empty and jumps to the cube's
-//! exit in one step ([`Grid::skip_box`](super::grid_build::Grid)); the cells it jumps
-//! over hold no element, so the walk still meets every occupied cell of the plain 3D-DDA,
-//! in the same order.
+//! exit in one step (for `d = 1`, the brick alone, by the plain steps without looking at
+//! the cells; `Grid::skip_box` and `Grid::exit_brick_stepwise` in `grid_traversal`); the
+//! cells it jumps over hold no element, so the walk still meets every occupied cell of
+//! the plain 3D-DDA, in the same order.
 
 /// The largest distance stored: a brick farther than this from every occupied brick
 /// records `BRICK_SKIP_CAP + 1` (its cube of radius `BRICK_SKIP_CAP` is empty, which is

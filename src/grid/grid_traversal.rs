@@ -12,10 +12,12 @@
 //! without the rest of the ray being walked.
 //!
 //! Empty space is jumped over (`grid_skip`): in a brick of cells with no occupied
-//! neighbour within `d − 1` bricks, the walk moves at once to the state in which the
-//! cell-by-cell walk leaves that empty cube. The cells it does not enter hold nothing,
-//! so the cells probed, the keys and the order of the hits are those of the plain walk;
-//! the release merely happens at the next cell entered, with a larger limit.
+//! neighbour within `d − 1` bricks (`d ≥ 2`), the walk moves at once to the state in
+//! which the cell-by-cell walk leaves that empty cube; an empty brick next to an
+//! occupied one (`d = 1`) is left by the plain steps, without looking at its cells. The
+//! cells it does not look at hold nothing, so the cells probed, the keys and the order
+//! of the hits are those of the plain walk; the release merely happens at the next cell
+//! looked at, with a larger limit.
 
 use super::bounder::{CastEnd, FatElements, RayHit};
 use super::box_overlap::ray_box_span;
