@@ -22,21 +22,7 @@ const OVERLAP_TOL_EPS: f64 = 2.0;
 
 /// An axis-aligned box from `lo` to `hi`, its faces turned outwards.
 fn cuboid(v: &mut Vec<DVec3>, f: &mut Vec<Vec<u32>>, lo: [f64; 3], hi: [f64; 3]) {
-    let b = v.len() as u32;
-    for i in 0..8 {
-        let pick = |bit: u32, axis: usize| if i & bit == 0 { lo[axis] } else { hi[axis] };
-        v.push(DVec3::new(pick(1, 0), pick(2, 1), pick(4, 2)));
-    }
-    for q in [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ] {
-        f.push(q.iter().map(|&i| b + i).collect());
-    }
+    common::eps_features::push_box(v, f, DVec3::from(lo), DVec3::from(hi));
 }
 
 /// A floor at y = −½ and two boxes: A, x ∈ [−1, 1], height 1, z ∈ [0, 1]; behind it

@@ -4,7 +4,8 @@
 use epsvis::Scene;
 use glam::DVec3;
 
-fn push_box(v: &mut Vec<DVec3>, f: &mut Vec<Vec<u32>>, lo: DVec3, hi: DVec3) {
+/// Appends the axis-aligned box from `lo` to `hi`, its faces turned outwards.
+pub fn push_box(v: &mut Vec<DVec3>, f: &mut Vec<Vec<u32>>, lo: DVec3, hi: DVec3) {
     let o = v.len() as u32;
     for i in 0..8 {
         let pick = |bit: u32, a: f64, b: f64| if i & bit == 0 { a } else { b };
