@@ -9,6 +9,7 @@
 //! per-half-edge table. Layer 3 stores, in the same CSR form, the faces around each
 //! vertex and the faces on each edge.
 
+use super::disjoint_sets::DisjointSets;
 use super::ids::{EdgeId, FaceId, VertexId};
 use super::scene_core::Scene;
 use glam::DVec3;
@@ -297,11 +298,11 @@ impl Scene {
     /// The connected components (faces sharing a vertex are connected); needs no layer.
     #[must_use]
     pub fn components(&self) -> Components {
-        let mut parent: Vec<u32> = (0..self.vertex_count() as u32).collect();
+        let mut sets = DisjointSets::new(self.vertex_count());
         for f in self.face_ids() {
             let face = self.face(f);
             for w in face.windows(2) {
-                union(&mut parent, w[0].0, w[1].0);
+                sets.union(w[0].0 as usize, w[1].0 as usize);
             }
         }
         let mut label = vec![u32::MAX; self.vertex_count()];
@@ -309,7 +310,7 @@ impl Scene {
         let face_component = self
             .face_ids()
             .map(|f| {
-                let root = find(&mut parent, self.face(f)[0].0) as usize;
+                let root = sets.find(self.face(f)[0].0 as usize);
                 if label[root] == u32::MAX {
                     label[root] = count;
                     count += 1;
@@ -344,21 +345,5 @@ impl Scene {
             layer2,
             layer3: vf + ef,
         }
-    }
-}
-
-fn find(parent: &mut [u32], mut x: u32) -> u32 {
-    while parent[x as usize] != x {
-        let up = parent[parent[x as usize] as usize];
-        parent[x as usize] = up;
-        x = up;
-    }
-    x
-}
-
-fn union(parent: &mut [u32], a: u32, b: u32) {
-    let (ra, rb) = (find(parent, a), find(parent, b));
-    if ra != rb {
-        parent[ra.max(rb) as usize] = ra.min(rb);
     }
 }

@@ -9,6 +9,7 @@
 mod connectivity;
 mod degeneracy;
 mod degeneracy_grid;
+mod disjoint_sets;
 mod error;
 mod geometry;
 mod ids;
@@ -21,6 +22,7 @@ mod validate;
 
 pub use connectivity::{Components, LayerMemory};
 pub use degeneracy::{Category, DegeneracyReport, SAMPLE_LIMIT, TJunction};
+pub(crate) use disjoint_sets::DisjointSets;
 pub use error::{ObjErrorKind, SceneError};
 pub use ids::{EdgeId, Element, FaceId, VertexId};
 pub use obj::{LoadOptions, LoadReport};

@@ -17,7 +17,7 @@ use super::shadow_graph::{Arc, Node};
 use super::shadow_swath::{Midlines, coincident_classes, edge_parameter, validate};
 use crate::casting::HitSource;
 use crate::kernel::{Direction, Kernel, Sign};
-use crate::scene::{EdgeId, Element, Scene};
+use crate::scene::{DisjointSets, EdgeId, Element, Scene};
 use crate::stabbing::{Generator, Light};
 
 /// What the merge did: how many (plane, receiver) groups of arcs overlapped and were
@@ -81,13 +81,6 @@ fn coplanar_groups<K: Kernel + ?Sized>(
     c: &Context<'_, K, impl HitSource + ?Sized>,
     arcs: &[Arc],
 ) -> BTreeMap<EdgeId, EdgeId> {
-    let mut parent: BTreeMap<EdgeId, EdgeId> = BTreeMap::new();
-    fn root(parent: &BTreeMap<EdgeId, EdgeId>, mut e: EdgeId) -> EdgeId {
-        while let Some(&p) = parent.get(&e).filter(|&&p| p != e) {
-            e = p;
-        }
-        e
-    }
     let mut pairs: Vec<(EdgeId, EdgeId)> = Vec::new();
     for a in arcs {
         for g in &a.generators {
@@ -101,17 +94,22 @@ fn coplanar_groups<K: Kernel + ?Sized>(
     }
     pairs.sort_unstable();
     pairs.dedup();
+    if pairs.is_empty() {
+        return BTreeMap::new();
+    }
     let plane_of = |e: EdgeId| !through_light(c.k, c.light, c.scene.edge_points(e));
+    let mut sets = DisjointSets::new(c.scene.edge_count());
+    let mut members: Vec<EdgeId> = Vec::new();
     for (e, f) in pairs {
         if plane_of(e) && plane_of(f) && in_plane(c.k, c.scene, c.light, e, f) {
-            let (x, y) = (root(&parent, e), root(&parent, f));
-            parent.entry(x).or_insert(x);
-            parent.entry(y).or_insert(y);
-            parent.insert(x.max(y), x.min(y));
+            sets.union(e.0 as usize, f.0 as usize);
+            members.extend([e, f]);
         }
     }
-    let keys: Vec<EdgeId> = parent.keys().copied().collect();
-    keys.into_iter().map(|e| (e, root(&parent, e))).collect()
+    members
+        .into_iter()
+        .map(|e| (e, EdgeId(sets.find(e.0 as usize) as u32)))
+        .collect()
 }
 
 /// The arcs with the overlaps of coplanar silhouette edges merged per receiver (§5.2,

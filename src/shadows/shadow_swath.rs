@@ -12,7 +12,7 @@ use super::shadow_graph::{Arc, Node};
 use crate::casting::{CastMode, HitSource, cast_esl, cast_swath_midline};
 use crate::kernel::Kernel;
 use crate::lines::Line;
-use crate::scene::{EdgeId, Scene};
+use crate::scene::{DisjointSets, EdgeId, Scene};
 use crate::stabbing::{Generator, Light};
 
 /// The nodes on each generator: a node lies on the swath of edge `e` when it met `e`
@@ -189,24 +189,16 @@ pub(crate) fn coincident_as_one(placed: &[(f64, usize)], tol: f64) -> Vec<(f64, 
 #[must_use]
 pub(crate) fn coincident_classes(scene: &Scene, nodes: &[Node], silhouettes: &[EdgeId], eps: f64) -> Vec<usize> {
     let on = nodes_by_generator(nodes);
-    let mut parent: Vec<usize> = (0..nodes.len()).collect();
-    fn root(parent: &mut [usize], mut i: usize) -> usize {
-        while parent[i] != i {
-            parent[i] = parent[parent[i]];
-            i = parent[i];
-        }
-        i
-    }
+    let mut sets = DisjointSets::new(nodes.len());
     for &e in silhouettes {
         let placed = placed_on_edge(scene, nodes, &on, e);
         for run in coincident_runs(&placed, edge_tol(scene, e, eps)) {
             for pair in run.windows(2) {
-                let (x, y) = (root(&mut parent, pair[0].1), root(&mut parent, pair[1].1));
-                parent[x.max(y)] = x.min(y);
+                sets.union(pair[0].1, pair[1].1);
             }
         }
     }
-    (0..nodes.len()).map(|i| root(&mut parent, i)).collect()
+    (0..nodes.len()).map(|i| sets.find(i)).collect()
 }
 
 /// Nodes closer than ε along the edge are one event at this ε: within each run of
