@@ -3,6 +3,7 @@
 //! receivers' constraints and shades.
 
 mod shadow_build;
+mod shadow_contact;
 mod shadow_enumerate;
 mod shadow_graph;
 mod shadow_overlap;
@@ -17,6 +18,7 @@ mod shadow_validate;
 mod shadow_vertex_merge;
 
 pub use shadow_build::{PhaseTimes, Progress, SkeletonStats, skeleton};
+pub use shadow_contact::CONTACT_DEPTH_EPS;
 pub(crate) use shadow_enumerate::point_segment_distance;
 pub use shadow_enumerate::{
     Candidate, Outcome, cast_candidate, cast_candidate_plain, edge_pair_candidates, silhouette_edges,

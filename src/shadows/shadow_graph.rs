@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use crate::lines::Line;
-use crate::scene::{EdgeId, Element};
+use crate::scene::{EdgeId, Element, FaceId};
 use crate::stabbing::{EslKind, Generator, Light};
 
 /// A node: a validated ESL of the light.
@@ -79,6 +79,10 @@ pub struct Arc {
     pub midline: Line,
     /// The receiver point of the midline.
     pub receiver_point: DVec3,
+    /// The light-facing faces the receiver lies on within ε, when it is an edge or a
+    /// vertex none of whose own faces faces the light (§6.2 contacts): the arc is drawn
+    /// there ([`arc_pieces`](super::arc_pieces)). Empty otherwise.
+    pub contact_faces: Vec<FaceId>,
 }
 
 /// The identity of an arc: generators, end-node keys and receiver.

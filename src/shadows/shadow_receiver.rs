@@ -63,7 +63,8 @@ pub const MAX_PIECE_FACES: usize = 64;
 /// vertex at the occluder, where the fat ray touches the vertex's other edges), the
 /// faces beyond, across edges that are not silhouettes seen from the light, while they
 /// face it. A midline blocked by an edge or a vertex starts on the light-facing faces
-/// around it. Pieces are in order along the arc; an end that no piece reaches leaves the
+/// around it, or, when none faces the light, on the faces it lies on within ε (the
+/// arc's [`contact_faces`](Arc::contact_faces), §6.2). Pieces are in order along the arc; an end that no piece reaches leaves the
 /// receiver surface at a border.
 #[must_use]
 pub fn arc_pieces(scene: &Scene, graph: &Graph, arc: &Arc) -> Vec<Piece> {
@@ -73,10 +74,13 @@ pub fn arc_pieces(scene: &Scene, graph: &Graph, arc: &Arc) -> Vec<Piece> {
         Element::Edge(e) => scene.edge_faces(e).to_vec(),
         Element::Vertex(v) => scene.vertex_faces(v).to_vec(),
     };
-    let starts: Vec<FaceId> = starts
+    let mut starts: Vec<FaceId> = starts
         .into_iter()
         .filter(|&f| !super::shadow_shade::faces_away(scene, f, light, eps))
         .collect();
+    if starts.is_empty() {
+        starts.clone_from(&arc.contact_faces);
+    }
     let mid = 0.5 * (arc.span[0] + arc.span[1]);
     let half = |to: f64| {
         let walks = starts

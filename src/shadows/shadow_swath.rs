@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use glam::DVec3;
 use rayon::prelude::*;
 
+use super::shadow_contact::contact_faces;
 use super::shadow_enumerate::was_met;
 use super::shadow_graph::{Arc, Node};
 use crate::casting::{CastMode, HitSource, cast_esl, cast_swath_midline};
@@ -280,6 +281,7 @@ where
     );
     generators.sort_unstable();
     generators.dedup();
+    let contact_faces = contact_faces(scene, hits, light, midline, &blocker, eps);
     Some(Arc {
         edge: e,
         generators,
@@ -288,5 +290,6 @@ where
         receiver: blocker.element,
         midline,
         receiver_point: blocker.point,
+        contact_faces,
     })
 }
