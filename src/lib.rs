@@ -42,8 +42,8 @@ pub use campaign::{
     significant_bits, snap_bits, write_atomic, write_found,
 };
 pub use casting::{
-    Blocker, BlockerFan, BruteHits, CastMode, DEPTH_TIE_ULPS, EslCast, GridHits, Hit, HitSource, Slice, cast_esl,
-    cast_joined, cast_swath_midline, hit_of,
+    Blocker, BlockerFan, BruteHits, CastMode, DEPTH_TIE_ULPS, EslCast, GridHits, Hit, HitSource, LightHits, Slice,
+    cast_esl, cast_joined, cast_swath_midline, hit_of,
 };
 #[cfg(feature = "harness")]
 pub use chart::{
@@ -121,7 +121,7 @@ pub use soft::{
     BOUNDARY_PROBE_LIGHT_REL, Boundary, ContactArc, DEFAULT_SAMPLES_PER_SIDE, Discontinuity, ESEE_MAX_TRACE_POINTS,
     ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, ESEE_TRACE_TOL_EPS, EseeeCandidate, EseeeError,
     HOURGLASS_CHUNKS, HOURGLASS_RANGE_REL, HOURGLASS_SLACK_REL, Hourglass, LIGHT_CONVEXITY_SIN, LIGHT_PLANARITY_REL,
-    LightError, LightHits, LightObject, LightSamples, POLYGON_BOX_SLACK_REL, QUADRIC_FRACTION_STEP, QUADRIC_NOISE_REL,
+    LightError, LightObject, LightSamples, POLYGON_BOX_SLACK_REL, QUADRIC_FRACTION_STEP, QUADRIC_NOISE_REL,
     QuadricError, QuadricPolyline, SILHOUETTE_FILTER_SLACK_REL, SQUARE_LIGHT_SIDE_DIAGONALS, SoftArc, SoftArcKey,
     SoftCandidate, SoftGraph, SoftNode, SoftNodeKey, SoftRun, SoftStats, SwathKind, TWO_PLANE_TILT_EPS, TwoPlaneSwath,
     VERTEX_SAMPLES_PER_SIDE, assert_soft_well_formed, cast_soft_candidate, check_soft_graph, coplanar_edges,

@@ -62,6 +62,10 @@ fn judge(s: &ShadowScene, tally: &mut Tally) {
     let eps = s.scene.default_eps();
     let run = run(&s.scene, s.light, eps);
     let mesh = common::mesh_of(&s.scene);
+    let support = match s.light {
+        Light::Point(l) => oracle::light_support_faces(&mesh, l.to_array(), eps).expect("finite scene"),
+        Light::Directional(_) => Vec::new(),
+    };
     let mut rng = Rng(0x5eed_0001);
     let n = strata(&s.scene);
     for f in s.scene.face_ids() {
@@ -82,7 +86,8 @@ fn judge(s: &ShadowScene, tally: &mut Tally) {
                 continue;
             }
             tally.judged += 1;
-            let blocked = oracle::segment_blocked(&mesh, o.to_array(), p.to_array(), eps).expect("finite scene");
+            let blocked = oracle::segment_blocked_skipping(&mesh, o.to_array(), p.to_array(), eps, &support)
+                .expect("finite scene");
             let truth = if blocked { Shade::Umbra } else { Shade::Lit };
             let got = run.shade_at(f, p);
             if got != Some(truth) {

@@ -103,7 +103,11 @@ fn oracle_verdict(scene: &Scene, light: Light, p: DVec3, eps: f64) -> Option<Ver
     if common::shadow::near_feature(&sub, o, p, eps) {
         return Some(Verdict::Excluded);
     }
-    let blocked = oracle::segment_blocked(&mesh, o.to_array(), p.to_array(), eps).expect("finite");
+    let blocked = match light {
+        Light::Point(l) => oracle::segment_blocked_from_light(&mesh, l.to_array(), p.to_array(), eps),
+        Light::Directional(_) => oracle::segment_blocked(&mesh, o.to_array(), p.to_array(), eps),
+    }
+    .expect("finite");
     Some(Verdict::Judged(if blocked { Shade::Umbra } else { Shade::Lit }))
 }
 

@@ -105,8 +105,9 @@ pub(crate) fn mesh_edge_set(em: &ExactMesh<'_>) -> BTreeSet<(u32, u32)> {
 }
 
 /// Definition 14: every element within ε of `l` whose padded interval meets
-/// the half-line (`hi + π ≥ 0`), in walk order (`lo`, then [`Elem`] order).
-pub(crate) fn met_elements(em: &ExactMesh<'_>, l: &ExactLine, eps2: &Rational) -> Vec<Met> {
+/// the half-line (`hi + π ≥ 0`), in walk order (`lo`, then [`Elem`] order), but the
+/// faces `skip` (increasing).
+pub(crate) fn met_elements(em: &ExactMesh<'_>, l: &ExactLine, eps2: &Rational, skip: &[u32]) -> Vec<Met> {
     let mut met: Vec<Met> = Vec::new();
     for (v, p) in (0u32..).zip(&em.points) {
         if point_line_dist2_exact(p, l) <= *eps2 {
@@ -119,7 +120,7 @@ pub(crate) fn met_elements(em: &ExactMesh<'_>, l: &ExactLine, eps2: &Rational) -
             met.push(plain(Elem::Edge(a, b), Depth::at(edge_param(pa, pb, l))));
         }
     }
-    for (f, cycle) in em.faces() {
+    for (f, cycle) in em.faces().filter(|(f, _)| skip.binary_search(f).is_err()) {
         let pts = em.face_points(cycle);
         let hit = face_hit_exact(&pts, l, eps2);
         if hit != FaceHit::No {

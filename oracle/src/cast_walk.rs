@@ -104,7 +104,16 @@ fn cast_with(mesh: &Mesh, line: Line, natives: &[Gen], eps: f64, join: bool) -> 
 /// the line `(from, to)` has a blocker with contact `λc < 1 − π`, farther
 /// than ε before the end.
 pub fn segment_blocked(mesh: &Mesh, from: P3, to: P3, eps: f64) -> Result<bool, OracleError> {
+    segment_blocked_skipping(mesh, from, to, eps, &[])
+}
+
+/// [`segment_blocked`] with the faces `skip` (any order) left out of the walk: the faces
+/// supporting a point light at `from` ([`light_support_faces`](crate::light_support_faces)).
+pub fn segment_blocked_skipping(mesh: &Mesh, from: P3, to: P3, eps: f64, skip: &[u32]) -> Result<bool, OracleError> {
     let mut query = Query::new(mesh, Line::new(from, to), eps)?;
+    query.skip_faces = skip.to_vec();
+    query.skip_faces.sort_unstable();
+    query.skip_faces.dedup();
     let pad = Pad::new(&query.line, &query.eps2);
     let walk = walk(&mut query);
     Ok(walk.blocker.is_some_and(|b| pad.before_end(&b.contact)))
@@ -147,7 +156,7 @@ struct Walk {
 }
 
 fn walk(query: &mut Query<'_>) -> Walk {
-    let met = met_elements(&query.em, &query.line, &query.eps2);
+    let met = met_elements(&query.em, &query.line, &query.eps2, &query.skip_faces);
     let mut fan = Fan::new(Pad::new(&query.line, &query.eps2), query.line.r.clone());
     let mut out = Walk {
         generators: Vec::new(),

@@ -61,12 +61,13 @@ mod orientation;
 mod plucker;
 mod qsqrt;
 mod silhouette;
+mod support;
 
 pub mod cases;
 
 pub use rug::Rational;
 
-pub use cast_walk::{Elem, ExactBlocker, ExactCast, Gen, cast, cast_joined, segment_blocked};
+pub use cast_walk::{Elem, ExactBlocker, ExactCast, Gen, cast, cast_joined, segment_blocked, segment_blocked_skipping};
 pub use coverage::covers;
 pub use crossing::{crosses_polygon, crosses_triangle};
 pub use distance::{dist_ratio, edge_hit, point_line_dist2, segment_line_dist2, vertex_hit, within_band};
@@ -86,3 +87,4 @@ pub use orientation::{orient_dir, orient_dirs, orient3d, proj_dot, proj_dot_dirs
 pub use plucker::{EdgeMeet, ExactLine, QRatio, inflated_eps2};
 pub use qsqrt::QSqrt;
 pub use silhouette::{AdjacentFace, EdgeClass, Viewer, edge_silhouette};
+pub use support::{light_support_faces, segment_blocked_from_light};

@@ -107,6 +107,9 @@ pub(crate) struct Query<'m> {
     /// Whether a silhouette edge joined to a native generator by a multiface is met
     /// without a slice (definition 15's joined-silhouette rule, [`cast_joined`](crate::cast_joined)).
     pub(crate) join_silhouettes: bool,
+    /// Faces the walk skips: those supporting the light the line starts at
+    /// ([`light_support_faces`](crate::light_support_faces)), increasing.
+    pub(crate) skip_faces: Vec<u32>,
 }
 
 impl<'m> Query<'m> {
@@ -120,6 +123,7 @@ impl<'m> Query<'m> {
             native_ends: Vec::new(),
             native_vertices: Vec::new(),
             join_silhouettes: false,
+            skip_faces: Vec::new(),
         })
     }
 

@@ -420,6 +420,10 @@ fn ground_truth(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
     let hits = GridHits::new(scene, &k, eps);
     let run = sharp_shadows(&k, &hits, light, eps, &IMesh::build(scene, eps).segments_by_face(), &());
     let mesh = oracle_mesh(scene);
+    let support = match light {
+        Light::Point(l) => oracle::light_support_faces(&mesh, l.to_array(), eps).unwrap_or_default(),
+        Light::Directional(_) => Vec::new(),
+    };
     let mut judged = 0;
     for f in scene.face_ids() {
         for p in truth_points(scene, f) {
@@ -434,7 +438,7 @@ fn ground_truth(case: &CampaignCase, scene: &Scene) -> CheckOutcome {
                 if near_feature(scene, o, p, eps) {
                     continue;
                 }
-                match oracle::segment_blocked(&mesh, o.to_array(), p.to_array(), eps) {
+                match oracle::segment_blocked_skipping(&mesh, o.to_array(), p.to_array(), eps, &support) {
                     Ok(true) => Shade::Umbra,
                     Ok(false) => Shade::Lit,
                     Err(_) => continue,

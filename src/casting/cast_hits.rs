@@ -131,3 +131,37 @@ impl<K: Kernel + ?Sized> HitSource for BruteHits<'_, K> {
         }
     }
 }
+
+/// A [`HitSource`] that forwards to `inner` without the hits on some faces: the faces
+/// that support a light (contain it within ε, §6.4), which do not occlude it
+/// ([`support_faces`](crate::support_faces) of an area light,
+/// [`Light::support_faces`](crate::Light::support_faces) of a point light).
+pub struct LightHits<'a, H: HitSource + ?Sized> {
+    inner: &'a H,
+    support: Vec<FaceId>,
+}
+
+impl<'a, H: HitSource + ?Sized> LightHits<'a, H> {
+    /// The wrapper dropping the faces `support` (any order).
+    #[must_use]
+    pub fn new(inner: &'a H, mut support: Vec<FaceId>) -> LightHits<'a, H> {
+        support.sort_unstable();
+        support.dedup();
+        LightHits { inner, support }
+    }
+
+    /// The dropped faces, increasing.
+    #[must_use]
+    pub fn support(&self) -> &[FaceId] {
+        &self.support
+    }
+}
+
+impl<H: HitSource + ?Sized> HitSource for LightHits<'_, H> {
+    fn for_each_hit(&self, line: Line, eps: f64, visit: &mut dyn FnMut(Hit) -> ControlFlow<()>) {
+        self.inner.for_each_hit(line, eps, &mut |h| match h.element {
+            Element::Face(f) if self.support.binary_search(&f).is_ok() => ControlFlow::Continue(()),
+            _ => visit(h),
+        });
+    }
+}

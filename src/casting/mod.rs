@@ -9,4 +9,4 @@ mod cast_hits;
 pub use cast_esl::{Blocker, CastMode, DEPTH_TIE_ULPS, EslCast, cast_esl, cast_joined, cast_swath_midline};
 pub use cast_fan::{BlockerFan, Slice};
 pub use cast_grid::GridHits;
-pub use cast_hits::{BruteHits, Hit, HitSource, hit_of};
+pub use cast_hits::{BruteHits, Hit, HitSource, LightHits, hit_of};

@@ -348,8 +348,12 @@ fn summary(
         format!("default, {DEFAULT_EPS_FRACTION:e} x diagonal")
     };
     let d = args.out.display();
+    let support = match st.support_faces {
+        0 => String::new(),
+        n => format!(" The light lies within eps of {n} face(s), which do not occlude it."),
+    };
     format!(
-        "{}: {} faces, {} edges; eps = {eps:.3e} ({eps_source}). {} silhouette edges, {} SV and {} SEE candidates cast; \
+        "{}: {} faces, {} edges; eps = {eps:.3e} ({eps_source}).{support} {} silhouette edges, {} SV and {} SEE candidates cast; \
          graph of {} nodes ({} crossing a receiver edge) and {} arcs, {} invariant violation(s); {} i-edges of contacts \
          and intersections; mesh of {} triangles ({lit} lit, {umbra} umbra), {} constraint(s) refused by the \
          triangulation, {} region(s) leaking through a gap in their boundary. Time: setup {}, enumeration {}, casting {}, swaths {}, meshing and shading {}, output {}, \

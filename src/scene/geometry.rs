@@ -51,6 +51,32 @@ pub(crate) fn line_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
     }
 }
 
+/// The distance from `p` to the polygon `points` (normal `n`, the polygon's vertex order
+/// counter-clockwise around it): to its plane where `p` projects inside it, else to its
+/// nearest side. A polygon with a zero normal is measured by its sides.
+pub(crate) fn polygon_distance(points: &[DVec3], n: DVec3, p: DVec3) -> f64 {
+    let count = points.len();
+    let len = n.length();
+    let inside = len > 0.0
+        && (0..count).all(|i| {
+            let (a, b) = (points[i], points[(i + 1) % count]);
+            (b - a).cross(n).dot(p - a) <= 0.0
+        });
+    if inside {
+        return (p - points[0]).dot(n).abs() / len;
+    }
+    (0..count)
+        .map(|i| segment_distance(p, points[i], points[(i + 1) % count]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The distance from `p` to the segment from `a` to `b`.
+pub(crate) fn segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
+    let w = b - a;
+    let s = ((p - a).dot(w) / w.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+    (a + w * s).distance(p)
+}
+
 /// The polygon's width: the smallest, over its sides, of the largest distance of a
 /// vertex to the side's line (for a triangle, its smallest height).
 pub(crate) fn width(points: &[DVec3]) -> f64 {

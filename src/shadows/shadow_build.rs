@@ -12,7 +12,7 @@ use super::shadow_graph::{Graph, Node};
 use super::shadow_overlap::{Context, OverlapStats, merge_overlaps};
 use super::shadow_swath::{Coincident, Midlines, edge_parameter, sub_swaths};
 use super::shadow_vertex_merge::merge_at_vertices;
-use crate::casting::GridHits;
+use crate::casting::{GridHits, LightHits};
 use crate::kernel::Kernel;
 use crate::predicates::{EdgeClass, edge_silhouette};
 use crate::scene::EdgeId;
@@ -63,6 +63,9 @@ pub struct SkeletonStats {
     /// The merge of overlapping swaths of silhouette edges coplanar with the light
     /// (§5.2, fig. 5.8).
     pub overlaps: OverlapStats,
+    /// Faces that support a point light (its polygon within ε of the light,
+    /// [`Light::support_faces`]): they do not occlude it.
+    pub support_faces: usize,
     /// Time per phase.
     pub times: PhaseTimes,
 }
@@ -89,6 +92,9 @@ pub fn skeleton<K: Kernel + ?Sized>(
         // Every cast of the skeleton runs along a line from the light.
         hits.prepare_point_light(l);
     }
+    let support = light.support_faces(scene, eps);
+    stats.support_faces = support.len();
+    let casts = LightHits::new(hits, support);
     let silhouettes = silhouette_edges(k, scene, light);
     let candidates = enumerate(k, hits, light, &silhouettes, eps, progress, &mut stats);
     stats.times.enumeration = start.elapsed();
@@ -99,7 +105,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
         .par_iter()
         .filter_map(|c| {
             progress.tick(1);
-            node_of(c, cast_candidate(k, scene, hits, c, eps))
+            node_of(c, cast_candidate(k, scene, &casts, c, eps))
         })
         .collect();
     nodes.sort_by_cached_key(Node::key);
@@ -121,7 +127,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
     let arcs = sub_swaths(
         k,
         scene,
-        hits,
+        &casts,
         light,
         &graph.nodes,
         &graph.silhouettes,
@@ -131,7 +137,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
     let context = Context {
         k,
         scene,
-        hits,
+        hits: &casts,
         light,
         nodes: &graph.nodes,
         silhouettes: &graph.silhouettes,

@@ -9,13 +9,12 @@ use std::ops::ControlFlow;
 
 use glam::DVec3;
 
-use super::shadow_enumerate::point_segment_distance;
 use super::shadow_receiver::face_plane;
 use super::shadow_shade::faces_away;
 use crate::casting::{Blocker, HitSource};
 use crate::kernel::EPS_TEST_ETA;
 use crate::lines::Line;
-use crate::scene::{Element, FaceId, Scene};
+use crate::scene::{Element, FaceId, Scene, polygon_distance};
 use crate::stabbing::Light;
 
 /// How far past the blocking contact, in ε along the line, the hits are searched for a
@@ -81,22 +80,6 @@ fn lies_on(scene: &Scene, f: FaceId, points: &[DVec3], at: DVec3, eps: f64) -> b
     }
     let wide = eps * (1.0 + EPS_TEST_ETA);
     let plane = |p: DVec3| (p - p0).dot(n).abs() / len;
-    points.iter().all(|&p| plane(p) <= wide) && polygon_distance(scene, f, n, at) <= 2.0 * wide
-}
-
-/// The distance from `p` to the polygon of face `f` (normal `n`): to its plane when `p`
-/// projects inside it, else to its nearest edge.
-fn polygon_distance(scene: &Scene, f: FaceId, n: DVec3, p: DVec3) -> f64 {
-    let pts: Vec<DVec3> = scene.face_points(f).collect();
-    let inside = (0..pts.len()).all(|i| {
-        let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
-        (b - a).cross(n).dot(p - a) <= 0.0
-    });
-    if inside {
-        let len = n.length();
-        return (p - pts[0]).dot(n).abs() / len;
-    }
-    (0..pts.len())
-        .map(|i| point_segment_distance(p, pts[i], pts[(i + 1) % pts.len()]))
-        .fold(f64::INFINITY, f64::min)
+    points.iter().all(|&p| plane(p) <= wide)
+        && polygon_distance(&scene.face_points(f).collect::<Vec<_>>(), n, at) <= 2.0 * wide
 }

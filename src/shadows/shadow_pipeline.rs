@@ -14,7 +14,7 @@ use super::shadow_receiver::arc_pieces;
 use super::shadow_regions::shade_regions_judged;
 use super::shadow_shade::judged_shade;
 use super::shadow_split::split_leaking;
-use crate::casting::GridHits;
+use crate::casting::{GridHits, LightHits};
 use crate::kernel::Kernel;
 use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
 use crate::scene::FaceId;
@@ -144,12 +144,13 @@ pub fn sharp_shadows<K: Kernel + ?Sized>(
     progress.phase("mesh", scene.face_count() as u64);
     let empty = Vec::new();
     let faces: Vec<FaceId> = scene.face_ids().collect();
+    let casts = LightHits::new(hits, light.support_faces(scene, eps));
     let shaded: Vec<ShadedFace> = faces
         .par_iter()
         .map(|&f| {
             progress.tick(1);
             let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
-            shade_face(m, &|p| judged_shade(k, scene, hits, light, (f, p), eps))
+            shade_face(m, &|p| judged_shade(k, scene, &casts, light, (f, p), eps))
         })
         .collect();
     let leaking_regions = shaded.iter().map(|s| s.leaks).sum();

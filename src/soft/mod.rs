@@ -44,7 +44,7 @@ pub use soft_hourglass::{
     may_be_silhouette_from,
 };
 pub use soft_light::{
-    AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, LightHits, LightObject,
+    AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, LightObject,
     support_faces,
 };
 pub use soft_pipeline::{

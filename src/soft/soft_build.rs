@@ -13,11 +13,12 @@ use super::soft_enumerate::{
 };
 use super::soft_esee::{eseee_soft_candidates, quadric_pseudo_candidates, quadric_swaths};
 use super::soft_graph::{Boundary, ContactArc, SoftArc, SoftGraph, SoftNode};
-use super::soft_light::{AreaLight, LightHits, support_faces};
+use super::soft_light::{AreaLight, support_faces};
 use super::soft_receiver::in_face;
 use super::soft_swath::{light_edge_swaths, light_vertex_swaths};
 use super::soft_twoplane::{two_plane_candidates, two_plane_swaths};
 use crate::casting::GridHits;
+use crate::casting::LightHits;
 use crate::kernel::Kernel;
 use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId};
 use crate::shadows::{PhaseTimes, Progress, face_plane};

@@ -1,13 +1,11 @@
 //! Convex polygonal area lights (§6.4): the source polygon, its extraction from a scene
-//! object, the faces that support it, and the hit source that ignores them.
-
-use std::ops::ControlFlow;
+//! object and the faces that support it (which the casts from it ignore,
+//! [`LightHits`](crate::LightHits)).
 
 use glam::{DVec2, DVec3};
 
-use crate::casting::{Hit, HitSource};
 use crate::lines::Line;
-use crate::scene::{Element, FaceId, Scene, SceneError, SceneObject};
+use crate::scene::{FaceId, Scene, SceneError, SceneObject};
 use crate::shadows::face_plane;
 
 /// Largest distance of a light vertex from the light's best-fit plane, relative to the
@@ -428,38 +426,6 @@ fn segments_cross(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
     let d = |a: DVec2, b: DVec2, c: DVec2| (b - a).perp_dot(c - a);
     let (d1, d2, d3, d4) = (d(p, q, r), d(p, q, s), d(r, s, p), d(r, s, q));
     d1 * d2 < 0.0 && d3 * d4 < 0.0
-}
-
-/// A [`HitSource`] that forwards to `inner` without the hits on the light's support
-/// faces ([`support_faces`]).
-pub struct LightHits<'a, H: HitSource + ?Sized> {
-    inner: &'a H,
-    support: Vec<FaceId>,
-}
-
-impl<'a, H: HitSource + ?Sized> LightHits<'a, H> {
-    /// The wrapper dropping the faces `support` (any order).
-    #[must_use]
-    pub fn new(inner: &'a H, mut support: Vec<FaceId>) -> LightHits<'a, H> {
-        support.sort_unstable();
-        support.dedup();
-        LightHits { inner, support }
-    }
-
-    /// The dropped faces, increasing.
-    #[must_use]
-    pub fn support(&self) -> &[FaceId] {
-        &self.support
-    }
-}
-
-impl<H: HitSource + ?Sized> HitSource for LightHits<'_, H> {
-    fn for_each_hit(&self, line: Line, eps: f64, visit: &mut dyn FnMut(Hit) -> ControlFlow<()>) {
-        self.inner.for_each_hit(line, eps, &mut |h| match h.element {
-            Element::Face(f) if self.support.binary_search(&f).is_ok() => ControlFlow::Continue(()),
-            _ => visit(h),
-        });
-    }
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@ use super::esl_vee::{dee, vee};
 use crate::casting::{CastMode, EslCast, HitSource, cast_esl};
 use crate::kernel::Kernel;
 use crate::lines::Line;
-use crate::scene::{EdgeId, Scene, VertexId};
+use crate::scene::{EdgeId, FaceId, Scene, VertexId, newell_normal, polygon_distance};
 
 /// A light that a skeleton is computed for.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -65,6 +65,34 @@ impl Light {
                 Line::new(p - d * scale, p)
             }
         }
+    }
+
+    /// The faces that support this light (§6.4): for a point light, those whose
+    /// polygon lies within ε of it (a lamp set on a ceiling). They do not occlude it:
+    /// every ray from the light would otherwise start on them, as for an area light in
+    /// its ceiling ([`support_faces`](crate::support_faces)). None for a directional
+    /// light. Increasing.
+    #[must_use]
+    pub fn support_faces(self, scene: &Scene, eps: f64) -> Vec<FaceId> {
+        let Light::Point(l) = self else {
+            return Vec::new();
+        };
+        let near_box = |f: FaceId| {
+            let (lo, hi) = scene
+                .face_points(f)
+                .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p), hi.max(p))
+                });
+            (l.cmpge(lo - eps) & l.cmple(hi + eps)).all()
+        };
+        scene
+            .face_ids()
+            .filter(|&f| near_box(f))
+            .filter(|&f| {
+                let pts: Vec<DVec3> = scene.face_points(f).collect();
+                polygon_distance(&pts, newell_normal(&pts), l) <= eps
+            })
+            .collect()
     }
 }
 
