@@ -6,6 +6,7 @@ mod shadow_build;
 mod shadow_contact;
 mod shadow_enumerate;
 mod shadow_graph;
+mod shadow_grazing;
 mod shadow_overlap;
 mod shadow_pipeline;
 mod shadow_receiver;

@@ -10,10 +10,11 @@ use rayon::prelude::*;
 use super::shadow_contact::contact_faces;
 use super::shadow_enumerate::was_met;
 use super::shadow_graph::{Arc, Node};
+use super::shadow_grazing::grazed_receiver;
 use crate::casting::{CastMode, HitSource, cast_esl, cast_swath_midline};
 use crate::kernel::Kernel;
 use crate::lines::Line;
-use crate::scene::{DisjointSets, EdgeId, Scene};
+use crate::scene::{DisjointSets, EdgeId, Element, Scene};
 use crate::stabbing::{Generator, Light};
 
 /// The nodes on each generator: a node lies on the swath of edge `e` when it met `e`
@@ -269,8 +270,15 @@ where
         Midlines::Plain => cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon),
         Midlines::JoinedSilhouettes => cast_swath_midline(k, scene, hits, midline, e, eps),
     };
-    let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
+    if !cast.valid {
         return None;
+    }
+    let (receiver, receiver_point, contact_faces) = match &cast.blocker {
+        Some(b) => (b.element, b.point, contact_faces(scene, hits, light, midline, b, eps)),
+        None => {
+            let (f, x) = grazed_receiver(scene, hits, light, midline, e, eps)?;
+            (Element::Face(f), x, Vec::new())
+        }
     };
     let mut generators = vec![Generator::Edge(e)];
     generators.extend(
@@ -281,15 +289,14 @@ where
     );
     generators.sort_unstable();
     generators.dedup();
-    let contact_faces = contact_faces(scene, hits, light, midline, &blocker, eps);
     Some(Arc {
         edge: e,
         generators,
         ends: [i0, i1],
         span: [s0, s1],
-        receiver: blocker.element,
+        receiver,
         midline,
-        receiver_point: blocker.point,
+        receiver_point,
         contact_faces,
     })
 }
