@@ -13,8 +13,8 @@
 //! so that the rule is tested, not only carried.
 
 use epsvis::{
-    Element, FilteredKernel, Generator, Graph, GridHits, Light, Line, Scene, ambiguous, oracle_line, oracle_mesh,
-    skeleton,
+    Element, FilteredKernel, Generator, Graph, GridHits, Light, Line, Scene, ambiguous, midline_natives, oracle_line,
+    oracle_mesh, skeleton,
 };
 use epsvis_generators as generators;
 use epsvis_oracle as oracle;
@@ -65,6 +65,8 @@ struct Claim<'a> {
     what: String,
     line: Line,
     natives: &'a [Generator],
+    /// The natives that must be met for the cast to be valid (a midline's edge only).
+    required: &'a [Generator],
     crossing: bool,
     blocker: Option<Element>,
     met: &'a [Generator],
@@ -80,10 +82,13 @@ fn certify(t: &mut Tally, scene: &Scene, mesh: &oracle::Mesh, polys: &[Vec<[f64;
     };
     let blocker = x.blocker.as_ref().map(|b| b.element);
     let same_blocker = blocker == c.blocker.map(|e| elem_of(scene, e));
-    let agrees = same_blocker && (x.valid || c.crossing);
+    let valid = met_all(scene, &x.generators, c.required);
+    let agrees = same_blocker && (valid || c.crossing);
     if agrees {
         let plain = oracle::cast(mesh, ol, &natives, eps).ok();
-        t.plain_differs += usize::from(plain.is_none_or(|p| p.valid != x.valid || p.blocker != x.blocker));
+        t.plain_differs += usize::from(
+            plain.is_none_or(|p| met_all(scene, &p.generators, c.required) != valid || p.blocker != x.blocker),
+        );
     } else if ambiguous(polys, ol, eps) {
         t.admissible += 1;
     } else if depth_tie(scene, c, &x, eps) {
@@ -91,9 +96,24 @@ fn certify(t: &mut Tally, scene: &Scene, mesh: &oracle::Mesh, polys: &[Vec<[f64;
     } else {
         t.bad.push(format!(
             "{}: oracle valid {} blocker {blocker:?} generators {:?}, engine crossing {} blocker {:?} met {:?}; line {:?} eps {eps:?}",
-            c.what, x.valid, x.generators, c.crossing, c.blocker, c.met, c.line
+            c.what, valid, x.generators, c.crossing, c.blocker, c.met, c.line
         ));
     }
+}
+
+/// Whether the oracle's walk met every generator of `required` (an edge also through
+/// one of its endpoints, definition 17).
+fn met_all(scene: &Scene, met: &[oracle::Gen], required: &[Generator]) -> bool {
+    required.iter().all(|&g| {
+        let through_end = match g {
+            Generator::Edge(e) => scene
+                .edge_vertices(e)
+                .iter()
+                .any(|v| met.contains(&oracle::Gen::Vertex(v.0))),
+            _ => false,
+        };
+        through_end || gen_of(scene, g).is_some_and(|o| met.contains(&o))
+    })
 }
 
 /// Two depths closer than this (relative) are a tie that rounding orders either way.
@@ -127,6 +147,7 @@ fn depth_tie(scene: &Scene, c: &Claim<'_>, x: &oracle::ExactCast, eps: f64) -> b
 }
 
 fn check_graph_casts(t: &mut Tally, name: &str, scene: &Scene, g: &Graph, eps: f64) {
+    let k = FilteredKernel::new();
     let mesh = oracle_mesh(scene);
     let polys: Vec<Vec<[f64; 3]>> = mesh
         .faces
@@ -139,6 +160,7 @@ fn check_graph_casts(t: &mut Tally, name: &str, scene: &Scene, g: &Graph, eps: f
             what: format!("{name} node {:?}{:?}", n.kind, n.generators),
             line: n.line,
             natives: &n.generators,
+            required: &n.generators,
             crossing: n.crossing,
             blocker: n.blocker,
             met: &n.met,
@@ -147,11 +169,15 @@ fn check_graph_casts(t: &mut Tally, name: &str, scene: &Scene, g: &Graph, eps: f
     }
     for a in &g.arcs {
         t.midlines += 1;
-        let natives = [Generator::Edge(a.edge)];
+        // The midline's natives: its edge and the silhouette edges both end nodes met.
+        let ends = a.ends.map(|i| &g.nodes[i]);
+        let natives = midline_natives(&k, scene, g.light, a.edge, ends);
+        let required = [Generator::Edge(a.edge)];
         let claim = Claim {
             what: format!("{name} midline of e{} {:?}", a.edge.0, a.span),
             line: a.midline,
             natives: &natives,
+            required: &required,
             crossing: false,
             blocker: Some(a.receiver),
             met: &a.generators,

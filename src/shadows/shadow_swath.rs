@@ -9,9 +9,10 @@ use rayon::prelude::*;
 
 use super::shadow_enumerate::was_met;
 use super::shadow_graph::{Arc, Node};
-use crate::casting::{CastMode, HitSource, cast_esl, cast_swath_midline};
+use crate::casting::{CastMode, EslCast, HitSource, cast_esl, cast_joined};
 use crate::kernel::Kernel;
 use crate::lines::Line;
+use crate::predicates::edge_silhouette;
 use crate::scene::{DisjointSets, EdgeId, Scene};
 use crate::stabbing::{Generator, Light};
 
@@ -63,8 +64,9 @@ pub enum Coincident {
 pub enum Midlines {
     /// As an ESL of the reference edge ([`cast_esl`]; the soft pipeline's VsE swaths).
     Plain,
-    /// With the silhouette edges joined to the reference edge by a multiface met
-    /// without a partial blocker ([`cast_swath_midline`]; the sharp graph).
+    /// With the joined-silhouette rule ([`cast_joined`]; the sharp graph), the reference
+    /// edge and the silhouette edges nearly coincident with it along the sub-swath
+    /// the natives ([`midline_natives`]).
     JoinedSilhouettes,
 }
 
@@ -266,7 +268,14 @@ where
     }
     let cast = match midlines {
         Midlines::Plain => cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon),
-        Midlines::JoinedSilhouettes => cast_swath_midline(k, scene, hits, midline, e, eps),
+        Midlines::JoinedSilhouettes => {
+            // Only the reference edge need be met (definition 17, an edge also through
+            // an endpoint); the other natives only join.
+            let natives = midline_natives(k, scene, light, e, [&nodes[i0], &nodes[i1]]);
+            let cast = cast_joined(k, scene, hits, midline, &natives, eps);
+            let valid = was_met(scene, &cast.generators, Generator::Edge(e));
+            EslCast { valid, ..cast }
+        }
     };
     let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
         return None;
@@ -289,4 +298,44 @@ where
         midline,
         receiver_point: blocker.point,
     })
+}
+
+/// The natives of the midline of a sub-swath of `e` between the nodes `ends`, cast
+/// with the joined-silhouette rule (definition 15, [`cast_joined`]): `e`, then, in
+/// increasing order, the other silhouette edges (seen from the light) that both end
+/// nodes met, directly or through an endpoint, and that share no endpoint with `e`.
+/// Along the sub-swath such an edge is within ε of the lines at both ends without
+/// meeting `e`: a nearly coincident silhouette, one silhouette with `e` at this ε (§5.2,
+/// the degenerate swaths whose arcs are enriched with it). An edge joined to it by a
+/// multiface (faces seen edge-on within ε between them) then does not block the
+/// midline, as it does not block that silhouette's own lines; only `e` need be met
+/// ([`validate`]). An edge at an endpoint of `e` is near the ends' lines through that
+/// vertex only (it stands for both there, fig. 4.6), so it is left out.
+#[must_use]
+pub fn midline_natives<K: Kernel + ?Sized>(
+    k: &K,
+    scene: &Scene,
+    light: Light,
+    e: EdgeId,
+    ends: [&Node; 2],
+) -> Vec<Generator> {
+    let viewer = super::shadow_enumerate::viewer_of(light);
+    let own = scene.edge_vertices(e);
+    let mut near: Vec<EdgeId> = ends[0]
+        .met
+        .iter()
+        .flat_map(|g| match *g {
+            Generator::Edge(x) => vec![x],
+            Generator::Vertex(v) => scene.vertex_edges(v).collect(),
+            Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => Vec::new(),
+        })
+        .filter(|&x| scene.edge_vertices(x).iter().all(|v| !own.contains(v)))
+        .filter(|&x| ends[1..].iter().all(|n| was_met(scene, &n.met, Generator::Edge(x))))
+        .collect();
+    near.sort_unstable();
+    near.dedup();
+    near.retain(|&x| edge_silhouette(k, scene, x, viewer).is_silhouette());
+    let mut natives = vec![Generator::Edge(e)];
+    natives.extend(near.into_iter().map(Generator::Edge));
+    natives
 }
