@@ -197,12 +197,19 @@ pub(crate) fn polygon_key_sides<S: Sides + ?Sized>(ray: &ProbeRay, sides: &S, no
 /// capsule cannot be met there.
 #[inline]
 fn side_out_of_reach(o: DVec3, u: DVec3, side: &FaceSide, reach: (f64, f64), eps: f64) -> bool {
-    let (alpha, beta) = (side.m.dot(o - side.a), side.m.dot(u));
+    let (alpha, beta) = side_dots(o, u, side);
     let margin = eps * side.len;
     if beta == 0.0 {
         return alpha > margin;
     }
     reach.0.is_finite() && reach.1.is_finite() && alpha + beta * reach.0 > margin && alpha + beta * reach.1 > margin
+}
+
+/// `(α, β) = (m·(O − a), m·u)`: the ray's line against the plane of side `[a, b]`,
+/// `α + β t` being `|b − a|` times the signed distance of the point at `t` inside it.
+#[inline]
+fn side_dots(o: DVec3, u: DVec3, side: &FaceSide) -> (f64, f64) {
+    (side.m.dot(o - side.a), side.m.dot(u))
 }
 
 /// The ray's parameters inside the prism over the polygon (each side's plane, pushed
@@ -213,8 +220,7 @@ fn prism_clip_sides<S: Sides + ?Sized>(o: DVec3, u: DVec3, sides: &S, t0: f64, t
     let (mut q0, mut q1) = (t0, t1);
     for i in 0..sides.count() {
         let side = sides.side(i);
-        let alpha = side.m.dot(o - side.a);
-        let beta = side.m.dot(u);
+        let (alpha, beta) = side_dots(o, u, &side);
         let slack = eps * side.len;
         if beta == 0.0 {
             inner_empty |= alpha < 0.0;
@@ -242,6 +248,29 @@ fn prism_clip_sides<S: Sides + ?Sized>(o: DVec3, u: DVec3, sides: &S, t0: f64, t
     Some(PrismClip { inner, outer: (q0, q1) })
 }
 
+/// Whether the ray's crossing of the polygon's plane at parameter `c` (in `[0, t_max]`)
+/// lies inside the polygon: the inner clip of [`prism_clip_sides`] over `[c, c]` with
+/// `eps = 0`, decided with its quotients and comparisons, one division per side instead
+/// of two. Over an interval of one point the clip keeps its start (and is non-empty)
+/// exactly when no side with `β > 0` has `−α/β > c`, none with `β < 0` has `−α/β < c`
+/// and none with `β = 0` has `α < 0` (a NaN quotient or `β` is ignored by the clip's
+/// comparisons, `f64::min` and `f64::max`, and here); its outer clip, whose quotients
+/// `−(α + 0)/β` equal these, is then `[c, c]`, never empty.
+#[inline]
+fn crossing_inside<S: Sides + ?Sized>(o: DVec3, u: DVec3, sides: &S, c: f64) -> bool {
+    let excludes = |i: usize| {
+        let (alpha, beta) = side_dots(o, u, &sides.side(i));
+        if beta > 0.0 {
+            -alpha / beta > c
+        } else if beta < 0.0 {
+            -alpha / beta < c
+        } else {
+            alpha < 0.0
+        }
+    };
+    !(0..sides.count()).any(excludes)
+}
+
 /// The closest approach of the ray to a convex polygon, on its sides: the answer of
 /// [`polygon_closest`](crate::polygon_closest).
 pub(crate) fn polygon_closest_sides<S: Sides + ?Sized>(ray: &HalfLine, sides: &S, normal: DVec3) -> (f64, f64) {
@@ -250,18 +279,26 @@ pub(crate) fn polygon_closest_sides<S: Sides + ?Sized>(ray: &HalfLine, sides: &S
     if normal != DVec3::ZERO {
         let h0 = normal.dot(o - p0);
         let hu = normal.dot(u);
-        let crossing = if hu != 0.0 {
-            Some((-h0 / hu, -h0 / hu))
-        } else {
-            (h0 == 0.0).then_some((0.0, tm))
-        };
-        if let Some((c0, c1)) = crossing.filter(|&(c0, c1)| c1 >= 0.0 && c0 <= tm) {
-            let clip = prism_clip_sides(o, u, sides, c0.max(0.0), c1.min(tm), 0.0);
-            if let Some((p, _, _)) = clip.and_then(|c| c.inner) {
-                return (key(p), 0.0);
+        if hu != 0.0 {
+            let c = -h0 / hu;
+            if c >= 0.0 && c <= tm && crossing_inside(o, u, sides, c) {
+                return (key(c), 0.0);
             }
+        } else if h0 == 0.0
+            && let Some((p, _, _)) = prism_clip_sides(o, u, sides, 0.0, tm, 0.0).and_then(|c| c.inner)
+        {
+            return (key(p), 0.0);
         }
     }
+    closest_off_crossing(ray, sides, normal)
+}
+
+/// The closest approach of a ray that does not cross the polygon (or crosses it
+/// outside `[0, t_max]`): the nearest of its sides' closest approaches and of the ends
+/// of the ray over the polygon.
+fn closest_off_crossing<S: Sides + ?Sized>(ray: &HalfLine, sides: &S, normal: DVec3) -> (f64, f64) {
+    let tm = ray.t_max;
+    let p0 = sides.side(0).a;
     let mut best = (f64::INFINITY, f64::INFINITY);
     let mut consider = |t: f64, d2: f64| {
         if d2 < best.1 || (d2 == best.1 && t < best.0) {
@@ -285,4 +322,117 @@ pub(crate) fn polygon_closest_sides<S: Sides + ?Sized>(ray: &HalfLine, sides: &S
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::ray_sets::SplitMix64;
+
+    /// The closest approach as computed before [`crossing_inside`]: the crossing's
+    /// clip by [`prism_clip_sides`] over `[c, c]`, the reference it must equal.
+    fn closest_by_clip(ray: &HalfLine, sides: &CornerSides, normal: DVec3) -> (f64, f64) {
+        let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
+        if normal != DVec3::ZERO {
+            let p0 = sides.side(0).a;
+            let (h0, hu) = (normal.dot(o - p0), normal.dot(u));
+            let crossing = if hu != 0.0 {
+                Some((-h0 / hu, -h0 / hu))
+            } else {
+                (h0 == 0.0).then_some((0.0, tm))
+            };
+            if let Some((c0, c1)) = crossing.filter(|&(c0, c1)| c1 >= 0.0 && c0 <= tm) {
+                let clip = prism_clip_sides(o, u, sides, c0.max(0.0), c1.min(tm), 0.0);
+                if let Some((p, _, _)) = clip.and_then(|c| c.inner) {
+                    return (key(p), 0.0);
+                }
+            }
+        }
+        // Past the crossing both run the same code.
+        closest_off_crossing(ray, sides, normal)
+    }
+
+    /// A polygon: a random triangle, a sliver, an axis-aligned square or a triangle
+    /// with collinear corners (zero normal).
+    fn polygon(k: usize, rng: &mut SplitMix64) -> (Vec<DVec3>, DVec3) {
+        let c = rng.in_box(DVec3::ZERO, DVec3::ONE);
+        let mut p: Vec<DVec3> = (0..3)
+            .map(|_| c + rng.in_box(DVec3::splat(-0.2), DVec3::splat(0.2)))
+            .collect();
+        match k % 4 {
+            1 => p[2] = p[0].lerp(p[1], 0.3) + rng.in_box(DVec3::splat(-1e-9), DVec3::splat(1e-9)),
+            2 => {
+                p = [(0.0, 0.0), (0.25, 0.0), (0.25, 0.5), (0.0, 0.5)]
+                    .map(|(x, y)| c + DVec3::new(x, y, 0.0))
+                    .to_vec();
+            }
+            3 => p[2] = p[0].lerp(p[1], 0.5),
+            _ => {}
+        }
+        let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
+        (p, n)
+    }
+
+    /// A point of the polygon's plane where the tests are hard: a corner, a point of a
+    /// side, moved off it in the plane by a few ulps or by `1e-12` relative, or inside.
+    fn target(p: &[DVec3], n: DVec3, rng: &mut SplitMix64) -> DVec3 {
+        let i = (rng.next_u64() % p.len() as u64) as usize;
+        let (a, b) = (p[i], p[(i + 1) % p.len()]);
+        let out = n.cross(b - a).normalize_or_zero();
+        let off = [0.0, 1e-16, -1e-16, 1e-12, -1e-12, 1e-3][(rng.next_u64() % 6) as usize];
+        match rng.next_u64() % 3 {
+            0 => a + out * off,
+            1 => a.lerp(b, rng.next_f64()) + out * off,
+            _ => p.iter().fold(DVec3::ZERO, |s, &q| s + q) / p.len() as f64,
+        }
+    }
+
+    /// A ray through `q`: at random, nearly parallel to the plane, in the plane, or
+    /// starting or ending on it.
+    fn ray_through(q: DVec3, n: DVec3, k: usize, rng: &mut SplitMix64) -> HalfLine {
+        let mut d = rng.in_box(DVec3::NEG_ONE, DVec3::ONE).normalize_or(DVec3::X);
+        match k % 5 {
+            1 => d = (d - n * d.dot(n)) + n * 1e-13,
+            2 if n.z.abs() == 1.0 => d.z = 0.0,
+            _ => {}
+        }
+        let s = 0.5 + rng.next_f64();
+        match k % 7 {
+            0 => HalfLine::new(q, d, s),
+            1 => HalfLine::new(q - d * s, d, s),
+            _ => HalfLine::new(q - d * s, d, 2.0 * s),
+        }
+    }
+
+    /// The crossing test of the closest approach gives the clip's answer, bit for bit,
+    /// on rays through corners and sides (and a few ulps or `1e-12` off them), nearly
+    /// parallel to the face, in its plane, and starting or ending on it; both of its
+    /// answers are exercised.
+    #[test]
+    fn crossing_inside_equals_the_clip() {
+        let mut rng = SplitMix64(5);
+        let (mut crossed, mut not_crossed) = (0, 0);
+        for k in 0..40_000 {
+            let (p, n) = polygon(k, &mut rng);
+            let q = target(&p, n, &mut rng);
+            let ray = ray_through(q, n, k / 4, &mut rng);
+            let sides = CornerSides(&p, n);
+            let got = polygon_closest_sides(&ray, &sides, n);
+            let want = closest_by_clip(&ray, &sides, n);
+            assert_eq!(
+                (got.0.to_bits(), got.1.to_bits()),
+                (want.0.to_bits(), want.1.to_bits()),
+                "{p:?} {ray:?}"
+            );
+            if got.1 == 0.0 && n != DVec3::ZERO {
+                crossed += 1;
+            } else {
+                not_crossed += 1;
+            }
+        }
+        assert!(
+            crossed > 10_000 && not_crossed > 10_000,
+            "{crossed} crossed, {not_crossed} not"
+        );
+    }
 }

@@ -32,7 +32,8 @@
 
 use super::bounder::{Bounder, CastEnd, FatElements, RayHit, cast_bounds};
 use super::fat_probe::{HalfLine, ProbeRay};
-use super::grid_traversal::{RELEASE_MARGIN_REL, clip_to_box};
+use super::grid_traversal::clip_to_box;
+use super::light_walk::{Merged, Walk};
 use glam::DVec3;
 use std::ops::ControlFlow;
 use std::time::Instant;
@@ -104,8 +105,8 @@ pub struct LightCastStats {
 pub struct LightScratch {
     /// The found hits `(key bits, index)`, sorted in decreasing order (the next to
     /// release last): a cast holds a few at a time.
-    queue: Vec<(u64, u32)>,
-    behind: Vec<u32>,
+    pub(super) queue: Vec<(u64, u32)>,
+    pub(super) behind: Vec<u32>,
     /// The counters, accumulated over the casts.
     pub stats: LightCastStats,
 }
@@ -134,10 +135,10 @@ pub struct LightBuffer {
 /// face `[u0, u1, v0, v1]` and its distance from the light, rounded outwards to f32
 /// (the wide list's rectangles are the whole plane), and its index.
 #[derive(Clone, Copy, Debug)]
-struct Entry {
+pub(super) struct Entry {
     rect: [f32; 4],
-    near: f32,
-    e: u32,
+    pub(super) near: f32,
+    pub(super) e: u32,
 }
 
 impl Entry {
@@ -146,7 +147,7 @@ impl Entry {
     /// monotone and the bounds are f32 numbers, so a bound below (above) `u` stays below
     /// (above) its rounding: the test is conservative.
     #[inline]
-    fn holds(&self, u: f32, v: f32) -> bool {
+    pub(super) fn holds(&self, u: f32, v: f32) -> bool {
         let r = self.rect;
         r[0] <= u && u <= r[1] && r[2] <= v && v <= r[3]
     }
@@ -487,7 +488,9 @@ impl LightBuffer {
 
     /// Probes the elements of `dir`'s cell and the wide list whose projection holds
     /// `dir`, in increasing distance, releasing before each the hits below its lower
-    /// bound `w + near / |dir|`.
+    /// bound `w + near / |dir|`. Without a wide list (the usual case: a light outside
+    /// every box and no element seen in more than [`LIGHT_BUFFER_WIDE_CELLS`] cells) the
+    /// cell's list is read alone, as a slice.
     fn walk_ahead<E, F>(
         &self,
         scratch: &mut LightScratch,
@@ -500,33 +503,22 @@ impl LightBuffer {
         E: FatElements + ?Sized,
         F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,
     {
-        let inv_len = 1.0 / ray.dir_len2.sqrt();
-        let release_margin = RELEASE_MARGIN_REL * self.scale * inv_len;
         let (cell, u, v) = self.cell_list(ray.line.dir);
-        let (mut cell, mut wide) = (cell.iter().peekable(), self.wide.iter().peekable());
-        loop {
-            let next = match (cell.peek(), wide.peek()) {
-                (Some(x), Some(y)) if x.near > y.near => wide.next(),
-                (Some(_), _) => cell.next(),
-                (None, _) => wide.next(),
+        let walk = Walk {
+            ray,
+            w,
+            u,
+            v,
+            scale: self.scale,
+        };
+        if self.wide.is_empty() {
+            walk.run(scratch, elements, cell.iter(), visit)
+        } else {
+            let merged = Merged {
+                cell: cell.iter().peekable(),
+                wide: self.wide.iter().peekable(),
             };
-            let Some(x) = next else {
-                break ControlFlow::Continue(());
-            };
-            let bound = w + f64::from(x.near) * inv_len - release_margin;
-            if bound > ray.line.t_max {
-                break ControlFlow::Continue(());
-            }
-            scratch.stats.candidates += 1;
-            if !x.holds(u, v) {
-                continue;
-            }
-            if !scratch.queue.is_empty() && release(scratch, elements, bound, visit).is_break() {
-                break ControlFlow::Break(());
-            }
-            if scratch.behind.is_empty() || scratch.behind.binary_search(&x.e).is_err() {
-                probe(scratch, elements, x.e, ray);
-            }
+            walk.run(scratch, elements, merged, visit)
         }
     }
 }
@@ -534,7 +526,7 @@ impl LightBuffer {
 /// Probes one element, queueing a hit (in decreasing order: it is inserted after the
 /// queued hits above it).
 #[inline]
-fn probe<E: FatElements + ?Sized>(scratch: &mut LightScratch, elements: &E, e: u32, ray: &ProbeRay) {
+pub(super) fn probe<E: FatElements + ?Sized>(scratch: &mut LightScratch, elements: &E, e: u32, ray: &ProbeRay) {
     scratch.stats.probes += 1;
     if let Some(t) = elements.probe(e as usize, ray) {
         let hit = (t.to_bits(), e);
@@ -546,7 +538,7 @@ fn probe<E: FatElements + ?Sized>(scratch: &mut LightScratch, elements: &E, e: u
 /// Hands the queued hits with a key below `limit` to the visitor, in increasing
 /// `(key, index)`.
 #[inline]
-fn release<E, F>(scratch: &mut LightScratch, elements: &E, limit: f64, visit: &mut F) -> ControlFlow<()>
+pub(super) fn release<E, F>(scratch: &mut LightScratch, elements: &E, limit: f64, visit: &mut F) -> ControlFlow<()>
 where
     E: FatElements + ?Sized,
     F: FnMut(RayHit<E::Element>) -> ControlFlow<()>,

@@ -12,7 +12,8 @@
 //!   and its empty-space skipping;
 //! * [`ray_sphere`], [`ray_cylinder`], [`fat_probe`]: the geometric tests, and
 //!   `face_probe`: the faces' records for them;
-//! * [`grid_light`]: the light buffer, for the rays through a point light;
+//! * [`grid_light`]: the light buffer, for the rays through a point light, and
+//!   `light_walk`: its walk along a ray;
 //! * [`cast_brute`], [`grid_bvh`], [`ray_sets`]: references and benchmarks.
 
 pub mod bounder;
@@ -29,6 +30,7 @@ pub mod grid_skip;
 pub mod grid_sparse;
 pub mod grid_traversal;
 pub mod homogeneous;
+mod light_walk;
 #[cfg(test)]
 mod probe_equivalence;
 pub mod ray_cylinder;
