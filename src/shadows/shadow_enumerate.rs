@@ -219,11 +219,7 @@ impl Wedge {
 }
 
 /// The distance from `p` to the segment `[a, b]`.
-pub(crate) fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
-    let w = b - a;
-    let s = ((p - a).dot(w) / w.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
-    (a + w * s).distance(p)
-}
+pub(crate) use crate::scene::segment_distance as point_segment_distance;
 
 /// The SEE (DEE) candidates from the silhouette edge `e` and the edges near its swath.
 #[must_use]
