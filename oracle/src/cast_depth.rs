@@ -10,7 +10,7 @@ use std::collections::BTreeSet;
 use rug::Rational;
 
 use crate::distance::{point_line_dist2_exact, segment_line_dist2_exact};
-use crate::exact_number::{V3, cross, dot, sub};
+use crate::exact_number::{V3, cross, dot, newell, sub};
 use crate::face_hit::{FaceHit, face_hit_exact};
 use crate::line::ExactLine;
 use crate::mesh::{ExactMesh, cycle_edges};
@@ -156,19 +156,6 @@ pub(crate) fn edge_param(a: &V3, b: &V3, l: &ExactLine) -> Rational {
     let s = (-dot(&w, &m) / mm).clamp(&Rational::from(0), &Rational::from(1));
     let step = Rational::from(&lb - &la) * s;
     la + step
-}
-
-/// The Newell normal `Σ pi × pi+1`.
-fn newell(pts: &[&V3]) -> V3 {
-    let n = pts.len();
-    let mut sum: V3 = Default::default();
-    for i in 0..n {
-        let c = cross(pts[i], pts[(i + 1) % n]);
-        for k in 0..3 {
-            sum[k] += &c[k];
-        }
-    }
-    sum
 }
 
 /// Where ℓ crosses the plane through `p0` with the Newell normal `n`:

@@ -13,7 +13,7 @@
 use rug::Rational;
 
 use crate::error::OracleError;
-use crate::exact_number::{P3, V3, cross, dot, eps_squared, point, points, sub};
+use crate::exact_number::{P3, V3, cross, dot, eps_squared, point, point_segment_dist2, points, sub};
 use crate::mesh::{ExactMesh, Mesh, cycle_edges};
 
 /// Why the exact fraction was refused.
@@ -402,19 +402,6 @@ pub fn near_light_boundary(mesh: &Mesh, light: &[P3], p: &P3, ignore: &[u32], ep
             tris.iter()
                 .any(|t| segment_triangle_dist2(em.point(a), em.point(b), t) <= eps2)
         }))
-}
-
-/// The exact squared distance from `x` to the closed segment `[a, b]`.
-fn point_segment_dist2(x: &V3, a: &V3, b: &V3) -> Rational {
-    let d = sub(b, a);
-    let dd = dot(&d, &d);
-    let ax = sub(x, a);
-    if dd.is_zero() {
-        return dot(&ax, &ax);
-    }
-    let t = (dot(&ax, &d) / &dd).clamp(&Rational::from(0), &Rational::from(1));
-    let r: V3 = [0, 1, 2].map(|k| Rational::from(&ax[k] - &Rational::from(&d[k] * &t)));
-    dot(&r, &r)
 }
 
 /// The exact squared distance from `x` to the closed triangle: to its plane when `x`

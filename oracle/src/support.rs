@@ -6,7 +6,7 @@ use rug::Rational;
 
 use crate::cast_walk::segment_blocked_skipping;
 use crate::error::OracleError;
-use crate::exact_number::{P3, V3, cross, dot, eps_squared, point, sub};
+use crate::exact_number::{P3, V3, cross, dot, eps_squared, newell, point, point_segment_dist2, sub};
 use crate::mesh::{ExactMesh, Mesh};
 
 /// The faces whose polygon is within ε of `p` (squared distance at most ε², exactly),
@@ -48,36 +48,10 @@ fn polygon_dist2(pts: &[&V3], p: &V3) -> Rational {
     (0..count)
         .map(|i| {
             let (a, b) = side(i);
-            segment_dist2(a, b, p)
+            point_segment_dist2(p, a, b)
         })
         .min()
         .unwrap_or_else(|| Rational::from(0))
-}
-
-/// Newell's normal: the sum of the cross products of consecutive vertices.
-fn newell(pts: &[&V3]) -> V3 {
-    let mut n: V3 = [Rational::new(), Rational::new(), Rational::new()];
-    for i in 0..pts.len() {
-        let c = cross(pts[i], pts[(i + 1) % pts.len()]);
-        for k in 0..3 {
-            n[k] += &c[k];
-        }
-    }
-    n
-}
-
-/// The squared distance from `p` to the segment `[a, b]`.
-fn segment_dist2(a: &V3, b: &V3, p: &V3) -> Rational {
-    let w = sub(b, a);
-    let w2 = dot(&w, &w);
-    let ap = sub(p, a);
-    let t = if w2 == 0 {
-        Rational::new()
-    } else {
-        (dot(&ap, &w) / w2).clamp(&Rational::new(), &Rational::from(1))
-    };
-    let d: V3 = [0, 1, 2].map(|k| &ap[k] - Rational::from(&t * &w[k]));
-    dot(&d, &d)
 }
 
 #[cfg(test)]

@@ -65,6 +65,12 @@ pub(crate) fn polygon_distance(points: &[DVec3], n: DVec3, p: DVec3) -> f64 {
     if inside {
         return (p - points[0]).dot(n).abs() / len;
     }
+    sides_distance(points, p)
+}
+
+/// The distance from `p` to the nearest side of the polygon `points`.
+pub(crate) fn sides_distance(points: &[DVec3], p: DVec3) -> f64 {
+    let count = points.len();
     (0..count)
         .map(|i| segment_distance(p, points[i], points[(i + 1) % count]))
         .fold(f64::INFINITY, f64::min)

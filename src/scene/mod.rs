@@ -12,7 +12,7 @@ mod degeneracy_grid;
 mod disjoint_sets;
 mod error;
 mod geometry;
-pub(crate) use geometry::{newell_normal, polygon_distance, segment_distance};
+pub(crate) use geometry::{newell_normal, polygon_distance, segment_distance, sides_distance};
 mod ids;
 mod obj;
 mod obj_scan;

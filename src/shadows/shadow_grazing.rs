@@ -15,7 +15,7 @@ use super::shadow_shade::faces_away;
 use crate::casting::HitSource;
 use crate::kernel::EPS_TEST_ETA;
 use crate::lines::Line;
-use crate::scene::{EdgeId, Element, FaceId, Scene, polygon_distance};
+use crate::scene::{EdgeId, Element, FaceId, Scene, sides_distance};
 use crate::stabbing::Light;
 
 /// The receiver of a valid midline of edge `e`'s swath that no element blocks: among the
@@ -59,6 +59,5 @@ fn crossed_inside(scene: &Scene, f: FaceId, line: Line, eps: f64) -> Option<DVec
     let pts: Vec<DVec3> = scene.face_points(f).collect();
     let count = pts.len();
     let inside = (0..count).all(|i| (pts[(i + 1) % count] - pts[i]).cross(n).dot(x - pts[i]) < 0.0);
-    let sides = polygon_distance(&pts, DVec3::ZERO, x);
-    (inside && sides > eps * (1.0 + EPS_TEST_ETA)).then_some(x)
+    (inside && sides_distance(&pts, x) > eps * (1.0 + EPS_TEST_ETA)).then_some(x)
 }
