@@ -106,6 +106,32 @@ pub(crate) fn is_zero(a: &V3) -> bool {
     a.iter().all(Rational::is_zero)
 }
 
+/// The Newell normal `Σ pi × pi+1` of a polygon.
+pub(crate) fn newell(pts: &[&V3]) -> V3 {
+    let n = pts.len();
+    let mut sum: V3 = Default::default();
+    for i in 0..n {
+        let c = cross(pts[i], pts[(i + 1) % n]);
+        for k in 0..3 {
+            sum[k] += &c[k];
+        }
+    }
+    sum
+}
+
+/// The exact squared distance from `x` to the closed segment `[a, b]`.
+pub(crate) fn point_segment_dist2(x: &V3, a: &V3, b: &V3) -> Rational {
+    let d = sub(b, a);
+    let dd = dot(&d, &d);
+    let ax = sub(x, a);
+    if dd.is_zero() {
+        return dot(&ax, &ax);
+    }
+    let t = (dot(&ax, &d) / &dd).clamp(&Rational::from(0), &Rational::from(1));
+    let r: V3 = [0, 1, 2].map(|k| Rational::from(&ax[k] - &Rational::from(&d[k] * &t)));
+    dot(&r, &r)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -134,30 +160,4 @@ mod tests {
         assert!(is_zero(&sub(&a, &a)));
         assert_eq!(Sign::of(&Rational::from(-2)).as_i32(), -1);
     }
-}
-
-/// The Newell normal `Σ pi × pi+1` of a polygon.
-pub(crate) fn newell(pts: &[&V3]) -> V3 {
-    let n = pts.len();
-    let mut sum: V3 = Default::default();
-    for i in 0..n {
-        let c = cross(pts[i], pts[(i + 1) % n]);
-        for k in 0..3 {
-            sum[k] += &c[k];
-        }
-    }
-    sum
-}
-
-/// The exact squared distance from `x` to the closed segment `[a, b]`.
-pub(crate) fn point_segment_dist2(x: &V3, a: &V3, b: &V3) -> Rational {
-    let d = sub(b, a);
-    let dd = dot(&d, &d);
-    let ax = sub(x, a);
-    if dd.is_zero() {
-        return dot(&ax, &ax);
-    }
-    let t = (dot(&ax, &d) / &dd).clamp(&Rational::from(0), &Rational::from(1));
-    let r: V3 = [0, 1, 2].map(|k| Rational::from(&ax[k] - &Rational::from(&d[k] * &t)));
-    dot(&r, &r)
 }
