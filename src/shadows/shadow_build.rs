@@ -8,6 +8,7 @@ use super::shadow_enumerate::viewer_of;
 use super::shadow_enumerate::{
     Candidate, Outcome, cast_candidate, edge_pair_candidates, silhouette_edges, silhouette_vertices, vertex_candidates,
 };
+use super::shadow_events::place_events;
 use super::shadow_graph::{Graph, Node};
 use super::shadow_overlap::{Context, OverlapStats, merge_overlaps};
 use super::shadow_swath::{Coincident, Midlines, edge_parameter, sub_swaths};
@@ -60,6 +61,9 @@ pub struct SkeletonStats {
     pub crossing: usize,
     /// Arcs (validated sub-swaths).
     pub arcs: usize,
+    /// Events placed on the swaths where their receiver changes with no node there
+    /// (definition 18, kind `SE` or `DE`), counted among the nodes.
+    pub events: usize,
     /// The merge of overlapping swaths of silhouette edges coplanar with the light
     /// (§5.2, fig. 5.8).
     pub overlaps: OverlapStats,
@@ -150,6 +154,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
     // each other's edge and give the same sub-swath twice: keep one.
     arcs.dedup_by(|x, y| graph.arc_key(x) == graph.arc_key(y));
     graph.arcs = arcs;
+    stats.events = place_events(k, &casts, &mut graph, scene);
     stats.arcs = graph.arcs.len();
     stats.silhouette_edges = graph.silhouettes.len();
     stats.times.swaths = start.elapsed();

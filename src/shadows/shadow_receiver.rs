@@ -68,7 +68,18 @@ pub const MAX_PIECE_FACES: usize = 64;
 /// receiver surface at a border.
 #[must_use]
 pub fn arc_pieces(scene: &Scene, graph: &Graph, arc: &Arc) -> Vec<Piece> {
-    let (light, eps, silhouettes) = (graph.light, graph.eps, graph.silhouettes.as_slice());
+    let mut out = surface_pieces(scene, (graph.light, graph.eps, &graph.silhouettes), arc);
+    at_nodes(scene, graph, arc, &mut out);
+    out
+}
+
+/// The pieces of [`arc_pieces`] with the ends where the swath lines through the span's
+/// ends cross the faces (not yet moved to the end nodes' own lines).
+pub(crate) fn surface_pieces(
+    scene: &Scene,
+    (light, eps, silhouettes): (Light, f64, &[EdgeId]),
+    arc: &Arc,
+) -> Vec<Piece> {
     let starts: Vec<FaceId> = match arc.receiver {
         Element::Face(f) => vec![f],
         Element::Edge(e) => scene.edge_faces(e).to_vec(),
@@ -116,7 +127,6 @@ pub fn arc_pieces(scene: &Scene, graph: &Graph, arc: &Arc) -> Vec<Piece> {
         (_, None) => {}
     }
     out.extend(front);
-    at_nodes(scene, graph, arc, &mut out);
     out
 }
 

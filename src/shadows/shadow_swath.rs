@@ -134,7 +134,7 @@ fn edge_tol(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
 /// The points partitioning the swath of `e` (§5.2): its nodes sorted along it, each
 /// run of nodes closer than ε along the edge one point ([`coincident_as_one`]) or
 /// ordered by key ([`order_coincident`]).
-fn sorted_on_edge(
+pub(crate) fn sorted_on_edge(
     scene: &Scene,
     nodes: &[Node],
     on: &BTreeMap<Generator, Vec<usize>>,
@@ -255,7 +255,7 @@ pub(crate) fn validate<K, H>(
     k: &K,
     scene: &Scene,
     hits: &H,
-    (light, e, eps, midlines): (Light, EdgeId, f64, Midlines),
+    swath: (Light, EdgeId, f64, Midlines),
     nodes: &[Node],
     [(s0, i0), (s1, i1)]: [(f64, usize); 2],
 ) -> Option<Arc>
@@ -263,25 +263,26 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let [a, b] = scene.edge_points(e);
-    let midline = light.ray_to(scene, a + (b - a) * (0.5 * (s0 + s1)));
-    if !midline.is_valid() {
-        return None;
-    }
-    let cast = match midlines {
-        Midlines::Plain => cast_esl(k, scene, hits, midline, &[Generator::Edge(e)], eps, CastMode::Epsilon),
-        Midlines::JoinedSilhouettes => {
-            // Only the reference edge need be met (definition 17, an edge also through
-            // an endpoint); the other natives only join.
-            let natives = midline_natives(k, scene, light, e, [&nodes[i0], &nodes[i1]]);
-            let cast = cast_joined(k, scene, hits, midline, &natives, eps);
-            let valid = was_met(scene, &cast.generators, Generator::Edge(e));
-            EslCast { valid, ..cast }
-        }
-    };
-    if !cast.valid {
-        return None;
-    }
+    let mut arc = validate_between(k, scene, hits, swath, [(s0, &nodes[i0]), (s1, &nodes[i1])])?;
+    arc.ends = [i0, i1];
+    Some(arc)
+}
+
+/// [`validate`] between two end nodes given by value; the arc's `ends` are left 0 for
+/// the caller to set.
+pub(crate) fn validate_between<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, e, eps, midlines): (Light, EdgeId, f64, Midlines),
+    [(s0, n0), (s1, n1)]: [(f64, &Node); 2],
+) -> Option<Arc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let natives = swath_natives(k, scene, (light, e, midlines), [n0, n1]);
+    let (midline, cast) = swath_cast(k, scene, hits, (light, e, eps, midlines), &natives, 0.5 * (s0 + s1))?;
     let (receiver, receiver_point, contact_faces) = match &cast.blocker {
         Some(b) => (b.element, b.point, contact_faces(scene, hits, light, midline, b, eps)),
         None => {
@@ -294,20 +295,65 @@ where
         cast.generators
             .iter()
             .copied()
-            .filter(|g| *g != Generator::Edge(e) && [i0, i1].iter().all(|&i| was_met(scene, &nodes[i].met, *g))),
+            .filter(|g| *g != Generator::Edge(e) && [n0, n1].iter().all(|n| was_met(scene, &n.met, *g))),
     );
     generators.sort_unstable();
     generators.dedup();
     Some(Arc {
         edge: e,
         generators,
-        ends: [i0, i1],
+        ends: [0, 0],
         span: [s0, s1],
         receiver,
         midline,
         receiver_point,
         contact_faces,
     })
+}
+
+/// The natives a sub-swath of `e` between the end nodes `ends` casts its lines with:
+/// `e` alone ([`Midlines::Plain`]), or [`midline_natives`].
+pub(crate) fn swath_natives<K: Kernel + ?Sized>(
+    k: &K,
+    scene: &Scene,
+    (light, e, midlines): (Light, EdgeId, Midlines),
+    ends: [&Node; 2],
+) -> Vec<Generator> {
+    match midlines {
+        Midlines::Plain => vec![Generator::Edge(e)],
+        Midlines::JoinedSilhouettes => midline_natives(k, scene, light, e, ends),
+    }
+}
+
+/// The swath line of `e` at parameter `s` along it and its cast with `natives`
+/// ([`Midlines`]), if the line is defined and the cast valid (only `e` need be met
+/// with the joined rule, definition 17, an edge also through an endpoint).
+pub(crate) fn swath_cast<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, e, eps, midlines): (Light, EdgeId, f64, Midlines),
+    natives: &[Generator],
+    s: f64,
+) -> Option<(Line, EslCast)>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let [a, b] = scene.edge_points(e);
+    let line = light.ray_to(scene, a + (b - a) * s);
+    if !line.is_valid() {
+        return None;
+    }
+    let cast = match midlines {
+        Midlines::Plain => cast_esl(k, scene, hits, line, natives, eps, CastMode::Epsilon),
+        Midlines::JoinedSilhouettes => {
+            let cast = cast_joined(k, scene, hits, line, natives, eps);
+            let valid = was_met(scene, &cast.generators, Generator::Edge(e));
+            EslCast { valid, ..cast }
+        }
+    };
+    cast.valid.then_some((line, cast))
 }
 
 /// The natives of the midline of a sub-swath of `e` between the nodes `ends`, cast

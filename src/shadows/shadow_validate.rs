@@ -149,7 +149,7 @@ struct EndPoint {
 /// ending at any of them end at that one point, so they are counted together, and an
 /// arc with both ends at one point of one face (the classes chain nodes across swaths)
 /// is not counted there: it cannot close another boundary's end.
-fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
+pub(crate) fn open_ends(scene: &Scene, graph: &Graph) -> Vec<Violation> {
     let class = coincident_classes(scene, &graph.nodes, &graph.silhouettes, graph.eps);
     let mut points: BTreeMap<(FaceId, usize), EndPoint> = BTreeMap::new();
     for (i, a) in graph.arcs.iter().enumerate() {
@@ -256,16 +256,18 @@ fn line_meets_border(scene: &Scene, node: &Node, f: FaceId, eps: f64) -> bool {
     (0..pts.len()).any(|i| k.edge_hit(pts[i], pts[(i + 1) % pts.len()], node.line, wide))
 }
 
-/// Whether the node passes through a vertex lying on face `f`'s plane within
-/// ε(1 + η): the boundary starts at a contact (§6.2).
+/// Whether the node passes through a vertex, or along an edge, lying on face `f`'s
+/// plane within ε(1 + η): the boundary starts at a contact (§6.2).
 fn at_contact(scene: &Scene, node: &Node, f: FaceId, eps: f64) -> bool {
     let (p0, n) = face_plane(scene, f);
     let len = n.length();
     if len == 0.0 {
         return false;
     }
+    let on_plane = |v: VertexId| (scene.vertex(v) - p0).dot(n).abs() / len <= eps * (1.0 + EPS_TEST_ETA);
     node.met.iter().any(|g| match *g {
-        Generator::Vertex(v) => (scene.vertex(v) - p0).dot(n).abs() / len <= eps * (1.0 + EPS_TEST_ETA),
+        Generator::Vertex(v) => on_plane(v),
+        Generator::Edge(e) => scene.edge_vertices(e).into_iter().all(on_plane),
         _ => false,
     })
 }

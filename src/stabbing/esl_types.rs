@@ -48,6 +48,13 @@ pub enum EslKind {
     /// around a scene vertex crosses an edge of an area light, through that vertex. Its
     /// generators do not define it by themselves.
     Pseudo,
+    /// From a point light through a point of a silhouette edge, where the receiver of
+    /// the edge's swath changes without an ESL of the catalogue: an ε-event, the fat
+    /// ray's distance to an element reaching ε (definition 18). Its one generator is
+    /// the edge; it is found by bisection along the swath.
+    SE,
+    /// The directional form of [`SE`](Self::SE).
+    DE,
 }
 
 /// Why a generator set defines no isolated line: a one-parameter family (or more) of

@@ -1,0 +1,388 @@
+//! ε-events along a swath (definition 18): where the receiver of a silhouette edge's
+//! swath changes inside a sub-swath, with no ESL of the catalogue there.
+//!
+//! The catalogue's lines (§3.2, fig. 6.4) are those of exact visibility: the line
+//! through the light, a point of the edge and another element. At ε > 0 a fat line
+//! meets an element from the moment its distance to it is ε, which is another line:
+//! the swath of an edge lying within ε of a `Block` edge for part of its length (a
+//! line grazing the foot of a wall, crossing its face as a special hit, fig. 4.6) is
+//! received beyond the wall there and by the wall past the point where that distance
+//! reaches ε. No node marks that point, so the sub-swath's boundary runs on to the
+//! next node, which lands elsewhere, and its end on the first receiver is open.
+//!
+//! An arc whose end is open (the invariant check, [`open_ends`]) and whose end node
+//! does not land on the receiver surface of its midline is searched from the midline
+//! towards that end, by bisection on whether the swath line's cast lands on that
+//! surface; when the change lies farther than ε/8 along the edge from the node, a
+//! node of kind `SE` (`DE`) is placed there, on the midline's side, and the rest of
+//! the span is validated as a sub-swath of its own.
+
+use glam::DVec3;
+
+use super::shadow_graph::{Arc, Graph, Node};
+use super::shadow_grazing::grazed_receiver;
+use super::shadow_receiver::{face_plane, surface_pieces};
+use super::shadow_swath::{Midlines, swath_cast, swath_natives, validate_between};
+use super::shadow_validate::{Violation, open_ends};
+use crate::casting::{EslCast, HitSource};
+use crate::kernel::{EPS_TEST_ETA, Kernel};
+use crate::lines::Line;
+use crate::scene::{EdgeId, Element, FaceId, Scene, newell_normal, polygon_distance, segment_distance};
+use crate::stabbing::{EslKind, Generator, Light};
+
+/// At most this many events are placed on either side of one sub-swath: each splits
+/// off the part of the span beyond it, which is searched again (a swath grazing
+/// several walls in a row); a bound against a search that would not end.
+pub const MAX_SWATH_EVENTS: usize = 4;
+
+/// The bisection stops when the bracket is this fraction of ε along the edge: the
+/// event is then within ε/8 of the change of receiver, far below the ε to which the
+/// partition itself places nodes (nodes closer than ε are one point, §5.2).
+const EVENT_BRACKET: f64 = 0.125;
+
+/// A swath line, its cast, and where it lands (element and point), if anywhere.
+type Landing = (Line, EslCast, Option<(Element, DVec3)>);
+
+/// An end of a sub-swath: a node of the catalogue or an event found on the swath.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum End {
+    /// A node (index into the catalogue's nodes).
+    Node(usize),
+    /// An event (index into [`Refined::events`]).
+    Event(usize),
+}
+
+/// The sub-swaths of a swath with their ends, and the events found on it.
+#[derive(Debug, Default)]
+pub(crate) struct Refined {
+    /// The sub-swaths, in order along the edge, with their two ends.
+    pub arcs: Vec<(Arc, [End; 2])>,
+    /// The events.
+    pub events: Vec<Node>,
+}
+
+/// What the search along one swath needs: the kernel, the scene and its hits, the
+/// light, the edge, ε, how midlines are cast and the silhouette edges (increasing).
+struct Swath<'a, K: ?Sized, H: ?Sized> {
+    k: &'a K,
+    scene: &'a Scene,
+    hits: &'a H,
+    light: Light,
+    e: EdgeId,
+    eps: f64,
+    midlines: Midlines,
+    silhouettes: &'a [EdgeId],
+}
+
+impl<K: Kernel + ?Sized, H: HitSource + ?Sized> Swath<'_, K, H> {
+    /// Adds the validated sub-swath `arc` between the catalogue nodes `arc.ends` to
+    /// `out`, split at the events found towards its ends `sides` (0 or 1).
+    fn push_refined(&self, nodes: &[Node], arc: Arc, sides: &[usize], out: &mut Refined) {
+        let [i0, i1] = arc.ends;
+        let mut pieces = vec![(arc, [End::Node(i0), End::Node(i1)])];
+        for &side in sides {
+            for _ in 0..MAX_SWATH_EVENTS {
+                let at = if side == 1 { pieces.len() - 1 } else { 0 };
+                let ends = pieces[at].1.map(|x| node_at(nodes, &out.events, x).clone());
+                let Some(event) = self.find_event(&pieces[at].0, [&ends[0], &ends[1]], side) else {
+                    break;
+                };
+                let (s, node) = event;
+                let beyond = self.beyond(&pieces[at].0, side, (s, &node), &ends[side]);
+                let j = End::Event(out.events.len());
+                out.events.push(node);
+                let end = pieces[at].1[side];
+                pieces[at].0.span[side] = s;
+                pieces[at].1[side] = j;
+                let Some(b) = beyond else { break };
+                let mut b_ends = [j; 2];
+                b_ends[side] = end;
+                if side == 1 {
+                    pieces.push((b, b_ends));
+                } else {
+                    pieces.insert(0, (b, b_ends));
+                }
+            }
+        }
+        out.arcs.extend(pieces);
+    }
+
+    /// The sub-swath from the event at `s` (node `event`) to the end `side` of `arc`
+    /// (node `end`), if its midline is valid.
+    fn beyond(&self, arc: &Arc, side: usize, (s, event): (f64, &Node), end: &Node) -> Option<Arc> {
+        let swath = (self.light, self.e, self.eps, self.midlines);
+        let ends = if side == 1 {
+            [(s, event), (arc.span[1], end)]
+        } else {
+            [(arc.span[0], end), (s, event)]
+        };
+        validate_between(self.k, self.scene, self.hits, swath, ends)
+    }
+
+    /// The event between the midline of `arc` and its end `side` (end nodes `ends`):
+    /// its parameter along the edge and its node, if that end's node does not land on
+    /// the midline's receiver surface and the swath leaves it farther than ε along the
+    /// edge from the node.
+    fn find_event(&self, arc: &Arc, ends: [&Node; 2], side: usize) -> Option<(f64, Node)> {
+        let surface = Surface::of(self, arc);
+        let node = ends[side];
+        if surface.holds(node.blocker.zip(node.receiver_point)) {
+            return None;
+        }
+        let tol = edge_tolerance(self.scene, self.e, self.eps);
+        let natives = swath_natives(self.k, self.scene, (self.light, self.e, self.midlines), ends);
+        let mid = 0.5 * (arc.span[0] + arc.span[1]);
+        let toward = if side == 1 { 1.0 } else { -1.0 };
+        let inner = arc.span[side] - toward * EVENT_BRACKET * tol;
+        if (inner - mid) * toward <= 0.0 {
+            return None;
+        }
+        let at_end = self.landing(&natives, inner);
+        if surface.holds(at_end.as_ref().and_then(|x| x.2)) {
+            return None;
+        }
+        let (mut lo, mut hi) = (mid, inner);
+        let mut last = self.landing(&natives, mid)?;
+        let mut beyond = at_end.map(|x| x.1.generators).unwrap_or_default();
+        while (hi - lo).abs() > EVENT_BRACKET * tol {
+            let m = 0.5 * (lo + hi);
+            match self.landing(&natives, m) {
+                Some(x) if surface.holds(x.2) => (lo, last) = (m, x),
+                x => (hi, beyond) = (m, x.map(|x| x.1.generators).unwrap_or_default()),
+            }
+        }
+        Some((lo, self.event_node(last, &beyond)))
+    }
+
+    /// The swath line at `s`, its cast and where it lands (the blocker, or the face a
+    /// valid unblocked line grazes, [`grazed_receiver`]), if the cast is valid.
+    fn landing(&self, natives: &[Generator], s: f64) -> Option<Landing> {
+        let swath = (self.light, self.e, self.eps, self.midlines);
+        let (line, cast) = swath_cast(self.k, self.scene, self.hits, swath, natives, s)?;
+        let lands = match &cast.blocker {
+            Some(b) => Some((b.element, b.point)),
+            None => grazed_receiver(self.scene, self.hits, self.light, line, self.e, self.eps)
+                .map(|(f, x)| (Element::Face(f), x)),
+        };
+        Some((line, cast, lands))
+    }
+
+    /// The event node of a cast swath line, the last landing on the surface: its line,
+    /// blocker and receiver point are that line's; the generators it met are that
+    /// line's and then those the first line past the change met (`beyond`, within
+    /// ε/8 along the edge): the event is the change between the two, and both sets
+    /// are within ε of it. Its root is set when the graph's nodes are gathered
+    /// ([`number_events`]).
+    fn event_node(&self, (line, cast, _): Landing, beyond: &[Generator]) -> Node {
+        let mut met = cast.generators;
+        for g in beyond {
+            if !met.contains(g) {
+                met.push(*g);
+            }
+        }
+        let (blocker, closing, receiver_point) = match cast.blocker {
+            Some(b) => (Some(b.element), b.closing, Some(b.point)),
+            None => (None, Vec::new(), None),
+        };
+        Node {
+            kind: event_kind(self.light),
+            generators: vec![Generator::Edge(self.e)],
+            root: 0,
+            crossing: false,
+            line,
+            met,
+            blocker,
+            closing,
+            receiver_point,
+        }
+    }
+}
+
+/// The node an end names.
+fn node_at<'a>(nodes: &'a [Node], events: &'a [Node], end: End) -> &'a Node {
+    match end {
+        End::Node(i) => &nodes[i],
+        End::Event(j) => &events[j],
+    }
+}
+
+/// The kind of the events of a light's swaths.
+fn event_kind(light: Light) -> EslKind {
+    match light {
+        Light::Point(_) => EslKind::SE,
+        Light::Directional(_) => EslKind::DE,
+    }
+}
+
+/// ε along edge `e` as a parameter tolerance along it.
+fn edge_tolerance(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
+    let [a, b] = scene.edge_points(e);
+    eps / (b - a).length().max(f64::MIN_POSITIVE)
+}
+
+/// The receiver surface of a sub-swath: its receiver (with its points: a face's
+/// polygon, an edge's endpoints or a vertex) and the faces its pieces cross
+/// ([`surface_pieces`]), with ε(1 + η).
+struct Surface {
+    receiver: Element,
+    receiver_points: Vec<DVec3>,
+    faces: Vec<(Vec<DVec3>, DVec3)>,
+    wide: f64,
+}
+
+impl Surface {
+    fn of<K: ?Sized, H: ?Sized>(swath: &Swath<'_, K, H>, arc: &Arc) -> Surface {
+        let pieces = surface_pieces(swath.scene, (swath.light, swath.eps, swath.silhouettes), arc);
+        let mut ids: Vec<FaceId> = pieces.iter().map(|p| p.face).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        let faces = ids
+            .into_iter()
+            .map(|f| (swath.scene.face_points(f).collect(), face_plane(swath.scene, f).1))
+            .collect();
+        let scene = swath.scene;
+        let receiver_points = match arc.receiver {
+            Element::Face(f) => scene.face_points(f).collect(),
+            Element::Edge(e) => scene.edge_points(e).to_vec(),
+            Element::Vertex(v) => vec![scene.vertex(v)],
+        };
+        Surface {
+            receiver: arc.receiver,
+            receiver_points,
+            faces,
+            wide: swath.eps * (1.0 + EPS_TEST_ETA),
+        }
+    }
+
+    /// Whether a line landing on `x` at point `p` lands on this surface: `x` is its
+    /// receiver or `p` lies within ε(1 + η) of it or of one of its faces.
+    fn holds(&self, landing: Option<(Element, DVec3)>) -> bool {
+        landing.is_some_and(|(x, p)| {
+            x == self.receiver
+                || self.near_receiver(p)
+                || self
+                    .faces
+                    .iter()
+                    .any(|(pts, n)| polygon_distance(pts, *n, p) <= self.wide)
+        })
+    }
+
+    /// Whether `p` lies within ε(1 + η) of the receiver element.
+    fn near_receiver(&self, p: DVec3) -> bool {
+        let d = match self.receiver_points[..] {
+            [q] => p.distance(q),
+            [a, b] => segment_distance(p, a, b),
+            ref pts => polygon_distance(pts, newell_normal(pts), p),
+        };
+        d <= self.wide
+    }
+}
+
+/// Numbers the events that share a key otherwise (kind, generator, blocker) by their
+/// order in `events` (swaths in edge order, then along each edge), as roots.
+pub(crate) fn number_events(events: &mut [Node]) {
+    let mut seen: std::collections::BTreeMap<_, u8> = std::collections::BTreeMap::new();
+    for n in events.iter_mut() {
+        let count = seen.entry((n.kind, n.generators.clone(), n.blocker)).or_insert(0);
+        n.root = *count;
+        *count = count.saturating_add(1);
+    }
+}
+
+/// Places the events of the sharp graph (definition 18) at the arc ends that the
+/// graph's invariants find open ([`open_ends`]): each such arc is searched towards that
+/// end and split at the events found, the events join the nodes (in key order) and the
+/// arcs are sorted again. Returns how many events were placed. Only open ends are
+/// searched: where a boundary is closed, a change of receiver inside a sub-swath that
+/// no node marks is within ε of the ones that close it (a line grazing an occluder's
+/// silhouette near the node where the boundaries meet), and the boundary drawn to the
+/// node is the one the shading needs.
+pub(crate) fn place_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> usize
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let mut sides: Vec<(usize, usize)> = open_ends(scene, graph)
+        .into_iter()
+        .filter_map(|v| match v {
+            Violation::OpenEnd { arc, node, .. } => {
+                let side = graph.arcs[arc].ends.iter().position(|&n| n == node)?;
+                Some((arc, side))
+            }
+            _ => None,
+        })
+        .collect();
+    sides.sort_unstable();
+    sides.dedup();
+    if sides.is_empty() {
+        return 0;
+    }
+    let mut out = Refined::default();
+    let mut replaced = vec![false; graph.arcs.len()];
+    let mut at = 0;
+    while at < sides.len() {
+        let arc = sides[at].0;
+        let these: Vec<usize> = sides[at..].iter().take_while(|x| x.0 == arc).map(|x| x.1).collect();
+        at += these.len();
+        let a = graph.arcs[arc].clone();
+        let swath = Swath {
+            k,
+            scene,
+            hits,
+            light: graph.light,
+            e: a.edge,
+            eps: graph.eps,
+            midlines: Midlines::JoinedSilhouettes,
+            silhouettes: &graph.silhouettes,
+        };
+        let before = out.events.len();
+        let mut one = Refined {
+            arcs: Vec::new(),
+            events: std::mem::take(&mut out.events),
+        };
+        swath.push_refined(&graph.nodes, a, &these, &mut one);
+        out.events = one.events;
+        if out.events.len() > before {
+            replaced[arc] = true;
+            out.arcs.extend(one.arcs);
+        }
+    }
+    let placed = out.events.len();
+    let base = graph.nodes.len();
+    let mut arcs: Vec<Arc> = std::mem::take(&mut graph.arcs)
+        .into_iter()
+        .zip(replaced)
+        .filter_map(|(a, r)| (!r).then_some(a))
+        .collect();
+    arcs.extend(out.arcs.into_iter().map(|(mut a, ends)| {
+        a.ends = ends.map(|x| match x {
+            End::Node(i) => i,
+            End::Event(j) => base + j,
+        });
+        a
+    }));
+    number_events(&mut out.events);
+    insert_nodes(&mut graph.nodes, out.events, &mut arcs);
+    arcs.sort_by_cached_key(|a| graph.arc_key(a));
+    arcs.dedup_by(|x, y| graph.arc_key(x) == graph.arc_key(y));
+    graph.arcs = arcs;
+    placed
+}
+
+/// Adds `extra` to the nodes (in key order) and renumbers the arcs' ends, which index
+/// `nodes` followed by `extra`.
+fn insert_nodes(nodes: &mut Vec<Node>, extra: Vec<Node>, arcs: &mut [Arc]) {
+    let mut all = std::mem::take(nodes);
+    all.extend(extra);
+    let mut order: Vec<usize> = (0..all.len()).collect();
+    order.sort_by_cached_key(|&i| all[i].key());
+    let mut new_index = vec![0; all.len()];
+    for (at, &i) in order.iter().enumerate() {
+        new_index[i] = at;
+    }
+    let mut slots: Vec<Option<Node>> = all.into_iter().map(Some).collect();
+    *nodes = order.iter().filter_map(|&i| slots[i].take()).collect();
+    for a in arcs {
+        a.ends = a.ends.map(|i| new_index[i]);
+    }
+}
