@@ -7,7 +7,13 @@
 mod common;
 
 use common::shadow::{corpus_shadow_scenes, run};
-use epsvis::{arc_ids, map_light_exact, map_scene_exact, metamorphic_symmetries, node_ids};
+use epsvis::{
+    BruteHits, Candidate, EdgeId, Element, EslKind, FilteredKernel, Generator, Light, Line, Outcome, Scene, Stabbing,
+    VertexId, arc_ids, cast_candidate, dee, map_light_exact, map_scene_exact, metamorphic_symmetries, node_ids,
+    oracle_line, oracle_mesh, vee,
+};
+use epsvis_oracle as oracle;
+use glam::DVec3;
 
 #[test]
 fn symmetric_scenes_give_isomorphic_graphs() {
@@ -49,4 +55,112 @@ fn symmetric_scenes_give_isomorphic_graphs() {
     }
     assert!(compared >= 24);
     assert!(differences.is_empty(), "graphs differ under exact symmetries");
+}
+
+/// A campaign case (`epsvis campaign --cases 100 --seed 18`, case 75, family
+/// `scene/t_junction_eps`, minimized): vertex 3 lies on edge 0 (`v0 v1`) up to the
+/// rounding of its coordinates, a T-junction of faces 1 and 2 against face 0.
+const T_POINTS: [[f64; 3]; 5] = [
+    [-75.0, -52.5, 11.25],
+    [75.0, 52.5, -11.25],
+    [-9.75, 14.625, 3.25],
+    [-16.406431317329407, -11.48410302400589, 2.4609979391098022],
+    [9.75, -14.625, -3.25],
+];
+const T_FACES: [[u32; 3]; 3] = [[0, 2, 1], [1, 4, 3], [3, 4, 0]];
+const T_LIGHT: [f64; 3] = [23.981829058685243, 53.49792636168246, 368.9512162874653];
+const T_EPS: f64 = 0.000335693359375;
+
+fn t_scene() -> Scene {
+    let faces = T_FACES.iter().map(|f| f.to_vec()).collect();
+    Scene::from_faces(T_POINTS.iter().map(|&p| DVec3::from(p)).collect(), faces).expect("a valid scene")
+}
+
+/// The one line of a stabbing, if any.
+fn one_line(s: Stabbing) -> Option<Line> {
+    match s {
+        Stabbing::Lines(l) if l.len() == 1 => Some(l[0]),
+        _ => None,
+    }
+}
+
+/// The SEE line of edge 0 and edge 7 (`v3 v4`, ending on edge 0) and a DEE line of
+/// the same edges are, under every symmetry of the metamorphic checks, the exact images
+/// of the lines computed in the original frame: their constructions sum in an order
+/// that does not depend on the axes. Summed in axis order, the permutation (z, x, y)
+/// rounded the SEE line's second point 2 ulps away from the image of the original.
+#[test]
+fn see_and_dee_lines_are_the_exact_images_under_every_symmetry() {
+    let k = FilteredKernel::new();
+    let p = |i: usize| DVec3::from(T_POINTS[i]);
+    let (e0, e7) = ([p(0), p(1)], [p(3), p(4)]);
+    let (light, dir) = (DVec3::from(T_LIGHT), DVec3::new(0.375, 1.0, 8.0));
+    let see = one_line(vee(&k, light, e0, e7, T_EPS)).expect("one SEE line");
+    let dee_line = one_line(dee(&k, dir, e0, e7, T_EPS)).expect("one DEE line");
+    for sym in metamorphic_symmetries() {
+        let m = |q: DVec3| DVec3::from(sym.apply_exact(q.to_array()).expect("the symmetry is exact"));
+        let eps = sym.scale_eps(T_EPS);
+        let (f0, f7) = (e0.map(m), e7.map(m));
+        let image = one_line(vee(&k, m(light), f0, f7, eps)).expect("one SEE line");
+        assert_eq!(image, Line::new(m(see.origin), m(see.through)), "SEE under {sym:?}");
+        // A direction maps by the linear part: no translation among these symmetries.
+        let image = one_line(dee(&k, m(dir), f0, f7, eps)).expect("one DEE line");
+        assert_eq!(
+            image,
+            Line::new(m(dee_line.origin), m(dee_line.through)),
+            "DEE under {sym:?}"
+        );
+    }
+}
+
+/// The SEE candidate of edges 0 and 7 rounded either way: the BlockerFan's exact signs
+/// decide differently for the two f64 lines 2 ulps apart (in the first, edge 0 closes
+/// the fan with the multiface of faces 1 and 2; in the second, the fan stays open and
+/// edge 7 blocks, a crossing), every distance of the scene to either line being far
+/// from ε (vertex 3 at 1.48 ε, edge 5 at 0.956 ε): an exact decision, not one within
+/// η·ε of ε, as the oracle's exact cast confirms. The skeleton of every symmetric
+/// frame then has the same nodes, the five SV nodes, because the line is the image of
+/// one line in every frame.
+#[test]
+fn a_t_junction_see_line_is_decided_alike_in_every_frame() {
+    let (scene, k) = (t_scene(), FilteredKernel::new());
+    let (light, mesh) = (DVec3::from(T_LIGHT), oracle_mesh(&scene));
+    let brute = BruteHits {
+        scene: &scene,
+        kernel: &k,
+    };
+    let generators = vec![Generator::Edge(EdgeId(0)), Generator::Edge(EdgeId(7))];
+    let natives = [oracle::Gen::Edge(0, 1), oracle::Gen::Edge(3, 4)];
+    for (x, blocker) in [(-16.927660328469905, EdgeId(0)), (-16.927660328469912, EdgeId(7))] {
+        let line = Line::new(light, DVec3::new(x, -12.323577775308777, -2.2733046888932904));
+        let c = Candidate {
+            kind: EslKind::SEE,
+            generators: generators.clone(),
+            root: 0,
+            line,
+        };
+        let exact = oracle::cast_joined(&mesh, oracle_line(line), &natives, T_EPS).expect("an exact cast");
+        let exact_blocker = exact.blocker.map(|b| b.element);
+        let (a, b) = scene.edge_vertices(blocker).map(|v| v.0).into();
+        assert_eq!(exact_blocker, Some(oracle::Elem::Edge(a, b)), "x = {x}");
+        let outcome = cast_candidate(&k, &scene, &brute, &c, T_EPS);
+        match (blocker, outcome) {
+            (EdgeId(0), Outcome::Invalid) => {}
+            (EdgeId(7), Outcome::Crossing(cast)) => {
+                assert_eq!(cast.blocker.map(|b| b.element), Some(Element::Edge(EdgeId(7))));
+            }
+            (_, o) => panic!("x = {x}: {o:?}"),
+        }
+    }
+    let base = run(&scene, Light::Point(light), T_EPS).graph;
+    let want: Vec<_> = (0..5).map(|v| vec![Generator::Vertex(VertexId(v))]).collect();
+    let got: Vec<_> = node_ids(&base).into_iter().map(|n| n.1).collect();
+    assert_eq!(got, want);
+    for sym in metamorphic_symmetries() {
+        let s = map_scene_exact(&sym, &scene).expect("exact");
+        let l = map_light_exact(&sym, Light::Point(light)).expect("exact");
+        let g = run(&s, l, sym.scale_eps(T_EPS)).graph;
+        assert_eq!(node_ids(&g), node_ids(&base), "under {sym:?}");
+        assert_eq!(arc_ids(&g), arc_ids(&base), "under {sym:?}");
+    }
 }

@@ -7,9 +7,10 @@
 //! this ε, and the cast of the edge-pair line, whose direction is rounded, can decide
 //! what the exact line leaves undecided: a face through `w` whose plane holds the light
 //! is seen edge-on along the exact line, and the rounding of the computed line puts it
-//! on one side or the other, so that its edge blocks the line in one frame and
-//! generates it in an exactly symmetric one (an axis permutation rounds the same
-//! computation differently). Such an edge-pair node is dropped when the node of `w`
+//! on one side or the other: its edge blocks or generates the line by rounding, not
+//! by the exact event (the line is the exact image of one line in every exactly
+//! symmetric frame, `vee` summing in canonical order, but which side it falls on is
+//! still a matter of rounding). Such an edge-pair node is dropped when the node of `w`
 //! stands for it on every swath it lies on, so that it cannot change any partition:
 //! every generator it has or met, the vertex node has or met too (an edge also through
 //! one of its endpoints). Nodes within ε along a swath are one point of its partition
@@ -125,12 +126,14 @@ mod tests {
     fn an_edge_pair_line_through_a_vertex_is_merged_into_its_vertex_node_in_every_frame() {
         let k = FilteredKernel::new();
         let mut keys = Vec::new();
-        for (perm, event) in [([0, 1, 2], false), ([2, 0, 1], true)] {
+        for perm in [[0, 1, 2], [2, 0, 1]] {
             let (scene, light) = scene(perm);
             assert!(silhouette_edges(&k, &scene, light).contains(&EdgeId(4)));
-            // The rounding of the computed line decides the edge-on face's side: the
-            // raw SEE event exists in one frame only.
-            assert_eq!(see_is_event(&scene, light), event, "perm {perm:?}");
+            // The rounding of the computed line decides the edge-on face's side; the
+            // line is the exact image of one line in both frames (`vee` sums in
+            // canonical order), so the raw SEE event exists in both, and only the
+            // merge keeps it out of the graph.
+            assert!(see_is_event(&scene, light), "perm {perm:?}");
             let hits = GridHits::new(&scene, &k, EPS);
             let (g, _) = skeleton(&k, &hits, light, EPS, &());
             keys.push(g.nodes.iter().map(|n| n.key()).collect::<Vec<_>>());
