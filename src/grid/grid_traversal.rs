@@ -478,7 +478,11 @@ impl Grid {
     fn advance(&self, walk: &mut Walk, t1: f64) -> Option<f64> {
         let a = next_axis(&walk.t_next);
         let t = walk.t_next[a];
-        if t > t1 {
+        // An axis without steps comes first only when no crossing is finite (every
+        // component of the direction zero or so small that its crossings overflow):
+        // the walk would stand still in its cell, and with an unbounded ray (`t1`
+        // infinite) never end.
+        if t > t1 || walk.step[a] == 0 {
             return None;
         }
         let q = walk.q[a] + walk.step[a];
@@ -699,6 +703,26 @@ mod tests {
             nonempty += usize::from(!plain.is_empty());
         }
         nonempty
+    }
+
+    /// A ray whose direction has no component large enough to cross a cell (a
+    /// subnormal one: `1/u` overflows) stays in its first cell; walked without bound
+    /// (`t_max` infinite) it enters that cell and ends. It walked in place forever
+    /// before (`epsvis campaign --cases 100 --seed 21`: a point light a subnormal
+    /// distance from a scene vertex, the ray to that vertex).
+    #[test]
+    fn a_ray_too_short_to_cross_a_cell_ends_in_its_first_cell() {
+        let boxes = Boxes(vec![
+            (DVec3::splat(-1.0), DVec3::splat(-0.9)),
+            (DVec3::splat(0.9), DVec3::splat(1.0)),
+        ]);
+        let grid = Grid::build(&boxes, GridSizing::Bits(12));
+        for dir in [DVec3::new(0.0, 0.0, 6.3e-322), DVec3::new(-5e-324, 0.0, 6.3e-322)] {
+            let ray = HalfLine::new(DVec3::splat(-0.95), dir, f64::INFINITY);
+            for skipping in [false, true] {
+                assert_eq!(grid.walk_trace(&ray, skipping).len(), 1, "{dir:?}");
+            }
+        }
     }
 
     #[test]
