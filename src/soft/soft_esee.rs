@@ -167,14 +167,29 @@ pub fn quadric_pseudo_candidates(scene: &Scene, light: &AreaLight, nodes: &[Soft
 }
 
 /// Whether the lines through a light edge and two scene edges form an EsEE swath of
-/// their own: the two scene edges are not coplanar (within `eps`: meeting edges give
-/// the EsV swath of their common point) and the light edge is not coplanar with both.
-/// A quadric, or, when the light edge is coplanar with one scene edge, the planar
-/// pencil of that D1 plane through the point where the other edge crosses it (§5.2,
-/// fig. 5.8: the overlapping swaths of a scene edge coplanar with a light edge).
+/// their own: the two scene edges are not coplanar with their lines within `eps` of
+/// each other (meeting edges give the EsV swath of their common point, parallel ones
+/// no line through a point of the light edge) and the light edge is not coplanar with
+/// both. Edges coplanar within `eps` whose lines pass farther than `eps` apart (a box's
+/// vertical edge and the top edge of a box below it, offset by about ε: their lines
+/// cross nowhere near the edges) do have a swath of their own, the lines from the
+/// light edge grazing both, as skew edges do. A quadric, or, when the light edge is
+/// coplanar with one scene edge, the planar pencil of that D1 plane through the point
+/// where the other edge crosses it (§5.2, fig. 5.8: the overlapping swaths of a scene
+/// edge coplanar with a light edge).
 #[must_use]
 pub fn ee_swath(es: [DVec3; 2], e1: [DVec3; 2], e2: [DVec3; 2], eps: f64) -> bool {
-    !(coplanar_edges(e1, e2, eps) || (coplanar_edges(es, e1, eps) && coplanar_edges(es, e2, eps)))
+    let degenerate = coplanar_edges(e1, e2, eps) && !lines_apart(e1, e2, eps);
+    !(degenerate || (coplanar_edges(es, e1, eps) && coplanar_edges(es, e2, eps)))
+}
+
+/// Whether the lines of two segments are skew and pass more than `eps` apart (the
+/// distance along their common normal); parallel lines are not apart.
+fn lines_apart([a, b]: [DVec3; 2], [c, d]: [DVec3; 2], eps: f64) -> bool {
+    let Some(n) = (b - a).cross(d - c).try_normalize() else {
+        return false;
+    };
+    (c - a).dot(n).abs() > eps
 }
 
 /// Every validated EsEE sub-swath (§6.4 "Swath enumeration", §5.2): for each swath of a
@@ -259,4 +274,32 @@ pub(crate) fn esee_trace(scene: &Scene, light: &AreaLight, arc: &SoftArc, eps: f
     let (es, e1, e2) = (light.edge(j as usize), scene.edge_points(x), scene.edge_points(y));
     let tol = ESEE_TRACE_TOL_EPS * eps;
     quadric_polyline(es, e1, e2, [t0, t1], face_plane(scene, f), tol, ESEE_MAX_TRACE_POINTS).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A light edge above a box's top edge (along z) and, offset by 1e-3 in x and z, the
+    /// vertical edge of a box above it, at ε = 8.7e-4: the vertical edge's lower end lies
+    /// 0.8e-3 from the plane of the top edge and its upper end.
+    const EPS: f64 = 8.7e-4;
+    const LIGHT_EDGE: [DVec3; 2] = [DVec3::new(-0.87, 6.36, -0.87), DVec3::new(0.87, 6.36, -0.87)];
+    const TOP_EDGE: [DVec3; 2] = [DVec3::new(-0.5, 1.5, -0.5), DVec3::new(-0.5, 1.5, 0.5)];
+
+    #[test]
+    fn coplanar_edges_whose_lines_pass_apart_have_a_swath() {
+        let vertical = [DVec3::new(-0.499, 1.6, -0.499), DVec3::new(-0.499, 2.0, -0.499)];
+        assert!(coplanar_edges(TOP_EDGE, vertical, EPS));
+        assert!(ee_swath(LIGHT_EDGE, TOP_EDGE, vertical, EPS));
+    }
+
+    #[test]
+    fn meeting_and_parallel_edges_have_none() {
+        let meeting = [DVec3::new(-0.5, 1.5, -0.5), DVec3::new(-0.5, 2.0, -0.5)];
+        let parallel = [DVec3::new(-0.499, 2.0, -0.5), DVec3::new(-0.499, 2.0, 0.5)];
+        for e in [meeting, parallel] {
+            assert!(!ee_swath(LIGHT_EDGE, TOP_EDGE, e, EPS), "{e:?}");
+        }
+    }
 }

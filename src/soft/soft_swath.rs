@@ -10,10 +10,11 @@ use glam::DVec3;
 
 use super::soft_graph::{Discontinuity, SoftArc, SoftNode, SwathKind};
 use super::soft_light::AreaLight;
-use crate::casting::{CastMode, HitSource, cast_esl};
+use crate::casting::{CastMode, EslCast, HitSource, cast_esl};
 use crate::kernel::Kernel;
 use crate::lines::Line;
-use crate::scene::{EdgeId, Scene, VertexId};
+use crate::predicates::{Viewer, edge_silhouette};
+use crate::scene::{EdgeId, Element, Scene, VertexId};
 use crate::shadows::{Coincident, Midlines, Node, coincident_as_one, sub_swaths, was_met};
 use crate::stabbing::{EslKind, Generator, Light};
 
@@ -300,7 +301,7 @@ where
     if !light.emits_along(sub.midline) {
         return None;
     }
-    let cast = cast_esl(k, scene, hits, sub.midline, &sub.natives, eps, CastMode::Epsilon);
+    let cast = cast_midline(k, scene, hits, nodes, &sub, eps);
     let (true, Some(blocker)) = (cast.valid, cast.blocker) else {
         return None;
     };
@@ -326,6 +327,90 @@ where
         boundary: None,
         samples: Vec::new(),
     })
+}
+
+/// Casts the midline of a sub-swath (§5.2) with its natives and the silhouettes nearly
+/// coincident with them ([`coincident_silhouettes`]); valid when the sub-swath's own
+/// natives are met. With such silhouettes, a native edge that is no silhouette seen
+/// from the midline's point (`Block` along it: its faces both turn away, one of them
+/// seen edge-on within ε) stands for the coincident silhouette the edge-on face joins
+/// it to, as that silhouette's other edge: it is cast as no native, so that, joined
+/// to the silhouette, it does not block (definition 15), and it counts as met when the
+/// midline is not blocked by it (the midline passes through it by construction).
+fn cast_midline<K, H>(k: &K, scene: &Scene, hits: &H, nodes: &[SoftNode], sub: &SubSwath, eps: f64) -> EslCast
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    // A two-plane swath's lines lie in its face's plane: both end nodes meet every edge
+    // of that face, one face with the swath's edge, not a silhouette coincident with it.
+    let coincident = match sub.kind {
+        SwathKind::TwoPlane => Vec::new(),
+        SwathKind::VsE | SwathKind::EsV | SwathKind::EsEE => coincident_silhouettes(k, scene, nodes, sub),
+    };
+    if coincident.is_empty() {
+        return cast_esl(k, scene, hits, sub.midline, &sub.natives, eps, CastMode::Epsilon);
+    }
+    let viewer = Viewer::Point(sub.midline.origin);
+    let standing =
+        |g: &Generator| matches!(*g, Generator::Edge(e) if !edge_silhouette(k, scene, e, viewer).is_silhouette());
+    let own: Vec<Generator> = sub.natives.iter().copied().filter(|g| !standing(g)).collect();
+    let natives: Vec<Generator> = own.iter().copied().chain(coincident).collect();
+    let cast = cast_esl(k, scene, hits, sub.midline, &natives, eps, CastMode::Epsilon);
+    let blocked_by_standing = cast.blocker.as_ref().is_some_and(|b| {
+        sub.natives
+            .iter()
+            .any(|g| standing(g) && matches!((*g, b.element), (Generator::Edge(e), Element::Edge(x)) if e == x))
+    });
+    let valid = !blocked_by_standing && own.iter().all(|&g| was_met(scene, &cast.generators, g));
+    EslCast { valid, ..cast }
+}
+
+/// The midline natives of a sub-swath beyond its own (definition 15, as the sharp
+/// skeleton's `midline_natives`): the scene edges that both end nodes met (directly or
+/// through an endpoint), that are silhouettes seen from the midline's point on the
+/// light, and that share no endpoint with a native edge or vertex of the sub-swath:
+/// silhouettes nearly coincident with the swath's generators along the sub-swath, one
+/// silhouette with them at this ε (§5.2's degenerate swaths). A `Block` edge joined to
+/// such a silhouette (a face between them seen edge-on within ε) then does not block
+/// the midline, as it does not block that silhouette's own lines; only the swath's
+/// natives need be met. Increasing.
+fn coincident_silhouettes<K: Kernel + ?Sized>(
+    k: &K,
+    scene: &Scene,
+    nodes: &[SoftNode],
+    sub: &SubSwath,
+) -> Vec<Generator> {
+    let own: Vec<VertexId> = sub
+        .natives
+        .iter()
+        .flat_map(|g| match *g {
+            Generator::Edge(e) => scene.edge_vertices(e).to_vec(),
+            Generator::Vertex(v) => vec![v],
+            _ => Vec::new(),
+        })
+        .collect();
+    let [first, rest @ ..] = &sub.ends[..] else {
+        return Vec::new();
+    };
+    let mut near: Vec<EdgeId> = nodes[*first]
+        .met
+        .iter()
+        .flat_map(|g| match *g {
+            Generator::Edge(x) => vec![x],
+            Generator::Vertex(v) => scene.vertex_edges(v).collect(),
+            _ => Vec::new(),
+        })
+        .filter(|&x| scene.edge_vertices(x).iter().all(|v| !own.contains(v)))
+        .filter(|&x| rest.iter().all(|&i| was_met(scene, &nodes[i].met, Generator::Edge(x))))
+        .collect();
+    near.sort_unstable();
+    near.dedup();
+    let viewer = Viewer::Point(sub.midline.origin);
+    near.into_iter()
+        .filter(|&x| edge_silhouette(k, scene, x, viewer).is_silhouette())
+        .map(Generator::Edge)
+        .collect()
 }
 
 #[cfg(test)]
