@@ -9,8 +9,8 @@ mod common;
 use common::shadow::{corpus_shadow_scenes, run};
 use epsvis::{
     BruteHits, Candidate, EdgeId, Element, EslKind, FilteredKernel, Generator, Light, Line, Outcome, Scene, Stabbing,
-    VertexId, arc_ids, cast_candidate, dee, map_light_exact, map_scene_exact, metamorphic_symmetries, node_ids,
-    oracle_line, oracle_mesh, vee,
+    VertexId, arc_ids, cast_candidate, cast_joined, dee, edge_parameter, map_light_exact, map_scene_exact,
+    metamorphic_symmetries, node_ids, oracle_line, oracle_mesh, vee,
 };
 use epsvis_oracle as oracle;
 use glam::DVec3;
@@ -160,6 +160,81 @@ fn a_t_junction_see_line_is_decided_alike_in_every_frame() {
         let s = map_scene_exact(&sym, &scene).expect("exact");
         let l = map_light_exact(&sym, Light::Point(light)).expect("exact");
         let g = run(&s, l, sym.scale_eps(T_EPS)).graph;
+        assert_eq!(node_ids(&g), node_ids(&base), "under {sym:?}");
+        assert_eq!(arc_ids(&g), arc_ids(&base), "under {sym:?}");
+    }
+}
+
+/// A campaign case (`epsvis campaign --cases 100 --seed 24`, case 74, family
+/// `scene_line/t_junction/graze_endpoint`, minimized): vertex 3 lies within rounding of
+/// edge 0 (`v0 v1`), a T-junction of faces 1 and 2 against face 0.
+const G_POINTS: [[f64; 3]; 5] = [
+    [0.04943751357495785, 0.05297947861254215, -0.018068091478198767],
+    [-0.04943943955004215, -0.09204005263745785, -0.04443527897819877],
+    [0.014159193262457848, -0.03369044326245785, -0.006471411790698767],
+    [-0.010813741013407707, -0.03539368696510792, -0.034132291097193956],
+    [-0.03491307236254215, 0.005494127050042152, -0.03796555241569877],
+];
+const G_FACES: [[u32; 3]; 3] = [[0, 1, 2], [1, 3, 4], [3, 0, 4]];
+const G_LIGHT: [f64; 3] = [0.19006443955004215, -0.025147447362542152, -0.14306472102180123];
+const G_EPS: f64 = 4.291534423828125e-6;
+/// The SEE node of edges 0 and 7 (`v3 v4`) along edge 0, the other end of the sub-swath
+/// ending at the SV node of vertex 3.
+const G_SEE_PARAMETER: f64 = 0.6093490535294753;
+
+/// [`edge_parameter`] with its dot products summed in axis order, as it was.
+fn edge_parameter_axis_order(line: Line, a: DVec3, b: DVec3) -> f64 {
+    let (d, w) = (line.dir(), b - a);
+    let n = d.cross(w);
+    ((a - line.origin).cross(d).dot(n) / n.length_squared()).clamp(0.0, 1.0)
+}
+
+/// The sub-swath of edge 0 between the SEE node of edges 0 and 7 and the SV node of
+/// vertex 3 has its midline at the mean of the two nodes' parameters along edge 0.
+/// Summed in axis order, vertex 3's parameter rounded 1 ulp lower under the permutation
+/// (z, x, y), and the two midlines 1 ulp apart decide differently: exact decisions (the
+/// oracle's exact casts agree with the engine's for both lines; vertex 3, the nearest
+/// vertex, is at 1.0995 ε), the first closed by edge 0's fan with faces 1 and 2, the
+/// second valid with edge 7 the receiver, one arc more in that frame. Summed in canonical
+/// order, the parameter and so the midline are the images of the original frame's in
+/// every symmetric frame, and every frame's skeleton has the same nodes and arcs.
+#[test]
+fn a_sub_swath_midline_is_placed_alike_in_every_frame() {
+    let faces = G_FACES.iter().map(|f| f.to_vec()).collect();
+    let scene = Scene::from_faces(G_POINTS.iter().map(|&p| DVec3::from(p)).collect(), faces).expect("a valid scene");
+    let (k, light, mesh) = (FilteredKernel::new(), DVec3::from(G_LIGHT), oracle_mesh(&scene));
+    let [a, b] = scene.edge_points(EdgeId(0));
+    let v3 = DVec3::from(G_POINTS[3]);
+    let s3 = edge_parameter(Line::new(light, v3), a, b);
+    let mut axis_order = Vec::new();
+    for sym in metamorphic_symmetries() {
+        let m = |q: DVec3| DVec3::from(sym.apply_exact(q.to_array()).expect("the symmetry is exact"));
+        let (line, fa, fb) = (Line::new(m(light), m(v3)), m(a), m(b));
+        assert_eq!(edge_parameter(line, fa, fb), s3, "under {sym:?}");
+        axis_order.push(edge_parameter_axis_order(line, fa, fb));
+    }
+    assert!(axis_order.iter().any(|&s| s != s3), "{s3} {axis_order:?}");
+    let brute = BruteHits {
+        scene: &scene,
+        kernel: &k,
+    };
+    let mut valid = Vec::new();
+    for s in [s3, s3.next_down()] {
+        let line = Line::new(light, a + (b - a) * (0.5 * (G_SEE_PARAMETER + s)));
+        let cast = cast_joined(&k, &scene, &brute, line, &[Generator::Edge(EdgeId(0))], G_EPS);
+        let exact = oracle::cast_joined(&mesh, oracle_line(line), &[oracle::Gen::Edge(0, 1)], G_EPS).expect("exact");
+        assert_eq!(cast.valid, exact.valid, "s = {s}");
+        valid.push(cast.valid);
+    }
+    assert_eq!(valid, [false, true], "the two midlines decide differently");
+    let base = run(&scene, Light::Point(light), G_EPS).graph;
+    // The midline every frame now shares is the first, invalid: no such sub-swath.
+    let sub_swath = |x: &epsvis::Arc| x.edge == EdgeId(0) && x.span == [G_SEE_PARAMETER, s3];
+    assert!(!base.arcs.iter().any(sub_swath), "{:?}", base.arcs);
+    for sym in metamorphic_symmetries() {
+        let s = map_scene_exact(&sym, &scene).expect("exact");
+        let l = map_light_exact(&sym, Light::Point(light)).expect("exact");
+        let g = run(&s, l, sym.scale_eps(G_EPS)).graph;
         assert_eq!(node_ids(&g), node_ids(&base), "under {sym:?}");
         assert_eq!(arc_ids(&g), arc_ids(&base), "under {sym:?}");
     }

@@ -13,7 +13,7 @@ use super::shadow_graph::{Arc, Node};
 use super::shadow_grazing::grazed_receiver;
 use crate::casting::{CastMode, EslCast, HitSource, cast_esl, cast_joined};
 use crate::kernel::Kernel;
-use crate::lines::Line;
+use crate::lines::{Line, dot_canonical};
 use crate::predicates::edge_silhouette;
 use crate::scene::{DisjointSets, EdgeId, Element, Scene};
 use crate::stabbing::{Generator, Light};
@@ -36,17 +36,21 @@ pub fn nodes_by_generator(nodes: &[Node]) -> BTreeMap<Generator, Vec<usize>> {
 }
 
 /// The parameter along `[a, b]` (0 at `a`) of the segment's point nearest `line`.
+/// Its dot products are summed in canonical order ([`dot_canonical`]; the cross
+/// products permute with the axes exactly, up to sign): the same f64 in every exactly
+/// symmetric frame, so that a sub-swath's midline (at the mean of its ends'
+/// parameters) is the exact image of the original frame's (design.md "Metamorphic").
 #[must_use]
 pub fn edge_parameter(line: Line, a: DVec3, b: DVec3) -> f64 {
     let (d, w) = (line.dir(), b - a);
     let n = d.cross(w);
-    let nn = n.length_squared();
+    let nn = dot_canonical(n, n);
     if nn <= f64::MIN_POSITIVE {
         return 0.0;
     }
     // The connecting vector a + s w − o − t d is parallel to n = d × w; its dot product
     // with n × d (orthogonal to d and n) vanishes: s = n·((a − o) × d) / n·n.
-    let s = (a - line.origin).cross(d).dot(n) / nn;
+    let s = dot_canonical((a - line.origin).cross(d), n) / nn;
     s.clamp(0.0, 1.0)
 }
 
