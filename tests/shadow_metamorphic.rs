@@ -156,13 +156,7 @@ fn a_t_junction_see_line_is_decided_alike_in_every_frame() {
     let want: Vec<_> = (0..5).map(|v| vec![Generator::Vertex(VertexId(v))]).collect();
     let got: Vec<_> = node_ids(&base).into_iter().map(|n| n.1).collect();
     assert_eq!(got, want);
-    for sym in metamorphic_symmetries() {
-        let s = map_scene_exact(&sym, &scene).expect("exact");
-        let l = map_light_exact(&sym, Light::Point(light)).expect("exact");
-        let g = run(&s, l, sym.scale_eps(T_EPS)).graph;
-        assert_eq!(node_ids(&g), node_ids(&base), "under {sym:?}");
-        assert_eq!(arc_ids(&g), arc_ids(&base), "under {sym:?}");
-    }
+    assert_alike_in_every_frame(&scene, light, T_EPS, &base);
 }
 
 /// A campaign case (`epsvis campaign --cases 100 --seed 24`, case 74, family
@@ -231,11 +225,17 @@ fn a_sub_swath_midline_is_placed_alike_in_every_frame() {
     // The midline every frame now shares is the first, invalid: no such sub-swath.
     let sub_swath = |x: &epsvis::Arc| x.edge == EdgeId(0) && x.span == [G_SEE_PARAMETER, s3];
     assert!(!base.arcs.iter().any(sub_swath), "{:?}", base.arcs);
+    assert_alike_in_every_frame(&scene, light, G_EPS, &base);
+}
+
+/// Asserts that the graph of `scene` lit by the point `light` at `eps` has the nodes and
+/// arcs of `base` (by generator ids) under every exact symmetry.
+fn assert_alike_in_every_frame(scene: &Scene, light: DVec3, eps: f64, base: &epsvis::Graph) {
     for sym in metamorphic_symmetries() {
-        let s = map_scene_exact(&sym, &scene).expect("exact");
+        let s = map_scene_exact(&sym, scene).expect("exact");
         let l = map_light_exact(&sym, Light::Point(light)).expect("exact");
-        let g = run(&s, l, sym.scale_eps(G_EPS)).graph;
-        assert_eq!(node_ids(&g), node_ids(&base), "under {sym:?}");
-        assert_eq!(arc_ids(&g), arc_ids(&base), "under {sym:?}");
+        let g = run(&s, l, sym.scale_eps(eps)).graph;
+        assert_eq!(node_ids(&g), node_ids(base), "under {sym:?}");
+        assert_eq!(arc_ids(&g), arc_ids(base), "under {sym:?}");
     }
 }
