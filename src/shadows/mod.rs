@@ -39,6 +39,6 @@ pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name
 pub(crate) use shadow_shade::part_of;
 pub use shadow_shade::{SHADE_END_MARGIN_EPS, faces_away, point_shade};
 pub use shadow_swath::{Coincident, Midlines, edge_parameter, midline_natives, nodes_by_generator, sub_swaths};
-pub(crate) use shadow_swath::{coincident_as_one, order_coincident};
+pub(crate) use shadow_swath::{coincident_as_one, edges_met_by_all, order_coincident};
 pub(crate) use shadow_validate::structure;
 pub use shadow_validate::{Violation, assert_well_formed, check_graph};

@@ -22,7 +22,7 @@ use glam::DVec3;
 use super::shadow_graph::{Arc, Graph, Node};
 use super::shadow_grazing::grazed_receiver;
 use super::shadow_receiver::{face_plane, surface_pieces};
-use super::shadow_swath::{Midlines, swath_cast, swath_natives, validate_between};
+use super::shadow_swath::{Midlines, edge_tol, swath_cast, swath_natives, validate_between};
 use super::shadow_validate::{Violation, open_ends};
 use crate::casting::{EslCast, HitSource};
 use crate::kernel::{EPS_TEST_ETA, Kernel};
@@ -129,7 +129,7 @@ impl<K: Kernel + ?Sized, H: HitSource + ?Sized> Swath<'_, K, H> {
         if surface.holds(node.blocker.zip(node.receiver_point)) {
             return None;
         }
-        let tol = edge_tolerance(self.scene, self.e, self.eps);
+        let tol = edge_tol(self.scene, self.e, self.eps);
         let natives = swath_natives(self.k, self.scene, (self.light, self.e, self.midlines), ends);
         let mid = 0.5 * (arc.span[0] + arc.span[1]);
         let toward = if side == 1 { 1.0 } else { -1.0 };
@@ -212,12 +212,6 @@ fn event_kind(light: Light) -> EslKind {
         Light::Point(_) => EslKind::SE,
         Light::Directional(_) => EslKind::DE,
     }
-}
-
-/// ε along edge `e` as a parameter tolerance along it.
-fn edge_tolerance(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
-    let [a, b] = scene.edge_points(e);
-    eps / (b - a).length().max(f64::MIN_POSITIVE)
 }
 
 /// The receiver surface of a sub-swath: its receiver (with its points: a face's

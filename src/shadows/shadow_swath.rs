@@ -15,7 +15,7 @@ use crate::casting::{CastMode, EslCast, HitSource, cast_esl, cast_joined};
 use crate::kernel::Kernel;
 use crate::lines::{Line, dot_canonical};
 use crate::predicates::edge_silhouette;
-use crate::scene::{DisjointSets, EdgeId, Element, Scene};
+use crate::scene::{DisjointSets, EdgeId, Element, Scene, VertexId};
 use crate::stabbing::{Generator, Light};
 
 /// The nodes on each generator: a node lies on the swath of edge `e` when it met `e`
@@ -130,7 +130,7 @@ fn placed_on_edge(scene: &Scene, nodes: &[Node], on: &BTreeMap<Generator, Vec<us
 }
 
 /// ε along edge `e` as a parameter tolerance along it.
-fn edge_tol(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
+pub(crate) fn edge_tol(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
     let [a, b] = scene.edge_points(e);
     eps / (b - a).length().max(f64::MIN_POSITIVE)
 }
@@ -138,7 +138,7 @@ fn edge_tol(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
 /// The points partitioning the swath of `e` (§5.2): its nodes sorted along it, each
 /// run of nodes closer than ε along the edge one point ([`coincident_as_one`]) or
 /// ordered by key ([`order_coincident`]).
-pub(crate) fn sorted_on_edge(
+fn sorted_on_edge(
     scene: &Scene,
     nodes: &[Node],
     on: &BTreeMap<Generator, Vec<usize>>,
@@ -380,9 +380,22 @@ pub fn midline_natives<K: Kernel + ?Sized>(
     ends: [&Node; 2],
 ) -> Vec<Generator> {
     let viewer = super::shadow_enumerate::viewer_of(light);
-    let own = scene.edge_vertices(e);
-    let mut near: Vec<EdgeId> = ends[0]
-        .met
+    let mut near = edges_met_by_all(scene, &[&ends[0].met, &ends[1].met], &scene.edge_vertices(e));
+    near.retain(|&x| edge_silhouette(k, scene, x, viewer).is_silhouette());
+    let mut natives = vec![Generator::Edge(e)];
+    natives.extend(near.into_iter().map(Generator::Edge));
+    natives
+}
+
+/// The edges that the first of the `met` lists met (directly or through an endpoint)
+/// and that every other list met too, none with an endpoint in `own`, increasing: the
+/// edges within ε of the lines at every end of a sub-swath (the candidates for its
+/// midline natives, definition 15).
+pub(crate) fn edges_met_by_all(scene: &Scene, met: &[&[Generator]], own: &[VertexId]) -> Vec<EdgeId> {
+    let [first, rest @ ..] = met else {
+        return Vec::new();
+    };
+    let mut near: Vec<EdgeId> = first
         .iter()
         .flat_map(|g| match *g {
             Generator::Edge(x) => vec![x],
@@ -390,12 +403,9 @@ pub fn midline_natives<K: Kernel + ?Sized>(
             Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => Vec::new(),
         })
         .filter(|&x| scene.edge_vertices(x).iter().all(|v| !own.contains(v)))
-        .filter(|&x| ends[1..].iter().all(|n| was_met(scene, &n.met, Generator::Edge(x))))
+        .filter(|&x| rest.iter().all(|m| was_met(scene, m, Generator::Edge(x))))
         .collect();
     near.sort_unstable();
     near.dedup();
-    near.retain(|&x| edge_silhouette(k, scene, x, viewer).is_silhouette());
-    let mut natives = vec![Generator::Edge(e)];
-    natives.extend(near.into_iter().map(Generator::Edge));
-    natives
+    near
 }

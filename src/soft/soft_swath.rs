@@ -15,7 +15,7 @@ use crate::kernel::Kernel;
 use crate::lines::Line;
 use crate::predicates::{Viewer, edge_silhouette};
 use crate::scene::{EdgeId, Element, Scene, VertexId};
-use crate::shadows::{Coincident, Midlines, Node, coincident_as_one, sub_swaths, was_met};
+use crate::shadows::{Coincident, Midlines, Node, coincident_as_one, edges_met_by_all, sub_swaths, was_met};
 use crate::stabbing::{EslKind, Generator, Light};
 
 /// The VsE sub-swaths of light vertex `i` (§6.4: "exactly the same way as for point
@@ -390,22 +390,8 @@ fn coincident_silhouettes<K: Kernel + ?Sized>(
             _ => Vec::new(),
         })
         .collect();
-    let [first, rest @ ..] = &sub.ends[..] else {
-        return Vec::new();
-    };
-    let mut near: Vec<EdgeId> = nodes[*first]
-        .met
-        .iter()
-        .flat_map(|g| match *g {
-            Generator::Edge(x) => vec![x],
-            Generator::Vertex(v) => scene.vertex_edges(v).collect(),
-            _ => Vec::new(),
-        })
-        .filter(|&x| scene.edge_vertices(x).iter().all(|v| !own.contains(v)))
-        .filter(|&x| rest.iter().all(|&i| was_met(scene, &nodes[i].met, Generator::Edge(x))))
-        .collect();
-    near.sort_unstable();
-    near.dedup();
+    let met: Vec<&[Generator]> = sub.ends.iter().map(|&i| nodes[i].met.as_slice()).collect();
+    let near = edges_met_by_all(scene, &met, &own);
     let viewer = Viewer::Point(sub.midline.origin);
     near.into_iter()
         .filter(|&x| edge_silhouette(k, scene, x, viewer).is_silhouette())
