@@ -354,7 +354,7 @@ fn summary(
     };
     format!(
         "{}: {} faces, {} edges; eps = {eps:.3e} ({eps_source}).{support} {} silhouette edges, {} SV and {} SEE candidates cast; \
-         graph of {} nodes ({} crossing a receiver edge, {} swath events) and {} arcs, {} invariant violation(s); {} i-edges of contacts \
+         graph of {} nodes ({} crossing a receiver edge, {} swath events, {} joined to the boundary they end on) and {} arcs, {} invariant violation(s); {} i-edges of contacts \
          and intersections; mesh of {} triangles ({lit} lit, {umbra} umbra), {} constraint(s) refused by the \
          triangulation, {} region(s) leaking through a gap in their boundary. Time: setup {}, enumeration {}, casting {}, swaths {}, meshing and shading {}, output {}, \
          total {}. Open {d}/shadows.svg for the picture, {d}/mesh.obj (MeshLab, Blender) for the subdivided scene, \
@@ -368,6 +368,7 @@ fn summary(
         run.graph.nodes.len(),
         st.crossing,
         st.events,
+        st.event_joins,
         st.arcs,
         violations,
         iedges,

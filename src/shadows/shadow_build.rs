@@ -64,6 +64,9 @@ pub struct SkeletonStats {
     /// Events placed on the swaths where their receiver changes with no node there
     /// (definition 18, kind `SE` or `DE`), counted among the nodes.
     pub events: usize,
+    /// Sub-swaths split at an event to join it to the boundary it ends on
+    /// (definition 18).
+    pub event_joins: usize,
     /// The merge of overlapping swaths of silhouette edges coplanar with the light
     /// (§5.2, fig. 5.8).
     pub overlaps: OverlapStats,
@@ -154,7 +157,7 @@ pub fn skeleton<K: Kernel + ?Sized>(
     // each other's edge and give the same sub-swath twice: keep one.
     arcs.dedup_by(|x, y| graph.arc_key(x) == graph.arc_key(y));
     graph.arcs = arcs;
-    stats.events = place_events(k, &casts, &mut graph, scene);
+    (stats.events, stats.event_joins) = place_events(k, &casts, &mut graph, scene);
     stats.arcs = graph.arcs.len();
     stats.silhouette_edges = graph.silhouettes.len();
     stats.times.swaths = start.elapsed();

@@ -22,7 +22,7 @@ use glam::DVec3;
 use super::shadow_graph::{Arc, Graph, Node};
 use super::shadow_grazing::grazed_receiver;
 use super::shadow_receiver::{face_plane, surface_pieces};
-use super::shadow_swath::{Midlines, edge_tol, swath_cast, swath_natives, validate_between};
+use super::shadow_swath::{Midlines, edge_parameter, edge_tol, swath_cast, swath_natives, validate_between};
 use super::shadow_validate::{Violation, open_ends};
 use crate::casting::{EslCast, HitSource};
 use crate::kernel::{EPS_TEST_ETA, Kernel};
@@ -226,15 +226,18 @@ struct Surface {
 
 impl Surface {
     fn of<K: ?Sized, H: ?Sized>(swath: &Swath<'_, K, H>, arc: &Arc) -> Surface {
-        let pieces = surface_pieces(swath.scene, (swath.light, swath.eps, swath.silhouettes), arc);
+        Surface::new(swath.scene, (swath.light, swath.eps, swath.silhouettes), arc)
+    }
+
+    fn new(scene: &Scene, (light, eps, silhouettes): (Light, f64, &[EdgeId]), arc: &Arc) -> Surface {
+        let pieces = surface_pieces(scene, (light, eps, silhouettes), arc);
         let mut ids: Vec<FaceId> = pieces.iter().map(|p| p.face).collect();
         ids.sort_unstable();
         ids.dedup();
         let faces = ids
             .into_iter()
-            .map(|f| (swath.scene.face_points(f).collect(), face_plane(swath.scene, f).1))
+            .map(|f| (scene.face_points(f).collect(), face_plane(scene, f).1))
             .collect();
-        let scene = swath.scene;
         let receiver_points = match arc.receiver {
             Element::Face(f) => scene.face_points(f).collect(),
             Element::Edge(e) => scene.edge_points(e).to_vec(),
@@ -244,7 +247,7 @@ impl Surface {
             receiver: arc.receiver,
             receiver_points,
             faces,
-            wide: swath.eps * (1.0 + EPS_TEST_ETA),
+            wide: eps * (1.0 + EPS_TEST_ETA),
         }
     }
 
@@ -286,30 +289,37 @@ pub(crate) fn number_events(events: &mut [Node]) {
 /// Places the events of the sharp graph (definition 18) at the arc ends that the
 /// graph's invariants find open ([`open_ends`]): each such arc is searched towards that
 /// end and split at the events found, the events join the nodes (in key order) and the
-/// arcs are sorted again. Returns how many events were placed. Only open ends are
+/// arcs are sorted again; then each event is joined to the boundary it ends on
+/// ([`join_events`]). Returns how many events were placed and how many sub-swaths were
+/// split to join them. Only open ends are
 /// searched: where a boundary is closed, a change of receiver inside a sub-swath that
 /// no node marks is within ε of the ones that close it (a line grazing an occluder's
 /// silhouette near the node where the boundaries meet), and the boundary drawn to the
 /// node is the one the shading needs.
-pub(crate) fn place_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> usize
+pub(crate) fn place_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> (usize, usize)
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let mut sides: Vec<(usize, usize)> = open_ends(scene, graph)
+    let open: Vec<usize> = open_ends(scene, graph)
         .into_iter()
         .filter_map(|v| match v {
-            Violation::OpenEnd { arc, node, .. } => {
-                let side = graph.arcs[arc].ends.iter().position(|&n| n == node)?;
-                Some((arc, side))
-            }
+            Violation::OpenEnd { node, .. } => Some(node),
             _ => None,
         })
         .collect();
+    let mut sides: Vec<(usize, usize)> = Vec::new();
+    for (i, a) in graph.arcs.iter().enumerate() {
+        for (side, n) in a.ends.iter().enumerate() {
+            if open.contains(n) {
+                sides.push((i, side));
+            }
+        }
+    }
     sides.sort_unstable();
     sides.dedup();
     if sides.is_empty() {
-        return 0;
+        return (0, 0);
     }
     let mut out = Refined::default();
     let mut replaced = vec![false; graph.arcs.len()];
@@ -357,10 +367,88 @@ where
     }));
     number_events(&mut out.events);
     insert_nodes(&mut graph.nodes, out.events, &mut arcs);
+    graph.arcs = arcs;
+    let joined = join_events(k, hits, graph, scene);
+    let mut arcs = std::mem::take(&mut graph.arcs);
     arcs.sort_by_cached_key(|a| graph.arc_key(a));
     arcs.dedup_by(|x, y| graph.arc_key(x) == graph.arc_key(y));
     graph.arcs = arcs;
-    placed
+    (placed, joined)
+}
+
+/// Joins each event to the boundary it ends on (definition 18). An event lies where
+/// its swath's lines come within ε of another silhouette edge `g` (one of the
+/// generators it met): past it the swath is received by `g`'s faces, and on the first
+/// receiver the boundary ends on `g`'s boundary, a T as at an exact SEE node, whose
+/// meeting point no node of `g`'s partition marks. The sub-swath of `g` that holds
+/// the point of `g` nearest the event's line (farther than ε/8 from its ends) and
+/// whose receiver surface holds the event's landing is split there into two
+/// sub-swaths ending at the event, each validated by its own midline; if either is
+/// not valid the sub-swath is kept whole. Returns how many sub-swaths were split.
+fn join_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> usize
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let events: Vec<usize> = (0..graph.nodes.len())
+        .filter(|&i| matches!(graph.nodes[i].kind, EslKind::SE | EslKind::DE))
+        .collect();
+    let mut joined = 0;
+    for i in events {
+        let node = &graph.nodes[i];
+        let own = node.generators.first().copied();
+        let others: Vec<EdgeId> = node
+            .met
+            .iter()
+            .filter_map(|g| match *g {
+                Generator::Edge(g) if Some(Generator::Edge(g)) != own => Some(g),
+                _ => None,
+            })
+            .filter(|g| graph.silhouettes.binary_search(g).is_ok())
+            .collect();
+        for g in others {
+            if let Some((at, halves)) = split_at_event(k, hits, graph, scene, (i, g)) {
+                graph.arcs.splice(at..=at, halves);
+                joined += 1;
+            }
+        }
+    }
+    joined
+}
+
+/// The sub-swath of `g` that event `i` lies on ([`join_events`]) and its two halves
+/// split at the event, if both are valid.
+fn split_at_event<K, H>(
+    k: &K,
+    hits: &H,
+    graph: &Graph,
+    scene: &Scene,
+    (i, g): (usize, EdgeId),
+) -> Option<(usize, [Arc; 2])>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let event = &graph.nodes[i];
+    let [a, b] = scene.edge_points(g);
+    let s = edge_parameter(event.line, a, b);
+    let margin = EVENT_BRACKET * edge_tol(scene, g, graph.eps);
+    let at = graph
+        .arcs
+        .iter()
+        .position(|x| x.edge == g && x.span[0] + margin < s && s < x.span[1] - margin && !x.ends.contains(&i))?;
+    let arc = &graph.arcs[at];
+    let surface = Surface::new(scene, (graph.light, graph.eps, &graph.silhouettes), arc);
+    if !surface.holds(event.blocker.zip(event.receiver_point)) {
+        return None;
+    }
+    let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
+    let [n0, n1] = arc.ends.map(|x| &graph.nodes[x]);
+    let mut lo = validate_between(k, scene, hits, swath, [(arc.span[0], n0), (s, event)])?;
+    let mut hi = validate_between(k, scene, hits, swath, [(s, event), (arc.span[1], n1)])?;
+    lo.ends = [arc.ends[0], i];
+    hi.ends = [i, arc.ends[1]];
+    Some((at, [lo, hi]))
 }
 
 /// Adds `extra` to the nodes (in key order) and renumbers the arcs' ends, which index

@@ -1,0 +1,125 @@
+//! Events joined to the boundary they end on (definition 18): two plates over a floor,
+//! under a point light, whose front edges cross at a small angle θ as seen from the
+//! light. The lower plate's front edge `g` lies on the floor boundary past the crossing;
+//! the upper plate's front edge `e`, nearer the light, shadows the lower plate there,
+//! except where its fat lines pass within ε of `g` and go on to the floor. The upper
+//! edge ends 1.5 times that stretch past the crossing, so the sub-swath between its
+//! corner and the crossing has its midline on the floor and its corner node on the
+//! lower plate: an event ends `e`'s floor boundary where its distance to `g` reaches
+//! ε. That end lies on `g`'s floor boundary, which no node of `g` marks there: `g`'s
+//! sub-swath is split at the event, and the graph is consistent. Without the split,
+//! the end is open.
+
+use epsvis::{
+    EdgeId, Element, EslKind, FaceId, FilteredKernel, Generator, GridHits, Light, Scene, Violation, check_graph,
+    edge_parameter, oracle_line, oracle_mesh, skeleton,
+};
+use epsvis_oracle as oracle;
+use glam::DVec3;
+
+/// The angle, as a slope, between the two front edges seen from the light.
+const THETA: f64 = 0.02;
+/// ε, in scene units (the scene is some 8.7 across).
+const EPS: f64 = 1e-3;
+/// The floor, the plates' heights, the light's height above the floor.
+const FLOOR: FaceId = FaceId(0);
+const LOWER_Y: f64 = 1.0;
+const UPPER_Y: f64 = 2.0;
+const LIGHT_Y: f64 = 10.0;
+
+/// The scene: the floor (face 0), the lower plate (face 1, front edge along x at
+/// z = 0, the plate towards −z) and the upper plate (face 2, front edge `z = θ x`,
+/// the plate towards −z), whose front edge starts `1.5` stretches before the crossing.
+fn plates() -> Scene {
+    // Seen from the light, the upper front edge at x lies θ x (LIGHT_Y − LOWER_Y) /
+    // (LIGHT_Y − UPPER_Y) from the lower one at the lower plate's height: within ε for
+    // |x| below this stretch.
+    let stretch = EPS / (THETA * (LIGHT_Y - LOWER_Y) / (LIGHT_Y - UPPER_Y));
+    let xa = -1.5 * stretch;
+    let v = vec![
+        DVec3::new(-3.0, 0.0, -3.0),
+        DVec3::new(-3.0, 0.0, 3.0),
+        DVec3::new(3.0, 0.0, 3.0),
+        DVec3::new(3.0, 0.0, -3.0),
+        DVec3::new(-1.0, LOWER_Y, -1.0),
+        DVec3::new(-1.0, LOWER_Y, 0.0),
+        DVec3::new(1.0, LOWER_Y, 0.0),
+        DVec3::new(1.0, LOWER_Y, -1.0),
+        DVec3::new(xa, UPPER_Y, THETA * xa - 1.0),
+        DVec3::new(xa, UPPER_Y, THETA * xa),
+        DVec3::new(1.0, UPPER_Y, THETA),
+        DVec3::new(1.0, UPPER_Y, THETA - 1.0),
+    ];
+    Scene::from_faces(v, vec![vec![0, 1, 2, 3], vec![4, 5, 6, 7], vec![8, 9, 10, 11]]).expect("scene")
+}
+
+/// The edge between two vertices.
+fn edge(scene: &Scene, a: u32, b: u32) -> EdgeId {
+    scene
+        .edge_ids()
+        .find(|&e| {
+            let mut vs = scene.edge_vertices(e).map(|v| v.0);
+            vs.sort_unstable();
+            vs == [a.min(b), a.max(b)]
+        })
+        .expect("edge")
+}
+
+#[test]
+fn an_event_splits_the_boundary_it_ends_on() {
+    let scene = plates();
+    let light = Light::Point(DVec3::new(0.0, LIGHT_Y, 0.0));
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, EPS);
+    let (graph, stats) = skeleton(&k, &hits, light, EPS, &());
+    assert!(
+        check_graph(&scene, &graph).is_empty(),
+        "{:?}",
+        check_graph(&scene, &graph)
+    );
+    let (e, g) = (edge(&scene, 9, 10), edge(&scene, 5, 6));
+    let (i, event) = graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, n)| n.kind == EslKind::SE && n.generators == [Generator::Edge(e)])
+        .expect("an event on the upper front edge");
+    assert_eq!(event.blocker, Some(Element::Face(FLOOR)));
+    assert!(event.met.contains(&Generator::Edge(g)), "{:?}", event.met);
+    assert_eq!((stats.events, stats.event_joins), (1, 1));
+
+    // The two halves of g's floor boundary meet at the event, at g's point nearest
+    // the event's line.
+    let halves: Vec<usize> = (0..graph.arcs.len())
+        .filter(|&j| graph.arcs[j].edge == g && graph.arcs[j].ends.contains(&i))
+        .collect();
+    assert_eq!(halves.len(), 2, "{halves:?}");
+    let [a, b] = scene.edge_points(g);
+    let s = edge_parameter(event.line, a, b);
+    let (lo, hi) = (&graph.arcs[halves[0]], &graph.arcs[halves[1]]);
+    let (lo, hi) = if lo.span[0] < hi.span[0] { (lo, hi) } else { (hi, lo) };
+    assert_eq!((lo.span[1], hi.span[0]), (s, s));
+    assert!(lo.receiver == Element::Face(FLOOR) && hi.receiver == Element::Face(FLOOR));
+
+    // Joined back into one sub-swath, the event's end is open on the floor.
+    let mut whole = graph.clone();
+    let mut merged = lo.clone();
+    merged.span[1] = hi.span[1];
+    merged.ends[1] = if hi.ends[0] == i { hi.ends[1] } else { hi.ends[0] };
+    whole.arcs.retain(|x| !(x.edge == g && x.ends.contains(&i)));
+    whole.arcs.push(merged);
+    let open = check_graph(&scene, &whole);
+    assert!(
+        open.iter()
+            .any(|v| matches!(v, Violation::OpenEnd { node, face, .. } if *node == i && *face == FLOOR)),
+        "{open:?}"
+    );
+
+    // The oracle's exact cast of the event's line, with e as native: valid, on the
+    // floor, having met g; and the line passes within ε(1 + η) of g, exactly.
+    let mesh = oracle_mesh(&scene);
+    let x = oracle::cast_joined(&mesh, oracle_line(event.line), &[oracle::Gen::Edge(9, 10)], EPS).expect("exact cast");
+    assert!(x.valid, "{x:?}");
+    assert_eq!(x.blocker.map(|b| b.element), Some(oracle::Elem::Face(FLOOR.0)));
+    assert!(x.generators.contains(&oracle::Gen::Edge(5, 6)), "{:?}", x.generators);
+}
