@@ -10,12 +10,12 @@
 //! reaches ε. No node marks that point, so the sub-swath's boundary runs on to the
 //! next node, which lands elsewhere, and its end on the first receiver is open.
 //!
-//! An arc ending at a node where a boundary is open (the invariant check,
-//! [`open_ends`]), whose end node does not land on the receiver surface of its
-//! midline, is searched from the midline towards that end, by bisection on whether the
-//! swath line's cast lands on that surface; when the change lies farther than ε/8
-//! along the edge from the node, a node of kind `SE` (`DE`) is placed there, on the
-//! midline's side, and the rest of the span is validated as a sub-swath of its own.
+//! An arc whose end is open (the invariant check, [`open_ends`]) and whose end node
+//! does not land on the receiver surface of its midline is searched from the midline
+//! towards that end, by bisection on whether the swath line's cast lands on that
+//! surface; when the change lies farther than ε/8 along the edge from the node, a
+//! node of kind `SE` (`DE`) is placed there, on the midline's side, and the rest of
+//! the span is validated as a sub-swath of its own.
 //! An event whose lines come within ε of another silhouette edge ends on that edge's
 //! boundary, whose sub-swath is split there ([`join_events`]).
 
@@ -288,38 +288,32 @@ pub(crate) fn number_events(events: &mut [Node]) {
     }
 }
 
-/// Places the events of the sharp graph (definition 18) at the nodes where the graph's
-/// invariants find a boundary open ([`open_ends`]): every arc ending at such a node is
-/// searched towards it (the open arc, and the others there whose receiver the node
-/// does not land on: the boundary missing on the open end's face may be another
-/// swath's, received elsewhere past a change near the node) and split at the events
-/// found; the events join the nodes (in key order), each event is joined to the
-/// boundary it ends on ([`join_events`]) and the arcs are sorted again. Returns how
-/// many events were placed and how many sub-swaths were split to join them. Only the
-/// nodes of open ends are searched: where a boundary is closed, a change of receiver
-/// inside a sub-swath that no node marks is within ε of the ones that close it (a line
-/// grazing an occluder's silhouette near the node where the boundaries meet), and the
-/// boundary drawn to the node is the one the shading needs.
+/// Places the events of the sharp graph (definition 18) at the arc ends that the
+/// graph's invariants find open ([`open_ends`]): each such arc is searched towards that
+/// end and split at the events found; the events join the nodes (in key order), each
+/// event is joined to the boundary it ends on ([`join_events`]) and the arcs are sorted
+/// again. Returns how many events were placed and how many sub-swaths were split to
+/// join them. Only open ends are searched: where a boundary is closed, a change of
+/// receiver inside a sub-swath that no node marks is within ε of the ones that close
+/// it (a line grazing an occluder's silhouette near the node where the boundaries
+/// meet), and the boundary drawn to the node is the one the shading needs (searching
+/// the other arcs at an open end's node too closed more ends but made more regions
+/// leak).
 pub(crate) fn place_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> (usize, usize)
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let open: Vec<usize> = open_ends(scene, graph)
+    let mut sides: Vec<(usize, usize)> = open_ends(scene, graph)
         .into_iter()
         .filter_map(|v| match v {
-            Violation::OpenEnd { node, .. } => Some(node),
+            Violation::OpenEnd { arc, node, .. } => {
+                let side = graph.arcs[arc].ends.iter().position(|&n| n == node)?;
+                Some((arc, side))
+            }
             _ => None,
         })
         .collect();
-    let mut sides: Vec<(usize, usize)> = Vec::new();
-    for (i, a) in graph.arcs.iter().enumerate() {
-        for (side, n) in a.ends.iter().enumerate() {
-            if open.contains(n) {
-                sides.push((i, side));
-            }
-        }
-    }
     sides.sort_unstable();
     sides.dedup();
     if sides.is_empty() {
