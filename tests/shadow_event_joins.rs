@@ -17,6 +17,8 @@ use epsvis::{
 use epsvis_oracle as oracle;
 use glam::DVec3;
 
+mod common;
+
 /// The angle, as a slope, between the two front edges seen from the light.
 const THETA: f64 = 0.02;
 /// ε, in scene units (the scene is some 8.7 across).
@@ -122,4 +124,66 @@ fn an_event_splits_the_boundary_it_ends_on() {
     assert!(x.valid, "{x:?}");
     assert_eq!(x.blocker.map(|b| b.element), Some(oracle::Elem::Face(FLOOR.0)));
     assert!(x.generators.contains(&oracle::Gen::Edge(5, 6)), "{:?}", x.generators);
+}
+
+/// The bunny's ε (1e-5 of its bounding-box diagonal, `Scene::default_eps`).
+const BUNNY_EPS: f64 = 2.5024663121209046e-6;
+
+/// A cut of the bunny under a directional light (`tests/scenes/bunny-cut-event-fill.obj`):
+/// a swath event lies within ε of another silhouette edge `g` whose partition has no
+/// valid sub-swath there (its sub-swath's midline is blocked; `g`'s lines near the
+/// event are valid). The event is then a point of `g`'s partition: the sub-swaths
+/// between it and its neighbours are validated and the valid one closes the event's
+/// end. Without it the end is open, and the oracle's exact cast of its midline, with
+/// the same natives, is valid.
+#[test]
+fn an_event_is_a_point_of_the_partition_of_the_edge_it_meets() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/bunny-cut-event-fill.obj");
+    let text = std::fs::read_to_string(path).expect("scene");
+    let (scene, _) = Scene::parse_obj(&text, "bunny-cut-event-fill", &epsvis::LoadOptions::default()).expect("scene");
+    let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
+    let (graph, stats) = skeleton(&k, &hits, light, BUNNY_EPS, &());
+    assert!(stats.event_joins >= 1, "{stats:?}");
+    let mut filled = 0;
+    for (i, n) in graph.nodes.iter().enumerate().filter(|(_, n)| n.kind == EslKind::DE) {
+        let own = n.generators[0];
+        for a in graph
+            .arcs
+            .iter()
+            .filter(|a| a.ends.contains(&i) && Generator::Edge(a.edge) != own)
+        {
+            // The arc of the met edge at the event; its other end is a node of that
+            // edge's partition, and no other arc of that edge reaches the event.
+            assert!(n.met.contains(&Generator::Edge(a.edge)), "{:?}", n.met);
+            let of_edge = graph
+                .arcs
+                .iter()
+                .filter(|b| b.edge == a.edge && b.ends.contains(&i))
+                .count();
+            if of_edge != 1 {
+                continue;
+            }
+            let open_at = |g: &epsvis::Graph| {
+                check_graph(&scene, g)
+                    .iter()
+                    .any(|v| matches!(v, Violation::OpenEnd { node, .. } if *node == i))
+            };
+            assert!(!open_at(&graph), "the event's end is closed");
+            let mut without = graph.clone();
+            without.arcs.retain(|b| !(b.edge == a.edge && b.ends.contains(&i)));
+            assert!(
+                open_at(&without),
+                "without the filled sub-swath the event's end is open"
+            );
+            let natives = epsvis::midline_natives(&k, &scene, light, a.edge, a.ends.map(|x| &graph.nodes[x]));
+            let exact: Vec<oracle::Gen> = natives.iter().filter_map(|g| common::oracle_gen(&scene, *g)).collect();
+            let x =
+                oracle::cast_joined(&oracle_mesh(&scene), oracle_line(a.midline), &exact, BUNNY_EPS).expect("exact");
+            assert!(x.valid, "{x:?}");
+            filled += 1;
+        }
+    }
+    assert!(filled >= 1, "no sub-swath filled at an event");
 }

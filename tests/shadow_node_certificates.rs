@@ -37,17 +37,6 @@ struct Tally {
     bad: Vec<String>,
 }
 
-fn gen_of(scene: &Scene, g: Generator) -> Option<oracle::Gen> {
-    match g {
-        Generator::Vertex(v) => Some(oracle::Gen::Vertex(v.0)),
-        Generator::Edge(e) => {
-            let [a, b] = scene.edge_vertices(e);
-            Some(oracle::Gen::Edge(a.0.min(b.0), a.0.max(b.0)))
-        }
-        Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => None,
-    }
-}
-
 fn elem_of(scene: &Scene, e: Element) -> oracle::Elem {
     match e {
         Element::Vertex(v) => oracle::Elem::Vertex(v.0),
@@ -73,7 +62,7 @@ struct Claim<'a> {
 }
 
 fn certify(t: &mut Tally, scene: &Scene, mesh: &oracle::Mesh, polys: &[Vec<[f64; 3]>], c: &Claim<'_>, eps: f64) {
-    let natives: Vec<oracle::Gen> = c.natives.iter().filter_map(|&g| gen_of(scene, g)).collect();
+    let natives: Vec<oracle::Gen> = c.natives.iter().filter_map(|&g| common::oracle_gen(scene, g)).collect();
     let ol = oracle_line(c.line);
     let Ok(x) = oracle::cast_joined(mesh, ol, &natives, eps) else {
         t.bad
@@ -112,7 +101,7 @@ fn met_all(scene: &Scene, met: &[oracle::Gen], required: &[Generator]) -> bool {
                 .any(|v| met.contains(&oracle::Gen::Vertex(v.0))),
             _ => false,
         };
-        through_end || gen_of(scene, g).is_some_and(|o| met.contains(&o))
+        through_end || common::oracle_gen(scene, g).is_some_and(|o| met.contains(&o))
     })
 }
 
@@ -132,7 +121,7 @@ fn depth_tie(scene: &Scene, c: &Claim<'_>, x: &oracle::ExactCast, eps: f64) -> b
     let missed: Vec<Element> = c
         .met
         .iter()
-        .filter(|&&g| gen_of(scene, g).is_some_and(|o| !x.generators.contains(&o)))
+        .filter(|&&g| common::oracle_gen(scene, g).is_some_and(|o| !x.generators.contains(&o)))
         .filter_map(|&g| match g {
             Generator::Vertex(v) => Some(Element::Vertex(v)),
             Generator::Edge(e) => Some(Element::Edge(e)),

@@ -64,8 +64,8 @@ pub struct SkeletonStats {
     /// Events placed on the swaths where their receiver changes with no node there
     /// (definition 18, kind `SE` or `DE`), counted among the nodes.
     pub events: usize,
-    /// Sub-swaths split at an event to join it to the boundary it ends on
-    /// (definition 18).
+    /// Sub-swaths split at an event, or added between it and its neighbours, to join
+    /// it to the boundary it ends on (definition 18).
     pub event_joins: usize,
     /// The merge of overlapping swaths of silhouette edges coplanar with the light
     /// (§5.2, fig. 5.8).

@@ -24,13 +24,17 @@ use glam::DVec3;
 use super::shadow_graph::{Arc, Graph, Node};
 use super::shadow_grazing::grazed_receiver;
 use super::shadow_receiver::{face_plane, surface_pieces};
-use super::shadow_swath::{Midlines, edge_parameter, edge_tol, swath_cast, swath_natives, validate_between};
+use super::shadow_swath::{
+    Coincident, Midlines, edge_parameter, edge_tol, nodes_by_generator, sorted_on_edge, swath_cast, swath_natives,
+    validate_between,
+};
 use super::shadow_validate::{Violation, open_ends};
 use crate::casting::{EslCast, HitSource};
 use crate::kernel::{EPS_TEST_ETA, Kernel};
 use crate::lines::Line;
 use crate::scene::{EdgeId, Element, FaceId, Scene, newell_normal, polygon_distance, segment_distance};
 use crate::stabbing::{EslKind, Generator, Light};
+use std::collections::BTreeMap;
 
 /// At most this many events are placed on either side of one sub-swath: each splits
 /// off the part of the span beyond it, which is searched again (a swath grazing
@@ -382,7 +386,9 @@ where
 /// the point of `g` nearest the event's line (farther than ε/8 from its ends) and
 /// whose receiver surface holds the event's landing is split there into two
 /// sub-swaths ending at the event, each validated by its own midline; if either is
-/// not valid the sub-swath is kept whole. Returns how many sub-swaths were split.
+/// not valid the sub-swath is kept whole. Where no sub-swath of `g` reaches the
+/// event, the event is a point of `g`'s partition ([`fill_at_event`]). Returns how
+/// many sub-swaths were split or added.
 fn join_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> usize
 where
     K: Kernel + ?Sized,
@@ -391,6 +397,7 @@ where
     let events: Vec<usize> = (0..graph.nodes.len())
         .filter(|&i| matches!(graph.nodes[i].kind, EslKind::SE | EslKind::DE))
         .collect();
+    let on = nodes_by_generator(&graph.nodes);
     let mut joined = 0;
     for i in events {
         let node = &graph.nodes[i];
@@ -408,10 +415,71 @@ where
             if let Some((at, halves)) = split_at_event(k, hits, graph, scene, (i, g)) {
                 graph.arcs.splice(at..=at, halves);
                 joined += 1;
+            } else {
+                let filled = fill_at_event(k, hits, graph, scene, (i, g), &on);
+                joined += filled.len();
+                graph.arcs.extend(filled);
             }
         }
     }
     joined
+}
+
+/// Where no sub-swath of `g` reaches the point of event `i` ([`join_events`]): the
+/// partition's sub-swath there was not valid at its midline (`g`'s lines are blocked
+/// over part of it and valid past a change no catalogue node marks, which the event
+/// marks). The event is one more point of `g`'s partition there: the sub-swaths
+/// between it and its neighbours in the partition (farther than ε/8 along `g`) that no
+/// sub-swath of `g` overlaps are validated, and each valid one whose receiver surface
+/// holds the event's landing is returned.
+fn fill_at_event<K, H>(
+    k: &K,
+    hits: &H,
+    graph: &Graph,
+    scene: &Scene,
+    (i, g): (usize, EdgeId),
+    on: &BTreeMap<Generator, Vec<usize>>,
+) -> Vec<Arc>
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let event = &graph.nodes[i];
+    let [a, b] = scene.edge_points(g);
+    let s = edge_parameter(event.line, a, b);
+    let margin = EVENT_BRACKET * edge_tol(scene, g, graph.eps);
+    let of_g = || graph.arcs.iter().filter(|x| x.edge == g);
+    if of_g().any(|x| x.span[0] - margin <= s && s <= x.span[1] + margin) {
+        return Vec::new();
+    }
+    let placed = sorted_on_edge(scene, &graph.nodes, on, g, (graph.eps, Coincident::OnePoint));
+    let prev = placed
+        .iter()
+        .rev()
+        .find(|p| p.0 < s - margin)
+        .map(|&(sp, ip)| [(sp, ip), (s, i)]);
+    let next = placed
+        .iter()
+        .find(|p| p.0 > s + margin)
+        .map(|&(sn, inext)| [(s, i), (sn, inext)]);
+    let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
+    let mut out = Vec::new();
+    for ends in [prev, next].into_iter().flatten() {
+        let [(s0, i0), (s1, i1)] = ends;
+        if of_g().any(|x| x.span[0] < s1 && x.span[1] > s0) {
+            continue;
+        }
+        let pair = [(s0, &graph.nodes[i0]), (s1, &graph.nodes[i1])];
+        let Some(mut arc) = validate_between(k, scene, hits, swath, pair) else {
+            continue;
+        };
+        let surface = Surface::new(scene, (graph.light, graph.eps, &graph.silhouettes), &arc);
+        if surface.holds(event.blocker.zip(event.receiver_point)) {
+            arc.ends = [i0, i1];
+            out.push(arc);
+        }
+    }
+    out
 }
 
 /// The sub-swath of `g` that event `i` lies on ([`join_events`]) and its two halves

@@ -138,7 +138,7 @@ pub(crate) fn edge_tol(scene: &Scene, e: EdgeId, eps: f64) -> f64 {
 /// The points partitioning the swath of `e` (§5.2): its nodes sorted along it, each
 /// run of nodes closer than ε along the edge one point ([`coincident_as_one`]) or
 /// ordered by key ([`order_coincident`]).
-fn sorted_on_edge(
+pub(crate) fn sorted_on_edge(
     scene: &Scene,
     nodes: &[Node],
     on: &BTreeMap<Generator, Vec<usize>>,

@@ -6,7 +6,7 @@ pub mod eps_features;
 pub mod shadow;
 pub mod soft_scenes;
 
-use epsvis::{Direction, Line};
+use epsvis::{Direction, Generator, Line, Scene};
 use epsvis_generators as generators;
 use epsvis_oracle as oracle;
 use glam::DVec3;
@@ -15,6 +15,19 @@ use std::path::{Path, PathBuf};
 
 pub fn v(p: [f64; 3]) -> DVec3 {
     DVec3::from_array(p)
+}
+
+/// The oracle's name of an occluder generator (an edge by its sorted vertex ids), if
+/// it is one (not on the light).
+pub fn oracle_gen(scene: &Scene, g: Generator) -> Option<oracle::Gen> {
+    match g {
+        Generator::Vertex(v) => Some(oracle::Gen::Vertex(v.0)),
+        Generator::Edge(e) => {
+            let [a, b] = scene.edge_vertices(e);
+            Some(oracle::Gen::Edge(a.0.min(b.0), a.0.max(b.0)))
+        }
+        Generator::Light | Generator::LightVertex(_) | Generator::LightEdge(_) => None,
+    }
 }
 
 pub fn line(l: &generators::Line) -> Line {
