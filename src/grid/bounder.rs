@@ -80,10 +80,16 @@ pub trait FatElements: Bounder {
     /// reported in increasing `(key, i)`.
     fn probe(&self, i: usize, ray: &ProbeRay) -> Option<f64>;
 
-    /// Reads (and returns) one number of element `i`'s geometry, so that a walk can
-    /// start the memory accesses of several probes at once; `0.0` by default.
-    fn touch(&self, _i: usize) -> f64 {
-        0.0
+    /// [`FatElements::probe`] of each element of `ids`, calling `hit(i, key)` for each
+    /// hit, in the order of `ids`: the same hits with the same keys, bit for bit. The
+    /// default probes them one by one; an implementation may share the set-up of its
+    /// tests over the batch (the grid hands over the new elements of a cell at once).
+    fn probe_batch(&self, ids: &[u32], ray: &ProbeRay, hit: &mut dyn FnMut(u32, f64)) {
+        for &i in ids {
+            if let Some(t) = self.probe(i as usize, ray) {
+                hit(i, t);
+            }
+        }
     }
 }
 

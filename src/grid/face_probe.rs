@@ -68,21 +68,31 @@ impl FaceRecords {
         (&self.sides[h.start as usize..(h.start + h.count) as usize], h.normal)
     }
 
-    /// One number of face `f`'s record, read ahead of its probe.
-    #[inline]
-    pub(crate) fn touch(&self, f: usize) -> f64 {
-        self.heads[f].lo.x
-    }
-
     /// The key of face `f` for the ray: [`polygon_key`](crate::polygon_key) of its
     /// corners and normal, bit for bit. Kept out of line, so that the probe of a vertex
     /// or an edge stays a short function (one percent fewer instructions per cast).
     #[inline(never)]
     pub(crate) fn probe(&self, f: usize, ray: &ProbeRay, eps: f64) -> Option<f64> {
-        let h = &self.heads[f];
-        if !ray.meets_box(h.lo, h.hi) {
+        if !self.meets_probe_box(f, ray) {
             return None;
         }
+        let (sides, normal) = self.face(f);
+        polygon_key_sides(ray, sides, normal, eps)
+    }
+
+    /// The test that [`FaceRecords::probe`] makes first: whether the ray meets face
+    /// `f`'s probe box.
+    #[inline(always)]
+    pub(crate) fn meets_probe_box(&self, f: usize, ray: &ProbeRay) -> bool {
+        let h = &self.heads[f];
+        ray.meets_box(h.lo, h.hi)
+    }
+
+    /// [`FaceRecords::probe`] for a ray that meets face `f`'s probe box (the same body
+    /// after the box test; out of line, for the batches of
+    /// [`FatElements::probe_batch`](crate::FatElements::probe_batch)).
+    #[inline(never)]
+    pub(crate) fn probe_in_box(&self, f: usize, ray: &ProbeRay, eps: f64) -> Option<f64> {
         let (sides, normal) = self.face(f);
         polygon_key_sides(ray, sides, normal, eps)
     }
@@ -156,7 +166,9 @@ impl Sides for CornerSides<'_> {
 }
 
 /// The ε-test of a convex polygon whose probe box the ray meets, on its sides: the key
-/// of [`polygon_key`](crate::polygon_key).
+/// of [`polygon_key`](crate::polygon_key). Inlined into each caller (the face probe
+/// of one element and that of a batch), as it was into the only one before.
+#[inline(always)]
 pub(crate) fn polygon_key_sides<S: Sides + ?Sized>(ray: &ProbeRay, sides: &S, normal: DVec3, eps: f64) -> Option<f64> {
     let (o, u, tm) = (ray.origin, ray.dir, ray.t_max);
     let mut span = (f64::INFINITY, f64::NEG_INFINITY);

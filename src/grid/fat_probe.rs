@@ -208,10 +208,23 @@ pub fn point_closest(ray: &HalfLine, p: DVec3) -> (f64, f64) {
 #[inline]
 #[must_use]
 pub fn point_key(ray: &ProbeRay, p: DVec3, eps: f64) -> Option<f64> {
-    let c = (p - ray.origin).cross(ray.dir);
-    if c.length_squared() > eps * eps * ray.dir_len2 {
+    if point_line_far(ray, p, eps * eps) {
         return None;
     }
+    point_key_near(ray, p, eps)
+}
+
+/// The rejection that [`point_key`] makes first: whether `p` is farther than ε from
+/// the ray's whole line, `|(p − O) × u|² > ε² |u|²` (`eps2` = `eps * eps`).
+#[inline(always)]
+pub(crate) fn point_line_far(ray: &ProbeRay, p: DVec3, eps2: f64) -> bool {
+    let c = (p - ray.origin).cross(ray.dir);
+    c.length_squared() > eps2 * ray.dir_len2
+}
+
+/// [`point_key`] past its rejection by [`point_line_far`].
+#[inline]
+pub(crate) fn point_key_near(ray: &ProbeRay, p: DVec3, eps: f64) -> Option<f64> {
     let (t, d2) = point_closest(ray, p);
     (d2 <= eps * eps).then_some(t)
 }
@@ -251,11 +264,25 @@ pub fn segment_closest(ray: &HalfLine, a: DVec3, b: DVec3) -> (f64, f64, f64) {
 #[inline]
 #[must_use]
 pub fn segment_key(ray: &ProbeRay, a: DVec3, b: DVec3, eps: f64) -> Option<f64> {
-    let n = ray.dir.cross(b - a);
-    let s = (ray.origin - a).dot(n);
-    if s * s > eps * eps * n.length_squared() {
+    if segment_lines_far(ray, a, b, eps * eps) {
         return None;
     }
+    segment_key_near(ray, a, b, eps)
+}
+
+/// The rejection that [`segment_key`] makes first: whether the line of `[a, b]` is
+/// farther than ε from the ray's line, `((O − a)·n)² > ε² |n|²` with `n = u × (b − a)`
+/// (`eps2` = `eps * eps`).
+#[inline(always)]
+pub(crate) fn segment_lines_far(ray: &ProbeRay, a: DVec3, b: DVec3, eps2: f64) -> bool {
+    let n = ray.dir.cross(b - a);
+    let s = (ray.origin - a).dot(n);
+    s * s > eps2 * n.length_squared()
+}
+
+/// [`segment_key`] past its rejection by [`segment_lines_far`].
+#[inline]
+pub(crate) fn segment_key_near(ray: &ProbeRay, a: DVec3, b: DVec3, eps: f64) -> Option<f64> {
     let (t, _, d2) = segment_closest(ray, a, b);
     (d2 <= eps * eps).then_some(t)
 }

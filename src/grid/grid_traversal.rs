@@ -35,7 +35,7 @@ use std::ops::ControlFlow;
 /// the cell boundaries and far below the inflation slack of the elements).
 pub const RELEASE_MARGIN_REL: f64 = 1.0 / (1u64 << 30) as f64;
 
-/// The new elements of a cell whose geometry is touched ahead of their probes.
+/// The new elements of a cell probed as one batch ([`FatElements::probe_batch`]).
 const FRESH_BATCH: usize = 64;
 
 /// Counters of the casts done with one scratch (report §7.1 measurements).
@@ -499,36 +499,39 @@ impl Grid {
         Some(t)
     }
 
-    /// Probes the not yet seen elements of an occupied cell's `list`, queueing the hits.
+    /// Probes the not yet seen elements of an occupied cell's `list`, queueing the hits:
+    /// the new elements (through the mailbox), then their probes as one batch. Inlined
+    /// into the walk, with the batch's loop, so that the set-up of the probes (the
+    /// ray's numbers as the tests use them) is made once per cast rather than once per
+    /// occupied cell (15,650 to 15,060 instructions per random line).
+    #[inline(always)]
     fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, list: &[u32], ray: &ProbeRay) {
         scratch.stats.occupied += 1;
         scratch.stats.references += list.len() as u64;
-        // First the new elements, touching their geometry so that its cache misses
-        // overlap (the probes themselves are long and would take them one at a time).
         let mut n = 0;
-        // Combined by exclusive or, not added: no chain of floating-point latencies.
-        let mut touched = 0u64;
         for &e in list {
             if !scratch.first_sight(e) {
                 continue;
             }
             if n < FRESH_BATCH {
-                touched ^= elements.touch(e as usize).to_bits();
                 scratch.fresh[n] = e;
                 n += 1;
             } else {
                 self.probe_one(scratch, elements, e, ray);
             }
         }
-        std::hint::black_box(touched);
-        for k in 0..n {
-            let e = scratch.fresh[k];
-            self.probe_one(scratch, elements, e, ray);
-        }
+        scratch.stats.probes += n as u64;
+        let (heap, hits) = (&mut scratch.heap, &mut scratch.stats.hits);
+        elements.probe_batch(&scratch.fresh[..n], ray, &mut |e, t| {
+            *hits += 1;
+            heap.push(Reverse((t.to_bits(), e)));
+        });
     }
 
-    /// Probes one element, queueing a hit.
-    #[inline]
+    /// Probes one element, queueing a hit (for the rare cell with more new elements
+    /// than a batch holds: out of line, so that the gathering stays short).
+    #[cold]
+    #[inline(never)]
     fn probe_one<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, e: u32, ray: &ProbeRay) {
         scratch.stats.probes += 1;
         if let Some(t) = elements.probe(e as usize, ray) {

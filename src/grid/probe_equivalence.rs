@@ -1,4 +1,5 @@
-//! The probes of [`SceneElements`] (face records, pre-filters, the straight-line box test)
+//! The probes of [`SceneElements`] (face records, pre-filters, the straight-line box test,
+//! the batches of [`FatElements::probe_batch`])
 //! give bit for bit the answers of the reference ε-tests of `fat_probe` on the plain
 //! geometry (report §7.1): on random rays, and on rays placed at `ε (1 + δ)` from a
 //! vertex, an edge, a side or the inside of a face, or ending there, for tiny `δ` of
@@ -186,12 +187,28 @@ fn random_rays(elements: &SceneElements, n: usize, rng: &mut SplitMix64) -> Vec<
         .collect()
 }
 
-/// Compares every element's probe with the reference on each ray; `(probes that hit,
-/// probes that missed)`.
+/// Compares every element's probe with the reference on each ray, and the batch probe
+/// of all elements (in index order, and in two interleaved halves) with the single
+/// probes; `(probes that hit, probes that missed)`.
 fn compare(elements: &SceneElements, rays: &[HalfLine]) -> (usize, usize) {
     let (mut hits, mut misses) = (0, 0);
+    let all: Vec<u32> = (0..elements.count() as u32).collect();
+    let (even, odd): (Vec<u32>, Vec<u32>) = all.iter().partition(|&&i| i % 2 == 0);
     for ray in rays {
         let probe_ray = ProbeRay::new(*ray);
+        let single: Vec<(u32, u64)> = all
+            .iter()
+            .filter_map(|&i| elements.probe(i as usize, &probe_ray).map(|t| (i, t.to_bits())))
+            .collect();
+        let mut batch = Vec::new();
+        elements.probe_batch(&all, &probe_ray, &mut |i, t| batch.push((i, t.to_bits())));
+        assert_eq!(batch, single, "ray {ray:?}");
+        let mut halves = Vec::new();
+        for ids in [&odd, &even] {
+            elements.probe_batch(ids, &probe_ray, &mut |i, t| halves.push((i, t.to_bits())));
+        }
+        halves.sort_unstable();
+        assert_eq!(halves, single, "ray {ray:?}");
         for i in 0..elements.count() {
             let got = elements.probe(i, &probe_ray).map(f64::to_bits);
             let want = elements.reference_probe(i, &probe_ray).map(f64::to_bits);

@@ -4,7 +4,10 @@
 use super::bounder::{Bounder, FatElements};
 use super::box_overlap::{boxes_overlap, points_bbox, polygon_overlaps_box, segment_overlaps_box};
 use super::face_probe::FaceRecords;
-use super::fat_probe::{HalfLine, ProbeRay, point_closest, point_key, segment_closest, segment_key};
+use super::fat_probe::{
+    HalfLine, ProbeRay, point_closest, point_key, point_key_near, point_line_far, segment_closest, segment_key,
+    segment_key_near, segment_lines_far,
+};
 use crate::scene::{Element, FaceId, Scene, VertexId};
 use glam::DVec3;
 
@@ -263,6 +266,23 @@ impl SceneElements<'_> {
     }
 }
 
+impl SceneElements<'_> {
+    /// [`point_key`] of vertex `v` past its first rejection (out of line: the geometry
+    /// is read again from its array rather than passed through the stack).
+    #[inline(never)]
+    fn vertex_key_near(&self, v: usize, ray: &ProbeRay) -> Option<f64> {
+        point_key_near(ray, self.vertices[v], self.eps)
+    }
+
+    /// [`segment_key`] of edge `x` past its first rejection (out of line, as
+    /// [`SceneElements::vertex_key_near`]).
+    #[inline(never)]
+    fn edge_key_near(&self, x: usize, ray: &ProbeRay) -> Option<f64> {
+        let [a, b] = self.edges[x];
+        segment_key_near(ray, a, b, self.eps)
+    }
+}
+
 /// The points of an element.
 enum Geometry<'a> {
     Point(DVec3),
@@ -372,18 +392,6 @@ impl FatElements for SceneElements<'_> {
     type Element = Element;
 
     #[inline]
-    fn touch(&self, i: usize) -> f64 {
-        let i = i as u32;
-        if i < self.first_edge {
-            self.vertices[i as usize].x
-        } else if i < self.first_face {
-            self.edges[(i - self.first_edge) as usize][0].x
-        } else {
-            self.face_records.touch((i - self.first_face) as usize)
-        }
-    }
-
-    #[inline]
     fn element(&self, i: usize) -> Element {
         self.order[i]
     }
@@ -398,6 +406,41 @@ impl FatElements for SceneElements<'_> {
             segment_key(ray, a, b, self.eps)
         } else {
             self.face_records.probe((i - self.first_face) as usize, ray, self.eps)
+        }
+    }
+
+    /// The probes of [`FatElements::probe`], with the rejection each makes first
+    /// (`point_line_far`, `segment_lines_far`, the face's probe box) inline in one
+    /// loop and the rest of the test out of line, so that the many elements a cell's
+    /// list offers and the ray misses cost no call: the same operations on the same
+    /// numbers, so the same hits and keys. Inlined into the caller's loop (the grid's
+    /// walk), so that its set-up is made once per cast.
+    #[inline(always)]
+    fn probe_batch(&self, ids: &[u32], ray: &ProbeRay, hit: &mut dyn FnMut(u32, f64)) {
+        let (eps, eps2) = (self.eps, self.eps * self.eps);
+        for &i in ids {
+            let key = if i < self.first_edge {
+                if point_line_far(ray, self.vertices[i as usize], eps2) {
+                    continue;
+                }
+                self.vertex_key_near(i as usize, ray)
+            } else if i < self.first_face {
+                let x = (i - self.first_edge) as usize;
+                let [a, b] = self.edges[x];
+                if segment_lines_far(ray, a, b, eps2) {
+                    continue;
+                }
+                self.edge_key_near(x, ray)
+            } else {
+                let f = (i - self.first_face) as usize;
+                if !self.face_records.meets_probe_box(f, ray) {
+                    continue;
+                }
+                self.face_records.probe_in_box(f, ray, eps)
+            };
+            if let Some(t) = key {
+                hit(i, t);
+            }
         }
     }
 }
