@@ -130,6 +130,31 @@ impl ProbeRay {
         (t0 <= t1).then_some(t0)
     }
 
+    /// [`ProbeRay::box_entry`] with each slab's two parameters ordered as a minimum and a
+    /// maximum (two branch-free instructions) instead of one comparison and a swap: the
+    /// same answer (up to the sign of a zero entry), and the form that suits a tree
+    /// walk, which tests two boxes per node whose slabs are entered in no predictable
+    /// order; the BVH baseline's node test ([`BvhBaseline`](crate::BvhBaseline)). The
+    /// grid's face probes keep [`ProbeRay::box_entry`], which is cheaper there.
+    #[inline]
+    #[must_use]
+    pub fn box_entry_min_max(&self, lo: DVec3, hi: DVec3) -> Option<f64> {
+        if !self.regular {
+            return self.box_entry_general(lo, hi);
+        }
+        let (o, inv) = (self.line.origin, self.inv_dir);
+        let slab = |l: f64, h: f64, o: f64, inv: f64| {
+            let (a, b) = ((l - o) * inv, (h - o) * inv);
+            (smaller(a, b), larger(a, b))
+        };
+        let (x0, x1) = slab(lo.x, hi.x, o.x, inv.x);
+        let (y0, y1) = slab(lo.y, hi.y, o.y, inv.y);
+        let (z0, z1) = slab(lo.z, hi.z, o.z, inv.z);
+        let t0 = larger(larger(0.0, x0), larger(y0, z0));
+        let t1 = smaller(smaller(self.line.t_max, x1), smaller(y1, z1));
+        (t0 <= t1).then_some(t0)
+    }
+
     /// [`ProbeRay::box_entry`] for any ray: per axis, a zero component keeps the line in
     /// that slab for every parameter or for none.
     #[inline]

@@ -192,7 +192,7 @@ impl BvhBaseline {
                 for (child, aabb) in [(*child_l_index, child_l_aabb), (*child_r_index, child_r_aabb)] {
                     let lo = DVec3::new(aabb.min[0], aabb.min[1], aabb.min[2]);
                     let hi = DVec3::new(aabb.max[0], aabb.max[1], aabb.max[2]);
-                    if let Some(t) = ray.box_entry(lo, hi) {
+                    if let Some(t) = ray.box_entry_min_max(lo, hi) {
                         scratch.nodes.push(Reverse((key(t).to_bits(), child as u32)));
                     }
                 }
