@@ -445,9 +445,7 @@ where
     H: HitSource + ?Sized,
 {
     let event = &graph.nodes[i];
-    let [a, b] = scene.edge_points(g);
-    let s = edge_parameter(event.line, a, b);
-    let margin = EVENT_BRACKET * edge_tol(scene, g, graph.eps);
+    let (s, margin) = event_parameter(scene, graph, (i, g));
     let of_g = || graph.arcs.iter().filter(|x| x.edge == g);
     if of_g().any(|x| x.span[0] - margin <= s && s <= x.span[1] + margin) {
         return Vec::new();
@@ -473,13 +471,26 @@ where
         let Some(mut arc) = validate_between(k, scene, hits, swath, pair) else {
             continue;
         };
-        let surface = Surface::new(scene, (graph.light, graph.eps, &graph.silhouettes), &arc);
-        if surface.holds(event.blocker.zip(event.receiver_point)) {
+        if lands_on(scene, graph, &arc, event) {
             arc.ends = [i0, i1];
             out.push(arc);
         }
     }
     out
+}
+
+/// The parameter along `g` of its point nearest the line of event `i`, and ε/8 along
+/// `g` as a parameter margin.
+fn event_parameter(scene: &Scene, graph: &Graph, (i, g): (usize, EdgeId)) -> (f64, f64) {
+    let [a, b] = scene.edge_points(g);
+    let s = edge_parameter(graph.nodes[i].line, a, b);
+    (s, EVENT_BRACKET * edge_tol(scene, g, graph.eps))
+}
+
+/// Whether `event` lands on the receiver surface of `arc`.
+fn lands_on(scene: &Scene, graph: &Graph, arc: &Arc, event: &Node) -> bool {
+    let surface = Surface::new(scene, (graph.light, graph.eps, &graph.silhouettes), arc);
+    surface.holds(event.blocker.zip(event.receiver_point))
 }
 
 /// The sub-swath of `g` that event `i` lies on ([`join_events`]) and its two halves
@@ -496,16 +507,13 @@ where
     H: HitSource + ?Sized,
 {
     let event = &graph.nodes[i];
-    let [a, b] = scene.edge_points(g);
-    let s = edge_parameter(event.line, a, b);
-    let margin = EVENT_BRACKET * edge_tol(scene, g, graph.eps);
+    let (s, margin) = event_parameter(scene, graph, (i, g));
     let at = graph
         .arcs
         .iter()
         .position(|x| x.edge == g && x.span[0] + margin < s && s < x.span[1] - margin && !x.ends.contains(&i))?;
     let arc = &graph.arcs[at];
-    let surface = Surface::new(scene, (graph.light, graph.eps, &graph.silhouettes), arc);
-    if !surface.holds(event.blocker.zip(event.receiver_point)) {
+    if !lands_on(scene, graph, arc, event) {
         return None;
     }
     let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
