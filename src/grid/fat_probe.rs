@@ -114,20 +114,11 @@ impl ProbeRay {
         }
     }
 
-    /// [`ProbeRay::box_entry`] for a regular ray, without branches on the axes: every
-    /// slab parameter `(lo − o) · (1/u)` is a product of a non-NaN number and a finite
-    /// non-zero one, never a NaN, so the comparisons below pick the same minima and
-    /// maxima as `f64::min` and `f64::max` in [`ProbeRay::box_entry_general`] (up to
-    /// the sign of a zero, which compares equal), over the axes in any order.
+    /// [`ProbeRay::box_entry`] for a regular ray, each slab's two parameters ordered by
+    /// one comparison and a swap ([`ProbeRay::box_entry_slabs`]).
     #[inline]
     fn box_entry_regular(&self, lo: DVec3, hi: DVec3) -> Option<f64> {
-        let (o, inv) = (self.line.origin, self.inv_dir);
-        let (x0, x1) = ordered((lo.x - o.x) * inv.x, (hi.x - o.x) * inv.x);
-        let (y0, y1) = ordered((lo.y - o.y) * inv.y, (hi.y - o.y) * inv.y);
-        let (z0, z1) = ordered((lo.z - o.z) * inv.z, (hi.z - o.z) * inv.z);
-        let t0 = larger(larger(0.0, x0), larger(y0, z0));
-        let t1 = smaller(smaller(self.line.t_max, x1), smaller(y1, z1));
-        (t0 <= t1).then_some(t0)
+        self.box_entry_slabs(lo, hi, ordered)
     }
 
     /// [`ProbeRay::box_entry`] with each slab's two parameters ordered as a minimum and a
@@ -139,17 +130,25 @@ impl ProbeRay {
     #[inline]
     #[must_use]
     pub fn box_entry_min_max(&self, lo: DVec3, hi: DVec3) -> Option<f64> {
-        if !self.regular {
-            return self.box_entry_general(lo, hi);
+        if self.regular {
+            self.box_entry_slabs(lo, hi, |a, b| (smaller(a, b), larger(a, b)))
+        } else {
+            self.box_entry_general(lo, hi)
         }
+    }
+
+    /// The box entry of a regular ray, without branches on the axes, each slab's two
+    /// parameters put in increasing order by `order`: every slab parameter
+    /// `(lo − o) · (1/u)` is a product of a non-NaN number and a finite non-zero one,
+    /// never a NaN, so the comparisons below pick the same minima and maxima as
+    /// `f64::min` and `f64::max` in [`ProbeRay::box_entry_general`] (up to the sign of
+    /// a zero, which compares equal), over the axes in any order.
+    #[inline(always)]
+    fn box_entry_slabs(&self, lo: DVec3, hi: DVec3, order: impl Fn(f64, f64) -> (f64, f64)) -> Option<f64> {
         let (o, inv) = (self.line.origin, self.inv_dir);
-        let slab = |l: f64, h: f64, o: f64, inv: f64| {
-            let (a, b) = ((l - o) * inv, (h - o) * inv);
-            (smaller(a, b), larger(a, b))
-        };
-        let (x0, x1) = slab(lo.x, hi.x, o.x, inv.x);
-        let (y0, y1) = slab(lo.y, hi.y, o.y, inv.y);
-        let (z0, z1) = slab(lo.z, hi.z, o.z, inv.z);
+        let (x0, x1) = order((lo.x - o.x) * inv.x, (hi.x - o.x) * inv.x);
+        let (y0, y1) = order((lo.y - o.y) * inv.y, (hi.y - o.y) * inv.y);
+        let (z0, z1) = order((lo.z - o.z) * inv.z, (hi.z - o.z) * inv.z);
         let t0 = larger(larger(0.0, x0), larger(y0, z0));
         let t1 = smaller(smaller(self.line.t_max, x1), smaller(y1, z1));
         (t0 <= t1).then_some(t0)
