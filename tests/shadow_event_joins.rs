@@ -187,3 +187,66 @@ fn an_event_is_a_point_of_the_partition_of_the_edge_it_meets() {
     }
     assert!(filled >= 1, "no sub-swath filled at an event");
 }
+
+/// A cut of the bunny under a directional light, reduced face by face to five faces
+/// (`tests/scenes/bunny-cut-event-beyond.obj`): an event of edge `e = (v3, v4)` lies
+/// within ε of another silhouette edge `g = (v1, v2)`. Its own landing, the last line
+/// of the searched sub-swath, is on a face turned away from the light; past the change
+/// `e`'s swath is received by face 3, where its boundary ends on `g`'s. That far side's
+/// landing is the one `g`'s sub-swath holds: `g`'s partition is filled there, the graph
+/// is consistent, and without the filled sub-swath the event's end on face 3 is open.
+#[test]
+fn an_event_is_joined_where_the_swath_lands_past_it() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/bunny-cut-event-beyond.obj");
+    let text = std::fs::read_to_string(path).expect("scene");
+    let (scene, _) = Scene::parse_obj(&text, "bunny-cut-event-beyond", &epsvis::LoadOptions::default()).expect("scene");
+    let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
+    let (graph, stats) = skeleton(&k, &hits, light, BUNNY_EPS, &());
+    assert!(
+        check_graph(&scene, &graph).is_empty(),
+        "{:?}",
+        check_graph(&scene, &graph)
+    );
+    assert_eq!((stats.events, stats.event_joins), (1, 1), "{stats:?}");
+    let (e, g, far) = (edge(&scene, 3, 4), edge(&scene, 1, 2), FaceId(3));
+    let (i, event) = graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, n)| n.kind == EslKind::DE)
+        .expect("an event");
+    assert_eq!(event.generators, [Generator::Edge(e)]);
+    assert!(event.met.contains(&Generator::Edge(g)), "{:?}", event.met);
+    let Some(Element::Face(own)) = event.blocker else {
+        panic!("the event lands on a face: {:?}", event.blocker)
+    };
+    assert!(
+        epsvis::faces_away(&scene, own, light, BUNNY_EPS),
+        "the event's own landing faces away"
+    );
+    let beyond = graph
+        .arcs
+        .iter()
+        .find(|a| a.edge == e && a.ends.contains(&i) && a.receiver == Element::Face(far))
+        .expect("e's sub-swath on face 3 past the change");
+    let filled = graph
+        .arcs
+        .iter()
+        .find(|a| a.edge == g && a.ends.contains(&i))
+        .expect("g's sub-swath at the event");
+    assert!(beyond.ends.contains(&i));
+    let mut without = graph.clone();
+    without.arcs.retain(|a| !(a.edge == g && a.ends.contains(&i)));
+    let open = check_graph(&scene, &without);
+    assert!(
+        open.iter()
+            .any(|v| matches!(v, Violation::OpenEnd { node, face, .. } if *node == i && *face == far)),
+        "{open:?}"
+    );
+    let natives = epsvis::midline_natives(&k, &scene, light, g, filled.ends.map(|x| &graph.nodes[x]));
+    let exact: Vec<oracle::Gen> = natives.iter().filter_map(|x| common::oracle_gen(&scene, *x)).collect();
+    let x = oracle::cast_joined(&oracle_mesh(&scene), oracle_line(filled.midline), &exact, BUNNY_EPS).expect("exact");
+    assert!(x.valid, "{x:?}");
+}

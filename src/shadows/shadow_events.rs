@@ -23,7 +23,7 @@ use glam::DVec3;
 
 use super::shadow_graph::{Arc, Graph, Node};
 use super::shadow_grazing::grazed_receiver;
-use super::shadow_receiver::{face_plane, surface_pieces};
+use super::shadow_receiver::{arc_pieces, face_plane, surface_pieces};
 use super::shadow_swath::{
     Coincident, Midlines, edge_parameter, edge_tol, nodes_by_generator, sorted_on_edge, swath_cast, swath_natives,
     validate_between,
@@ -300,9 +300,10 @@ pub(crate) fn number_events(events: &mut [Node]) {
 /// join them. Only open ends are searched: where a boundary is closed, a change of
 /// receiver inside a sub-swath that no node marks is within ε of the ones that close
 /// it (a line grazing an occluder's silhouette near the node where the boundaries
-/// meet), and the boundary drawn to the node is the one the shading needs (searching
-/// the other arcs at an open end's node too closed more ends but made more regions
-/// leak).
+/// meet), and the boundary drawn to the node is the one the shading needs. At an open
+/// end at a vertex's node the arcs of the vertex's other silhouette edges towards it
+/// are searched too ([`vertex_partners`]); searching every other arc at an open end's
+/// node closed more ends but made more regions leak.
 pub(crate) fn place_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> (usize, usize)
 where
     K: Kernel + ?Sized,
@@ -318,6 +319,8 @@ where
             _ => None,
         })
         .collect();
+    let partners = vertex_partners(scene, graph, &sides);
+    sides.extend(partners);
     sides.sort_unstable();
     sides.dedup();
     if sides.is_empty() {
@@ -384,7 +387,8 @@ where
 /// receiver the boundary ends on `g`'s boundary, a T as at an exact SEE node, whose
 /// meeting point no node of `g`'s partition marks. The sub-swath of `g` that holds
 /// the point of `g` nearest the event's line (farther than ε/8 from its ends) and
-/// whose receiver surface holds the event's landing is split there into two
+/// whose receiver surface holds the event's landing (on either side of the change,
+/// [`lands_on`]) is split there into two
 /// sub-swaths ending at the event, each validated by its own midline; if either is
 /// not valid the sub-swath is kept whole. Where no sub-swath of `g` reaches the
 /// event, the event is a point of `g`'s partition ([`fill_at_event`]). Returns how
@@ -444,7 +448,6 @@ where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let event = &graph.nodes[i];
     let (s, margin) = event_parameter(scene, graph, (i, g));
     let of_g = || graph.arcs.iter().filter(|x| x.edge == g);
     if of_g().any(|x| x.span[0] - margin <= s && s <= x.span[1] + margin) {
@@ -471,7 +474,7 @@ where
         let Some(mut arc) = validate_between(k, scene, hits, swath, pair) else {
             continue;
         };
-        if lands_on(scene, graph, &arc, event) {
+        if lands_on(scene, graph, &arc, i) {
             arc.ends = [i0, i1];
             out.push(arc);
         }
@@ -487,10 +490,31 @@ fn event_parameter(scene: &Scene, graph: &Graph, (i, g): (usize, EdgeId)) -> (f6
     (s, EVENT_BRACKET * edge_tol(scene, g, graph.eps))
 }
 
-/// Whether `event` lands on the receiver surface of `arc`.
-fn lands_on(scene: &Scene, graph: &Graph, arc: &Arc, event: &Node) -> bool {
+/// Whether event `i` lands on the receiver surface of `arc`: its own landing (the
+/// last line on the searched sub-swath's surface), or where a sub-swath of its own
+/// edge beyond the change ends at it (the first receiver past the change, where the
+/// boundary may end on `arc`'s).
+fn lands_on(scene: &Scene, graph: &Graph, arc: &Arc, i: usize) -> bool {
     let surface = Surface::new(scene, (graph.light, graph.eps, &graph.silhouettes), arc);
-    surface.holds(event.blocker.zip(event.receiver_point))
+    let event = &graph.nodes[i];
+    if surface.holds(event.blocker.zip(event.receiver_point)) {
+        return true;
+    }
+    let own = event.generators.first().copied();
+    graph
+        .arcs
+        .iter()
+        .filter(|b| Some(Generator::Edge(b.edge)) == own && b.ends.contains(&i))
+        .any(|b| {
+            let pieces = arc_pieces(scene, graph, b);
+            let at_event = if b.ends[0] == i { pieces.first() } else { pieces.last() };
+            let end = usize::from(b.ends[0] != i);
+            let toward = if end == 1 { 1.0 } else { -1.0 };
+            at_event.is_some_and(|p| {
+                (p.span[end] - b.span[end]) * toward >= 0.0
+                    && surface.holds(Some((Element::Face(p.face), p.points[end])))
+            })
+        })
 }
 
 /// The sub-swath of `g` that event `i` lies on ([`join_events`]) and its two halves
@@ -513,7 +537,7 @@ where
         .iter()
         .position(|x| x.edge == g && x.span[0] + margin < s && s < x.span[1] - margin && !x.ends.contains(&i))?;
     let arc = &graph.arcs[at];
-    if !lands_on(scene, graph, arc, event) {
+    if !lands_on(scene, graph, arc, i) {
         return None;
     }
     let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
@@ -541,4 +565,30 @@ fn insert_nodes(nodes: &mut Vec<Node>, extra: Vec<Node>, arcs: &mut [Arc]) {
     for a in arcs {
         a.ends = a.ends.map(|i| new_index[i]);
     }
+}
+
+/// The other ends at the vertex nodes of `sides` (arc, end): at an open end at an
+/// `SV` or `DV` node, the arcs of the vertex's other silhouette edges, towards that
+/// node. A boundary that ends open at a vertex's node continues on the other
+/// silhouette edge's swath, whose midline may land elsewhere (on a face beyond the
+/// receiver's border, where its lines pass within ε of that border): that sub-swath
+/// is the one to search for the change of receiver.
+fn vertex_partners(scene: &Scene, graph: &Graph, sides: &[(usize, usize)]) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    for &(arc, side) in sides {
+        let n = graph.arcs[arc].ends[side];
+        let node = &graph.nodes[n];
+        let (EslKind::SV | EslKind::DV, [Generator::Vertex(v)]) = (node.kind, &node.generators[..]) else {
+            continue;
+        };
+        for (j, b) in graph.arcs.iter().enumerate() {
+            if j == arc || !scene.edge_vertices(b.edge).contains(v) {
+                continue;
+            }
+            if let Some(end) = b.ends.iter().position(|&x| x == n) {
+                out.push((j, end));
+            }
+        }
+    }
+    out
 }

@@ -7,7 +7,7 @@ use glam::DVec3;
 use super::shadow_graph::{Arc, Graph};
 use crate::lines::Line;
 use crate::scene::{EdgeId, Element, FaceId, Scene};
-use crate::stabbing::Light;
+use crate::stabbing::{EslKind, Generator, Light};
 
 /// The plane of a face: its first vertex and its Newell normal (computed relative to
 /// the first vertex, for precision).
@@ -70,7 +70,63 @@ pub const MAX_PIECE_FACES: usize = 64;
 pub fn arc_pieces(scene: &Scene, graph: &Graph, arc: &Arc) -> Vec<Piece> {
     let mut out = surface_pieces(scene, (graph.light, graph.eps, &graph.silhouettes), arc);
     at_nodes(scene, graph, arc, &mut out);
+    to_event_borders(scene, graph, arc, &mut out);
     out
+}
+
+/// Where an arc ends at a swath event (definition 18) that met an edge of the face its
+/// end piece lies on, the piece runs on to where the swath crosses that edge (its span
+/// then reaches past the arc's). The receiver changed there because the fat ray came
+/// within ε of the face's border, so the face is not received past the event, but the
+/// swath's plane still crosses the face up to that edge: ended at the event, the
+/// boundary would leave a gap to the border, by far more than ε where the swath meets
+/// the edge at a small angle, and the regions on its two sides would join there.
+fn to_event_borders(scene: &Scene, graph: &Graph, arc: &Arc, pieces: &mut [Piece]) {
+    let n = pieces.len();
+    for end in 0..2 {
+        let Some(node) = graph
+            .nodes
+            .get(arc.ends[end])
+            .filter(|x| matches!(x.kind, EslKind::SE | EslKind::DE))
+        else {
+            continue;
+        };
+        let at = if end == 0 { 0 } else { n.wrapping_sub(1) };
+        let Some(p) = pieces.get_mut(at).filter(|p| p.span[end] == arc.span[end]) else {
+            continue;
+        };
+        let toward = if end == 1 { 1.0 } else { -1.0 };
+        let nearest = node
+            .met
+            .iter()
+            .filter_map(|g| match *g {
+                Generator::Edge(g) if scene.face_edges(p.face).any(|x| x == g) => Some(g),
+                _ => None,
+            })
+            .filter_map(|g| swath_crossing(scene, graph.light, arc.edge, g))
+            .filter(|&(s, _)| (s - p.span[end]) * toward > 0.0 && (0.0..=1.0).contains(&s))
+            .min_by(|x, y| ((x.0 - p.span[end]).abs()).total_cmp(&(y.0 - p.span[end]).abs()));
+        if let Some((s, x)) = nearest {
+            p.span[end] = s;
+            p.points[end] = x;
+        }
+    }
+}
+
+/// Where the swath of edge `e` crosses edge `g`: the parameter along `e` and the point
+/// of `g`, if `g` crosses the swath's plane (the plane of `e` and the light's line
+/// through its first endpoint).
+fn swath_crossing(scene: &Scene, light: Light, e: EdgeId, g: EdgeId) -> Option<(f64, DVec3)> {
+    let [a, b] = scene.edge_points(e);
+    let n = (b - a).cross(light.ray_to(scene, a).dir());
+    let [p, q] = scene.edge_points(g);
+    let (dp, dq) = (n.dot(p - a), n.dot(q - a));
+    if dp * dq > 0.0 || dp == dq {
+        return None;
+    }
+    let x = p + (q - p) * (dp / (dp - dq));
+    let s = super::shadow_swath::edge_parameter(light.ray_to(scene, x), a, b);
+    s.is_finite().then_some((s, x))
 }
 
 /// The pieces of [`arc_pieces`] with the ends where the swath lines through the span's
