@@ -95,6 +95,15 @@ impl ProbeRay {
         }
     }
 
+    /// Whether the line's origin, `t_max` and every component of its direction and of
+    /// the reciprocal are finite and non-zero (the direction), so that no slab parameter
+    /// `(c − origin) · inv_dir` of a box without NaNs is a NaN.
+    #[inline]
+    #[must_use]
+    pub fn is_regular(&self) -> bool {
+        self.regular
+    }
+
     /// Whether the segment `[0, t_max]` meets the closed box `[lo, hi]`.
     #[inline]
     #[must_use]

@@ -142,7 +142,7 @@ impl Grid {
         let layout = Layout::new(lo, extent, bits);
         let pairs = insert_all(elements, &boxes, &layout);
         let total_bits = bits.iter().sum();
-        let cells = SparseCells::from_sorted_pairs(&pairs, total_bits, options.index);
+        let cells = SparseCells::from_sorted_pairs(&pairs, total_bits, options.index, &boxes);
         let mut count_by_class = [0usize; 4];
         let mut references_by_class = [0usize; 4];
         for i in 0..n {

@@ -1,7 +1,8 @@
 //! The hollow array of report §7.1 ("Simple Grid": "a structure which only stores
 //! non-empty cells, a quick query is achieved to test if a cell … is stored"): the
-//! occupied cells' codes sorted, their element lists in one CSR array, and an index
-//! answering "which slot holds this code, if any".
+//! occupied cells' codes sorted, their element lists in one CSR array (beside it the
+//! same lists with the elements' boxes, [`CellEntry`], which the walk reads), and an
+//! index answering "which slot holds this code, if any".
 //!
 //! A cell code packs the quantized coordinates, `x | y << bx | z << (bx + by)`, in a
 //! `u64` (the report's 32-bit numbers, widened). Three indexes are provided and measured
@@ -17,6 +18,8 @@
 //!   the occupied cells only, load ≤ 1/2; for the finer grids.
 //! * [`CellIndexKind::Sorted`]: binary search in the sorted codes; no extra memory,
 //!   the slowest (for comparison).
+
+use glam::DVec3;
 
 /// The largest total number of bits for which [`CellIndexKind::Auto`] uses the rank
 /// bitmap (2²⁶ cells: 16 MiB of bitmap and ranks).
@@ -62,22 +65,116 @@ const EMPTY: u64 = u64::MAX;
 /// Fibonacci hashing multiplier (2⁶⁴ / φ).
 const FIB: u64 = 0x9E37_79B9_7F4A_7C15;
 
-/// The occupied cells of a grid and their element lists.
+/// One reference of a cell's list as the walk reads it: the element and its box with
+/// the corners rounded outward to `f32` (28 bytes), so that the walk rejects an
+/// element whose box the ray's line misses from the list itself, read in sequence,
+/// without reading the element's records, which lie elsewhere in memory (on the
+/// bunny's random lines, 54.3 elements probed per line become 11.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct CellEntry {
+    lo: [f32; 3],
+    hi: [f32; 3],
+    /// The element.
+    pub(crate) e: u32,
+}
+
+impl CellEntry {
+    /// Element `e` with the box `[lo, hi]` rounded outward (a NaN corner becomes
+    /// infinite, so the box still contains `[lo, hi]` and holds no NaN).
+    fn outward(e: u32, lo: DVec3, hi: DVec3) -> CellEntry {
+        CellEntry {
+            e,
+            lo: lo.to_array().map(f32_down),
+            hi: hi.to_array().map(f32_up),
+        }
+    }
+
+    /// Whether the line `origin + t dir`, `t ∈ ℝ`, meets the box, for a line whose
+    /// direction has finite non-zero components and a finite reciprocal `inv`
+    /// ([`ProbeRay::is_regular`](super::fat_probe::ProbeRay::is_regular)).
+    ///
+    /// Conservative with respect to every smaller box: each slab parameter
+    /// `(c − o) · inv` is a product of a number that is not NaN and a finite non-zero
+    /// one, never a NaN, and rounding is monotone, so growing the box moves each slab's
+    /// entry down and its exit up, and the entries' maximum down and the exits'
+    /// minimum up. A line that misses this box therefore misses the element's own box
+    /// by the same slab test (that of
+    /// [`ray_box_meets_inv`](super::box_overlap::ray_box_meets_inv), which on such a
+    /// line makes the same operations, and of
+    /// [`ProbeRay::box_entry`](super::fat_probe::ProbeRay::box_entry), which also clips
+    /// to `[0, t_max]`): the element has no hit on it
+    /// ([`FatElements::probe`](super::bounder::FatElements::probe): the point at a key
+    /// lies in the element's box).
+    #[inline(always)]
+    pub(crate) fn line_meets(&self, origin: DVec3, inv: DVec3) -> bool {
+        let slab = |a: usize| {
+            let x = (f64::from(self.lo[a]) - origin[a]) * inv[a];
+            let y = (f64::from(self.hi[a]) - origin[a]) * inv[a];
+            if x < y { (x, y) } else { (y, x) }
+        };
+        let ((x0, x1), (y0, y1), (z0, z1)) = (slab(0), slab(1), slab(2));
+        let t0 = if x0 > y0 { x0 } else { y0 };
+        let t0 = if t0 > z0 { t0 } else { z0 };
+        let t1 = if x1 < y1 { x1 } else { y1 };
+        let t1 = if t1 < z1 { t1 } else { z1 };
+        t0 <= t1
+    }
+}
+
+/// `x` rounded to an `f32` not above it (`−∞` for a NaN).
+fn f32_down(x: f64) -> f32 {
+    let y = x as f32;
+    if y.is_nan() {
+        f32::NEG_INFINITY
+    } else if f64::from(y) > x {
+        y.next_down()
+    } else {
+        y
+    }
+}
+
+/// `x` rounded to an `f32` not below it (`+∞` for a NaN).
+fn f32_up(x: f64) -> f32 {
+    let y = x as f32;
+    if y.is_nan() {
+        f32::INFINITY
+    } else if f64::from(y) < x {
+        y.next_up()
+    } else {
+        y
+    }
+}
+
+/// The occupied cells of a grid and their element lists, as indices and, for the walk,
+/// as [`CellEntry`]s with the elements' boxes (the same order).
 #[derive(Debug)]
 pub(crate) struct SparseCells {
     codes: Vec<u64>,
     offsets: Vec<u32>,
     elements: Vec<u32>,
+    entries: Vec<CellEntry>,
     index: CellIndex,
 }
 
 impl SparseCells {
     /// From `(code, element)` pairs, sorted and without duplicates, over a grid of
-    /// `total_bits` bits.
-    pub(crate) fn from_sorted_pairs(pairs: &[(u64, u32)], total_bits: u32, kind: CellIndexKind) -> SparseCells {
+    /// `total_bits` bits; `boxes` holds every element's box.
+    pub(crate) fn from_sorted_pairs(
+        pairs: &[(u64, u32)],
+        total_bits: u32,
+        kind: CellIndexKind,
+        boxes: &[(DVec3, DVec3)],
+    ) -> SparseCells {
         let mut codes = Vec::new();
         let mut offsets = Vec::new();
         let elements = pairs.iter().map(|&(_, e)| e).collect();
+        let entries = pairs
+            .iter()
+            .map(|&(_, e)| {
+                let (lo, hi) = boxes[e as usize];
+                CellEntry::outward(e, lo, hi)
+            })
+            .collect();
         for (i, &(c, _)) in pairs.iter().enumerate() {
             if codes.last() != Some(&c) {
                 codes.push(c);
@@ -99,6 +196,7 @@ impl SparseCells {
             codes,
             offsets,
             elements,
+            entries,
             index,
         }
     }
@@ -108,6 +206,16 @@ impl SparseCells {
     pub(crate) fn cell(&self, code: u64) -> &[u32] {
         match self.slot(code) {
             Some(s) => &self.elements[self.offsets[s] as usize..self.offsets[s + 1] as usize],
+            None => &[],
+        }
+    }
+
+    /// The entries of the cell `code` (its elements with their boxes), empty when the
+    /// cell is not stored.
+    #[inline(always)]
+    pub(crate) fn cell_entries(&self, code: u64) -> &[CellEntry] {
+        match self.slot(code) {
+            Some(s) => &self.entries[self.offsets[s] as usize..self.offsets[s + 1] as usize],
             None => &[],
         }
     }
@@ -160,14 +268,17 @@ impl SparseCells {
         }
     }
 
-    /// Bytes held: codes, offsets, element lists and index.
+    /// Bytes held: codes, offsets, element lists, entries and index.
     pub(crate) fn memory(&self) -> usize {
         let index = match &self.index {
             CellIndex::Rank(w) => w.len() * std::mem::size_of::<RankWord>(),
             CellIndex::Hash { keys, slots, .. } => keys.len() * 8 + slots.len() * 4,
             CellIndex::Sorted => 0,
         };
-        self.codes.len() * 8 + self.offsets.len() * 4 + self.elements.len() * 4 + index
+        self.codes.len() * 8
+            + self.offsets.len() * 4
+            + self.elements.len() * (4 + std::mem::size_of::<CellEntry>())
+            + index
     }
 }
 
@@ -211,7 +322,8 @@ mod tests {
     fn all_indexes_agree_and_store_only_occupied_cells() {
         let pairs = [(3u64, 7u32), (3, 9), (64, 1), (65, 2), (1000, 5)];
         for kind in [CellIndexKind::RankBitmap, CellIndexKind::Hash, CellIndexKind::Sorted] {
-            let s = SparseCells::from_sorted_pairs(&pairs, 10, kind);
+            let boxes = vec![(DVec3::ZERO, DVec3::ONE); 10];
+            let s = SparseCells::from_sorted_pairs(&pairs, 10, kind, &boxes);
             assert_eq!(s.occupied(), 4);
             assert_eq!(s.cell(3), &[7, 9]);
             assert_eq!(s.cell(64), &[1]);
@@ -219,7 +331,56 @@ mod tests {
             assert_eq!(s.cell(1000), &[5]);
             for empty in [0, 4, 63, 66, 999, 1023] {
                 assert!(s.cell(empty).is_empty(), "{kind:?} {empty}");
+                assert!(s.cell_entries(empty).is_empty(), "{kind:?} {empty}");
+            }
+            for code in [3, 64, 65, 1000] {
+                let listed: Vec<u32> = s.cell_entries(code).iter().map(|x| x.e).collect();
+                assert_eq!(listed, s.cell(code), "{kind:?} {code}");
             }
         }
+    }
+
+    /// The outward-rounded box of an entry meets every regular line whose slab test
+    /// ([`ray_box_meets_inv`]) meets the f64 box, on lines aimed at the boxes' corners,
+    /// edges and faces, and just beside them (a few ulps, where the test's rounding
+    /// decides), among 200,000; and it rejects the lines passing well beside the box.
+    #[test]
+    fn entry_boxes_keep_every_line_meeting_the_box() {
+        use crate::grid::box_overlap::ray_box_meets_inv;
+        use crate::grid::ray_sets::SplitMix64;
+        let mut rng = SplitMix64(31);
+        let (mut met, mut rejected) = (0, 0);
+        for i in 0..200_000u32 {
+            let c = rng.in_box(DVec3::splat(-1.0), DVec3::splat(1.0)) * 0.37;
+            let r = rng.in_box(DVec3::ZERO, DVec3::ONE) * 1e-3 + DVec3::splat(1e-9);
+            let (lo, hi) = (c - r, c + r);
+            let entry = CellEntry::outward(i, lo, hi);
+            let pick = |k: u32, a: f64, b: f64| if (i >> k) & 1 == 0 { a } else { b };
+            let mut target = DVec3::new(pick(0, lo.x, hi.x), pick(1, lo.y, hi.y), pick(2, lo.z, hi.z));
+            if i % 3 == 1 {
+                target.x = c.x;
+            }
+            if i % 4 == 0 {
+                // Lines passing beside the box.
+                target += r * 3.0 * rng.in_box(DVec3::splat(-1.0), DVec3::ONE).signum();
+            }
+            let nudge = f64::from(i % 7) - 3.0;
+            target += DVec3::splat(nudge * f64::EPSILON * c.abs().max_element().max(1e-300));
+            let origin = rng.in_box(DVec3::splat(-2.0), DVec3::splat(2.0));
+            let dir = target - origin;
+            let inv = DVec3::ONE / dir;
+            if !(dir.cmpne(DVec3::ZERO).all() && inv.is_finite()) {
+                continue;
+            }
+            let meets = ray_box_meets_inv(origin, dir, inv, lo, hi);
+            let kept = entry.line_meets(origin, inv);
+            assert!(kept || !meets, "{lo:?} {hi:?} {origin:?} {dir:?}");
+            met += usize::from(meets);
+            rejected += usize::from(!kept);
+        }
+        assert!(
+            met > 50_000 && rejected > 40_000,
+            "{met} lines met, {rejected} rejected"
+        );
     }
 }

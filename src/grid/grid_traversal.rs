@@ -23,6 +23,7 @@ use super::bounder::{CastEnd, FatElements, RayHit};
 use super::box_overlap::ray_box_span;
 use super::fat_probe::{HalfLine, ProbeRay};
 use super::grid_build::Grid;
+use super::grid_sparse::CellEntry;
 use glam::DVec3;
 use std::cell::RefCell;
 use std::cmp::Reverse;
@@ -262,7 +263,7 @@ impl Grid {
             let distance = self.brick_distance(&walk);
             let next = if distance == 0 {
                 cells += 1;
-                let list = self.cells.cell(walk.code);
+                let list = self.cells.cell_entries(walk.code);
                 if !list.is_empty() {
                     self.gather(scratch, elements, list, &probe_ray);
                 }
@@ -500,16 +501,33 @@ impl Grid {
     }
 
     /// Probes the not yet seen elements of an occupied cell's `list`, queueing the hits:
-    /// the new elements (through the mailbox), then their probes as one batch. Inlined
+    /// the new elements (through the mailbox) whose box the ray's line meets, then their
+    /// probes as one batch. The box test, on the entry's outward-rounded box
+    /// ([`CellEntry::line_meets`]), rejects only elements that have no hit on the ray,
+    /// in any cell, so the elements probed that hit, the cells they are probed in and
+    /// the order of the releases are unchanged; it is made for lines without a zero or
+    /// overflowing direction component ([`ProbeRay::is_regular`]; the others probe
+    /// every new element, as before). Inlined
     /// into the walk, with the batch's loop, so that the set-up of the probes (the
     /// ray's numbers as the tests use them) is made once per cast rather than once per
     /// occupied cell (15,650 to 15,060 instructions per random line).
     #[inline(always)]
-    fn gather<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, list: &[u32], ray: &ProbeRay) {
+    fn gather<E: FatElements + ?Sized>(
+        &self,
+        scratch: &mut CastScratch,
+        elements: &E,
+        list: &[CellEntry],
+        ray: &ProbeRay,
+    ) {
         scratch.stats.occupied += 1;
         scratch.stats.references += list.len() as u64;
+        let (regular, origin, inv) = (ray.is_regular(), ray.line.origin, ray.inv_dir);
         let mut n = 0;
-        for &e in list {
+        for b in list {
+            let e = b.e;
+            if regular && !b.line_meets(origin, inv) {
+                continue;
+            }
             if !scratch.first_sight(e) {
                 continue;
             }
