@@ -16,6 +16,12 @@
 //!   lines pass within ε of that border), so the end at `v` is open unless `e`'s
 //!   sub-swath is searched from the node (`vertex_partners`): it is split at the
 //!   event where its lines leave `r`, and the part from the node is received by `r`.
+//! - `bunny-cut-vertex-seek.obj` (7 faces): a vertex with four silhouette edges whose
+//!   node lands on a face `r`, where one of its edges' boundaries ends, and whose three
+//!   other silhouette edges have no sub-swath at the node (their midlines land
+//!   nowhere: the lines leave `r` and pass everything). Their swaths are searched from
+//!   the node (`seek_partners`): the lines near the vertex land on `r` up to an event,
+//!   and the sub-swaths from the node to the events close the boundary on `r`.
 //!
 //! The other open ends of the cuts (at nodes whose boundaries continue on faces the
 //! cut removed) are not these tests' subject.
@@ -142,18 +148,16 @@ fn a_boundary_ending_at_an_event_reaches_the_receiver_border() {
     let scene = cut("bunny-cut-event-border");
     let k = FilteredKernel::new();
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
-    let (graph, stats) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
-    assert_eq!(stats.events, 1, "{stats:?}");
+    let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
+    // The swath of the back face's edge (v0, v1), received by face 1 up to the event,
+    // where its lines come within ε of face 1's edge (v2, v3) and pass.
+    let (e, b, r) = (edge(&scene, 0, 1), edge(&scene, 2, 3), FaceId(1));
     let (i, event) = graph
         .nodes
         .iter()
         .enumerate()
-        .find(|(_, n)| n.kind == EslKind::DE)
-        .expect("an event");
-    // The swath of the back face's edge (v0, v1), received by face 1 up to the event,
-    // where its lines come within ε of face 1's edge (v2, v3) and pass.
-    let (e, b, r) = (edge(&scene, 0, 1), edge(&scene, 2, 3), FaceId(1));
-    assert_eq!(event.generators, [Generator::Edge(e)]);
+        .find(|(_, n)| n.kind == EslKind::DE && n.generators == [Generator::Edge(e)])
+        .expect("an event of e");
     assert!(event.met.contains(&Generator::Edge(b)), "{:?}", event.met);
     assert!(scene.face_edges(r).any(|x| x == b));
     let arc = graph
@@ -244,4 +248,58 @@ fn the_other_silhouette_edge_at_an_open_vertex_node_is_searched() {
     let x = oracle::cast_joined(&oracle_mesh(&scene), oracle_line(near.midline), &exact, BUNNY_EPS).expect("exact");
     assert!(x.valid, "{x:?}");
     assert_eq!(x.blocker.map(|b| b.element), Some(oracle::Elem::Face(r.0)));
+}
+
+#[test]
+fn the_bare_silhouette_edges_at_an_open_vertex_node_are_searched_from_it() {
+    let scene = cut("bunny-cut-vertex-seek");
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
+    let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
+    assert!(
+        check_graph(&scene, &graph).is_empty(),
+        "{:?}",
+        check_graph(&scene, &graph)
+    );
+    let run = sharp_shadows(&k, &hits, light(), BUNNY_EPS, &Default::default(), &());
+    assert_eq!(run.leaking_regions, 0);
+    let r = FaceId(0);
+    let (n, node) = graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, x)| x.kind == EslKind::DV && x.generators == [Generator::Vertex(VertexId(5))])
+        .expect("the vertex's node");
+    assert_eq!(node.blocker, Some(Element::Face(r)));
+    // The sub-swaths from the node to an event of their own edge, on r: the ones the
+    // search from the node adds.
+    let sought: Vec<&Arc> = graph
+        .arcs
+        .iter()
+        .filter(|a| a.ends.contains(&n))
+        .filter(|a| {
+            let other = &graph.nodes[a.ends[0] + a.ends[1] - n];
+            other.kind == EslKind::DE && other.generators == [Generator::Edge(a.edge)]
+        })
+        .collect();
+    assert_eq!(sought.len(), 3, "{sought:?}");
+    let mesh = oracle_mesh(&scene);
+    for a in &sought {
+        assert_eq!(a.receiver, Element::Face(r));
+        assert!(scene.edge_vertices(a.edge).contains(&VertexId(5)));
+        let natives = epsvis::midline_natives(&k, &scene, light(), a.edge, a.ends.map(|x| &graph.nodes[x]));
+        let exact: Vec<oracle::Gen> = natives.iter().filter_map(|g| common::oracle_gen(&scene, *g)).collect();
+        let x = oracle::cast_joined(&mesh, oracle_line(a.midline), &exact, BUNNY_EPS).expect("exact");
+        assert!(x.valid, "{x:?}");
+        assert_eq!(x.blocker.map(|b| b.element), Some(oracle::Elem::Face(r.0)));
+    }
+    // Without them the end at the vertex's node is open on r.
+    let mut without = graph.clone();
+    without.arcs.retain(|a| !sought.contains(&a));
+    let open = check_graph(&scene, &without);
+    assert!(
+        open.iter()
+            .any(|v| matches!(v, Violation::OpenEnd { node, face, .. } if *node == n && *face == r)),
+        "{open:?}"
+    );
 }

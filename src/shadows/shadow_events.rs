@@ -160,6 +160,53 @@ impl<K: Kernel + ?Sized, H: HitSource + ?Sized> Swath<'_, K, H> {
         Some((lo, self.event_node(last, &beyond)))
     }
 
+    /// The event where the swath, from the node `from` towards the point `to` of its
+    /// partition (parameters and node indices), stops landing on `surface`, and the
+    /// sub-swath from the node to it, if the line just off the node lands on it, the
+    /// line just before `to` does not, and the sub-swath's midline lands on it.
+    fn seek_from_node(&self, nodes: &[Node], [from, to]: [(f64, usize); 2], surface: &Surface) -> Option<(Arc, Node)> {
+        let tol = edge_tol(self.scene, self.e, self.eps);
+        let toward = if to.0 > from.0 { 1.0 } else { -1.0 };
+        let (inner, outer) = (
+            from.0 + toward * EVENT_BRACKET * tol,
+            to.0 - toward * EVENT_BRACKET * tol,
+        );
+        if (outer - inner) * toward <= 0.0 {
+            return None;
+        }
+        let natives = swath_natives(
+            self.k,
+            self.scene,
+            (self.light, self.e, self.midlines),
+            [&nodes[from.1], &nodes[to.1]],
+        );
+        let mut last = self.landing(&natives, inner).filter(|x| surface.holds(x.2))?;
+        let at_outer = self.landing(&natives, outer);
+        if surface.holds(at_outer.as_ref().and_then(|x| x.2)) {
+            return None;
+        }
+        let mut beyond = at_outer.map(|x| x.1.generators).unwrap_or_default();
+        let (mut lo, mut hi) = (inner, outer);
+        while (hi - lo).abs() > EVENT_BRACKET * tol {
+            let m = 0.5 * (lo + hi);
+            match self.landing(&natives, m) {
+                Some(x) if surface.holds(x.2) => (lo, last) = (m, x),
+                x => (hi, beyond) = (m, x.map(|x| x.1.generators).unwrap_or_default()),
+            }
+        }
+        let event = self.event_node(last, &beyond);
+        let swath = (self.light, self.e, self.eps, self.midlines);
+        let ends = if toward > 0.0 {
+            [(from.0, &nodes[from.1]), (lo, &event)]
+        } else {
+            [(lo, &event), (from.0, &nodes[from.1])]
+        };
+        let arc = validate_between(self.k, self.scene, self.hits, swath, ends)?;
+        surface
+            .holds(Some((arc.receiver, arc.receiver_point)))
+            .then_some((arc, event))
+    }
+
     /// The swath line at `s`, its cast and where it lands (the blocker, or the face a
     /// valid unblocked line grazes, [`grazed_receiver`]), if the cast is valid.
     fn landing(&self, natives: &[Generator], s: f64) -> Option<Landing> {
@@ -257,6 +304,16 @@ impl Surface {
         }
     }
 
+    /// The surface of face `f` alone.
+    fn of_face(scene: &Scene, f: FaceId, eps: f64) -> Surface {
+        Surface {
+            receiver: Element::Face(f),
+            receiver_points: scene.face_points(f).collect(),
+            faces: Vec::new(),
+            wide: eps * (1.0 + EPS_TEST_ETA),
+        }
+    }
+
     /// Whether a line landing on `x` at point `p` lands on this surface: `x` is its
     /// receiver or `p` lies within ε(1 + η) of it or of one of its faces.
     fn holds(&self, landing: Option<(Element, DVec3)>) -> bool {
@@ -302,23 +359,25 @@ pub(crate) fn number_events(events: &mut [Node]) {
 /// it (a line grazing an occluder's silhouette near the node where the boundaries
 /// meet), and the boundary drawn to the node is the one the shading needs. At an open
 /// end at a vertex's node the arcs of the vertex's other silhouette edges towards it
-/// are searched too ([`vertex_partners`]); searching every other arc at an open end's
-/// node closed more ends but made more regions leak.
+/// are searched too ([`vertex_partners`]), and its silhouette edges with no sub-swath
+/// at the node are searched from it ([`seek_partners`]); searching every other arc at
+/// an open end's node closed more ends but made more regions leak.
 pub(crate) fn place_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> (usize, usize)
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let mut sides: Vec<(usize, usize)> = open_ends(scene, graph)
+    let open: Vec<(usize, usize, FaceId)> = open_ends(scene, graph)
         .into_iter()
         .filter_map(|v| match v {
-            Violation::OpenEnd { arc, node, .. } => {
+            Violation::OpenEnd { arc, node, face } => {
                 let side = graph.arcs[arc].ends.iter().position(|&n| n == node)?;
-                Some((arc, side))
+                Some((arc, side, face))
             }
             _ => None,
         })
         .collect();
+    let mut sides: Vec<(usize, usize)> = open.iter().map(|&(arc, side, _)| (arc, side)).collect();
     let partners = vertex_partners(scene, graph, &sides);
     sides.extend(partners);
     sides.sort_unstable();
@@ -327,6 +386,7 @@ where
         return (0, 0);
     }
     let mut out = Refined::default();
+    seek_partners(k, hits, graph, scene, &open, &mut out);
     let mut replaced = vec![false; graph.arcs.len()];
     let mut at = 0;
     while at < sides.len() {
@@ -565,6 +625,78 @@ fn insert_nodes(nodes: &mut Vec<Node>, extra: Vec<Node>, arcs: &mut [Arc]) {
     for a in arcs {
         a.ends = a.ends.map(|i| new_index[i]);
     }
+}
+
+/// At an open end at a vertex's node on face `f` (`open`: arc, end, face), each
+/// silhouette edge `g` of the vertex with no sub-swath at the node is searched from
+/// the node: its sub-swath there was not kept (its midline blocked, or landing
+/// nowhere or elsewhere), while its lines near the vertex land on `f`, where the
+/// boundary continues. The change is found by bisection from the node towards the
+/// next point of `g`'s partition ([`Swath::seek_from_node`]); the event and the
+/// sub-swath from the node to it, validated by its own midline, are added to `out`.
+fn seek_partners<K, H>(
+    k: &K,
+    hits: &H,
+    graph: &Graph,
+    scene: &Scene,
+    open: &[(usize, usize, FaceId)],
+    out: &mut Refined,
+) where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let on = nodes_by_generator(&graph.nodes);
+    for (n, g, f) in bare_partners(scene, graph, open) {
+        let placed = sorted_on_edge(scene, &graph.nodes, &on, g, (graph.eps, Coincident::OnePoint));
+        let Some(at) = placed.iter().position(|p| p.1 == n) else {
+            continue;
+        };
+        let next = if at == 0 { placed.get(1) } else { placed.get(at - 1) };
+        let Some(&next) = next else { continue };
+        let swath = Swath {
+            k,
+            scene,
+            hits,
+            light: graph.light,
+            e: g,
+            eps: graph.eps,
+            midlines: Midlines::JoinedSilhouettes,
+            silhouettes: &graph.silhouettes,
+        };
+        let surface = Surface::of_face(scene, f, graph.eps);
+        if let Some((arc, event)) = swath.seek_from_node(&graph.nodes, [placed[at], next], &surface) {
+            let j = End::Event(out.events.len());
+            out.events.push(event);
+            let ends = if placed[at].0 < next.0 {
+                [End::Node(n), j]
+            } else {
+                [j, End::Node(n)]
+            };
+            out.arcs.push((arc, ends));
+        }
+    }
+}
+
+/// The (node, edge, face) of [`seek_partners`]: at each open end at a vertex's node on
+/// a face, the vertex's silhouette edges with no sub-swath at the node (in order, once).
+fn bare_partners(scene: &Scene, graph: &Graph, open: &[(usize, usize, FaceId)]) -> Vec<(usize, EdgeId, FaceId)> {
+    let mut seeds = Vec::new();
+    for &(arc, side, f) in open {
+        let n = graph.arcs[arc].ends[side];
+        let node = &graph.nodes[n];
+        let (EslKind::SV | EslKind::DV, [Generator::Vertex(v)]) = (node.kind, &node.generators[..]) else {
+            continue;
+        };
+        for g in scene.vertex_edges(*v) {
+            let bare = !graph.arcs.iter().any(|a| a.edge == g && a.ends.contains(&n));
+            if bare && graph.silhouettes.binary_search(&g).is_ok() {
+                seeds.push((n, g, f));
+            }
+        }
+    }
+    seeds.sort_unstable();
+    seeds.dedup();
+    seeds
 }
 
 /// The other ends at the vertex nodes of `sides` (arc, end): at an open end at an
