@@ -44,27 +44,6 @@ fn light() -> Light {
     Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize())
 }
 
-/// A scene of `tests/scenes/`.
-fn cut(name: &str) -> Scene {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/scenes/{name}.obj"));
-    let text = std::fs::read_to_string(path).expect("scene");
-    Scene::parse_obj(&text, name, &epsvis::LoadOptions::default())
-        .expect("scene")
-        .0
-}
-
-/// The edge between two vertices.
-fn edge(scene: &Scene, a: u32, b: u32) -> EdgeId {
-    scene
-        .edge_ids()
-        .find(|&e| {
-            let mut vs = scene.edge_vertices(e).map(|v| v.0);
-            vs.sort_unstable();
-            vs == [a.min(b), a.max(b)]
-        })
-        .expect("edge")
-}
-
 /// The distance from `p` to the segment `[a, b]`.
 fn segment_distance(p: DVec3, [a, b]: [DVec3; 2]) -> f64 {
     let t = ((p - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
@@ -145,19 +124,19 @@ fn assert_reaches_border(
 
 #[test]
 fn a_boundary_ending_at_an_event_reaches_the_receiver_border() {
-    let scene = cut("bunny-cut-event-border");
+    let scene = common::test_scene("bunny-cut-event-border");
     let k = FilteredKernel::new();
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
     let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
     // The swath of the back face's edge (v0, v1), received by face 1 up to the event,
     // where its lines come within ε of face 1's edge (v2, v3) and pass.
-    let (e, b, r) = (edge(&scene, 0, 1), edge(&scene, 2, 3), FaceId(1));
-    let (i, event) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, n)| n.kind == EslKind::DE && n.generators == [Generator::Edge(e)])
-        .expect("an event of e");
+    let (e, b, r) = (
+        common::edge_between(&scene, 0, 1),
+        common::edge_between(&scene, 2, 3),
+        FaceId(1),
+    );
+    let (i, event) = common::event_of(&graph, e);
+    assert_eq!(event.kind, EslKind::DE);
     assert!(event.met.contains(&Generator::Edge(b)), "{:?}", event.met);
     assert!(scene.face_edges(r).any(|x| x == b));
     let arc = graph
@@ -188,7 +167,7 @@ fn a_boundary_ending_at_an_event_reaches_the_receiver_border() {
 
 #[test]
 fn the_other_silhouette_edge_at_an_open_vertex_node_is_searched() {
-    let scene = cut("bunny-cut-vertex-partner");
+    let scene = common::test_scene("bunny-cut-vertex-partner");
     let k = FilteredKernel::new();
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
     let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
@@ -210,7 +189,7 @@ fn the_other_silhouette_edge_at_an_open_vertex_node_is_searched() {
     // The vertex's other silhouette edge e = (v1, v2): its sub-swath from the node is
     // received by r up to an event that met r's edge (v3, v4), and the part beyond is
     // received elsewhere.
-    let (e, b) = (edge(&scene, 1, 2), edge(&scene, 3, 4));
+    let (e, b) = (common::edge_between(&scene, 1, 2), common::edge_between(&scene, 3, 4));
     let near = graph
         .arcs
         .iter()
@@ -252,7 +231,7 @@ fn the_other_silhouette_edge_at_an_open_vertex_node_is_searched() {
 
 #[test]
 fn the_bare_silhouette_edges_at_an_open_vertex_node_are_searched_from_it() {
-    let scene = cut("bunny-cut-vertex-seek");
+    let scene = common::test_scene("bunny-cut-vertex-seek");
     let k = FilteredKernel::new();
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
     let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());

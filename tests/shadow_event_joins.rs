@@ -11,7 +11,7 @@
 //! the end is open.
 
 use epsvis::{
-    EdgeId, Element, EslKind, FaceId, FilteredKernel, Generator, GridHits, Light, Scene, Violation, check_graph,
+    Element, EslKind, FaceId, FilteredKernel, Generator, GridHits, Light, Scene, Violation, check_graph,
     edge_parameter, oracle_line, oracle_mesh, skeleton,
 };
 use epsvis_oracle as oracle;
@@ -55,18 +55,6 @@ fn plates() -> Scene {
     Scene::from_faces(v, vec![vec![0, 1, 2, 3], vec![4, 5, 6, 7], vec![8, 9, 10, 11]]).expect("scene")
 }
 
-/// The edge between two vertices.
-fn edge(scene: &Scene, a: u32, b: u32) -> EdgeId {
-    scene
-        .edge_ids()
-        .find(|&e| {
-            let mut vs = scene.edge_vertices(e).map(|v| v.0);
-            vs.sort_unstable();
-            vs == [a.min(b), a.max(b)]
-        })
-        .expect("edge")
-}
-
 #[test]
 fn an_event_splits_the_boundary_it_ends_on() {
     let scene = plates();
@@ -79,7 +67,7 @@ fn an_event_splits_the_boundary_it_ends_on() {
         "{:?}",
         check_graph(&scene, &graph)
     );
-    let (e, g) = (edge(&scene, 9, 10), edge(&scene, 5, 6));
+    let (e, g) = (common::edge_between(&scene, 9, 10), common::edge_between(&scene, 5, 6));
     let (i, event) = graph
         .nodes
         .iter()
@@ -138,9 +126,7 @@ const BUNNY_EPS: f64 = 2.5024663121209046e-6;
 /// the same natives, is valid.
 #[test]
 fn an_event_is_a_point_of_the_partition_of_the_edge_it_meets() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/bunny-cut-event-fill.obj");
-    let text = std::fs::read_to_string(path).expect("scene");
-    let (scene, _) = Scene::parse_obj(&text, "bunny-cut-event-fill", &epsvis::LoadOptions::default()).expect("scene");
+    let scene = common::test_scene("bunny-cut-event-fill");
     let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
     let k = FilteredKernel::new();
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
@@ -197,9 +183,7 @@ fn an_event_is_a_point_of_the_partition_of_the_edge_it_meets() {
 /// is consistent, and without the filled sub-swath the event's end on face 3 is open.
 #[test]
 fn an_event_is_joined_where_the_swath_lands_past_it() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/bunny-cut-event-beyond.obj");
-    let text = std::fs::read_to_string(path).expect("scene");
-    let (scene, _) = Scene::parse_obj(&text, "bunny-cut-event-beyond", &epsvis::LoadOptions::default()).expect("scene");
+    let scene = common::test_scene("bunny-cut-event-beyond");
     let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
     let k = FilteredKernel::new();
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
@@ -210,13 +194,13 @@ fn an_event_is_joined_where_the_swath_lands_past_it() {
         check_graph(&scene, &graph)
     );
     assert!(stats.event_joins >= 1, "{stats:?}");
-    let (e, g, far) = (edge(&scene, 3, 4), edge(&scene, 1, 2), FaceId(3));
-    let (i, event) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, n)| n.kind == EslKind::DE && n.generators == [Generator::Edge(e)])
-        .expect("an event of e");
+    let (e, g, far) = (
+        common::edge_between(&scene, 3, 4),
+        common::edge_between(&scene, 1, 2),
+        FaceId(3),
+    );
+    let (i, event) = common::event_of(&graph, e);
+    assert_eq!(event.kind, EslKind::DE);
     assert!(event.met.contains(&Generator::Edge(g)), "{:?}", event.met);
     let Some(Element::Face(own)) = event.blocker else {
         panic!("the event lands on a face: {:?}", event.blocker)

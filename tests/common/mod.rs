@@ -17,6 +17,39 @@ pub fn v(p: [f64; 3]) -> DVec3 {
     DVec3::from_array(p)
 }
 
+/// The edge between vertices `a` and `b` of `scene`.
+pub fn edge_between(scene: &Scene, a: u32, b: u32) -> epsvis::EdgeId {
+    scene
+        .edge_ids()
+        .find(|&e| {
+            let mut vs = scene.edge_vertices(e).map(|v| v.0);
+            vs.sort_unstable();
+            vs == [a.min(b), a.max(b)]
+        })
+        .expect("edge")
+}
+
+/// The first swath event (`SE` or `DE`, definition 18) of edge `e` in `graph`.
+pub fn event_of(graph: &epsvis::Graph, e: epsvis::EdgeId) -> (usize, &epsvis::Node) {
+    graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, n)| {
+            matches!(n.kind, epsvis::EslKind::SE | epsvis::EslKind::DE) && n.generators == [Generator::Edge(e)]
+        })
+        .expect("an event of the edge")
+}
+
+/// A scene of `tests/scenes/`, by its file name without `.obj`.
+pub fn test_scene(name: &str) -> Scene {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/scenes/{name}.obj"));
+    let text = std::fs::read_to_string(path).expect("scene");
+    Scene::parse_obj(&text, name, &epsvis::LoadOptions::default())
+        .expect("scene")
+        .0
+}
+
 /// The oracle's name of an occluder generator (an edge by its sorted vertex ids), if
 /// it is one (not on the light).
 pub fn oracle_gen(scene: &Scene, g: Generator) -> Option<oracle::Gen> {
