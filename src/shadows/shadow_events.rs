@@ -32,7 +32,7 @@ use super::shadow_validate::{Violation, open_ends};
 use crate::casting::{EslCast, HitSource};
 use crate::kernel::{EPS_TEST_ETA, Kernel};
 use crate::lines::Line;
-use crate::scene::{EdgeId, Element, FaceId, Scene, newell_normal, polygon_distance, segment_distance};
+use crate::scene::{EdgeId, Element, FaceId, Scene, VertexId, newell_normal, polygon_distance, segment_distance};
 use crate::stabbing::{EslKind, Generator, Light};
 use std::collections::BTreeMap;
 
@@ -80,7 +80,22 @@ struct Swath<'a, K: ?Sized, H: ?Sized> {
     silhouettes: &'a [EdgeId],
 }
 
-impl<K: Kernel + ?Sized, H: HitSource + ?Sized> Swath<'_, K, H> {
+impl<'a, K: Kernel + ?Sized, H: HitSource + ?Sized> Swath<'a, K, H> {
+    /// The swath of edge `e` in the sharp graph `graph`, its midlines cast with the
+    /// joined silhouettes (definition 15).
+    fn of_graph(k: &'a K, hits: &'a H, graph: &'a Graph, scene: &'a Scene, e: EdgeId) -> Self {
+        Swath {
+            k,
+            scene,
+            hits,
+            light: graph.light,
+            e,
+            eps: graph.eps,
+            midlines: Midlines::JoinedSilhouettes,
+            silhouettes: &graph.silhouettes,
+        }
+    }
+
     /// Adds the validated sub-swath `arc` between the catalogue nodes `arc.ends` to
     /// `out`, split at the events found towards its ends `sides` (0 or 1).
     fn push_refined(&self, nodes: &[Node], arc: Arc, sides: &[usize], out: &mut Refined) {
@@ -147,17 +162,32 @@ impl<K: Kernel + ?Sized, H: HitSource + ?Sized> Swath<'_, K, H> {
         if surface.holds(at_end.as_ref().and_then(|x| x.2)) {
             return None;
         }
-        let (mut lo, mut hi) = (mid, inner);
-        let mut last = self.landing(&natives, mid)?;
-        let mut beyond = at_end.map(|x| x.1.generators).unwrap_or_default();
+        let last = self.landing(&natives, mid)?;
+        let beyond = at_end.map(|x| x.1.generators).unwrap_or_default();
+        let (lo, last, beyond) = self.bisect(&natives, &surface, (mid, last), (inner, beyond));
+        Some((lo, self.event_node(last, &beyond)))
+    }
+
+    /// The change of receiver between `lo`, whose line lands on `surface` (its
+    /// landing `last`), and `hi`, whose line does not (the generators it met,
+    /// `beyond`), by bisection down to ε/8 along the edge: the last parameter on the
+    /// surface, its landing, and what the first line past it met.
+    fn bisect(
+        &self,
+        natives: &[Generator],
+        surface: &Surface,
+        (mut lo, mut last): (f64, Landing),
+        (mut hi, mut beyond): (f64, Vec<Generator>),
+    ) -> (f64, Landing, Vec<Generator>) {
+        let tol = edge_tol(self.scene, self.e, self.eps);
         while (hi - lo).abs() > EVENT_BRACKET * tol {
             let m = 0.5 * (lo + hi);
-            match self.landing(&natives, m) {
+            match self.landing(natives, m) {
                 Some(x) if surface.holds(x.2) => (lo, last) = (m, x),
                 x => (hi, beyond) = (m, x.map(|x| x.1.generators).unwrap_or_default()),
             }
         }
-        Some((lo, self.event_node(last, &beyond)))
+        (lo, last, beyond)
     }
 
     /// The event where the swath, from the node `from` towards the point `to` of its
@@ -180,20 +210,13 @@ impl<K: Kernel + ?Sized, H: HitSource + ?Sized> Swath<'_, K, H> {
             (self.light, self.e, self.midlines),
             [&nodes[from.1], &nodes[to.1]],
         );
-        let mut last = self.landing(&natives, inner).filter(|x| surface.holds(x.2))?;
+        let last = self.landing(&natives, inner).filter(|x| surface.holds(x.2))?;
         let at_outer = self.landing(&natives, outer);
         if surface.holds(at_outer.as_ref().and_then(|x| x.2)) {
             return None;
         }
-        let mut beyond = at_outer.map(|x| x.1.generators).unwrap_or_default();
-        let (mut lo, mut hi) = (inner, outer);
-        while (hi - lo).abs() > EVENT_BRACKET * tol {
-            let m = 0.5 * (lo + hi);
-            match self.landing(&natives, m) {
-                Some(x) if surface.holds(x.2) => (lo, last) = (m, x),
-                x => (hi, beyond) = (m, x.map(|x| x.1.generators).unwrap_or_default()),
-            }
-        }
+        let beyond = at_outer.map(|x| x.1.generators).unwrap_or_default();
+        let (lo, last, beyond) = self.bisect(&natives, surface, (inner, last), (outer, beyond));
         let event = self.event_node(last, &beyond);
         let swath = (self.light, self.e, self.eps, self.midlines);
         let ends = if toward > 0.0 {
@@ -394,16 +417,7 @@ where
         let these: Vec<usize> = sides[at..].iter().take_while(|x| x.0 == arc).map(|x| x.1).collect();
         at += these.len();
         let a = graph.arcs[arc].clone();
-        let swath = Swath {
-            k,
-            scene,
-            hits,
-            light: graph.light,
-            e: a.edge,
-            eps: graph.eps,
-            midlines: Midlines::JoinedSilhouettes,
-            silhouettes: &graph.silhouettes,
-        };
+        let swath = Swath::of_graph(k, hits, graph, scene, a.edge);
         let before = out.events.len();
         let mut one = Refined {
             arcs: Vec::new(),
@@ -653,16 +667,7 @@ fn seek_partners<K, H>(
         };
         let next = if at == 0 { placed.get(1) } else { placed.get(at - 1) };
         let Some(&next) = next else { continue };
-        let swath = Swath {
-            k,
-            scene,
-            hits,
-            light: graph.light,
-            e: g,
-            eps: graph.eps,
-            midlines: Midlines::JoinedSilhouettes,
-            silhouettes: &graph.silhouettes,
-        };
+        let swath = Swath::of_graph(k, hits, graph, scene, g);
         let surface = Surface::of_face(scene, f, graph.eps);
         if let Some((arc, event)) = swath.seek_from_node(&graph.nodes, [placed[at], next], &surface) {
             let j = End::Event(out.events.len());
@@ -683,11 +688,10 @@ fn bare_partners(scene: &Scene, graph: &Graph, open: &[(usize, usize, FaceId)]) 
     let mut seeds = Vec::new();
     for &(arc, side, f) in open {
         let n = graph.arcs[arc].ends[side];
-        let node = &graph.nodes[n];
-        let (EslKind::SV | EslKind::DV, [Generator::Vertex(v)]) = (node.kind, &node.generators[..]) else {
+        let Some(v) = vertex_of(&graph.nodes[n]) else {
             continue;
         };
-        for g in scene.vertex_edges(*v) {
+        for g in scene.vertex_edges(v) {
             let bare = !graph.arcs.iter().any(|a| a.edge == g && a.ends.contains(&n));
             if bare && graph.silhouettes.binary_search(&g).is_ok() {
                 seeds.push((n, g, f));
@@ -709,12 +713,11 @@ fn vertex_partners(scene: &Scene, graph: &Graph, sides: &[(usize, usize)]) -> Ve
     let mut out = Vec::new();
     for &(arc, side) in sides {
         let n = graph.arcs[arc].ends[side];
-        let node = &graph.nodes[n];
-        let (EslKind::SV | EslKind::DV, [Generator::Vertex(v)]) = (node.kind, &node.generators[..]) else {
+        let Some(v) = vertex_of(&graph.nodes[n]) else {
             continue;
         };
         for (j, b) in graph.arcs.iter().enumerate() {
-            if j == arc || !scene.edge_vertices(b.edge).contains(v) {
+            if j == arc || !scene.edge_vertices(b.edge).contains(&v) {
                 continue;
             }
             if let Some(end) = b.ends.iter().position(|&x| x == n) {
@@ -723,4 +726,12 @@ fn vertex_partners(scene: &Scene, graph: &Graph, sides: &[(usize, usize)]) -> Ve
         }
     }
     out
+}
+
+/// The vertex of an `SV` or `DV` node.
+fn vertex_of(node: &Node) -> Option<VertexId> {
+    match (node.kind, &node.generators[..]) {
+        (EslKind::SV | EslKind::DV, [Generator::Vertex(v)]) => Some(*v),
+        _ => None,
+    }
 }
