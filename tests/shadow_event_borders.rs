@@ -44,6 +44,18 @@ fn light() -> Light {
     Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize())
 }
 
+/// The `DV` node of vertex `v`, which lands on face `r`.
+fn vertex_node_on(graph: &Graph, v: VertexId, r: FaceId) -> usize {
+    let (n, node) = graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, x)| x.kind == EslKind::DV && x.generators == [Generator::Vertex(v)])
+        .expect("the vertex's node");
+    assert_eq!(node.blocker, Some(Element::Face(r)));
+    n
+}
+
 /// The distance from `p` to the segment `[a, b]`.
 fn segment_distance(p: DVec3, [a, b]: [DVec3; 2]) -> f64 {
     let t = ((p - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
@@ -172,13 +184,7 @@ fn the_other_silhouette_edge_at_an_open_vertex_node_is_searched() {
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
     let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
     let r = FaceId(1);
-    let (n, node) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, x)| x.kind == EslKind::DV && x.generators == [Generator::Vertex(VertexId(2))])
-        .expect("the vertex's node");
-    assert_eq!(node.blocker, Some(Element::Face(r)));
+    let n = vertex_node_on(&graph, VertexId(2), r);
     let open_at = |g: &Graph| {
         check_graph(&scene, g)
             .into_iter()
@@ -243,13 +249,7 @@ fn the_bare_silhouette_edges_at_an_open_vertex_node_are_searched_from_it() {
     let run = sharp_shadows(&k, &hits, light(), BUNNY_EPS, &Default::default(), &());
     assert_eq!(run.leaking_regions, 0);
     let r = FaceId(0);
-    let (n, node) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, x)| x.kind == EslKind::DV && x.generators == [Generator::Vertex(VertexId(5))])
-        .expect("the vertex's node");
-    assert_eq!(node.blocker, Some(Element::Face(r)));
+    let n = vertex_node_on(&graph, VertexId(5), r);
     // The sub-swaths from the node to an event of their own edge, on r: the ones the
     // search from the node adds.
     let sought: Vec<&Arc> = graph
