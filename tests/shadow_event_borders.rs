@@ -1,4 +1,4 @@
-//! Swath events at a receiver's border and at a vertex's node (definition 18), on two
+//! Swath events at a receiver's border and at a vertex's node (definition 18), on
 //! cuts of the bunny under a directional light, each reduced face by face to the faces
 //! its case needs.
 //!
@@ -22,6 +22,13 @@
 //!   nowhere: the lines leave `r` and pass everything). Their swaths are searched from
 //!   the node (`seek_partners`): the lines near the vertex land on `r` up to an event,
 //!   and the sub-swaths from the node to the events close the boundary on `r`.
+//! - `bunny-cut-event-rounds.obj` (8 faces): as in the third cut, a vertex whose node
+//!   lands on a face `r` and a silhouette edge `e` of it with no sub-swath at the node;
+//!   but searched from the node towards the far end of `e`, with the natives of that
+//!   end's node, the lines near the vertex are not valid. The first round places an
+//!   event halfway along `e` (from its sub-swath beyond); the second round searches
+//!   from the node towards that event, finds where the lines leave `r`, and the
+//!   sub-swath from the node closes the boundary on `r`.
 //!
 //! The other open ends of the cuts (at nodes whose boundaries continue on faces the
 //! cut removed) are not these tests' subject.
@@ -279,6 +286,89 @@ fn the_bare_silhouette_edges_at_an_open_vertex_node_are_searched_from_it() {
     assert!(
         open.iter()
             .any(|v| matches!(v, Violation::OpenEnd { node, face, .. } if *node == n && *face == r)),
+        "{open:?}"
+    );
+}
+
+#[test]
+fn a_second_round_searches_from_the_vertex_node_towards_the_first_rounds_event() {
+    let scene = common::test_scene("bunny-cut-event-rounds");
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
+    let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
+    assert!(
+        check_graph(&scene, &graph).is_empty(),
+        "{:?}",
+        check_graph(&scene, &graph)
+    );
+    let run = sharp_shadows(&k, &hits, light(), BUNNY_EPS, &Default::default(), &());
+    assert_eq!(run.leaking_regions, 0);
+    let (r, v) = (FaceId(2), VertexId(7));
+    let n = vertex_node_on(&graph, v, r);
+    // The one sub-swath from the node to an event of its own edge e, received by r.
+    let sought: Vec<&Arc> = graph
+        .arcs
+        .iter()
+        .filter(|a| a.ends.contains(&n))
+        .filter(|a| {
+            let other = &graph.nodes[a.ends[0] + a.ends[1] - n];
+            other.kind == EslKind::DE && other.generators == [Generator::Edge(a.edge)]
+        })
+        .collect();
+    assert_eq!(sought.len(), 1, "{sought:?}");
+    let a = sought[0];
+    assert_eq!(a.receiver, Element::Face(r));
+    assert!(scene.edge_vertices(a.edge).contains(&v));
+    // e has a second event, farther from the node: the first round's, the point the
+    // second round's search ran to.
+    let event = a.ends[0] + a.ends[1] - n;
+    let [p, q] = scene.edge_points(a.edge);
+    let at = |i: usize| epsvis::edge_parameter(graph.nodes[i].line, p, q);
+    let from_node = |i: usize| (at(i) - at(n)).abs();
+    let farther = graph.nodes.iter().enumerate().filter(|(i, x)| {
+        x.kind == EslKind::DE && x.generators == [Generator::Edge(a.edge)] && from_node(*i) > from_node(event)
+    });
+    assert_eq!(farther.count(), 1);
+
+    // The oracle's exact casts: the sub-swath's midline (with its natives) is valid and
+    // lands on r; the event's line (with e) is valid and, as the engine found it,
+    // blocked by nothing (the last line of the swath that crosses r farther than ε
+    // from its border, definition 18 with the grazed receiver of `shadow_grazing`).
+    let mesh = oracle_mesh(&scene);
+    let natives = epsvis::midline_natives(&k, &scene, light(), a.edge, a.ends.map(|x| &graph.nodes[x]));
+    let exact: Vec<oracle::Gen> = natives.iter().filter_map(|g| common::oracle_gen(&scene, *g)).collect();
+    let x = oracle::cast_joined(&mesh, oracle_line(a.midline), &exact, BUNNY_EPS).expect("exact");
+    assert!(x.valid, "{x:?}");
+    assert_eq!(x.blocker.map(|b| b.element), Some(oracle::Elem::Face(r.0)));
+    let own: Vec<oracle::Gen> = common::oracle_gen(&scene, Generator::Edge(a.edge))
+        .into_iter()
+        .collect();
+    let y = oracle::cast_joined(&mesh, oracle_line(graph.nodes[event].line), &own, BUNNY_EPS).expect("exact");
+    assert!(y.valid, "{y:?}");
+    assert_eq!(graph.nodes[event].blocker, None);
+    assert!(y.blocker.is_none(), "{y:?}");
+    let crossing = line_plane(graph.nodes[event].line, face_plane(&scene, r)).expect("crossing");
+    let c: Vec<DVec3> = scene.face_points(r).collect();
+    let normal = (c[1] - c[0]).cross(c[2] - c[0]);
+    for i in 0..3 {
+        let side = [c[i], c[(i + 1) % 3]];
+        assert!(
+            (side[1] - side[0]).cross(crossing - side[0]).dot(normal) > 0.0,
+            "inside r"
+        );
+        assert!(
+            segment_distance(crossing, side) > BUNNY_EPS,
+            "farther than ε from r's border"
+        );
+    }
+
+    // Without it the end at the vertex's node is open on r.
+    let mut without = graph.clone();
+    without.arcs.retain(|b| b != a);
+    let open = check_graph(&scene, &without);
+    assert!(
+        open.iter()
+            .any(|x| matches!(x, Violation::OpenEnd { node, face, .. } if *node == n && *face == r)),
         "{open:?}"
     );
 }

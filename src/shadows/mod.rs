@@ -5,6 +5,7 @@
 mod shadow_build;
 mod shadow_contact;
 mod shadow_enumerate;
+mod shadow_event_joins;
 mod shadow_events;
 mod shadow_graph;
 mod shadow_grazing;
@@ -26,7 +27,7 @@ pub use shadow_enumerate::{
     Candidate, Outcome, cast_candidate, cast_candidate_plain, edge_pair_candidates, silhouette_edges,
     silhouette_vertices, swath_edges, vertex_candidates, viewer_of, was_met,
 };
-pub use shadow_events::MAX_SWATH_EVENTS;
+pub use shadow_events::{MAX_EVENT_ROUNDS, MAX_SWATH_EVENTS};
 pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
 pub use shadow_overlap::OverlapStats;
 pub(crate) use shadow_pipeline::nearest_triangle;

@@ -21,12 +21,12 @@
 
 use glam::DVec3;
 
+use super::shadow_event_joins::join_events;
 use super::shadow_graph::{Arc, Graph, Node};
 use super::shadow_grazing::grazed_receiver;
-use super::shadow_receiver::{arc_pieces, face_plane, surface_pieces};
+use super::shadow_receiver::{face_plane, surface_pieces};
 use super::shadow_swath::{
-    Coincident, Midlines, edge_parameter, edge_tol, nodes_by_generator, sorted_on_edge, swath_cast, swath_natives,
-    validate_between,
+    Coincident, Midlines, edge_tol, nodes_by_generator, sorted_on_edge, swath_cast, swath_natives, validate_between,
 };
 use super::shadow_validate::{Violation, open_ends};
 use crate::casting::{EslCast, HitSource};
@@ -41,10 +41,16 @@ use std::collections::BTreeMap;
 /// several walls in a row); a bound against a search that would not end.
 pub const MAX_SWATH_EVENTS: usize = 4;
 
+/// At most this many rounds of event placement ([`place_events`]). On the bunny under
+/// the directional lights of the README the rounds stop by themselves, the second,
+/// third or fourth placing none; the bound keeps a chain of events, each opening an
+/// end that the next round searches, from running on.
+pub const MAX_EVENT_ROUNDS: usize = 6;
+
 /// The bisection stops when the bracket is this fraction of ε along the edge: the
 /// event is then within ε/8 of the change of receiver, far below the ε to which the
 /// partition itself places nodes (nodes closer than ε are one point, §5.2).
-const EVENT_BRACKET: f64 = 0.125;
+pub(super) const EVENT_BRACKET: f64 = 0.125;
 
 /// A swath line, its cast, and where it lands (element and point), if anywhere.
 type Landing = (Line, EslCast, Option<(Element, DVec3)>);
@@ -293,7 +299,7 @@ fn event_kind(light: Light) -> EslKind {
 /// The receiver surface of a sub-swath: its receiver (with its points: a face's
 /// polygon, an edge's endpoints or a vertex) and the faces its pieces cross
 /// ([`surface_pieces`]), with ε(1 + η).
-struct Surface {
+pub(super) struct Surface {
     receiver: Element,
     receiver_points: Vec<DVec3>,
     faces: Vec<(Vec<DVec3>, DVec3)>,
@@ -305,7 +311,7 @@ impl Surface {
         Surface::new(swath.scene, (swath.light, swath.eps, swath.silhouettes), arc)
     }
 
-    fn new(scene: &Scene, (light, eps, silhouettes): (Light, f64, &[EdgeId]), arc: &Arc) -> Surface {
+    pub(super) fn new(scene: &Scene, (light, eps, silhouettes): (Light, f64, &[EdgeId]), arc: &Arc) -> Surface {
         let pieces = surface_pieces(scene, (light, eps, silhouettes), arc);
         let mut ids: Vec<FaceId> = pieces.iter().map(|p| p.face).collect();
         ids.sort_unstable();
@@ -339,7 +345,7 @@ impl Surface {
 
     /// Whether a line landing on `x` at point `p` lands on this surface: `x` is its
     /// receiver or `p` lies within ε(1 + η) of it or of one of its faces.
-    fn holds(&self, landing: Option<(Element, DVec3)>) -> bool {
+    pub(super) fn holds(&self, landing: Option<(Element, DVec3)>) -> bool {
         landing.is_some_and(|(x, p)| {
             x == self.receiver
                 || self.near_receiver(p)
@@ -362,9 +368,14 @@ impl Surface {
 }
 
 /// Numbers the events that share a key otherwise (kind, generator, blocker) by their
-/// order in `events` (swaths in edge order, then along each edge), as roots.
-pub(crate) fn number_events(events: &mut [Node]) {
-    let mut seen: std::collections::BTreeMap<_, u8> = std::collections::BTreeMap::new();
+/// order in `events` (swaths in edge order, then along each edge), as roots, after
+/// those of the events already among `nodes` (placed by an earlier round).
+pub(crate) fn number_events(nodes: &[Node], events: &mut [Node]) {
+    let mut seen: BTreeMap<_, u8> = BTreeMap::new();
+    for n in nodes.iter().filter(|n| matches!(n.kind, EslKind::SE | EslKind::DE)) {
+        let count = seen.entry((n.kind, n.generators.clone(), n.blocker)).or_insert(0);
+        *count = (*count).max(n.root.saturating_add(1));
+    }
     for n in events.iter_mut() {
         let count = seen.entry((n.kind, n.generators.clone(), n.blocker)).or_insert(0);
         n.root = *count;
@@ -385,7 +396,32 @@ pub(crate) fn number_events(events: &mut [Node]) {
 /// are searched too ([`vertex_partners`]), and its silhouette edges with no sub-swath
 /// at the node are searched from it ([`seek_partners`]); searching every other arc at
 /// an open end's node closed more ends but made more regions leak.
+///
+/// The search runs in rounds, at most [`MAX_EVENT_ROUNDS`], until a round places no
+/// event: an event is a new point of its edge's partition, so in the next round a
+/// search from a vertex's node ([`seek_partners`]) runs towards it instead of towards
+/// a farther node, with that nearer end's generators as its midline natives
+/// (definition 15), and the sub-swaths split at it are searched from their own
+/// midlines.
 pub(crate) fn place_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> (usize, usize)
+where
+    K: Kernel + ?Sized,
+    H: HitSource + ?Sized,
+{
+    let (mut placed, mut joined) = (0, 0);
+    for _ in 0..MAX_EVENT_ROUNDS {
+        let (p, j) = place_round(k, hits, graph, scene);
+        placed += p;
+        joined += j;
+        if p == 0 {
+            break;
+        }
+    }
+    (placed, joined)
+}
+
+/// One round of [`place_events`]: the events of the arc ends open now.
+fn place_round<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> (usize, usize)
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
@@ -444,7 +480,7 @@ where
         });
         a
     }));
-    number_events(&mut out.events);
+    number_events(&graph.nodes, &mut out.events);
     insert_nodes(&mut graph.nodes, out.events, &mut arcs);
     graph.arcs = arcs;
     let joined = join_events(k, hits, graph, scene);
@@ -453,174 +489,6 @@ where
     arcs.dedup_by(|x, y| graph.arc_key(x) == graph.arc_key(y));
     graph.arcs = arcs;
     (placed, joined)
-}
-
-/// Joins each event to the boundary it ends on (definition 18). An event lies where
-/// its swath's lines come within ε of another silhouette edge `g` (one of the
-/// generators it met): past it the swath is received by `g`'s faces, and on the first
-/// receiver the boundary ends on `g`'s boundary, a T as at an exact SEE node, whose
-/// meeting point no node of `g`'s partition marks. The sub-swath of `g` that holds
-/// the point of `g` nearest the event's line (farther than ε/8 from its ends) and
-/// whose receiver surface holds the event's landing (on either side of the change,
-/// [`lands_on`]) is split there into two
-/// sub-swaths ending at the event, each validated by its own midline; if either is
-/// not valid the sub-swath is kept whole. Where no sub-swath of `g` reaches the
-/// event, the event is a point of `g`'s partition ([`fill_at_event`]). Returns how
-/// many sub-swaths were split or added.
-fn join_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> usize
-where
-    K: Kernel + ?Sized,
-    H: HitSource + ?Sized,
-{
-    let events: Vec<usize> = (0..graph.nodes.len())
-        .filter(|&i| matches!(graph.nodes[i].kind, EslKind::SE | EslKind::DE))
-        .collect();
-    let on = nodes_by_generator(&graph.nodes);
-    let mut joined = 0;
-    for i in events {
-        let node = &graph.nodes[i];
-        let own = node.generators.first().copied();
-        let others: Vec<EdgeId> = node
-            .met
-            .iter()
-            .filter_map(|g| match *g {
-                Generator::Edge(g) if Some(Generator::Edge(g)) != own => Some(g),
-                _ => None,
-            })
-            .filter(|g| graph.silhouettes.binary_search(g).is_ok())
-            .collect();
-        for g in others {
-            if let Some((at, halves)) = split_at_event(k, hits, graph, scene, (i, g)) {
-                graph.arcs.splice(at..=at, halves);
-                joined += 1;
-            } else {
-                let filled = fill_at_event(k, hits, graph, scene, (i, g), &on);
-                joined += filled.len();
-                graph.arcs.extend(filled);
-            }
-        }
-    }
-    joined
-}
-
-/// Where no sub-swath of `g` reaches the point of event `i` ([`join_events`]): the
-/// partition's sub-swath there was not valid at its midline (`g`'s lines are blocked
-/// over part of it and valid past a change no catalogue node marks, which the event
-/// marks). The event is one more point of `g`'s partition there: the sub-swaths
-/// between it and its neighbours in the partition (farther than ε/8 along `g`) that no
-/// sub-swath of `g` overlaps are validated, and each valid one whose receiver surface
-/// holds the event's landing is returned.
-fn fill_at_event<K, H>(
-    k: &K,
-    hits: &H,
-    graph: &Graph,
-    scene: &Scene,
-    (i, g): (usize, EdgeId),
-    on: &BTreeMap<Generator, Vec<usize>>,
-) -> Vec<Arc>
-where
-    K: Kernel + ?Sized,
-    H: HitSource + ?Sized,
-{
-    let (s, margin) = event_parameter(scene, graph, (i, g));
-    let of_g = || graph.arcs.iter().filter(|x| x.edge == g);
-    if of_g().any(|x| x.span[0] - margin <= s && s <= x.span[1] + margin) {
-        return Vec::new();
-    }
-    let placed = sorted_on_edge(scene, &graph.nodes, on, g, (graph.eps, Coincident::OnePoint));
-    let prev = placed
-        .iter()
-        .rev()
-        .find(|p| p.0 < s - margin)
-        .map(|&(sp, ip)| [(sp, ip), (s, i)]);
-    let next = placed
-        .iter()
-        .find(|p| p.0 > s + margin)
-        .map(|&(sn, inext)| [(s, i), (sn, inext)]);
-    let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
-    let mut out = Vec::new();
-    for ends in [prev, next].into_iter().flatten() {
-        let [(s0, i0), (s1, i1)] = ends;
-        if of_g().any(|x| x.span[0] < s1 && x.span[1] > s0) {
-            continue;
-        }
-        let pair = [(s0, &graph.nodes[i0]), (s1, &graph.nodes[i1])];
-        let Some(mut arc) = validate_between(k, scene, hits, swath, pair) else {
-            continue;
-        };
-        if lands_on(scene, graph, &arc, i) {
-            arc.ends = [i0, i1];
-            out.push(arc);
-        }
-    }
-    out
-}
-
-/// The parameter along `g` of its point nearest the line of event `i`, and ε/8 along
-/// `g` as a parameter margin.
-fn event_parameter(scene: &Scene, graph: &Graph, (i, g): (usize, EdgeId)) -> (f64, f64) {
-    let [a, b] = scene.edge_points(g);
-    let s = edge_parameter(graph.nodes[i].line, a, b);
-    (s, EVENT_BRACKET * edge_tol(scene, g, graph.eps))
-}
-
-/// Whether event `i` lands on the receiver surface of `arc`: its own landing (the
-/// last line on the searched sub-swath's surface), or where a sub-swath of its own
-/// edge beyond the change ends at it (the first receiver past the change, where the
-/// boundary may end on `arc`'s).
-fn lands_on(scene: &Scene, graph: &Graph, arc: &Arc, i: usize) -> bool {
-    let surface = Surface::new(scene, (graph.light, graph.eps, &graph.silhouettes), arc);
-    let event = &graph.nodes[i];
-    if surface.holds(event.blocker.zip(event.receiver_point)) {
-        return true;
-    }
-    let own = event.generators.first().copied();
-    graph
-        .arcs
-        .iter()
-        .filter(|b| Some(Generator::Edge(b.edge)) == own && b.ends.contains(&i))
-        .any(|b| {
-            let pieces = arc_pieces(scene, graph, b);
-            let at_event = if b.ends[0] == i { pieces.first() } else { pieces.last() };
-            let end = usize::from(b.ends[0] != i);
-            let toward = if end == 1 { 1.0 } else { -1.0 };
-            at_event.is_some_and(|p| {
-                (p.span[end] - b.span[end]) * toward >= 0.0
-                    && surface.holds(Some((Element::Face(p.face), p.points[end])))
-            })
-        })
-}
-
-/// The sub-swath of `g` that event `i` lies on ([`join_events`]) and its two halves
-/// split at the event, if both are valid.
-fn split_at_event<K, H>(
-    k: &K,
-    hits: &H,
-    graph: &Graph,
-    scene: &Scene,
-    (i, g): (usize, EdgeId),
-) -> Option<(usize, [Arc; 2])>
-where
-    K: Kernel + ?Sized,
-    H: HitSource + ?Sized,
-{
-    let event = &graph.nodes[i];
-    let (s, margin) = event_parameter(scene, graph, (i, g));
-    let at = graph
-        .arcs
-        .iter()
-        .position(|x| x.edge == g && x.span[0] + margin < s && s < x.span[1] - margin && !x.ends.contains(&i))?;
-    let arc = &graph.arcs[at];
-    if !lands_on(scene, graph, arc, i) {
-        return None;
-    }
-    let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
-    let [n0, n1] = arc.ends.map(|x| &graph.nodes[x]);
-    let mut lo = validate_between(k, scene, hits, swath, [(arc.span[0], n0), (s, event)])?;
-    let mut hi = validate_between(k, scene, hits, swath, [(s, event), (arc.span[1], n1)])?;
-    lo.ends = [arc.ends[0], i];
-    hi.ends = [i, arc.ends[1]];
-    Some((at, [lo, hi]))
 }
 
 /// Adds `extra` to the nodes (in key order) and renumbers the arcs' ends, which index
