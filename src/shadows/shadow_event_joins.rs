@@ -25,7 +25,7 @@ use std::collections::BTreeMap;
 /// sub-swaths ending at the event, each validated by its own midline; if either is
 /// not valid the sub-swath is kept whole. Where no sub-swath of `g` reaches the
 /// event, the event is a point of `g`'s partition ([`fill_at_event`]). Returns how
-/// many sub-swaths were split or added.
+/// many sub-swaths were split or added that the graph did not have.
 pub(super) fn join_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> usize
 where
     K: Kernel + ?Sized,
@@ -50,16 +50,24 @@ where
             .collect();
         for g in others {
             if let Some((at, halves)) = split_at_event(k, hits, graph, scene, (i, g)) {
+                joined += usize::from(halves.iter().any(|h| is_new(graph, h)));
                 graph.arcs.splice(at..=at, halves);
-                joined += 1;
             } else {
                 let filled = fill_at_event(k, hits, graph, scene, (i, g), &on);
-                joined += filled.len();
+                joined += filled.iter().filter(|a| is_new(graph, a)).count();
                 graph.arcs.extend(filled);
             }
         }
     }
     joined
+}
+
+/// Whether no arc of `graph` has the key of `arc`: a join in a later round of
+/// [`place_events`](super::shadow_events) may give a sub-swath an earlier one gave,
+/// which the arcs' deduplication removes and which is not counted again.
+fn is_new(graph: &Graph, arc: &Arc) -> bool {
+    let key = graph.arc_key(arc);
+    !graph.arcs.iter().any(|x| graph.arc_key(x) == key)
 }
 
 /// Where no sub-swath of `g` reaches the point of event `i` ([`join_events`]): the
