@@ -509,13 +509,14 @@ fn insert_nodes(nodes: &mut Vec<Node>, extra: Vec<Node>, arcs: &mut [Arc]) {
     }
 }
 
-/// At an open end at a vertex's node on face `f` (`open`: arc, end, face), each
-/// silhouette edge `g` of the vertex with no sub-swath at the node is searched from
-/// the node: its sub-swath there was not kept (its midline blocked, or landing
-/// nowhere or elsewhere), while its lines near the vertex land on `f`, where the
-/// boundary continues. The change is found by bisection from the node towards the
-/// next point of `g`'s partition ([`Swath::seek_from_node`]); the event and the
-/// sub-swath from the node to it, validated by its own midline, are added to `out`.
+/// At an open end at a vertex's node or an edge pair's node on face `f` (`open`: arc,
+/// end, face), each silhouette edge `g` of the vertex, or the pair's other edge, with
+/// no sub-swath at the node is searched from the node: its sub-swath there was not
+/// kept (its midline blocked, or landing nowhere or elsewhere), while its lines near
+/// the node land on `f`, where the boundary continues. The change is found by
+/// bisection from the node towards the next point of `g`'s partition, on both sides
+/// for an edge pair's node ([`Swath::seek_from_node`]); the event and the sub-swath
+/// from the node to it, validated by its own midline, are added to `out`.
 fn seek_partners<K, H>(
     k: &K,
     hits: &H,
@@ -533,33 +534,59 @@ fn seek_partners<K, H>(
         let Some(at) = placed.iter().position(|p| p.1 == n) else {
             continue;
         };
-        let next = if at == 0 { placed.get(1) } else { placed.get(at - 1) };
-        let Some(&next) = next else { continue };
         let swath = Swath::of_graph(k, hits, graph, scene, g);
         let surface = Surface::of_face(scene, f, graph.eps);
-        if let Some((arc, event)) = swath.seek_from_node(&graph.nodes, [placed[at], next], &surface) {
-            let j = End::Event(out.events.len());
-            out.events.push(event);
-            let ends = if placed[at].0 < next.0 {
-                [End::Node(n), j]
-            } else {
-                [j, End::Node(n)]
-            };
-            out.arcs.push((arc, ends));
+        for next in partition_neighbours(&placed, at, vertex_of(&graph.nodes[n]).is_some()) {
+            if let Some((arc, event)) = swath.seek_from_node(&graph.nodes, [placed[at], next], &surface) {
+                let j = End::Event(out.events.len());
+                out.events.push(event);
+                let ends = if placed[at].0 < next.0 {
+                    [End::Node(n), j]
+                } else {
+                    [j, End::Node(n)]
+                };
+                out.arcs.push((arc, ends));
+            }
         }
     }
 }
 
+/// The points of a partition `placed` to search towards from its point `at`: for a
+/// vertex's node, the next one inwards (the node is at an end of its edge); otherwise
+/// the one before and the one after.
+fn partition_neighbours(placed: &[(f64, usize)], at: usize, vertex: bool) -> Vec<(f64, usize)> {
+    let before = at.checked_sub(1).and_then(|i| placed.get(i));
+    let after = placed.get(at + 1);
+    let pick = match (vertex, at) {
+        (true, 0) => [after, None],
+        (true, _) => [before, None],
+        (false, _) => [before, after],
+    };
+    pick.into_iter().flatten().copied().collect()
+}
+
 /// The (node, edge, face) of [`seek_partners`]: at each open end at a vertex's node on
-/// a face, the vertex's silhouette edges with no sub-swath at the node (in order, once).
+/// a face, the vertex's silhouette edges with no sub-swath at the node; at an edge
+/// pair's node (`SEE`, `DEE`), the pair's other edge if it is a silhouette edge with
+/// none (in order, once).
 fn bare_partners(scene: &Scene, graph: &Graph, open: &[(usize, usize, FaceId)]) -> Vec<(usize, EdgeId, FaceId)> {
     let mut seeds = Vec::new();
     for &(arc, side, f) in open {
         let n = graph.arcs[arc].ends[side];
-        let Some(v) = vertex_of(&graph.nodes[n]) else {
-            continue;
+        let node = &graph.nodes[n];
+        let edges: Vec<EdgeId> = match (vertex_of(node), node.kind) {
+            (Some(v), _) => scene.vertex_edges(v).collect(),
+            (None, EslKind::SEE | EslKind::DEE) => node
+                .generators
+                .iter()
+                .filter_map(|g| match *g {
+                    Generator::Edge(x) if x != graph.arcs[arc].edge => Some(x),
+                    _ => None,
+                })
+                .collect(),
+            (None, _) => continue,
         };
-        for g in scene.vertex_edges(v) {
+        for g in edges {
             let bare = !graph.arcs.iter().any(|a| a.edge == g && a.ends.contains(&n));
             if bare && graph.silhouettes.binary_search(&g).is_ok() {
                 seeds.push((n, g, f));
