@@ -19,6 +19,8 @@
 //! * [`CellIndexKind::Sorted`]: binary search in the sorted codes; no extra memory,
 //!   the slowest (for comparison).
 
+use super::cell_entry::{CellEntry, CellFrame, QuantRay};
+use super::fat_probe::ProbeRay;
 use glam::DVec3;
 
 /// The largest total number of bits for which [`CellIndexKind::Auto`] uses the rank
@@ -65,94 +67,16 @@ const EMPTY: u64 = u64::MAX;
 /// Fibonacci hashing multiplier (2⁶⁴ / φ).
 const FIB: u64 = 0x9E37_79B9_7F4A_7C15;
 
-/// One reference of a cell's list as the walk reads it: the element and its box with
-/// the corners rounded outward to `f32` (28 bytes), so that the walk rejects an
-/// element whose box the ray's line misses from the list itself, read in sequence,
-/// without reading the element's records, which lie elsewhere in memory (on the
-/// bunny's random lines, 54.3 elements probed per line become 11.3).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct CellEntry {
-    lo: [f32; 3],
-    hi: [f32; 3],
-    /// The element.
-    pub(crate) e: u32,
-}
-
-impl CellEntry {
-    /// Element `e` with the box `[lo, hi]` rounded outward (a NaN corner becomes
-    /// infinite, so the box still contains `[lo, hi]` and holds no NaN).
-    fn outward(e: u32, lo: DVec3, hi: DVec3) -> CellEntry {
-        CellEntry {
-            e,
-            lo: lo.to_array().map(f32_down),
-            hi: hi.to_array().map(f32_up),
-        }
-    }
-
-    /// Whether the line `origin + t dir`, `t ∈ ℝ`, meets the box, for a line whose
-    /// direction has finite non-zero components and a finite reciprocal `inv`
-    /// ([`ProbeRay::is_regular`](super::fat_probe::ProbeRay::is_regular)).
-    ///
-    /// Conservative with respect to every smaller box: each slab parameter
-    /// `(c − o) · inv` is a product of a number that is not NaN and a finite non-zero
-    /// one, never a NaN, and rounding is monotone, so growing the box moves each slab's
-    /// entry down and its exit up, and the entries' maximum down and the exits'
-    /// minimum up. A line that misses this box therefore misses the element's own box
-    /// by the same slab test (that of
-    /// [`ray_box_meets_inv`](super::box_overlap::ray_box_meets_inv), which on such a
-    /// line makes the same operations, and of
-    /// [`ProbeRay::box_entry`](super::fat_probe::ProbeRay::box_entry), which also clips
-    /// to `[0, t_max]`): the element has no hit on it
-    /// ([`FatElements::probe`](super::bounder::FatElements::probe): the point at a key
-    /// lies in the element's box).
-    #[inline(always)]
-    pub(crate) fn line_meets(&self, origin: DVec3, inv: DVec3) -> bool {
-        let slab = |a: usize| {
-            let x = (f64::from(self.lo[a]) - origin[a]) * inv[a];
-            let y = (f64::from(self.hi[a]) - origin[a]) * inv[a];
-            if x < y { (x, y) } else { (y, x) }
-        };
-        let ((x0, x1), (y0, y1), (z0, z1)) = (slab(0), slab(1), slab(2));
-        let t0 = if x0 > y0 { x0 } else { y0 };
-        let t0 = if t0 > z0 { t0 } else { z0 };
-        let t1 = if x1 < y1 { x1 } else { y1 };
-        let t1 = if t1 < z1 { t1 } else { z1 };
-        t0 <= t1
-    }
-}
-
-/// `x` rounded to an `f32` not above it (`−∞` for a NaN).
-fn f32_down(x: f64) -> f32 {
-    let y = x as f32;
-    if y.is_nan() {
-        f32::NEG_INFINITY
-    } else if f64::from(y) > x {
-        y.next_down()
-    } else {
-        y
-    }
-}
-
-/// `x` rounded to an `f32` not below it (`+∞` for a NaN).
-fn f32_up(x: f64) -> f32 {
-    let y = x as f32;
-    if y.is_nan() {
-        f32::INFINITY
-    } else if f64::from(y) < x {
-        y.next_up()
-    } else {
-        y
-    }
-}
-
 /// The occupied cells of a grid and their element lists, as indices and, for the walk,
-/// as [`CellEntry`]s with the elements' boxes (the same order).
+/// as [`CellEntry`]s with the elements' boxes quantized in the frame of the union of
+/// the boxes (the same order; without a frame, none is tested).
 #[derive(Debug)]
 pub(crate) struct SparseCells {
     codes: Vec<u64>,
     offsets: Vec<u32>,
     elements: Vec<u32>,
     entries: Vec<CellEntry>,
+    frame: Option<CellFrame>,
     index: CellIndex,
 }
 
@@ -168,13 +92,7 @@ impl SparseCells {
         let mut codes = Vec::new();
         let mut offsets = Vec::new();
         let elements = pairs.iter().map(|&(_, e)| e).collect();
-        let entries = pairs
-            .iter()
-            .map(|&(_, e)| {
-                let (lo, hi) = boxes[e as usize];
-                CellEntry::outward(e, lo, hi)
-            })
-            .collect();
+        let (frame, entries) = quantized_entries(pairs, boxes);
         for (i, &(c, _)) in pairs.iter().enumerate() {
             if codes.last() != Some(&c) {
                 codes.push(c);
@@ -197,8 +115,16 @@ impl SparseCells {
             offsets,
             elements,
             entries,
+            frame,
             index,
         }
+    }
+
+    /// The line of `ray` in the frame of the entries' boxes, `None` when the walk may
+    /// not test them ([`CellFrame::ray`], or no frame).
+    #[inline]
+    pub(crate) fn quant_ray(&self, ray: &ProbeRay) -> Option<QuantRay> {
+        self.frame.as_ref()?.ray(ray)
     }
 
     /// The elements of the cell `code`, empty when the cell is not stored.
@@ -282,6 +208,27 @@ impl SparseCells {
     }
 }
 
+/// The frame of the union of `boxes` and the entries of `pairs` with their elements'
+/// boxes quantized in it; no frame (and unbounded entries) when a box does not fit.
+fn quantized_entries(pairs: &[(u64, u32)], boxes: &[(DVec3, DVec3)]) -> (Option<CellFrame>, Vec<CellEntry>) {
+    let (lo, hi) = boxes
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &(a, b)| {
+            (lo.min(a), hi.max(b))
+        });
+    let quantized = CellFrame::new(lo, hi).and_then(|frame| {
+        let entries: Option<Vec<CellEntry>> = pairs
+            .iter()
+            .map(|&(_, e)| {
+                let (lo, hi) = boxes[e as usize];
+                CellEntry::quantized(&frame, e, lo, hi)
+            })
+            .collect();
+        Some((Some(frame), entries?))
+    });
+    quantized.unwrap_or_else(|| (None, pairs.iter().map(|&(_, e)| CellEntry::unbounded(e)).collect()))
+}
+
 /// The bitmap over `2^total_bits` cells with the rank of each word.
 fn rank_bitmap(codes: &[u64], total_bits: u32) -> Vec<RankWord> {
     let words = (1usize << total_bits).div_ceil(64);
@@ -338,49 +285,5 @@ mod tests {
                 assert_eq!(listed, s.cell(code), "{kind:?} {code}");
             }
         }
-    }
-
-    /// The outward-rounded box of an entry meets every regular line whose slab test
-    /// ([`ray_box_meets_inv`]) meets the f64 box, on lines aimed at the boxes' corners,
-    /// edges and faces, and just beside them (a few ulps, where the test's rounding
-    /// decides), among 200,000; and it rejects the lines passing well beside the box.
-    #[test]
-    fn entry_boxes_keep_every_line_meeting_the_box() {
-        use crate::grid::box_overlap::ray_box_meets_inv;
-        use crate::grid::ray_sets::SplitMix64;
-        let mut rng = SplitMix64(31);
-        let (mut met, mut rejected) = (0, 0);
-        for i in 0..200_000u32 {
-            let c = rng.in_box(DVec3::splat(-1.0), DVec3::splat(1.0)) * 0.37;
-            let r = rng.in_box(DVec3::ZERO, DVec3::ONE) * 1e-3 + DVec3::splat(1e-9);
-            let (lo, hi) = (c - r, c + r);
-            let entry = CellEntry::outward(i, lo, hi);
-            let pick = |k: u32, a: f64, b: f64| if (i >> k) & 1 == 0 { a } else { b };
-            let mut target = DVec3::new(pick(0, lo.x, hi.x), pick(1, lo.y, hi.y), pick(2, lo.z, hi.z));
-            if i % 3 == 1 {
-                target.x = c.x;
-            }
-            if i % 4 == 0 {
-                // Lines passing beside the box.
-                target += r * 3.0 * rng.in_box(DVec3::splat(-1.0), DVec3::ONE).signum();
-            }
-            let nudge = f64::from(i % 7) - 3.0;
-            target += DVec3::splat(nudge * f64::EPSILON * c.abs().max_element().max(1e-300));
-            let origin = rng.in_box(DVec3::splat(-2.0), DVec3::splat(2.0));
-            let dir = target - origin;
-            let inv = DVec3::ONE / dir;
-            if !(dir.cmpne(DVec3::ZERO).all() && inv.is_finite()) {
-                continue;
-            }
-            let meets = ray_box_meets_inv(origin, dir, inv, lo, hi);
-            let kept = entry.line_meets(origin, inv);
-            assert!(kept || !meets, "{lo:?} {hi:?} {origin:?} {dir:?}");
-            met += usize::from(meets);
-            rejected += usize::from(!kept);
-        }
-        assert!(
-            met > 50_000 && rejected > 40_000,
-            "{met} lines met, {rejected} rejected"
-        );
     }
 }

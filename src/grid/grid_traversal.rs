@@ -21,9 +21,9 @@
 
 use super::bounder::{CastEnd, FatElements, RayHit};
 use super::box_overlap::ray_box_span;
+use super::cell_entry::{CellEntry, QuantRay};
 use super::fat_probe::{HalfLine, ProbeRay};
 use super::grid_build::Grid;
-use super::grid_sparse::CellEntry;
 use glam::DVec3;
 use std::cell::RefCell;
 use std::cmp::Reverse;
@@ -38,6 +38,10 @@ pub const RELEASE_MARGIN_REL: f64 = 1.0 / (1u64 << 30) as f64;
 
 /// The new elements of a cell probed as one batch ([`FatElements::probe_batch`]).
 const FRESH_BATCH: usize = 64;
+
+/// The references of a cell's list whose boxes are tested at a time, the kept ones
+/// written without a branch.
+const KEPT_CHUNK: usize = 64;
 
 /// Counters of the casts done with one scratch (report §7.1 measurements).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -68,6 +72,8 @@ pub struct CastScratch {
     stamp: u32,
     /// The new elements of a cell, probed once all are found.
     fresh: [u32; FRESH_BATCH],
+    /// The elements of a chunk of a cell's list whose boxes the line meets.
+    kept: [u32; KEPT_CHUNK],
     heap: HitQueue,
     /// The counters, accumulated over the casts.
     pub stats: CastStats,
@@ -79,6 +85,7 @@ impl Default for CastScratch {
             stamps: Vec::new(),
             stamp: 0,
             fresh: [0; FRESH_BATCH],
+            kept: [0; KEPT_CHUNK],
             heap: BinaryHeap::new(),
             stats: CastStats::default(),
         }
@@ -110,13 +117,14 @@ impl CastScratch {
     /// Marks element `e` seen; whether it was new. An index past the elements (which
     /// the grid never stores) counts as seen.
     #[inline(always)]
-    fn first_sight(&mut self, e: u32) -> bool {
+    fn mark_seen(&mut self, e: u32) -> bool {
         match self.stamps.get_mut(e as usize) {
-            Some(s) if *s != self.stamp => {
+            Some(s) => {
+                let new = *s != self.stamp;
                 *s = self.stamp;
-                true
+                new
             }
-            _ => false,
+            None => false,
         }
     }
 }
@@ -241,6 +249,7 @@ impl Grid {
             return CastEnd::Exhausted;
         };
         let probe_ray = ProbeRay::new(HalfLine { t_max: t1, ..*ray });
+        let quant = self.cells.quant_ray(&probe_ray);
         let margin = RELEASE_MARGIN_REL * self.scale / ray.dir.length();
         let mut walk = self.start(ray, t0);
         let mut t_cell = t0;
@@ -265,7 +274,7 @@ impl Grid {
                 cells += 1;
                 let list = self.cells.cell_entries(walk.code);
                 if !list.is_empty() {
-                    self.gather(scratch, elements, list, &probe_ray);
+                    self.gather(scratch, elements, list, &probe_ray, quant.as_ref());
                 }
                 self.advance(&mut walk, t1)
             } else {
@@ -502,12 +511,17 @@ impl Grid {
 
     /// Probes the not yet seen elements of an occupied cell's `list`, queueing the hits:
     /// the new elements (through the mailbox) whose box the ray's line meets, then their
-    /// probes as one batch. The box test, on the entry's outward-rounded box
-    /// ([`CellEntry::line_meets`]), rejects only elements that have no hit on the ray,
-    /// in any cell, so the elements probed that hit, the cells they are probed in and
-    /// the order of the releases are unchanged; it is made for lines without a zero or
-    /// overflowing direction component ([`ProbeRay::is_regular`]; the others probe
-    /// every new element, as before). Inlined
+    /// probes as one batch. The box test, on the entry's quantized box widened by the
+    /// bound of the rounding of the line's frame ([`CellEntry::line_meets`]), rejects
+    /// only elements that have no hit on the ray, in any cell, so the elements probed
+    /// that hit, the cells they are probed in and the order of the releases are
+    /// unchanged; it is made when `quant`, the line in the boxes' frame, is given
+    /// ([`CellFrame::ray`](super::cell_entry::CellFrame::ray): lines without a zero or
+    /// overflowing direction component, [`ProbeRay::is_regular`], from within some 2²³
+    /// grid extents; the others probe every new element, as before). The list is read
+    /// in chunks: each reference written to the chunk's buffer and kept by the box
+    /// test's outcome, then each kept element to the batch and kept by the mailbox's,
+    /// without a branch on either (both are unpredictable). Inlined
     /// into the walk, with the batch's loop, so that the set-up of the probes (the
     /// ray's numbers as the tests use them) is made once per cast rather than once per
     /// occupied cell (15,650 to 15,060 instructions per random line).
@@ -518,44 +532,58 @@ impl Grid {
         elements: &E,
         list: &[CellEntry],
         ray: &ProbeRay,
+        quant: Option<&QuantRay>,
     ) {
         scratch.stats.occupied += 1;
         scratch.stats.references += list.len() as u64;
-        let (regular, origin, inv) = (ray.is_regular(), ray.line.origin, ray.inv_dir);
+        let (filter, line) = match quant {
+            Some(q) => (true, *q),
+            None => (false, QuantRay::default()),
+        };
         let mut n = 0;
-        for b in list {
-            let e = b.e;
-            if regular && !b.line_meets(origin, inv) {
-                continue;
+        for chunk in list.chunks(KEPT_CHUNK) {
+            let mut m = 0;
+            for b in chunk {
+                scratch.kept[m] = b.e;
+                m += usize::from(!filter || b.line_meets(&line));
             }
-            if !scratch.first_sight(e) {
-                continue;
+            if n + m > FRESH_BATCH {
+                self.probe_fresh_early(scratch, elements, n, ray);
+                n = 0;
             }
-            if n < FRESH_BATCH {
+            for i in 0..m {
+                let e = scratch.kept[i];
                 scratch.fresh[n] = e;
-                n += 1;
-            } else {
-                self.probe_one(scratch, elements, e, ray);
+                n += usize::from(scratch.mark_seen(e));
             }
         }
+        self.probe_fresh(scratch, elements, n, ray);
+    }
+
+    /// [`Grid::probe_fresh`] before the batch could overflow (for the rare cell with
+    /// more new elements than a batch holds: out of line, so that the gathering stays
+    /// short).
+    #[cold]
+    #[inline(never)]
+    fn probe_fresh_early<E: FatElements + ?Sized>(
+        &self,
+        scratch: &mut CastScratch,
+        elements: &E,
+        n: usize,
+        ray: &ProbeRay,
+    ) {
+        self.probe_fresh(scratch, elements, n, ray);
+    }
+
+    /// Probes the first `n` elements of the scratch's batch, queueing the hits.
+    #[inline(always)]
+    fn probe_fresh<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, n: usize, ray: &ProbeRay) {
         scratch.stats.probes += n as u64;
         let (heap, hits) = (&mut scratch.heap, &mut scratch.stats.hits);
         elements.probe_batch(&scratch.fresh[..n], ray, &mut |e, t| {
             *hits += 1;
             heap.push(Reverse((t.to_bits(), e)));
         });
-    }
-
-    /// Probes one element, queueing a hit (for the rare cell with more new elements
-    /// than a batch holds: out of line, so that the gathering stays short).
-    #[cold]
-    #[inline(never)]
-    fn probe_one<E: FatElements + ?Sized>(&self, scratch: &mut CastScratch, elements: &E, e: u32, ray: &ProbeRay) {
-        scratch.stats.probes += 1;
-        if let Some(t) = elements.probe(e as usize, ray) {
-            scratch.stats.hits += 1;
-            scratch.heap.push(Reverse((t.to_bits(), e)));
-        }
     }
 }
 

@@ -7,7 +7,8 @@
 //! * [`bounder`], [`scene_elements`]: the bounder of §7.1 ("Elements") and the scene's
 //!   elements behind it;
 //! * [`grid_sizing`]: the report's rule for the number of cells, and a coarser one;
-//! * [`grid_sparse`], [`grid_build`]: the hollow array and the grid;
+//! * [`grid_sparse`], [`grid_build`]: the hollow array and the grid, and `cell_entry`:
+//!   the references of its cell lists with their quantized boxes;
 //! * [`grid_traversal`], [`grid_skip`]: the fat-ray walk with ordered, lazy release,
 //!   and its empty-space skipping;
 //! * [`ray_sphere`], [`ray_cylinder`], [`fat_probe`]: the geometric tests, and
@@ -19,6 +20,7 @@
 pub mod bounder;
 pub mod box_overlap;
 pub mod cast_brute;
+mod cell_entry;
 mod face_probe;
 pub mod fat_probe;
 pub mod grid_build;
