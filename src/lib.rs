@@ -110,11 +110,12 @@ pub use scene::{
 pub use shadows::{
     Arc, ArcKey, CONTACT_DEPTH_EPS, COORDINATE_ROUNDING_EPS, Candidate, Coincident, Graph, LEAK_PROBES,
     MAX_EVENT_ROUNDS, MAX_PIECE_FACES, MAX_SWATH_EVENTS, Midlines, Node, NodeKey, Outcome, OverlapStats, PhaseTimes,
-    Piece, Progress, SHADE_END_MARGIN_EPS, ShadowRun, SkeletonStats, Violation, arc_pieces, assert_well_formed,
-    cast_candidate, cast_candidate_plain, check_graph, edge_pair_candidates, edge_parameter, element_name,
-    face_constraints, face_plane, faces_away, generator_name, line_plane, midline_natives, nodes_by_generator,
-    point_shade, readable, rounded_point, shade_regions, sharp_shadows, silhouette_edges, silhouette_vertices,
-    skeleton, sub_swaths, swath_edges, swath_line, to_json, vertex_candidates, viewer_of, was_met,
+    Piece, Progress, SHADE_END_MARGIN_EPS, ShadingAudit, ShadowRun, SkeletonStats, Violation, arc_pieces,
+    assert_well_formed, audit_shading, cast_candidate, cast_candidate_plain, check_graph, edge_pair_candidates,
+    edge_parameter, element_name, face_constraints, face_plane, faces_away, generator_name, line_plane,
+    midline_natives, nodes_by_generator, point_shade, readable, rounded_point, shade_regions, sharp_shadows,
+    silhouette_edges, silhouette_vertices, skeleton, sub_swaths, swath_edges, swath_line, to_json, vertex_candidates,
+    viewer_of, was_met,
 };
 pub use soft::{
     AREA_LIGHT_PLANAR_REL, AREA_LIGHT_SIDE_REL, AREA_LIGHT_TURN_REL, AreaLight, AreaLightError, BOUNDARY_FRACTION_TOL,

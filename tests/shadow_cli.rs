@@ -78,6 +78,40 @@ fn directional_light_and_explicit_eps() {
 }
 
 #[test]
+fn audit_reports_the_triangles_shaded_against_their_own_cast() {
+    let out = scratch("audit");
+    let o = epsvis(&[
+        "shadow",
+        &scene("two-boxes"),
+        "--light",
+        "point:-1.3,6,0.2",
+        "--audit",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary = String::from_utf8_lossy(&o.stdout);
+    assert!(summary.contains("Audit: "), "{summary}");
+    assert!(
+        summary.contains("; 0 of those (0.0000% of their area), in 0 region(s)"),
+        "{summary}"
+    );
+    // An area light has no audit: a clear error, not a silent skip.
+    let r = epsvis(&[
+        "shadow",
+        &scene("two-boxes"),
+        "--light",
+        "area:-0.1,6,-0.1;0.1,6,-0.1;0.1,6,0.1",
+        "--audit",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("--audit applies to point and directional lights"));
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
 fn bad_input_gets_a_message_and_exit_code_2() {
     let out = scratch("bad");
     let o = out.to_str().unwrap();

@@ -5,6 +5,9 @@
 //!
 //! - A gap planted in a graph (one arc on the receiver with the most arcs removed) makes a region leak, and the
 //!   intact graph has none: the diagnostic still sees gaps.
+//! - The audit of a run (`audit_shading`, every triangle cast from its incenter) finds
+//!   nothing on the intact run of the two boxes, and exactly the clear triangles of a
+//!   region whose shade is flipped.
 //! - Literal regression of the spheres over a floor (`spheres_over_floor(100_000)`, the
 //!   largest scene of `bench shadow --scaling`): near a sphere's terminator the ray to
 //!   the centroid of a front face passes within ε of the neighbouring face's edge at a
@@ -18,8 +21,8 @@
 mod common;
 
 use epsvis::{
-    FaceId, FilteredKernel, GridHits, Light, Scene, Shade, check_graph, face_constraints, light_above, mesh_face,
-    point_shade, shade_regions, skeleton, spheres_over_floor,
+    FaceId, FilteredKernel, GridHits, Light, Scene, Shade, audit_shading, check_graph, face_constraints, light_above,
+    mesh_face, point_shade, shade_regions, sharp_shadows, skeleton, spheres_over_floor,
 };
 use glam::DVec3;
 
@@ -89,4 +92,45 @@ fn a_front_face_near_a_terminator_is_lit() {
         let shade = point_shade(&k, &scene, &hits, light, FaceId(f), DVec3::from(p), eps);
         assert_eq!(shade, Shade::Lit, "face {f} at {p:?}");
     }
+}
+
+#[test]
+fn the_audit_finds_a_region_shaded_against_its_triangles() {
+    let s = common::shadow::corpus_shadow_scenes(200)
+        .into_iter()
+        .find(|s| s.name == "shadow/two-boxes")
+        .expect("the two boxes");
+    let eps = s.scene.default_eps();
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&s.scene, &k, eps);
+    let contacts = common::shadow::contacts(&s.scene, eps);
+    let mut run = sharp_shadows(&k, &hits, s.light, eps, &contacts, &());
+    let intact = audit_shading(&k, &hits, s.light, eps, &run);
+    assert_eq!(intact.misshaded, 0, "{intact:?}");
+    assert!(intact.clear > intact.triangles / 2, "{intact:?}");
+    // The umbra region with the most triangles, on a face turned to the light: flipped
+    // to lit, each of its triangles whose own cast is clear is shaded against it.
+    let (f, r, count) = (0..run.meshes.len())
+        .flat_map(|f| {
+            let m = &run.meshes[f];
+            let shades = &run.shades[f];
+            (0..shades.len()).map(move |r| {
+                let n = m.triangle_region.iter().filter(|&&x| x as usize == r).count();
+                (f, r, if shades[r] == Shade::Umbra { n } else { 0 })
+            })
+        })
+        .filter(|&(f, _, _)| !epsvis::faces_away(&s.scene, FaceId(f as u32), s.light, eps))
+        .max_by_key(|&(_, _, n)| n)
+        .expect("a region");
+    assert!(count >= 2, "an umbra region of several triangles");
+    run.shades[f][r] = Shade::Lit;
+    let flipped = audit_shading(&k, &hits, s.light, eps, &run);
+    // The intact run had none misshaded, so every clear triangle of the region had its
+    // own shade umbra: flipped, they all are, and no other.
+    assert_eq!(flipped.clear, intact.clear);
+    assert_eq!(flipped.regions, 1, "{flipped:?}");
+    assert!(flipped.misshaded >= 1 && flipped.misshaded <= count, "{flipped:?}");
+    assert!(flipped.misshaded_area > 0.0 && flipped.misshaded_fraction() < 1.0);
+    run.shades[f][r] = Shade::Umbra;
+    assert_eq!(audit_shading(&k, &hits, s.light, eps, &run), intact);
 }

@@ -1,5 +1,5 @@
 //! `epsvis shadow SCENE.obj --light point:X,Y,Z | dir:X,Y,Z | area[:X,Y,Z;X,Y,Z;…]
-//! [--eps E] --out DIR`: the sharp shadows of a point or directional light (report
+//! [--eps E] [--audit] --out DIR`: the sharp shadows of a point or directional light (report
 //! §6.3), or the soft shadows of an area light (§6.4, in [`super::shadow_soft`]): the
 //! graph (`graph.json`), the scene subdivided along the shadow boundaries (`mesh.obj`,
 //! with `mesh.mtl`) and a picture (`shadows.svg`).
@@ -14,8 +14,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use super::{CliError, emit, positive_number};
 use epsvis::{
     DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Progress, Scene, Shade,
-    ShadowRun, Stroke, View, arc_pieces, check_graph, element_name, render_svg, rounded_point, sharp_shadows, to_json,
-    write_mtl, write_obj,
+    ShadowRun, Stroke, View, arc_pieces, audit_shading, check_graph, element_name, render_svg, rounded_point,
+    sharp_shadows, to_json, write_mtl, write_obj,
 };
 
 /// The options of `shadow`.
@@ -40,6 +40,11 @@ pub struct Args {
     /// VERTEX_SAMPLES_PER_SIDE (4)].
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
     pub light_samples: Option<u32>,
+    /// Point and directional lights: cast every triangle of the output from its
+    /// incenter and report those shaded against their region (a check of the
+    /// boundaries' gaps that the shading's probes missed; one cast per triangle).
+    #[arg(long)]
+    pub audit: bool,
 }
 
 /// The light of `--light`.
@@ -127,6 +132,11 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     }
     let light = match &args.light {
         LightSpec::Sharp(light) => *light,
+        _ if args.audit => {
+            return Err(CliError::Invalid(
+                "--audit applies to point and directional lights (sharp shadows) only".to_owned(),
+            ));
+        }
         spec => return super::shadow_soft::run(args, scene, spec, start),
     };
     if let Light::Point(p) = light {
@@ -151,12 +161,13 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     write_outputs(&args.out, &scene, &run, &imesh, &contacts)?;
     let output = t.elapsed();
     let violations = check_graph(&scene, &run.graph).len();
+    let audit = args.audit.then(|| audit_text(&k, &hits, light, eps, &run));
     let times = Times {
         setup,
         output,
         total: start.elapsed(),
     };
-    emit(&summary(
+    let text = summary(
         args,
         &scene,
         eps,
@@ -164,7 +175,30 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         violations,
         imesh.stats().contact_edges_on_faces + imesh.stats().intersection_edges,
         times,
-    ))
+    );
+    emit(&(text + &audit.unwrap_or_default()))
+}
+
+/// The line of `--audit` ([`audit_shading`]).
+fn audit_text(
+    k: &FilteredKernel,
+    hits: &GridHits<'_, FilteredKernel>,
+    light: Light,
+    eps: f64,
+    run: &ShadowRun,
+) -> String {
+    let t = Instant::now();
+    let a = audit_shading(k, hits, light, eps, run);
+    format!(
+        "Audit: {} of {} triangles have a clear shade of their own; {} of those ({:.4}% of their area), in {} region(s), \
+         are shaded against it; {} ms.\n",
+        a.clear,
+        a.triangles,
+        a.misshaded,
+        100.0 * a.misshaded_fraction(),
+        a.regions,
+        t.elapsed().as_millis()
+    )
 }
 
 pub(super) fn check_point_light(scene: &Scene, p: DVec3) -> Result<(), CliError> {

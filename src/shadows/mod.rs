@@ -2,6 +2,7 @@
 //! partitioned and validated into the graph, its invariants and serialization, and the
 //! receivers' constraints and shades.
 
+mod shadow_audit;
 mod shadow_build;
 mod shadow_contact;
 mod shadow_enumerate;
@@ -20,6 +21,7 @@ mod shadow_swath;
 mod shadow_validate;
 mod shadow_vertex_merge;
 
+pub use shadow_audit::{ShadingAudit, audit_shading};
 pub use shadow_build::{PhaseTimes, Progress, SkeletonStats, skeleton};
 pub use shadow_contact::CONTACT_DEPTH_EPS;
 pub(crate) use shadow_enumerate::point_segment_distance;
