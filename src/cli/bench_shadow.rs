@@ -9,8 +9,8 @@ use std::time::{Duration, Instant};
 
 use super::{CliError, emit, positive_number};
 use epsvis::{
-    FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, check_graph, light_above, sharp_shadows,
-    spheres_over_floor, with_floor,
+    FilteredKernel, GridHits, IMesh, Light, LoadOptions, Scene, ShadingAudit, audit_shading, check_graph, light_above,
+    sharp_shadows, spheres_over_floor, with_floor,
 };
 
 /// The floor added by `--floor` extends this many scene diagonals around the scene.
@@ -40,6 +40,10 @@ pub struct ShadowArgs {
     /// Cast every line through the grid, without the point light's light buffer.
     #[arg(long)]
     pub grid_only: bool,
+    /// Audit each run's shading (every output triangle cast from its incenter, as
+    /// `shadow --audit`), after its times are taken.
+    #[arg(long)]
+    pub audit: bool,
 }
 
 /// The default of `--repeat`.
@@ -49,7 +53,7 @@ const DEFAULT_REPEAT: usize = 3;
 fn best_run(scene: &Scene, light: Light, eps: f64, threads: usize, args: &ShadowArgs) -> Result<Timing, CliError> {
     let mut best: Option<Timing> = None;
     for _ in 0..args.repeat.max(1) {
-        let t = time_run(scene, light, eps, threads, args.grid_only)?;
+        let t = time_run(scene, light, eps, threads, (args.grid_only, args.audit))?;
         let graph = |t: &Timing| t.enumeration + t.casting + t.swaths;
         if best.as_ref().is_none_or(|b| graph(&t) < graph(b)) {
             best = Some(t);
@@ -70,9 +74,17 @@ struct Timing {
     arcs: usize,
     violations: usize,
     leaking: usize,
+    /// The audit of the shading, with `--audit`.
+    audit: Option<ShadingAudit>,
 }
 
-fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize, grid_only: bool) -> Result<Timing, CliError> {
+fn time_run(
+    scene: &Scene,
+    light: Light,
+    eps: f64,
+    threads: usize,
+    (grid_only, audit): (bool, bool),
+) -> Result<Timing, CliError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -89,17 +101,19 @@ fn time_run(scene: &Scene, light: Light, eps: f64, threads: usize, grid_only: bo
         let contacts = imesh.segments_by_face();
         let setup = start.elapsed();
         let run = sharp_shadows(&k, &hits, light, eps, &contacts, &());
+        let total = start.elapsed();
         Timing {
             setup,
             enumeration: run.stats.times.enumeration,
             casting: run.stats.times.casting,
             swaths: run.stats.times.swaths,
             meshing: run.meshing,
-            total: start.elapsed(),
+            total,
             nodes: run.graph.nodes.len(),
             arcs: run.graph.arcs.len(),
             violations: check_graph(scene, &run.graph).len(),
             leaking: run.leaking_regions,
+            audit: audit.then(|| audit_shading(&k, &hits, light, eps, &run)),
         }
     }))
 }
@@ -127,6 +141,17 @@ fn row(out: &mut String, label: &str, threads: usize, t: &Timing) {
         t.violations,
         t.leaking
     );
+    if let Some(a) = &t.audit {
+        let _ = writeln!(
+            out,
+            "{:24} audit: {} of {} clear triangles ({:.5}% of their area) in {} region(s) shaded against their own cast",
+            "",
+            a.misshaded,
+            a.clear,
+            100.0 * a.misshaded_fraction(),
+            a.regions
+        );
+    }
 }
 
 /// Runs `bench shadow`.
