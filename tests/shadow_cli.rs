@@ -96,7 +96,7 @@ fn audit_reports_the_triangles_shaded_against_their_own_cast() {
         summary.contains("; 0 of those (0.0000% of their area), in 0 region(s)"),
         "{summary}"
     );
-    // An area light has no audit: a clear error, not a silent skip.
+    // An area light's regions are audited with their soft shades.
     let r = epsvis(&[
         "shadow",
         &scene("two-boxes"),
@@ -106,8 +106,13 @@ fn audit_reports_the_triangles_shaded_against_their_own_cast() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(r.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&r.stderr).contains("--audit applies to point and directional lights"));
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let summary = String::from_utf8_lossy(&r.stdout);
+    assert!(summary.contains("Audit: "), "{summary}");
+    assert!(
+        summary.contains("; 0 of those (0.0000% of their area), in 0 region(s)"),
+        "{summary}"
+    );
     let _ = std::fs::remove_dir_all(&out);
 }
 

@@ -7,7 +7,7 @@
 //!   intact graph has none: the diagnostic still sees gaps.
 //! - The audit of a run (`audit_shading`, every triangle cast from its incenter) finds
 //!   nothing on the intact run of the two boxes, and exactly the clear triangles of a
-//!   region whose shade is flipped.
+//!   region whose shade is flipped; so does the soft audit under an area light.
 //! - Literal regression of the spheres over a floor (`spheres_over_floor(100_000)`, the
 //!   largest scene of `bench shadow --scaling`): near a sphere's terminator the ray to
 //!   the centroid of a front face passes within ε of the neighbouring face's edge at a
@@ -133,4 +133,45 @@ fn the_audit_finds_a_region_shaded_against_its_triangles() {
     assert!(flipped.misshaded_area > 0.0 && flipped.misshaded_fraction() < 1.0);
     run.shades[f][r] = Shade::Umbra;
     assert_eq!(audit_shading(&k, &hits, s.light, eps, &run), intact);
+}
+
+#[test]
+fn the_soft_audit_finds_a_region_shaded_against_its_triangles() {
+    let s = common::shadow::corpus_shadow_scenes(200)
+        .into_iter()
+        .find(|s| s.name == "shadow/two-boxes")
+        .expect("the two boxes");
+    let eps = s.scene.default_eps();
+    let light = epsvis::AreaLight::new(vec![
+        DVec3::new(-0.1, 6.0, -0.1),
+        DVec3::new(0.1, 6.0, -0.1),
+        DVec3::new(0.1, 6.0, 0.1),
+    ])
+    .expect("a light");
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&s.scene, &k, eps);
+    let contacts = common::shadow::contacts(&s.scene, eps);
+    let mut run = epsvis::soft_shadows(&k, &hits, &light, eps, &contacts, 2, &()).expect("a run");
+    let intact = epsvis::audit_soft_shading(&k, &hits, &light, eps, &run).expect("an audit");
+    assert_eq!(intact.misshaded, 0, "{intact:?}");
+    assert_eq!(intact.clear, intact.triangles, "every soft shade counts as clear");
+    // The region with the most triangles takes another shade: each of its triangles
+    // is shaded against it, and no other.
+    let (f, r, count) = (0..run.meshes.len())
+        .flat_map(|f| {
+            let m = &run.meshes[f];
+            (0..run.shades[f].len())
+                .map(move |r| (f, r, m.triangle_region.iter().filter(|&&x| x as usize == r).count()))
+        })
+        .max_by_key(|&(_, _, n)| n)
+        .expect("a region");
+    let was = run.shades[f][r];
+    run.shades[f][r] = if was == Shade::Lit { Shade::Umbra } else { Shade::Lit };
+    let flipped = epsvis::audit_soft_shading(&k, &hits, &light, eps, &run).expect("an audit");
+    assert_eq!((flipped.misshaded, flipped.regions), (count, 1), "{flipped:?}");
+    run.shades[f][r] = was;
+    assert_eq!(
+        epsvis::audit_soft_shading(&k, &hits, &light, eps, &run).expect("an audit"),
+        intact
+    );
 }

@@ -14,8 +14,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use super::{CliError, emit, positive_number};
 use epsvis::{
     DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Light, LoadOptions, Progress, Scene, Shade,
-    ShadowRun, Stroke, View, arc_pieces, audit_shading, check_graph, element_name, render_svg, rounded_point,
-    sharp_shadows, to_json, write_mtl, write_obj,
+    ShadingAudit, ShadowRun, Stroke, View, arc_pieces, audit_shading, check_graph, element_name, render_svg,
+    rounded_point, sharp_shadows, to_json, write_mtl, write_obj,
 };
 
 /// The options of `shadow`.
@@ -40,9 +40,9 @@ pub struct Args {
     /// VERTEX_SAMPLES_PER_SIDE (4)].
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
     pub light_samples: Option<u32>,
-    /// Point and directional lights: cast every triangle of the output from its
-    /// incenter and report those shaded against their region (a check of the
-    /// boundaries' gaps that the shading's probes missed; one cast per triangle).
+    /// Shade every triangle of the output from its incenter and report those shaded
+    /// against their region (a check of the boundaries' gaps that the shading's probes
+    /// missed; one cast per triangle, for an area light one shading).
     #[arg(long)]
     pub audit: bool,
 }
@@ -132,11 +132,6 @@ pub fn run(args: &Args) -> Result<(), CliError> {
     }
     let light = match &args.light {
         LightSpec::Sharp(light) => *light,
-        _ if args.audit => {
-            return Err(CliError::Invalid(
-                "--audit applies to point and directional lights (sharp shadows) only".to_owned(),
-            ));
-        }
         spec => return super::shadow_soft::run(args, scene, spec, start),
     };
     if let Light::Point(p) = light {
@@ -189,6 +184,11 @@ fn audit_text(
 ) -> String {
     let t = Instant::now();
     let a = audit_shading(k, hits, light, eps, run);
+    audit_line(&a, t.elapsed())
+}
+
+/// The summary's line for the audit `a`, which took `took`.
+pub(super) fn audit_line(a: &ShadingAudit, took: Duration) -> String {
     format!(
         "Audit: {} of {} triangles have a clear shade of their own; {} of those ({:.4}% of their area), in {} region(s), \
          are shaded against it; {} ms.\n",
@@ -197,7 +197,7 @@ fn audit_text(
         a.misshaded,
         100.0 * a.misshaded_fraction(),
         a.regions,
-        t.elapsed().as_millis()
+        took.as_millis()
     )
 }
 

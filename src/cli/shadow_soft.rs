@@ -15,8 +15,8 @@ use super::emit;
 use super::shadow::{Args, LIGHT_OBJECT, LightSpec, add_iedges, bar, picture_of, write_file};
 use epsvis::{
     AreaLight, DEFAULT_EPS_FRACTION, FaceId, FilteredKernel, GridHits, IMesh, Scene, Shade, SoftRun,
-    VERTEX_SAMPLES_PER_SIDE, check_soft_graph, soft_arc_pieces, soft_shadows, soft_to_json, write_mtl,
-    write_obj_coloured,
+    VERTEX_SAMPLES_PER_SIDE, audit_soft_shading, check_soft_graph, soft_arc_pieces, soft_shadows, soft_to_json,
+    write_mtl, write_obj_coloured,
 };
 
 /// The decimals of the visible fractions in `graph.json`.
@@ -51,7 +51,7 @@ pub fn run(args: &Args, scene: Scene, spec: &LightSpec, start: Instant) -> Resul
     let output = t.elapsed();
     let violations = check_soft_graph(&scene, &run.graph).len();
     let iedges = imesh.stats().contact_edges_on_faces + imesh.stats().intersection_edges;
-    emit(&summary(
+    let text = summary(
         args,
         &scene,
         eps,
@@ -60,7 +60,16 @@ pub fn run(args: &Args, scene: Scene, spec: &LightSpec, start: Instant) -> Resul
         violations,
         iedges,
         [setup, output, start.elapsed()],
-    ))
+    );
+    let audit = if args.audit {
+        let t = Instant::now();
+        let a = audit_soft_shading(&k, &hits, &light, eps, &run)
+            .map_err(|e| CliError::Invalid(format!("the light cannot be sampled: {e:?}")))?;
+        super::shadow::audit_line(&a, t.elapsed())
+    } else {
+        String::new()
+    };
+    emit(&(text + &audit))
 }
 
 /// The light of `spec` and the scene it shines on (without the light's object), with

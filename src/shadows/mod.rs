@@ -22,6 +22,7 @@ mod shadow_validate;
 mod shadow_vertex_merge;
 
 pub use shadow_audit::{ShadingAudit, audit_shading};
+pub(crate) use shadow_audit::{audit_face, sum as sum_audits};
 pub use shadow_build::{PhaseTimes, Progress, SkeletonStats, skeleton};
 pub use shadow_contact::CONTACT_DEPTH_EPS;
 pub(crate) use shadow_enumerate::point_segment_distance;
@@ -32,10 +33,9 @@ pub use shadow_enumerate::{
 pub use shadow_events::{MAX_EVENT_ROUNDS, MAX_SWATH_EVENTS};
 pub use shadow_graph::{Arc, ArcKey, Graph, Node, NodeKey};
 pub use shadow_overlap::OverlapStats;
-pub(crate) use shadow_pipeline::nearest_triangle;
 pub use shadow_pipeline::{ShadowRun, face_constraints, sharp_shadows};
+pub(crate) use shadow_pipeline::{nearest_triangle, shade_face};
 pub use shadow_receiver::{MAX_PIECE_FACES, Piece, arc_pieces, face_plane, line_plane, swath_line};
-pub(crate) use shadow_regions::shade_regions_by;
 pub use shadow_regions::{LEAK_PROBES, shade_regions};
 pub(crate) use shadow_serialize::ending_text;
 pub use shadow_serialize::{COORDINATE_ROUNDING_EPS, element_name, generator_name, readable, rounded_point, to_json};

@@ -81,11 +81,17 @@ pub fn audit_shading<K: Kernel + ?Sized>(
         .zip(&run.shades)
         .map(|(m, shades)| audit_face(m, shades, &|f, p| judged_shade(k, scene, &casts, light, (f, p), eps)))
         .collect();
+    sum(per_face)
+}
+
+/// The sum of per-face audits, in face order.
+pub(crate) fn sum(per_face: Vec<ShadingAudit>) -> ShadingAudit {
     per_face.into_iter().fold(ShadingAudit::default(), ShadingAudit::plus)
 }
 
-/// The audit of one mesh whose regions have the shades `shades`.
-fn audit_face(
+/// The audit of one mesh whose regions have the shades `shades`, each triangle's own
+/// shade (and whether it is clear) given by `shade`.
+pub(crate) fn audit_face(
     m: &FaceMesh,
     shades: &[crate::meshing::Shade],
     shade: &dyn Fn(FaceId, glam::DVec3) -> (crate::meshing::Shade, bool),

@@ -173,19 +173,19 @@ pub fn sharp_shadows<K: Kernel + ?Sized>(
 }
 
 /// A meshed face with its regions shaded.
-struct ShadedFace {
+pub(crate) struct ShadedFace {
     /// The mesh, its leaking regions split into parts.
-    mesh: FaceMesh,
+    pub mesh: FaceMesh,
     /// The shade of each region.
-    shades: Vec<Shade>,
+    pub shades: Vec<Shade>,
     /// How many regions leaked before the split.
-    leaks: usize,
+    pub leaks: usize,
     /// The regions that are leaking regions or parts of one.
-    parts: Vec<u32>,
+    pub parts: Vec<u32>,
 }
 
 /// Shades the regions of `m` by `shade` and splits its leaking ones into parts.
-fn shade_face(mut m: FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) -> ShadedFace {
+pub(crate) fn shade_face(mut m: FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) -> ShadedFace {
     let (mut shades, leaking) = shade_regions_judged(&m, shade);
     let parts = split_leaking(&mut m, &mut shades, &leaking, shade);
     ShadedFace {

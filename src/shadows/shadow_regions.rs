@@ -35,14 +35,6 @@ where
     (shades, leaking.len())
 }
 
-/// The shade of every region of `m` by `shade` at its sample point, and the number of
-/// regions whose probes (up to [`LEAK_PROBES`] of their triangles) disagree, as
-/// [`shade_regions`] does for a point or directional light (every probe judged).
-pub(crate) fn shade_regions_by(m: &FaceMesh, shade: &dyn Fn(DVec3) -> Shade) -> (Vec<Shade>, usize) {
-    let (shades, leaking) = shade_regions_judged(m, &|p| (shade(p), true));
-    (shades, leaking.len())
-}
-
 /// The shade of every region by `shade` at its sample point, and the regions whose
 /// clear shades (the sample's and the probes') disagree.
 pub(super) fn shade_regions_judged(m: &FaceMesh, shade: &dyn Fn(DVec3) -> (Shade, bool)) -> (Vec<Shade>, Vec<u32>) {

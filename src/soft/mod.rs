@@ -48,8 +48,8 @@ pub use soft_light::{
     support_faces,
 };
 pub use soft_pipeline::{
-    SQUARE_LIGHT_SIDE_DIAGONALS, SoftRun, VERTEX_SAMPLES_PER_SIDE, soft_face_constraints, soft_shadows,
-    square_light_above,
+    SQUARE_LIGHT_SIDE_DIAGONALS, SoftRun, VERTEX_SAMPLES_PER_SIDE, audit_soft_shading, soft_face_constraints,
+    soft_shadows, square_light_above,
 };
 pub use soft_pyramid::{light_fully_visible, light_fully_visible_ignoring};
 pub use soft_quadric::{

@@ -32,7 +32,7 @@ use crate::casting::LightHits;
 use crate::kernel::Kernel;
 use crate::meshing::{Constraint, ConstraintKind, FaceMesh, Shade, mesh_face};
 use crate::scene::{FaceId, Scene};
-use crate::shadows::Progress;
+use crate::shadows::{Progress, ShadingAudit};
 
 /// The side of [`square_light_above`]'s light, in scene diagonals: a lamp a tenth of the
 /// scene across, large enough for wide penumbrae.
@@ -87,7 +87,9 @@ pub struct SoftRun {
     pub meshing: Duration,
     /// Time spent on the vertices' visible fractions.
     pub lighting: Duration,
-    /// Regions whose probes disagreed (a gap in a boundary around them).
+    /// Regions whose probes disagreed (a gap in a boundary around them), counted before
+    /// they are split: a leaking region is shaded per part, split where the shades at
+    /// its triangles' incenters differ, as for sharp shadows (§6.5).
     pub leaking_regions: usize,
     /// Output vertices whose fraction was sampled (the others are 0 or 1 from their
     /// regions).
@@ -232,8 +234,8 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         .map(|&f| {
             progress.tick(1);
             let m = mesh_face(scene, f, constraints.get(&f).unwrap_or(&empty), eps);
-            let (shades, leaking) = crate::shadows::shade_regions_by(&m, &|p| shader.shade(m.face, p));
-            (m, shades, leaking)
+            let s = crate::shadows::shade_face(m, &|p| (shader.shade(f, p), true));
+            (s.mesh, s.shades, s.leaks)
         })
         .collect();
     let meshing = start.elapsed();
@@ -264,6 +266,42 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
         sampled_vertices,
         samples: vertex_samples.len(),
     })
+}
+
+/// Audits the shading of the soft run `run` (lit by `light` at `eps` over the scene of
+/// `hits`) as [`audit_shading`](crate::shadows::audit_shading) does for sharp shadows:
+/// each triangle is shaded from its incenter as a region's sample is (lit, penumbra or
+/// umbra) and compared with its region's shade. Every such shade counts as clear: the
+/// soft shading has no ε-band test. Faces are audited in parallel and summed in face
+/// order.
+///
+/// # Errors
+/// [`LightError`] if the light cannot be sampled.
+pub fn audit_soft_shading<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: &AreaLight,
+    eps: f64,
+    run: &SoftRun,
+) -> Result<ShadingAudit, LightError> {
+    let samples = LightSamples::new(light.vertices(), super::DEFAULT_SAMPLES_PER_SIDE)?;
+    let shader = Shader {
+        k,
+        scene: hits.scene(),
+        hits,
+        lhits: LightHits::new(hits, run.graph.support.clone()),
+        light,
+        samples: &samples,
+        vertex_samples: &samples,
+        eps,
+    };
+    let per_face: Vec<ShadingAudit> = run
+        .meshes
+        .par_iter()
+        .zip(&run.shades)
+        .map(|(m, shades)| crate::shadows::audit_face(m, shades, &|f, p| (shader.shade(f, p), true)))
+        .collect();
+    Ok(crate::shadows::sum_audits(per_face))
 }
 
 /// The contact arcs (D0) of the segments of each face, in face order.
