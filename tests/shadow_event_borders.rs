@@ -63,6 +63,36 @@ fn vertex_node_on(graph: &Graph, v: VertexId, r: FaceId) -> usize {
     n
 }
 
+/// The cut `name`, and its graph, checked to have no open end and no leaking region.
+fn closed_graph(name: &str) -> (Scene, Graph) {
+    let scene = common::test_scene(name);
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
+    let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
+    assert!(
+        check_graph(&scene, &graph).is_empty(),
+        "{:?}",
+        check_graph(&scene, &graph)
+    );
+    let run = sharp_shadows(&k, &hits, light(), BUNNY_EPS, &Default::default(), &());
+    assert_eq!(run.leaking_regions, 0);
+    drop(hits);
+    (scene, graph)
+}
+
+/// The arcs from node `n` to an event of their own edge.
+fn to_own_events(graph: &Graph, n: usize) -> Vec<&Arc> {
+    graph
+        .arcs
+        .iter()
+        .filter(|a| a.ends.contains(&n))
+        .filter(|a| {
+            let other = &graph.nodes[a.ends[0] + a.ends[1] - n];
+            other.kind == EslKind::DE && other.generators == [Generator::Edge(a.edge)]
+        })
+        .collect()
+}
+
 /// The distance from `p` to the segment `[a, b]`.
 fn segment_distance(p: DVec3, [a, b]: [DVec3; 2]) -> f64 {
     let t = ((p - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
@@ -244,30 +274,13 @@ fn the_other_silhouette_edge_at_an_open_vertex_node_is_searched() {
 
 #[test]
 fn the_bare_silhouette_edges_at_an_open_vertex_node_are_searched_from_it() {
-    let scene = common::test_scene("bunny-cut-vertex-seek");
+    let (scene, graph) = closed_graph("bunny-cut-vertex-seek");
     let k = FilteredKernel::new();
-    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
-    let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
-    assert!(
-        check_graph(&scene, &graph).is_empty(),
-        "{:?}",
-        check_graph(&scene, &graph)
-    );
-    let run = sharp_shadows(&k, &hits, light(), BUNNY_EPS, &Default::default(), &());
-    assert_eq!(run.leaking_regions, 0);
     let r = FaceId(0);
     let n = vertex_node_on(&graph, VertexId(5), r);
     // The sub-swaths from the node to an event of their own edge, on r: the ones the
     // search from the node adds.
-    let sought: Vec<&Arc> = graph
-        .arcs
-        .iter()
-        .filter(|a| a.ends.contains(&n))
-        .filter(|a| {
-            let other = &graph.nodes[a.ends[0] + a.ends[1] - n];
-            other.kind == EslKind::DE && other.generators == [Generator::Edge(a.edge)]
-        })
-        .collect();
+    let sought = to_own_events(&graph, n);
     assert_eq!(sought.len(), 3, "{sought:?}");
     let mesh = oracle_mesh(&scene);
     for a in &sought {
@@ -292,29 +305,12 @@ fn the_bare_silhouette_edges_at_an_open_vertex_node_are_searched_from_it() {
 
 #[test]
 fn a_second_round_searches_from_the_vertex_node_towards_the_first_rounds_event() {
-    let scene = common::test_scene("bunny-cut-event-rounds");
+    let (scene, graph) = closed_graph("bunny-cut-event-rounds");
     let k = FilteredKernel::new();
-    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
-    let (graph, _) = skeleton(&k, &hits, light(), BUNNY_EPS, &());
-    assert!(
-        check_graph(&scene, &graph).is_empty(),
-        "{:?}",
-        check_graph(&scene, &graph)
-    );
-    let run = sharp_shadows(&k, &hits, light(), BUNNY_EPS, &Default::default(), &());
-    assert_eq!(run.leaking_regions, 0);
     let (r, v) = (FaceId(2), VertexId(7));
     let n = vertex_node_on(&graph, v, r);
     // The one sub-swath from the node to an event of its own edge e, received by r.
-    let sought: Vec<&Arc> = graph
-        .arcs
-        .iter()
-        .filter(|a| a.ends.contains(&n))
-        .filter(|a| {
-            let other = &graph.nodes[a.ends[0] + a.ends[1] - n];
-            other.kind == EslKind::DE && other.generators == [Generator::Edge(a.edge)]
-        })
-        .collect();
+    let sought = to_own_events(&graph, n);
     assert_eq!(sought.len(), 1, "{sought:?}");
     let a = sought[0];
     assert_eq!(a.receiver, Element::Face(r));

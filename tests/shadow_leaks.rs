@@ -26,6 +26,16 @@ use epsvis::{
 };
 use glam::DVec3;
 
+/// The corpus' two boxes with their light, and their ε.
+fn two_boxes() -> (common::shadow::ShadowScene, f64) {
+    let s = common::shadow::corpus_shadow_scenes(200)
+        .into_iter()
+        .find(|s| s.name == "shadow/two-boxes")
+        .expect("the two boxes");
+    let eps = s.scene.default_eps();
+    (s, eps)
+}
+
 /// The leaking regions of every face of `scene` meshed along `graph`'s arcs.
 fn leaks(scene: &Scene, light: Light, eps: f64, graph: &epsvis::Graph) -> usize {
     let k = FilteredKernel::new();
@@ -42,11 +52,7 @@ fn leaks(scene: &Scene, light: Light, eps: f64, graph: &epsvis::Graph) -> usize 
 
 #[test]
 fn a_gap_planted_in_the_boundary_is_found() {
-    let s = common::shadow::corpus_shadow_scenes(200)
-        .into_iter()
-        .find(|s| s.name == "shadow/two-boxes")
-        .expect("the two boxes");
-    let eps = s.scene.default_eps();
+    let (s, eps) = two_boxes();
     let k = FilteredKernel::new();
     let hits = GridHits::new(&s.scene, &k, eps);
     let (graph, _) = skeleton(&k, &hits, s.light, eps, &());
@@ -96,11 +102,7 @@ fn a_front_face_near_a_terminator_is_lit() {
 
 #[test]
 fn the_audit_finds_a_region_shaded_against_its_triangles() {
-    let s = common::shadow::corpus_shadow_scenes(200)
-        .into_iter()
-        .find(|s| s.name == "shadow/two-boxes")
-        .expect("the two boxes");
-    let eps = s.scene.default_eps();
+    let (s, eps) = two_boxes();
     let k = FilteredKernel::new();
     let hits = GridHits::new(&s.scene, &k, eps);
     let contacts = common::shadow::contacts(&s.scene, eps);
@@ -137,11 +139,7 @@ fn the_audit_finds_a_region_shaded_against_its_triangles() {
 
 #[test]
 fn the_soft_audit_finds_a_region_shaded_against_its_triangles() {
-    let s = common::shadow::corpus_shadow_scenes(200)
-        .into_iter()
-        .find(|s| s.name == "shadow/two-boxes")
-        .expect("the two boxes");
-    let eps = s.scene.default_eps();
+    let (s, eps) = two_boxes();
     let light = epsvis::AreaLight::new(vec![
         DVec3::new(-0.1, 6.0, -0.1),
         DVec3::new(0.1, 6.0, -0.1),
