@@ -67,7 +67,9 @@ where
 /// which the arcs' deduplication removes and which is not counted again.
 fn is_new(graph: &Graph, arc: &Arc) -> bool {
     let key = graph.arc_key(arc);
-    !graph.arcs.iter().any(|x| graph.arc_key(x) == key)
+    // Equal keys have end nodes of equal keys, which are the same nodes (the nodes'
+    // keys are distinct): the ends are compared first, without building keys.
+    !graph.arcs.iter().any(|x| x.ends == arc.ends && graph.arc_key(x) == key)
 }
 
 /// Where no sub-swath of `g` reaches the point of event `i` ([`join_events`]): the

@@ -150,7 +150,30 @@ struct Shader<'a, K: Kernel + ?Sized> {
     eps: f64,
 }
 
-impl<K: Kernel + ?Sized> Shader<'_, K> {
+impl<'a, K: Kernel + ?Sized> Shader<'a, K> {
+    /// The shader of `light` over the scene of `hits`, without the faces `support`
+    /// (those holding the light), with the samples for the shades and for the
+    /// vertices' fractions.
+    fn new(
+        k: &'a K,
+        hits: &'a GridHits<'a, K>,
+        light: &'a AreaLight,
+        support: &[FaceId],
+        [samples, vertex_samples]: [&'a LightSamples; 2],
+        eps: f64,
+    ) -> Self {
+        Shader {
+            k,
+            scene: hits.scene(),
+            hits,
+            lhits: LightHits::new(hits, support.to_vec()),
+            light,
+            samples,
+            vertex_samples,
+            eps,
+        }
+    }
+
     fn fraction(&self, f: FaceId, p: DVec3) -> f64 {
         visible_fraction(self.k, self.scene, &self.lhits, self.vertex_samples, f, p, self.eps)
     }
@@ -210,16 +233,7 @@ pub fn soft_shadows<K: Kernel + ?Sized>(
     let vertex_samples = LightSamples::new(light.vertices(), per_side)?;
     let (mut graph, stats) = soft_skeleton(k, hits, light, eps, progress);
     graph.contacts = contact_arcs(contacts);
-    let shader = Shader {
-        k,
-        scene,
-        hits,
-        lhits: LightHits::new(hits, graph.support.clone()),
-        light,
-        samples: &samples,
-        vertex_samples: &vertex_samples,
-        eps,
-    };
+    let shader = Shader::new(k, hits, light, &graph.support, [&samples, &vertex_samples], eps);
     let start = Instant::now();
     tag_boundaries(scene, &mut graph, &|f, p| shader.shade_value(f, p));
     let trace_points_added = refine_inner_traces(scene, light, &mut graph, eps, &|f, p| shader.fraction(f, p));
@@ -285,16 +299,7 @@ pub fn audit_soft_shading<K: Kernel + ?Sized>(
     run: &SoftRun,
 ) -> Result<ShadingAudit, LightError> {
     let samples = LightSamples::new(light.vertices(), super::DEFAULT_SAMPLES_PER_SIDE)?;
-    let shader = Shader {
-        k,
-        scene: hits.scene(),
-        hits,
-        lhits: LightHits::new(hits, run.graph.support.clone()),
-        light,
-        samples: &samples,
-        vertex_samples: &samples,
-        eps,
-    };
+    let shader = Shader::new(k, hits, light, &run.graph.support, [&samples, &samples], eps);
     let per_face: Vec<ShadingAudit> = run
         .meshes
         .par_iter()
