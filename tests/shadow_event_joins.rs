@@ -233,3 +233,112 @@ fn an_event_is_joined_where_the_swath_lands_past_it() {
     let x = oracle::cast_joined(&oracle_mesh(&scene), oracle_line(filled.midline), &exact, BUNNY_EPS).expect("exact");
     assert!(x.valid, "{x:?}");
 }
+
+/// The Stanford bunny under a directional light: an event of edge `e = (v1019, v7915)`
+/// meets the silhouette edge `g = (v1018, v7916)`, and past it `g`'s lines are blocked
+/// by a face of `e` (`g` is not valid there). `g`'s sub-swath across the event was
+/// valid at its midline, on the near side, and no node of `g`'s partition marks the
+/// change. Split at the event, its near half is valid and is kept, ending at the
+/// event, which closes `e`'s boundary there; its far half's midline is blocked
+/// (exactly, by the oracle) and is dropped. Kept whole, the event's end is open.
+#[test]
+fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
+    let path = common::corpus_dir().join("real/stanford-bunny.obj");
+    let (scene, _) = Scene::load_obj(&path, &epsvis::LoadOptions::default()).expect("the bunny loads");
+    assert_eq!(scene.default_eps(), BUNNY_EPS);
+    let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
+    let (graph, _) = skeleton(&k, &hits, light, BUNNY_EPS, &());
+    let (e, g) = (common::edge_between(&scene, 1019, 7915), common::edge_between(&scene, 1018, 7916));
+    let (i, event) = graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, n)| n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g)))
+        .expect("the event of e meeting g");
+    let open_at = |x: &epsvis::Graph| {
+        check_graph(&scene, x)
+            .iter()
+            .any(|v| matches!(v, Violation::OpenEnd { node, .. } if *node == i))
+    };
+    assert!(!open_at(&graph), "the event's end is closed");
+
+    // g's one sub-swath at the event: its near half, ending there.
+    let [a, b] = scene.edge_points(g);
+    let s = edge_parameter(event.line, a, b);
+    let at: Vec<usize> = (0..graph.arcs.len())
+        .filter(|&j| graph.arcs[j].edge == g && graph.arcs[j].ends.contains(&i))
+        .collect();
+    assert_eq!(at.len(), 1, "{at:?}");
+    let near = &graph.arcs[at[0]];
+    assert_eq!(near.span[1], s);
+
+    // The far half: from the event to the next node of g's partition.
+    let next = (0..graph.nodes.len())
+        .filter(|&j| {
+            let n = &graph.nodes[j];
+            n.generators.contains(&Generator::Edge(g)) || n.met.contains(&Generator::Edge(g))
+        })
+        .map(|j| (edge_parameter(graph.nodes[j].line, a, b), j))
+        .filter(|&(t, _)| t > s)
+        .min_by(|x, y| x.0.total_cmp(&y.0))
+        .expect("a node of g past the event");
+    assert!(
+        graph.arcs.iter().all(|x| x.edge != g || x.span[1] <= s || x.span[0] >= next.0),
+        "no sub-swath of g covers the far half"
+    );
+    let cast = |t: f64| {
+        let line = light.ray_to(&scene, a + (b - a) * t);
+        let (mesh, ids) = faces_near_line(&scene, line, 2.0 * BUNNY_EPS);
+        let [va, vb] = scene.edge_vertices(g).map(|v| ids.binary_search(&v.0).expect("g's ends") as u32);
+        oracle::cast_joined(&mesh, oracle_line(line), &[oracle::Gen::Edge(va, vb)], BUNNY_EPS).expect("exact")
+    };
+    assert!(!cast(0.5 * (s + next.0)).valid, "the far half's midline is blocked");
+    assert!(cast(0.5 * (near.span[0] + s)).valid, "the near half's midline is valid");
+
+    // Kept whole, the event's end is open.
+    let mut whole = graph.clone();
+    whole.arcs[at[0]].span[1] = next.0;
+    whole.arcs[at[0]].ends[1] = next.1;
+    assert!(open_at(&whole), "with g's sub-swath kept whole the event's end is open");
+}
+
+/// The faces of `scene` whose bounding boxes, grown by `grow`, meet `line`, as the
+/// oracle's mesh, with the sorted ids of the scene's vertices it keeps (vertex `i` of
+/// the mesh is `ids[i]`). With `grow` above ε it holds every vertex, edge and face
+/// within ε of the line, the only elements an exact cast of it meets (the slab test's
+/// rounding, some 1e-16 of the scene's size along the line, is far below `grow − ε`).
+fn faces_near_line(scene: &Scene, line: epsvis::Line, grow: f64) -> (oracle::Mesh, Vec<u32>) {
+    let (o, d) = (line.origin, line.dir());
+    let meets = |lo: DVec3, hi: DVec3| {
+        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+        for k in 0..3 {
+            if d[k] == 0.0 {
+                if o[k] < lo[k] || o[k] > hi[k] {
+                    return false;
+                }
+                continue;
+            }
+            let (u, v) = ((lo[k] - o[k]) / d[k], (hi[k] - o[k]) / d[k]);
+            (t0, t1) = (t0.max(u.min(v)), t1.min(u.max(v)));
+        }
+        t0 <= t1
+    };
+    let near: Vec<FaceId> = scene
+        .face_ids()
+        .filter(|&f| {
+            let pts: Vec<DVec3> = scene.face_points(f).collect();
+            let lo = pts.iter().fold(DVec3::INFINITY, |m, p| m.min(*p)) - DVec3::splat(grow);
+            let hi = pts.iter().fold(DVec3::NEG_INFINITY, |m, p| m.max(*p)) + DVec3::splat(grow);
+            meets(lo, hi)
+        })
+        .collect();
+    let mut ids: Vec<u32> = near.iter().flat_map(|&f| scene.face(f).iter().map(|v| v.0)).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    let at = |v: u32| ids.binary_search(&v).expect("a kept vertex") as u32;
+    let faces = near.iter().map(|&f| scene.face(f).iter().map(|v| at(v.0)).collect()).collect();
+    let vertices = ids.iter().map(|&v| scene.vertices()[v as usize].to_array()).collect();
+    (oracle::Mesh { vertices, faces }, ids)
+}

@@ -22,8 +22,8 @@ use std::collections::BTreeMap;
 /// the point of `g` nearest the event's line (farther than ε/8 from its ends) and
 /// whose receiver surface holds the event's landing (on either side of the change,
 /// [`lands_on`]) is split there into two
-/// sub-swaths ending at the event, each validated by its own midline; if either is
-/// not valid the sub-swath is kept whole. Where no sub-swath of `g` reaches the
+/// sub-swaths ending at the event, each validated by its own midline and kept if
+/// valid ([`split_at_event`]). Where no sub-swath of `g` reaches the
 /// event, the event is a point of `g`'s partition ([`fill_at_event`]). Returns how
 /// many sub-swaths were split or added that the graph did not have.
 pub(super) fn join_events<K, H>(k: &K, hits: &H, graph: &mut Graph, scene: &Scene) -> usize
@@ -160,15 +160,19 @@ fn lands_on(scene: &Scene, graph: &Graph, arc: &Arc, i: usize) -> bool {
         })
 }
 
-/// The sub-swath of `g` that event `i` lies on ([`join_events`]) and its two halves
-/// split at the event, if both are valid.
+/// The sub-swath of `g` that event `i` lies on ([`join_events`]) and its halves split
+/// at the event that are valid at their own midlines. A half that is not valid is
+/// dropped: the event marks where `g`'s lines change, and the whole sub-swath's
+/// midline, on the valid side, did not see the change (the bunny under a directional
+/// light: `g`'s lines past the event are blocked by a face of the event's own edge).
+/// If neither half is valid the sub-swath is kept whole.
 fn split_at_event<K, H>(
     k: &K,
     hits: &H,
     graph: &Graph,
     scene: &Scene,
     (i, g): (usize, EdgeId),
-) -> Option<(usize, [Arc; 2])>
+) -> Option<(usize, Vec<Arc>)>
 where
     K: Kernel + ?Sized,
     H: HitSource + ?Sized,
@@ -185,9 +189,11 @@ where
     }
     let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
     let [n0, n1] = arc.ends.map(|x| &graph.nodes[x]);
-    let mut lo = validate_between(k, scene, hits, swath, [(arc.span[0], n0), (s, event)])?;
-    let mut hi = validate_between(k, scene, hits, swath, [(s, event), (arc.span[1], n1)])?;
-    lo.ends = [arc.ends[0], i];
-    hi.ends = [i, arc.ends[1]];
-    Some((at, [lo, hi]))
+    let lo = validate_between(k, scene, hits, swath, [(arc.span[0], n0), (s, event)]);
+    let hi = validate_between(k, scene, hits, swath, [(s, event), (arc.span[1], n1)]);
+    let halves: Vec<Arc> = [(lo, [arc.ends[0], i]), (hi, [i, arc.ends[1]])]
+        .into_iter()
+        .filter_map(|(half, ends)| half.map(|h| Arc { ends, ..h }))
+        .collect();
+    (!halves.is_empty()).then_some((at, halves))
 }
