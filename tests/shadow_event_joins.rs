@@ -250,12 +250,17 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
     let k = FilteredKernel::new();
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
     let (graph, _) = skeleton(&k, &hits, light, BUNNY_EPS, &());
-    let (e, g) = (common::edge_between(&scene, 1019, 7915), common::edge_between(&scene, 1018, 7916));
+    let (e, g) = (
+        common::edge_between(&scene, 1019, 7915),
+        common::edge_between(&scene, 1018, 7916),
+    );
     let (i, event) = graph
         .nodes
         .iter()
         .enumerate()
-        .find(|(_, n)| n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g)))
+        .find(|(_, n)| {
+            n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g))
+        })
         .expect("the event of e meeting g");
     let open_at = |x: &epsvis::Graph| {
         check_graph(&scene, x)
@@ -285,13 +290,18 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
         .min_by(|x, y| x.0.total_cmp(&y.0))
         .expect("a node of g past the event");
     assert!(
-        graph.arcs.iter().all(|x| x.edge != g || x.span[1] <= s || x.span[0] >= next.0),
+        graph
+            .arcs
+            .iter()
+            .all(|x| x.edge != g || x.span[1] <= s || x.span[0] >= next.0),
         "no sub-swath of g covers the far half"
     );
     let cast = |t: f64| {
         let line = light.ray_to(&scene, a + (b - a) * t);
         let (mesh, ids) = faces_near_line(&scene, line, 2.0 * BUNNY_EPS);
-        let [va, vb] = scene.edge_vertices(g).map(|v| ids.binary_search(&v.0).expect("g's ends") as u32);
+        let [va, vb] = scene
+            .edge_vertices(g)
+            .map(|v| ids.binary_search(&v.0).expect("g's ends") as u32);
         oracle::cast_joined(&mesh, oracle_line(line), &[oracle::Gen::Edge(va, vb)], BUNNY_EPS).expect("exact")
     };
     assert!(!cast(0.5 * (s + next.0)).valid, "the far half's midline is blocked");
@@ -338,7 +348,10 @@ fn faces_near_line(scene: &Scene, line: epsvis::Line, grow: f64) -> (oracle::Mes
     ids.sort_unstable();
     ids.dedup();
     let at = |v: u32| ids.binary_search(&v).expect("a kept vertex") as u32;
-    let faces = near.iter().map(|&f| scene.face(f).iter().map(|v| at(v.0)).collect()).collect();
+    let faces = near
+        .iter()
+        .map(|&f| scene.face(f).iter().map(|v| at(v.0)).collect())
+        .collect();
     let vertices = ids.iter().map(|&v| scene.vertices()[v as usize].to_array()).collect();
     (oracle::Mesh { vertices, faces }, ids)
 }

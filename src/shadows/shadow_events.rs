@@ -393,9 +393,10 @@ pub(crate) fn number_events(nodes: &[Node], events: &mut [Node]) {
 /// it (a line grazing an occluder's silhouette near the node where the boundaries
 /// meet), and the boundary drawn to the node is the one the shading needs. At an open
 /// end at a vertex's node the arcs of the vertex's other silhouette edges towards it
-/// are searched too ([`vertex_partners`]), and its silhouette edges with no sub-swath
-/// at the node are searched from it ([`seek_partners`]); searching every other arc at
-/// an open end's node closed more ends but made more regions leak.
+/// are searched too, and at an edge pair's node those of the pair's other edge
+/// ([`vertex_partners`]); the silhouette edges there with no sub-swath at the node
+/// are searched from it ([`seek_partners`]); searching every other arc at an open
+/// end's node closed more ends but made more regions leak.
 ///
 /// The search runs in rounds, at most [`MAX_EVENT_ROUNDS`], until a round places no
 /// event: an event is a new point of its edge's partition, so in the next round a
@@ -573,20 +574,7 @@ fn bare_partners(scene: &Scene, graph: &Graph, open: &[(usize, usize, FaceId)]) 
     let mut seeds = Vec::new();
     for &(arc, side, f) in open {
         let n = graph.arcs[arc].ends[side];
-        let node = &graph.nodes[n];
-        let edges: Vec<EdgeId> = match (vertex_of(node), node.kind) {
-            (Some(v), _) => scene.vertex_edges(v).collect(),
-            (None, EslKind::SEE | EslKind::DEE) => node
-                .generators
-                .iter()
-                .filter_map(|g| match *g {
-                    Generator::Edge(x) if x != graph.arcs[arc].edge => Some(x),
-                    _ => None,
-                })
-                .collect(),
-            (None, _) => continue,
-        };
-        for g in edges {
+        for g in partner_edges(scene, graph, arc, n) {
             let bare = !graph.arcs.iter().any(|a| a.edge == g && a.ends.contains(&n));
             if bare && graph.silhouettes.binary_search(&g).is_ok() {
                 seeds.push((n, g, f));
@@ -598,21 +586,39 @@ fn bare_partners(scene: &Scene, graph: &Graph, open: &[(usize, usize, FaceId)]) 
     seeds
 }
 
-/// The other ends at the vertex nodes of `sides` (arc, end): at an open end at an
-/// `SV` or `DV` node, the arcs of the vertex's other silhouette edges, towards that
-/// node. A boundary that ends open at a vertex's node continues on the other
-/// silhouette edge's swath, whose midline may land elsewhere (on a face beyond the
-/// receiver's border, where its lines pass within ε of that border): that sub-swath
-/// is the one to search for the change of receiver.
+/// The edges whose boundaries may continue one of `arc` ending at its node `n`: a
+/// vertex's edges at an `SV` or `DV` node, the pair's other edge at an `SEE` or `DEE`
+/// node, none at other nodes.
+fn partner_edges(scene: &Scene, graph: &Graph, arc: usize, n: usize) -> Vec<EdgeId> {
+    let node = &graph.nodes[n];
+    match (vertex_of(node), node.kind) {
+        (Some(v), _) => scene.vertex_edges(v).collect(),
+        (None, EslKind::SEE | EslKind::DEE) => node
+            .generators
+            .iter()
+            .filter_map(|g| match *g {
+                Generator::Edge(x) if x != graph.arcs[arc].edge => Some(x),
+                _ => None,
+            })
+            .collect(),
+        (None, _) => Vec::new(),
+    }
+}
+
+/// The other ends at the nodes of `sides` (arc, end): at an open end at an `SV` or
+/// `DV` node, the arcs of the vertex's other silhouette edges, towards that node; at
+/// an `SEE` or `DEE` node, those of the pair's other edge ([`partner_edges`]). A
+/// boundary that ends open at such a node continues on the other edge's swath, whose
+/// midline may land elsewhere (on a face beyond the receiver's border, where its lines
+/// pass within ε of that border): that sub-swath is the one to search for the change
+/// of receiver.
 fn vertex_partners(scene: &Scene, graph: &Graph, sides: &[(usize, usize)]) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for &(arc, side) in sides {
         let n = graph.arcs[arc].ends[side];
-        let Some(v) = vertex_of(&graph.nodes[n]) else {
-            continue;
-        };
+        let edges = partner_edges(scene, graph, arc, n);
         for (j, b) in graph.arcs.iter().enumerate() {
-            if j == arc || !scene.edge_vertices(b.edge).contains(&v) {
+            if j == arc || !edges.contains(&b.edge) {
                 continue;
             }
             if let Some(end) = b.ends.iter().position(|&x| x == n) {
