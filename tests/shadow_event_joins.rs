@@ -118,11 +118,12 @@ fn an_event_splits_the_boundary_it_ends_on() {
 const BUNNY_EPS: f64 = 2.5024663121209046e-6;
 
 /// A cut of the bunny under a directional light (`tests/scenes/bunny-cut-event-fill.obj`):
-/// a swath event lies within ε of another silhouette edge `g` whose partition has no
-/// valid sub-swath there (its sub-swath's midline is blocked; `g`'s lines near the
-/// event are valid). The event is then a point of `g`'s partition: the sub-swaths
-/// between it and its neighbours are validated and the valid one closes the event's
-/// end. Without it the end is open, and the oracle's exact cast of its midline, with
+/// an event of edge `e = (v17, v28)` lies within ε of another silhouette edge
+/// `g = (v11, v12)` whose partition has no valid sub-swath there (its sub-swath's
+/// midline is blocked; `g`'s lines near the event are valid). The event is then a
+/// point of `g`'s partition: the sub-swath between it and its neighbour, the node of
+/// `g`'s vertex, is validated and added. The boundary is closed at both its ends;
+/// without it one of them is open, and the oracle's exact cast of its midline, with
 /// the same natives, is valid.
 #[test]
 fn an_event_is_a_point_of_the_partition_of_the_edge_it_meets() {
@@ -132,46 +133,44 @@ fn an_event_is_a_point_of_the_partition_of_the_edge_it_meets() {
     let hits = GridHits::new(&scene, &k, BUNNY_EPS);
     let (graph, stats) = skeleton(&k, &hits, light, BUNNY_EPS, &());
     assert!(stats.event_joins >= 1, "{stats:?}");
-    let mut filled = 0;
-    for (i, n) in graph.nodes.iter().enumerate().filter(|(_, n)| n.kind == EslKind::DE) {
-        let own = n.generators[0];
-        for a in graph
-            .arcs
+    let (e, g) = (
+        common::edge_between(&scene, 17, 28),
+        common::edge_between(&scene, 11, 12),
+    );
+    let (i, _) = graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, n)| {
+            n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g))
+        })
+        .expect("e's event meeting g");
+    let filled: Vec<usize> = (0..graph.arcs.len())
+        .filter(|&j| {
+            let a = &graph.arcs[j];
+            let other = a.ends[usize::from(a.ends[0] == i)];
+            a.edge == g && a.ends.contains(&i) && graph.nodes[other].kind == EslKind::DV
+        })
+        .collect();
+    assert_eq!(filled.len(), 1, "{filled:?}");
+    let a = &graph.arcs[filled[0]];
+    let ends = a.ends;
+    let open_at = |x: &epsvis::Graph| {
+        check_graph(&scene, x)
             .iter()
-            .filter(|a| a.ends.contains(&i) && Generator::Edge(a.edge) != own)
-        {
-            // The arc of the met edge at the event; its other end is a node of that
-            // edge's partition, and no other arc of that edge reaches the event.
-            assert!(n.met.contains(&Generator::Edge(a.edge)), "{:?}", n.met);
-            let of_edge = graph
-                .arcs
-                .iter()
-                .filter(|b| b.edge == a.edge && b.ends.contains(&i))
-                .count();
-            if of_edge != 1 {
-                continue;
-            }
-            let open_at = |g: &epsvis::Graph| {
-                check_graph(&scene, g)
-                    .iter()
-                    .any(|v| matches!(v, Violation::OpenEnd { node, .. } if *node == i))
-            };
-            assert!(!open_at(&graph), "the event's end is closed");
-            let mut without = graph.clone();
-            without.arcs.retain(|b| !(b.edge == a.edge && b.ends.contains(&i)));
-            assert!(
-                open_at(&without),
-                "without the filled sub-swath the event's end is open"
-            );
-            let natives = epsvis::midline_natives(&k, &scene, light, a.edge, a.ends.map(|x| &graph.nodes[x]));
-            let exact: Vec<oracle::Gen> = natives.iter().filter_map(|g| common::oracle_gen(&scene, *g)).collect();
-            let x =
-                oracle::cast_joined(&oracle_mesh(&scene), oracle_line(a.midline), &exact, BUNNY_EPS).expect("exact");
-            assert!(x.valid, "{x:?}");
-            filled += 1;
-        }
-    }
-    assert!(filled >= 1, "no sub-swath filled at an event");
+            .any(|v| matches!(v, Violation::OpenEnd { node, .. } if ends.contains(node)))
+    };
+    assert!(
+        !open_at(&graph),
+        "the boundary is closed at both ends of the filled sub-swath"
+    );
+    let mut without = graph.clone();
+    without.arcs.remove(filled[0]);
+    assert!(open_at(&without), "without the filled sub-swath an end of it is open");
+    let natives = epsvis::midline_natives(&k, &scene, light, g, a.ends.map(|x| &graph.nodes[x]));
+    let exact: Vec<oracle::Gen> = natives.iter().filter_map(|x| common::oracle_gen(&scene, *x)).collect();
+    let x = oracle::cast_joined(&oracle_mesh(&scene), oracle_line(a.midline), &exact, BUNNY_EPS).expect("exact");
+    assert!(x.valid, "{x:?}");
 }
 
 /// A cut of the bunny under a directional light, reduced face by face to five faces
@@ -298,7 +297,7 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
     );
     let cast = |t: f64| {
         let line = light.ray_to(&scene, a + (b - a) * t);
-        let (mesh, ids) = faces_near_line(&scene, line, 2.0 * BUNNY_EPS);
+        let (mesh, ids, _) = common::faces_near_line(&scene, line, 2.0 * BUNNY_EPS);
         let [va, vb] = scene
             .edge_vertices(g)
             .map(|v| ids.binary_search(&v.0).expect("g's ends") as u32);
@@ -312,46 +311,4 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
     whole.arcs[at[0]].span[1] = next.0;
     whole.arcs[at[0]].ends[1] = next.1;
     assert!(open_at(&whole), "with g's sub-swath kept whole the event's end is open");
-}
-
-/// The faces of `scene` whose bounding boxes, grown by `grow`, meet `line`, as the
-/// oracle's mesh, with the sorted ids of the scene's vertices it keeps (vertex `i` of
-/// the mesh is `ids[i]`). With `grow` above ε it holds every vertex, edge and face
-/// within ε of the line, the only elements an exact cast of it meets (the slab test's
-/// rounding, some 1e-16 of the scene's size along the line, is far below `grow − ε`).
-fn faces_near_line(scene: &Scene, line: epsvis::Line, grow: f64) -> (oracle::Mesh, Vec<u32>) {
-    let (o, d) = (line.origin, line.dir());
-    let meets = |lo: DVec3, hi: DVec3| {
-        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
-        for k in 0..3 {
-            if d[k] == 0.0 {
-                if o[k] < lo[k] || o[k] > hi[k] {
-                    return false;
-                }
-                continue;
-            }
-            let (u, v) = ((lo[k] - o[k]) / d[k], (hi[k] - o[k]) / d[k]);
-            (t0, t1) = (t0.max(u.min(v)), t1.min(u.max(v)));
-        }
-        t0 <= t1
-    };
-    let near: Vec<FaceId> = scene
-        .face_ids()
-        .filter(|&f| {
-            let pts: Vec<DVec3> = scene.face_points(f).collect();
-            let lo = pts.iter().fold(DVec3::INFINITY, |m, p| m.min(*p)) - DVec3::splat(grow);
-            let hi = pts.iter().fold(DVec3::NEG_INFINITY, |m, p| m.max(*p)) + DVec3::splat(grow);
-            meets(lo, hi)
-        })
-        .collect();
-    let mut ids: Vec<u32> = near.iter().flat_map(|&f| scene.face(f).iter().map(|v| v.0)).collect();
-    ids.sort_unstable();
-    ids.dedup();
-    let at = |v: u32| ids.binary_search(&v).expect("a kept vertex") as u32;
-    let faces = near
-        .iter()
-        .map(|&f| scene.face(f).iter().map(|v| at(v.0)).collect())
-        .collect();
-    let vertices = ids.iter().map(|&v| scene.vertices()[v as usize].to_array()).collect();
-    (oracle::Mesh { vertices, faces }, ids)
 }

@@ -517,7 +517,14 @@ fn insert_nodes(nodes: &mut Vec<Node>, extra: Vec<Node>, arcs: &mut [Arc]) {
 /// the node land on `f`, where the boundary continues. The change is found by
 /// bisection from the node towards the next point of `g`'s partition, on both sides
 /// for an edge pair's node ([`Swath::seek_from_node`]); the event and the sub-swath
-/// from the node to it, validated by its own midline, are added to `out`.
+/// from the node to it, validated by its own midline, are added to `out`. From a
+/// vertex's node with no point of `g`'s partition inwards (the line of `g`'s other
+/// endpoint is not valid), the search runs to that endpoint, with the node's natives,
+/// and its event is kept only if it met another silhouette edge, whose boundary (or
+/// the receiver's border, when that edge is one of the face's) the new one ends on:
+/// elsewhere such a change is the edge's own faces closing the fan, and the sub-swath
+/// would end at an event no boundary closes (on the bunny under three directional
+/// lights, kept everywhere, it opened more ends than it closed).
 fn seek_partners<K, H>(
     k: &K,
     hits: &H,
@@ -537,8 +544,11 @@ fn seek_partners<K, H>(
         };
         let swath = Swath::of_graph(k, hits, graph, scene, g);
         let surface = Surface::of_face(scene, f, graph.eps);
-        for next in partition_neighbours(&placed, at, vertex_of(&graph.nodes[n]).is_some()) {
+        for (next, far_end) in partition_neighbours(&placed, at, vertex_of(&graph.nodes[n]).is_some()) {
             if let Some((arc, event)) = swath.seek_from_node(&graph.nodes, [placed[at], next], &surface) {
+                if far_end && !meets_other_silhouette(graph, &event, g) {
+                    continue;
+                }
                 let j = End::Event(out.events.len());
                 out.events.push(event);
                 let ends = if placed[at].0 < next.0 {
@@ -552,18 +562,28 @@ fn seek_partners<K, H>(
     }
 }
 
+/// Whether the event met a silhouette edge other than `g`: one it can be joined to
+/// ([`join_events`]), or an edge of the receiver, whose border it ends on.
+fn meets_other_silhouette(graph: &Graph, event: &Node, g: EdgeId) -> bool {
+    event
+        .met
+        .iter()
+        .any(|x| matches!(*x, Generator::Edge(o) if o != g && graph.silhouettes.binary_search(&o).is_ok()))
+}
+
 /// The points of a partition `placed` to search towards from its point `at`: for a
-/// vertex's node, the next one inwards (the node is at an end of its edge); otherwise
-/// the one before and the one after.
-fn partition_neighbours(placed: &[(f64, usize)], at: usize, vertex: bool) -> Vec<(f64, usize)> {
-    let before = at.checked_sub(1).and_then(|i| placed.get(i));
-    let after = placed.get(at + 1);
-    let pick = match (vertex, at) {
-        (true, 0) => [after, None],
-        (true, _) => [before, None],
-        (false, _) => [before, after],
-    };
-    pick.into_iter().flatten().copied().collect()
+/// vertex's node, the next one inwards (the node is at an end of its edge), or, if
+/// there is none, the edge's far end (flagged `true`: its endpoint's line is not
+/// valid, so no node marks it); otherwise the one before and the one after.
+fn partition_neighbours(placed: &[(f64, usize)], at: usize, vertex: bool) -> Vec<((f64, usize), bool)> {
+    let before = at.checked_sub(1).and_then(|i| placed.get(i)).copied();
+    let after = placed.get(at + 1).copied();
+    let (s, n) = placed[at];
+    if !vertex {
+        return [before, after].into_iter().flatten().map(|p| (p, false)).collect();
+    }
+    let (inward, far_end) = if s < 0.5 { (after, 1.0) } else { (before, 0.0) };
+    vec![inward.map_or(((far_end, n), true), |p| (p, false))]
 }
 
 /// The (node, edge, face) of [`seek_partners`]: at each open end at a vertex's node on

@@ -306,3 +306,45 @@ pub fn known_list(file: &str) -> std::collections::BTreeMap<String, String> {
         .map(|(k, r)| (k.trim().to_owned(), r.trim().to_owned()))
         .collect()
 }
+
+/// The faces of `scene` whose bounding boxes, grown by `grow`, meet `line`, as the
+/// oracle's mesh, with the sorted ids of the scene's vertices it keeps (vertex `i` of
+/// the mesh is `ids[i]`) and the faces it keeps (face `j` of the mesh is `faces[j]`). With `grow` above ε it holds every vertex, edge and face
+/// within ε of the line, the only elements an exact cast of it meets (the slab test's
+/// rounding, some 1e-16 of the scene's size along the line, is far below `grow − ε`).
+pub fn faces_near_line(scene: &Scene, line: Line, grow: f64) -> (oracle::Mesh, Vec<u32>, Vec<epsvis::FaceId>) {
+    let (o, d) = (line.origin, line.dir());
+    let meets = |lo: DVec3, hi: DVec3| {
+        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+        for k in 0..3 {
+            if d[k] == 0.0 {
+                if o[k] < lo[k] || o[k] > hi[k] {
+                    return false;
+                }
+                continue;
+            }
+            let (u, v) = ((lo[k] - o[k]) / d[k], (hi[k] - o[k]) / d[k]);
+            (t0, t1) = (t0.max(u.min(v)), t1.min(u.max(v)));
+        }
+        t0 <= t1
+    };
+    let near: Vec<epsvis::FaceId> = scene
+        .face_ids()
+        .filter(|&f| {
+            let pts: Vec<DVec3> = scene.face_points(f).collect();
+            let lo = pts.iter().fold(DVec3::INFINITY, |m, p| m.min(*p)) - DVec3::splat(grow);
+            let hi = pts.iter().fold(DVec3::NEG_INFINITY, |m, p| m.max(*p)) + DVec3::splat(grow);
+            meets(lo, hi)
+        })
+        .collect();
+    let mut ids: Vec<u32> = near.iter().flat_map(|&f| scene.face(f).iter().map(|v| v.0)).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    let at = |v: u32| ids.binary_search(&v).expect("a kept vertex") as u32;
+    let faces = near
+        .iter()
+        .map(|&f| scene.face(f).iter().map(|v| at(v.0)).collect())
+        .collect();
+    let vertices = ids.iter().map(|&v| scene.vertices()[v as usize].to_array()).collect();
+    (oracle::Mesh { vertices, faces }, ids, near)
+}
