@@ -9,6 +9,9 @@
 //! ε. That end lies on `g`'s floor boundary, which no node of `g` marks there: `g`'s
 //! sub-swath is split at the event, and the graph is consistent. Without the split,
 //! the end is open.
+//!
+//! The other tests run on cuts of the Stanford bunny and on the bunny itself under a
+//! directional light, each described at the test.
 
 use epsvis::{
     Element, EslKind, FaceId, FilteredKernel, Generator, GridHits, Light, Scene, Violation, check_graph,
@@ -311,4 +314,90 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
     whole.arcs[at[0]].span[1] = next.0;
     whole.arcs[at[0]].ends[1] = next.1;
     assert!(open_at(&whole), "with g's sub-swath kept whole the event's end is open");
+}
+
+/// The Stanford bunny under a directional light: the event of edge `e = (v12129,
+/// v31452)` where its lines are blocked by a face of the silhouette edge `g = (v21641,
+/// v31453)` (found from `v12129`'s node, searched to `e`'s far end) lands on face
+/// `f49903`. The sub-swath of `g` across the event was validated at a midline that
+/// lands on `f60598`; past the event, `g`'s lines land on `f49903` too. Split at the
+/// event, the half on that side is received by `f49903`, where it closes `e`'s
+/// boundary; kept whole, the event's end is open. The oracle's exact casts of the
+/// two halves' midlines land on `f60598` and `f49903`.
+#[test]
+fn an_event_splits_the_boundary_whose_half_lands_where_it_does() {
+    let path = common::corpus_dir().join("real/stanford-bunny.obj");
+    let (scene, _) = Scene::load_obj(&path, &epsvis::LoadOptions::default()).expect("the bunny loads");
+    let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
+    let k = FilteredKernel::new();
+    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
+    let (graph, _) = skeleton(&k, &hits, light, BUNNY_EPS, &());
+    let (e, g) = (
+        common::edge_between(&scene, 12129, 31452),
+        common::edge_between(&scene, 21641, 31453),
+    );
+    let (near_face, far_face) = (FaceId(60598), FaceId(49903));
+    let (i, event) = graph
+        .nodes
+        .iter()
+        .enumerate()
+        .find(|(_, n)| {
+            n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g))
+        })
+        .expect("the event of e meeting g");
+    assert_eq!(event.blocker, Some(Element::Face(far_face)));
+    let open_at = |x: &epsvis::Graph| {
+        check_graph(&scene, x)
+            .iter()
+            .any(|v| matches!(v, Violation::OpenEnd { node, .. } if *node == i))
+    };
+    assert!(!open_at(&graph), "the event's end is closed");
+    let halves: Vec<usize> = (0..graph.arcs.len())
+        .filter(|&j| graph.arcs[j].edge == g && graph.arcs[j].ends.contains(&i))
+        .collect();
+    assert_eq!(halves.len(), 2, "{halves:?}");
+    let (lo, hi) = (&graph.arcs[halves[0]], &graph.arcs[halves[1]]);
+    let (lo, hi) = if lo.span[0] < hi.span[0] { (lo, hi) } else { (hi, lo) };
+    let receivers = [lo.receiver, hi.receiver];
+    assert!(
+        receivers.contains(&Element::Face(near_face)) && receivers.contains(&Element::Face(far_face)),
+        "{receivers:?}"
+    );
+    for half in [lo, hi] {
+        let natives = epsvis::midline_natives(&k, &scene, light, g, half.ends.map(|x| &graph.nodes[x]));
+        let (mesh, ids, faces) = common::faces_near_line(&scene, half.midline, 2.0 * BUNNY_EPS);
+        let at = |v: epsvis::VertexId| ids.binary_search(&v.0).expect("a kept vertex") as u32;
+        let exact: Vec<oracle::Gen> = natives
+            .iter()
+            .filter_map(|x| match *x {
+                Generator::Vertex(v) => Some(oracle::Gen::Vertex(at(v))),
+                Generator::Edge(d) => {
+                    let [a, b] = scene.edge_vertices(d);
+                    Some(oracle::Gen::Edge(at(a), at(b)))
+                }
+                _ => None,
+            })
+            .collect();
+        let x = oracle::cast_joined(&mesh, oracle_line(half.midline), &exact, BUNNY_EPS).expect("exact");
+        assert!(x.valid, "{x:?}");
+        let landed = match x.blocker.as_ref().map(|b| &b.element) {
+            Some(&oracle::Elem::Face(f)) => Some(Element::Face(faces[f as usize])),
+            _ => None,
+        };
+        assert_eq!(landed, Some(half.receiver));
+    }
+
+    // Kept whole, on the near half's face, the event's end is open.
+    let mut whole = graph.clone();
+    let near = if lo.receiver == Element::Face(near_face) {
+        lo
+    } else {
+        hi
+    };
+    let mut merged = near.clone();
+    merged.span = [lo.span[0], hi.span[1]];
+    merged.ends = [lo.ends[0], hi.ends[1]];
+    whole.arcs.retain(|x| !(x.edge == g && x.ends.contains(&i)));
+    whole.arcs.push(merged);
+    assert!(open_at(&whole), "kept whole, the event's end is open");
 }

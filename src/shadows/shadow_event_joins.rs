@@ -165,7 +165,10 @@ fn lands_on(scene: &Scene, graph: &Graph, arc: &Arc, i: usize) -> bool {
 /// dropped: the event marks where `g`'s lines change, and the whole sub-swath's
 /// midline, on the valid side, did not see the change (the bunny under a directional
 /// light: `g`'s lines past the event are blocked by a face of the event's own edge).
-/// If neither half is valid the sub-swath is kept whole.
+/// If neither half is valid the sub-swath is kept whole. The split is made when the
+/// whole sub-swath's receiver surface, or a half's, holds the event's landing
+/// ([`lands_on`]): `g`'s receiver may change at the event too, where the whole's
+/// midline, on one side, lands on another face than the half on the other.
 fn split_at_event<K, H>(
     k: &K,
     hits: &H,
@@ -184,9 +187,7 @@ where
         .iter()
         .position(|x| x.edge == g && x.span[0] + margin < s && s < x.span[1] - margin && !x.ends.contains(&i))?;
     let arc = &graph.arcs[at];
-    if !lands_on(scene, graph, arc, i) {
-        return None;
-    }
+    let whole = lands_on(scene, graph, arc, i);
     let swath = (graph.light, g, graph.eps, Midlines::JoinedSilhouettes);
     let [n0, n1] = arc.ends.map(|x| &graph.nodes[x]);
     let lo = validate_between(k, scene, hits, swath, [(arc.span[0], n0), (s, event)]);
@@ -195,5 +196,8 @@ where
         .into_iter()
         .filter_map(|(half, ends)| half.map(|h| Arc { ends, ..h }))
         .collect();
+    if !whole && !halves.iter().any(|h| lands_on(scene, graph, h, i)) {
+        return None;
+    }
     (!halves.is_empty()).then_some((at, halves))
 }
