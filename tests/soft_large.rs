@@ -230,15 +230,32 @@ fn violations_are_the_known_ones() {
 #[test]
 #[ignore = "diagnostic: the bunny's violation histogram, slow"]
 fn bunny_on_floor_histogram() {
+    bunny_histogram(true);
+}
+
+/// The Stanford bunny alone under the default square light, as `bench soft` builds it:
+/// [`bunny_on_floor_histogram`] without the floor.
+#[test]
+#[ignore = "diagnostic: the bunny's violation histogram, slow"]
+fn bunny_alone_histogram() {
+    bunny_histogram(false);
+}
+
+fn bunny_histogram(floor: bool) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/real/stanford-bunny.obj");
     let (bunny, _) = Scene::load_obj(&path, &epsvis::LoadOptions::default()).expect("the bunny loads");
-    let scene = with_floor(&bunny, 0.5).expect("a floor");
+    let scene = if floor {
+        with_floor(&bunny, 0.5).expect("a floor")
+    } else {
+        bunny
+    };
     let light = square_light_above(&scene, epsvis::SQUARE_LIGHT_SIDE_DIAGONALS).expect("a light");
     let graph = skeleton(&scene, &light);
     let v = check_soft_graph(&scene, &graph);
     let hist = histogram(&graph, &v);
     println!(
-        "bunny on floor: {} nodes, {} arcs, {} violations",
+        "bunny{}: {} nodes, {} arcs, {} violations",
+        if floor { " on floor" } else { "" },
         graph.nodes.len(),
         graph.arcs.len(),
         v.len()

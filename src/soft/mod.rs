@@ -56,7 +56,7 @@ pub use soft_quadric::{
     ESEE_PARALLEL_REL, ESEE_SPAN_SAMPLES, ESEE_SPAN_TOL, QUADRIC_NOISE_REL, QuadricError, QuadricPolyline, esee_line,
     esee_span, esee_spans, is_planar, quadric_polyline,
 };
-pub use soft_receiver::{receiver_faces, soft_arc_pieces, soft_constraints};
+pub use soft_receiver::{TRACE_WALK_FACES, receiver_faces, soft_arc_pieces, soft_constraints};
 pub use soft_serialize::{soft_readable, soft_to_json};
 pub use soft_swath::{coplanar_edges, light_edge_swaths, light_vertex_swaths};
 pub use soft_trace::{QUADRIC_FRACTION_STEP, refine_by_value, refine_inner_traces};

@@ -263,12 +263,27 @@ where
 /// [`ESEE_TRACE_TOL_EPS`] ε ([`quadric_polyline`]); `None` for another kind of arc, a
 /// receiver that is not a face, an empty span, or a trace that cannot be sampled.
 pub(crate) fn esee_trace(scene: &Scene, light: &AreaLight, arc: &SoftArc, eps: f64) -> Option<QuadricPolyline> {
+    let Element::Face(f) = arc.receiver else {
+        return None;
+    };
+    esee_trace_on(scene, light, arc, f, eps)
+}
+
+/// The trace of an EsEE arc on the plane of face `f` ([`esee_trace`] on another face
+/// than its receiver: a face its trace goes on to, `receiver_faces`).
+pub(crate) fn esee_trace_on(
+    scene: &Scene,
+    light: &AreaLight,
+    arc: &SoftArc,
+    f: FaceId,
+    eps: f64,
+) -> Option<QuadricPolyline> {
     let [Generator::LightEdge(j), Generator::Edge(x), Generator::Edge(y)] = arc.swath[..] else {
         return None;
     };
-    let (Element::Face(f), SwathKind::EsEE) = (arc.receiver, arc.kind) else {
+    if arc.kind != SwathKind::EsEE {
         return None;
-    };
+    }
     let [t0, t1] = arc.span;
     (t1 > t0 && (j as usize) < light.len()).then_some(())?;
     let (es, e1, e2) = (light.edge(j as usize), scene.edge_points(x), scene.edge_points(y));

@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 
 use glam::DVec3;
 
+use super::soft_esee::esee_trace_on;
 use super::soft_graph::{Discontinuity, SoftArc, SoftGraph};
 use super::soft_swath::coplanar_edges;
 use crate::meshing::{Constraint, ConstraintKind};
@@ -14,43 +15,134 @@ use crate::scene::{EdgeId, Element, FaceId, Scene};
 use crate::shadows::{Piece, face_plane, line_plane};
 use crate::stabbing::Generator;
 
-/// The faces an arc lands on: its receiver face, or, for an arc blocked by an edge or a
-/// vertex, the faces around it that face the light's centroid.
+/// How many faces beyond its receiver an arc's trace is followed, across their
+/// common edges, to the face an end node lands on ([`receiver_faces`]). Four cover a
+/// trace that crosses the fan of a vertex (six faces around a vertex of a regular
+/// triangulation, at most three of them on one side of the trace) and reaches the
+/// node's face beyond it; on the bunny alone under its square light, eight gave the
+/// same 909 invariant violations as four, so a node landing farther is left to its
+/// own arcs.
+pub const TRACE_WALK_FACES: usize = 4;
+
+/// The faces an arc lands on: the faces of its receiver ([`element_faces`]), and the
+/// faces its trace crosses on the way to the face an end node lands on, when that face
+/// is reached within [`TRACE_WALK_FACES`] faces across common edges, each facing the
+/// light and met by the arc's trace on its plane (§6.5: the swath meets the receivers
+/// face by face). On a finely tessellated surface a shadow boundary crosses many
+/// faces: the midline decides one receiver, while the lines at an end node land on
+/// another face of the same surface, where the other boundaries ending at that node
+/// (the other swaths through it, whose midlines land there) end too. The chain keeps
+/// to that surface (faces sharing edges, facing the light, each met by the trace on
+/// its plane): the same boundary continued. A face an end node lands on that no such
+/// chain reaches is another surface (an occluder's edge crossed at the node), not the
+/// arc's trace.
 #[must_use]
 pub fn receiver_faces(scene: &Scene, graph: &SoftGraph, arc: &SoftArc) -> Vec<FaceId> {
-    let around: Vec<FaceId> = match arc.receiver {
+    let mut out = element_faces(scene, graph, arc.receiver);
+    let start = out.clone();
+    for &i in &arc.ends {
+        let Some(Element::Face(g)) = graph.nodes.get(i).and_then(|n| n.blocker) else {
+            continue;
+        };
+        if out.contains(&g) {
+            continue;
+        }
+        for h in walk_to(scene, graph, arc, &start, g).unwrap_or_default() {
+            if !out.contains(&h) {
+                out.push(h);
+            }
+        }
+    }
+    out
+}
+
+/// The faces of the shortest chain from one of `start` to `g` (`g` included, `start`
+/// not), through faces sharing an edge, each facing the light and met by the arc's
+/// trace on its plane, within [`TRACE_WALK_FACES`] faces; `None` if there is none.
+/// Breadth first in face order: the same chain on every run.
+fn walk_to(scene: &Scene, graph: &SoftGraph, arc: &SoftArc, start: &[FaceId], g: FaceId) -> Option<Vec<FaceId>> {
+    let mut prev: BTreeMap<FaceId, Option<FaceId>> = start.iter().map(|&f| (f, None)).collect();
+    let mut frontier = start.to_vec();
+    for _ in 0..TRACE_WALK_FACES {
+        let mut next = Vec::new();
+        for &h in &frontier {
+            for e in scene.face_edges(h) {
+                for &x in scene.edge_faces(e) {
+                    if prev.contains_key(&x) || !faces_light(scene, graph, x) || !trace_meets(scene, graph, arc, x) {
+                        continue;
+                    }
+                    prev.insert(x, Some(h));
+                    if x == g {
+                        let mut path = vec![x];
+                        while let Some(&Some(p)) = prev.get(path.last()?) {
+                            path.push(p);
+                        }
+                        path.retain(|f| !start.contains(f));
+                        return Some(path);
+                    }
+                    next.push(x);
+                }
+            }
+        }
+        frontier = next;
+    }
+    None
+}
+
+/// Whether face `f` faces the light's centroid.
+fn faces_light(scene: &Scene, graph: &SoftGraph, f: FaceId) -> bool {
+    let (p0, n) = face_plane(scene, f);
+    n.dot(graph.light.centroid() - p0) > 0.0
+}
+
+/// Whether the arc's trace on the plane of face `f` (the segment between its end
+/// nodes' lines crossed with that plane) meets the face: an end inside it, or the
+/// segment crossing one of its edges.
+fn trace_meets(scene: &Scene, graph: &SoftGraph, arc: &SoftArc, f: FaceId) -> bool {
+    let plane = face_plane(scene, f);
+    let ends = arc
+        .ends
+        .map(|i| graph.nodes.get(i).and_then(|n| line_plane(n.line, plane)));
+    let [Some(a), Some(b)] = ends else { return false };
+    let Some(n) = plane.1.try_normalize() else { return false };
+    let pts: Vec<DVec3> = scene.face_points(f).collect();
+    let side = |x: DVec3, y: DVec3, z: DVec3| (y - x).cross(z - x).dot(n);
+    let crosses = |p: DVec3, q: DVec3| side(a, b, p) * side(a, b, q) <= 0.0 && side(p, q, a) * side(p, q, b) <= 0.0;
+    in_face(&pts, n, a) || in_face(&pts, n, b) || (0..pts.len()).any(|i| crosses(pts[i], pts[(i + 1) % pts.len()]))
+}
+
+/// The faces of a receiver element: a face, or the faces around an edge or a vertex
+/// that face the light's centroid.
+fn element_faces(scene: &Scene, graph: &SoftGraph, receiver: Element) -> Vec<FaceId> {
+    let around: Vec<FaceId> = match receiver {
         Element::Face(f) => return vec![f],
         Element::Edge(e) => scene.edge_faces(e).to_vec(),
         Element::Vertex(v) => scene.vertex_faces(v).to_vec(),
     };
-    let c = graph.light.centroid();
-    around
-        .into_iter()
-        .filter(|&f| {
-            let (p0, n) = face_plane(scene, f);
-            n.dot(c - p0) > 0.0
-        })
-        .collect()
+    around.into_iter().filter(|&f| faces_light(scene, graph, f)).collect()
 }
 
 /// Where an arc lands on its receiver (§6.5): on each of its [`receiver_faces`], the
 /// segment between its end nodes' lines crossed with the face's plane (every boundary
 /// ending at a node on a face then ends at the same point), or, for a quadric arc, the
-/// polyline through its samples, one piece per sample gap. Segments may leave the face:
-/// the mesher clips them. Unlike the point light's walk, pieces are not carried to the
-/// faces beyond the receiver.
+/// polyline through its samples, one piece per sample gap (on a face beyond its
+/// receiver, sampled on that face's plane). Segments may leave the face: the mesher
+/// clips them. Unlike the point light's walk, pieces are carried beyond the receiver
+/// only to the faces on the way to one where an end node lands.
 #[must_use]
 pub fn soft_arc_pieces(scene: &Scene, graph: &SoftGraph, arc: &SoftArc) -> Vec<Piece> {
     let mut out = Vec::new();
     for f in receiver_faces(scene, graph, arc) {
+        if arc.samples.len() >= 2 && arc.receiver != Element::Face(f) {
+            // A quadric arc's trace on a face beyond its receiver: sampled on that face.
+            let Some(poly) = esee_trace_on(scene, &graph.light, arc, f, graph.eps) else {
+                continue;
+            };
+            out.extend(pieces_of(f, arc.span, &poly.points));
+            continue;
+        }
         if arc.samples.len() >= 2 {
-            let k = arc.samples.len() - 1;
-            let s = |i: usize| arc.span[0] + (arc.span[1] - arc.span[0]) * i as f64 / k as f64;
-            out.extend(arc.samples.windows(2).enumerate().map(|(i, w)| Piece {
-                face: f,
-                span: [s(i), s(i + 1)],
-                points: [w[0], w[1]],
-            }));
+            out.extend(pieces_of(f, arc.span, &arc.samples));
             continue;
         }
         let plane = face_plane(scene, f);
@@ -66,6 +158,21 @@ pub fn soft_arc_pieces(scene: &Scene, graph: &SoftGraph, arc: &SoftArc) -> Vec<P
         }
     }
     out
+}
+
+/// The pieces of a polyline sampled evenly over `span` on face `f`, one per gap.
+fn pieces_of(f: FaceId, span: [f64; 2], samples: &[DVec3]) -> Vec<Piece> {
+    let k = samples.len().saturating_sub(1).max(1);
+    let s = |i: usize| span[0] + (span[1] - span[0]) * i as f64 / k as f64;
+    samples
+        .windows(2)
+        .enumerate()
+        .map(|(i, w)| Piece {
+            face: f,
+            span: [s(i), s(i + 1)],
+            points: [w[0], w[1]],
+        })
+        .collect()
 }
 
 /// The constraints of each face: the arcs' pieces ([`soft_arc_pieces`]) as shadow
