@@ -53,12 +53,7 @@ fn light() -> Light {
 
 /// The `DV` node of vertex `v`, which lands on face `r`.
 fn vertex_node_on(graph: &Graph, v: VertexId, r: FaceId) -> usize {
-    let (n, node) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, x)| x.kind == EslKind::DV && x.generators == [Generator::Vertex(v)])
-        .expect("the vertex's node");
+    let (n, node) = common::shadow::vertex_node(graph, v);
     assert_eq!(node.blocker, Some(Element::Face(r)));
     n
 }

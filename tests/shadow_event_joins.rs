@@ -13,6 +13,7 @@
 //! The other tests run on cuts of the Stanford bunny and on the bunny itself under a
 //! directional light, each described at the test.
 
+use common::shadow::{BUNNY_EPS, bunny_skeleton, event_meeting, exact_cast_near, open_at};
 use epsvis::{
     Element, EslKind, FaceId, FilteredKernel, Generator, GridHits, Light, Scene, Violation, check_graph,
     edge_parameter, oracle_line, oracle_mesh, skeleton,
@@ -62,14 +63,7 @@ fn plates() -> Scene {
 fn an_event_splits_the_boundary_it_ends_on() {
     let scene = plates();
     let light = Light::Point(DVec3::new(0.0, LIGHT_Y, 0.0));
-    let k = FilteredKernel::new();
-    let hits = GridHits::new(&scene, &k, EPS);
-    let (graph, stats) = skeleton(&k, &hits, light, EPS, &());
-    assert!(
-        check_graph(&scene, &graph).is_empty(),
-        "{:?}",
-        check_graph(&scene, &graph)
-    );
+    let (graph, stats) = common::shadow::consistent_skeleton(&scene, light, EPS);
     let (e, g) = (common::edge_between(&scene, 9, 10), common::edge_between(&scene, 5, 6));
     let (i, event) = graph
         .nodes
@@ -117,9 +111,6 @@ fn an_event_splits_the_boundary_it_ends_on() {
     assert!(x.generators.contains(&oracle::Gen::Edge(5, 6)), "{:?}", x.generators);
 }
 
-/// The bunny's ε (1e-5 of its bounding-box diagonal, `Scene::default_eps`).
-const BUNNY_EPS: f64 = 2.5024663121209046e-6;
-
 /// A cut of the bunny under a directional light (`tests/scenes/bunny-cut-event-fill.obj`):
 /// an event of edge `e = (v17, v28)` lies within ε of another silhouette edge
 /// `g = (v11, v12)` whose partition has no valid sub-swath there (its sub-swath's
@@ -140,14 +131,7 @@ fn an_event_is_a_point_of_the_partition_of_the_edge_it_meets() {
         common::edge_between(&scene, 17, 28),
         common::edge_between(&scene, 11, 12),
     );
-    let (i, _) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, n)| {
-            n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g))
-        })
-        .expect("e's event meeting g");
+    let (i, _) = event_meeting(&graph, e, g);
     let filled: Vec<usize> = (0..graph.arcs.len())
         .filter(|&j| {
             let a = &graph.arcs[j];
@@ -245,31 +229,14 @@ fn an_event_is_joined_where_the_swath_lands_past_it() {
 /// (exactly, by the oracle) and is dropped. Kept whole, the event's end is open.
 #[test]
 fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
-    let path = common::corpus_dir().join("real/stanford-bunny.obj");
-    let (scene, _) = Scene::load_obj(&path, &epsvis::LoadOptions::default()).expect("the bunny loads");
-    assert_eq!(scene.default_eps(), BUNNY_EPS);
     let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
-    let k = FilteredKernel::new();
-    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
-    let (graph, _) = skeleton(&k, &hits, light, BUNNY_EPS, &());
+    let (scene, graph) = bunny_skeleton(light);
     let (e, g) = (
         common::edge_between(&scene, 1019, 7915),
         common::edge_between(&scene, 1018, 7916),
     );
-    let (i, event) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, n)| {
-            n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g))
-        })
-        .expect("the event of e meeting g");
-    let open_at = |x: &epsvis::Graph| {
-        check_graph(&scene, x)
-            .iter()
-            .any(|v| matches!(v, Violation::OpenEnd { node, .. } if *node == i))
-    };
-    assert!(!open_at(&graph), "the event's end is closed");
+    let (i, event) = event_meeting(&graph, e, g);
+    assert!(!open_at(&scene, &graph, i), "the event's end is closed");
 
     // g's one sub-swath at the event: its near half, ending there.
     let [a, b] = scene.edge_points(g);
@@ -300,11 +267,7 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
     );
     let cast = |t: f64| {
         let line = light.ray_to(&scene, a + (b - a) * t);
-        let (mesh, ids, _) = common::faces_near_line(&scene, line, 2.0 * BUNNY_EPS);
-        let [va, vb] = scene
-            .edge_vertices(g)
-            .map(|v| ids.binary_search(&v.0).expect("g's ends") as u32);
-        oracle::cast_joined(&mesh, oracle_line(line), &[oracle::Gen::Edge(va, vb)], BUNNY_EPS).expect("exact")
+        exact_cast_near(&scene, line, &[Generator::Edge(g)], BUNNY_EPS).0
     };
     assert!(!cast(0.5 * (s + next.0)).valid, "the far half's midline is blocked");
     assert!(cast(0.5 * (near.span[0] + s)).valid, "the near half's midline is valid");
@@ -313,7 +276,10 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
     let mut whole = graph.clone();
     whole.arcs[at[0]].span[1] = next.0;
     whole.arcs[at[0]].ends[1] = next.1;
-    assert!(open_at(&whole), "with g's sub-swath kept whole the event's end is open");
+    assert!(
+        open_at(&scene, &whole, i),
+        "with g's sub-swath kept whole the event's end is open"
+    );
 }
 
 /// The Stanford bunny under a directional light: the event of edge `e = (v12129,
@@ -326,32 +292,16 @@ fn an_event_drops_the_half_of_the_boundary_that_is_blocked_past_it() {
 /// two halves' midlines land on `f60598` and `f49903`.
 #[test]
 fn an_event_splits_the_boundary_whose_half_lands_where_it_does() {
-    let path = common::corpus_dir().join("real/stanford-bunny.obj");
-    let (scene, _) = Scene::load_obj(&path, &epsvis::LoadOptions::default()).expect("the bunny loads");
     let light = Light::Directional(DVec3::new(0.3, -1.0, 0.2).normalize());
-    let k = FilteredKernel::new();
-    let hits = GridHits::new(&scene, &k, BUNNY_EPS);
-    let (graph, _) = skeleton(&k, &hits, light, BUNNY_EPS, &());
+    let (scene, graph) = bunny_skeleton(light);
     let (e, g) = (
         common::edge_between(&scene, 12129, 31452),
         common::edge_between(&scene, 21641, 31453),
     );
     let (near_face, far_face) = (FaceId(60598), FaceId(49903));
-    let (i, event) = graph
-        .nodes
-        .iter()
-        .enumerate()
-        .find(|(_, n)| {
-            n.kind == EslKind::DE && n.generators == [Generator::Edge(e)] && n.met.contains(&Generator::Edge(g))
-        })
-        .expect("the event of e meeting g");
+    let (i, event) = event_meeting(&graph, e, g);
     assert_eq!(event.blocker, Some(Element::Face(far_face)));
-    let open_at = |x: &epsvis::Graph| {
-        check_graph(&scene, x)
-            .iter()
-            .any(|v| matches!(v, Violation::OpenEnd { node, .. } if *node == i))
-    };
-    assert!(!open_at(&graph), "the event's end is closed");
+    assert!(!open_at(&scene, &graph, i), "the event's end is closed");
     let halves: Vec<usize> = (0..graph.arcs.len())
         .filter(|&j| graph.arcs[j].edge == g && graph.arcs[j].ends.contains(&i))
         .collect();
@@ -363,28 +313,12 @@ fn an_event_splits_the_boundary_whose_half_lands_where_it_does() {
         receivers.contains(&Element::Face(near_face)) && receivers.contains(&Element::Face(far_face)),
         "{receivers:?}"
     );
+    let k = FilteredKernel::new();
     for half in [lo, hi] {
         let natives = epsvis::midline_natives(&k, &scene, light, g, half.ends.map(|x| &graph.nodes[x]));
-        let (mesh, ids, faces) = common::faces_near_line(&scene, half.midline, 2.0 * BUNNY_EPS);
-        let at = |v: epsvis::VertexId| ids.binary_search(&v.0).expect("a kept vertex") as u32;
-        let exact: Vec<oracle::Gen> = natives
-            .iter()
-            .filter_map(|x| match *x {
-                Generator::Vertex(v) => Some(oracle::Gen::Vertex(at(v))),
-                Generator::Edge(d) => {
-                    let [a, b] = scene.edge_vertices(d);
-                    Some(oracle::Gen::Edge(at(a), at(b)))
-                }
-                _ => None,
-            })
-            .collect();
-        let x = oracle::cast_joined(&mesh, oracle_line(half.midline), &exact, BUNNY_EPS).expect("exact");
+        let (x, landed) = exact_cast_near(&scene, half.midline, &natives, BUNNY_EPS);
         assert!(x.valid, "{x:?}");
-        let landed = match x.blocker.as_ref().map(|b| &b.element) {
-            Some(&oracle::Elem::Face(f)) => Some(Element::Face(faces[f as usize])),
-            _ => None,
-        };
-        assert_eq!(landed, Some(half.receiver));
+        assert_eq!(landed.map(Element::Face), Some(half.receiver));
     }
 
     // Kept whole, on the near half's face, the event's end is open.
@@ -399,5 +333,5 @@ fn an_event_splits_the_boundary_whose_half_lands_where_it_does() {
     merged.ends = [lo.ends[0], hi.ends[1]];
     whole.arcs.retain(|x| !(x.edge == g && x.ends.contains(&i)));
     whole.arcs.push(merged);
-    assert!(open_at(&whole), "kept whole, the event's end is open");
+    assert!(open_at(&scene, &whole, i), "kept whole, the event's end is open");
 }

@@ -12,8 +12,8 @@
 //! leave that border, and the part from the event to the node is received by face 2.
 
 use epsvis::{
-    EslKind, FaceId, FilteredKernel, Generator, GridHits, Light, Violation, check_graph, midline_natives, oracle_line,
-    oracle_mesh, skeleton,
+    EslKind, FaceId, FilteredKernel, Generator, Light, Violation, check_graph, midline_natives, oracle_line,
+    oracle_mesh,
 };
 use epsvis_oracle as oracle;
 use glam::DVec3;
@@ -30,14 +30,7 @@ const LIGHT: [f64; 3] = [-0.016840499999999994, 0.47288752189768246, -0.00153699
 fn the_other_edge_at_an_open_edge_pair_node_is_searched() {
     let scene = common::test_scene("bunny-cut-see-partner");
     let light = Light::Point(DVec3::from_array(LIGHT));
-    let k = FilteredKernel::new();
-    let hits = GridHits::new(&scene, &k, EPS);
-    let (graph, stats) = skeleton(&k, &hits, light, EPS, &());
-    assert!(
-        check_graph(&scene, &graph).is_empty(),
-        "{:?}",
-        check_graph(&scene, &graph)
-    );
+    let (graph, stats) = common::shadow::consistent_skeleton(&scene, light, EPS);
     let (e, g, border) = (
         common::edge_between(&scene, 0, 1),
         common::edge_between(&scene, 7, 10),
@@ -76,7 +69,13 @@ fn the_other_edge_at_an_open_edge_pair_node_is_searched() {
     // The oracle's exact cast of the far part's midline, with its natives: valid, on
     // face 2.
     let mesh = oracle_mesh(&scene);
-    let natives = midline_natives(&k, &scene, light, g, far.ends.map(|x| &graph.nodes[x]));
+    let natives = midline_natives(
+        &FilteredKernel::new(),
+        &scene,
+        light,
+        g,
+        far.ends.map(|x| &graph.nodes[x]),
+    );
     let exact: Vec<oracle::Gen> = natives.iter().filter_map(|x| common::oracle_gen(&scene, *x)).collect();
     let x = oracle::cast_joined(&mesh, oracle_line(far.midline), &exact, EPS).expect("exact");
     assert!(x.valid, "{x:?}");
