@@ -224,7 +224,8 @@ fn cuts_swath<K: Kernel + ?Sized>(k: &K, scene: &Scene, w: &TwoPlaneSwath, n: &S
 /// The validated sub-swaths of the two-plane swaths (§5.2): each swath's nodes (its
 /// pseudo-ESL ends and the pseudo-ESLs cutting it, `cuts_swath`) sorted along
 /// its edge and taken pairwise, each pair validated by casting the line from the apex
-/// through the middle of their span on the edge.
+/// through the middle of their span on the edge. Parallel over the swaths, whose
+/// sub-swaths are returned in the swaths' order, so for any thread count the same.
 pub fn two_plane_swaths<K, H>(
     k: &K,
     scene: &Scene,
@@ -235,31 +236,50 @@ pub fn two_plane_swaths<K, H>(
 ) -> Vec<SoftArc>
 where
     K: Kernel + ?Sized,
+    H: HitSource + Sync + ?Sized,
+{
+    use rayon::prelude::*;
+    let per: Vec<Vec<SoftArc>> = two_plane_pairs(scene, nodes, eps)
+        .par_iter()
+        .map(|w| two_plane_sub_swaths(k, scene, hits, (light, nodes), w, eps))
+        .collect();
+    per.into_iter().flatten().collect()
+}
+
+/// The validated sub-swaths of one two-plane swath `w` ([`two_plane_swaths`]), along
+/// its edge.
+fn two_plane_sub_swaths<K, H>(
+    k: &K,
+    scene: &Scene,
+    hits: &H,
+    (light, nodes): (&AreaLight, &[SoftNode]),
+    w: &TwoPlaneSwath,
+    eps: f64,
+) -> Vec<SoftArc>
+where
+    K: Kernel + ?Sized,
     H: HitSource + ?Sized,
 {
-    let mut out = Vec::new();
-    for w in two_plane_pairs(scene, nodes, eps) {
-        let [pa, pb] = scene.edge_points(w.edge);
-        let mut placed: Vec<(f64, usize)> = [0.0, 1.0]
-            .into_iter()
-            .zip(w.ends)
-            .filter_map(|(t, n)| Some((t, n?)))
-            .collect();
-        placed.extend(
-            nodes
-                .iter()
-                .enumerate()
-                .filter(|(_, n)| cuts_swath(k, scene, &w, n, eps))
-                .map(|(i, n)| (edge_parameter(n.line, pa, pb), i)),
-        );
-        placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-        placed.dedup_by_key(|x| x.1);
-        crate::shadows::order_coincident(&mut placed, eps / (pb - pa).length().max(f64::MIN_POSITIVE));
-        for pair in placed.windows(2) {
-            out.extend(sub_swath(k, scene, hits, (light, nodes), &w, [pair[0], pair[1]], eps));
-        }
-    }
-    out
+    let [pa, pb] = scene.edge_points(w.edge);
+    let mut placed: Vec<(f64, usize)> = [0.0, 1.0]
+        .into_iter()
+        .zip(w.ends)
+        .filter_map(|(t, n)| Some((t, n?)))
+        .collect();
+    placed.extend(
+        nodes
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| cuts_swath(k, scene, w, n, eps))
+            .map(|(i, n)| (edge_parameter(n.line, pa, pb), i)),
+    );
+    placed.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    placed.dedup_by_key(|x| x.1);
+    crate::shadows::order_coincident(&mut placed, eps / (pb - pa).length().max(f64::MIN_POSITIVE));
+    placed
+        .windows(2)
+        .filter_map(|pair| sub_swath(k, scene, hits, (light, nodes), w, [pair[0], pair[1]], eps))
+        .collect()
 }
 
 /// The two-plane sub-swath of `w` between two consecutive nodes (parameter along the
