@@ -80,39 +80,26 @@ fn directional_light_and_explicit_eps() {
 #[test]
 fn audit_reports_the_triangles_shaded_against_their_own_cast() {
     let out = scratch("audit");
-    let o = epsvis(&[
-        "shadow",
-        &scene("two-boxes"),
-        "--light",
-        "point:-1.3,6,0.2",
-        "--audit",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let summary = String::from_utf8_lossy(&o.stdout);
-    assert!(summary.contains("Audit: "), "{summary}");
-    assert!(
-        summary.contains("; 0 of those (0.0000% of their area), in 0 region(s)"),
-        "{summary}"
-    );
-    // An area light's regions are audited with their soft shades.
-    let r = epsvis(&[
-        "shadow",
-        &scene("two-boxes"),
-        "--light",
-        "area:-0.1,6,-0.1;0.1,6,-0.1;0.1,6,0.1",
-        "--audit",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let summary = String::from_utf8_lossy(&r.stdout);
-    assert!(summary.contains("Audit: "), "{summary}");
-    assert!(
-        summary.contains("; 0 of those (0.0000% of their area), in 0 region(s)"),
-        "{summary}"
-    );
+    // A point light's regions are audited with their casts, an area light's with their
+    // soft shades.
+    for light in ["point:-1.3,6,0.2", "area:-0.1,6,-0.1;0.1,6,-0.1;0.1,6,0.1"] {
+        let o = epsvis(&[
+            "shadow",
+            &scene("two-boxes"),
+            "--light",
+            light,
+            "--audit",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{light}: {}", String::from_utf8_lossy(&o.stderr));
+        let summary = String::from_utf8_lossy(&o.stdout);
+        assert!(summary.contains("Audit: "), "{summary}");
+        assert!(
+            summary.contains("; 0 of those (0.0000% of their area), in 0 region(s)"),
+            "{summary}"
+        );
+    }
     let _ = std::fs::remove_dir_all(&out);
 }
 

@@ -14,7 +14,7 @@
 //!   on a face `r`, where the boundary of one of its edges ends. The sub-swath of its
 //!   other silhouette edge `e` at the node has its midline beyond `r`'s border (its
 //!   lines pass within ε of that border), so the end at `v` is open unless `e`'s
-//!   sub-swath is searched from the node (`vertex_partners`): it is split at the
+//!   sub-swath is searched from the node (`node_partners`): it is split at the
 //!   event where its lines leave `r`, and the part from the node is received by `r`.
 //! - `bunny-cut-vertex-seek.obj` (7 faces): a vertex with four silhouette edges whose
 //!   node lands on a face `r`, where one of its edges' boundaries ends, and whose three

@@ -7,7 +7,7 @@
 //! point between its vertex `v7` and the node, and its sub-swath there, validated at
 //! its midline, is received by face 1: near `v7` its lines pass within ε of face 2's
 //! edge `(v7, v8)` and go on beyond face 2's border. So `e`'s end on face 2 is open
-//! unless `g`'s sub-swath at the node is searched too (`vertex_partners`, the pair's
+//! unless `g`'s sub-swath at the node is searched too (`node_partners`, the pair's
 //! other edge as a vertex's other edges): it is split at the event where its lines
 //! leave that border, and the part from the event to the node is received by face 2.
 

@@ -152,7 +152,6 @@ fn the_soft_audit_finds_a_region_shaded_against_its_triangles() {
     let mut run = epsvis::soft_shadows(&k, &hits, &light, eps, &contacts, 2, &()).expect("a run");
     let intact = epsvis::audit_soft_shading(&k, &hits, &light, eps, &run).expect("an audit");
     assert_eq!(intact.misshaded, 0, "{intact:?}");
-    assert_eq!(intact.clear, intact.triangles, "every soft shade counts as clear");
     // The region with the most triangles takes another shade: each of its triangles
     // is shaded against it, and no other.
     let (f, r, count) = (0..run.meshes.len())

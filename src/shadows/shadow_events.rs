@@ -394,7 +394,7 @@ pub(crate) fn number_events(nodes: &[Node], events: &mut [Node]) {
 /// meet), and the boundary drawn to the node is the one the shading needs. At an open
 /// end at a vertex's node the arcs of the vertex's other silhouette edges towards it
 /// are searched too, and at an edge pair's node those of the pair's other edge
-/// ([`vertex_partners`]); the silhouette edges there with no sub-swath at the node
+/// ([`node_partners`]); the silhouette edges there with no sub-swath at the node
 /// are searched from it ([`seek_partners`]); searching every other arc at an open
 /// end's node closed more ends but made more regions leak.
 ///
@@ -438,7 +438,7 @@ where
         })
         .collect();
     let mut sides: Vec<(usize, usize)> = open.iter().map(|&(arc, side, _)| (arc, side)).collect();
-    let partners = vertex_partners(scene, graph, &sides);
+    let partners = node_partners(scene, graph, &sides);
     sides.extend(partners);
     sides.sort_unstable();
     sides.dedup();
@@ -632,7 +632,7 @@ fn partner_edges(scene: &Scene, graph: &Graph, arc: usize, n: usize) -> Vec<Edge
 /// midline may land elsewhere (on a face beyond the receiver's border, where its lines
 /// pass within ε of that border): that sub-swath is the one to search for the change
 /// of receiver.
-fn vertex_partners(scene: &Scene, graph: &Graph, sides: &[(usize, usize)]) -> Vec<(usize, usize)> {
+fn node_partners(scene: &Scene, graph: &Graph, sides: &[(usize, usize)]) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for &(arc, side) in sides {
         let n = graph.arcs[arc].ends[side];
