@@ -18,7 +18,7 @@ use std::time::Instant;
 /// The default ε of the benchmark, as a fraction of the scene's diagonal.
 pub const BENCH_EPS_FRACTION: f64 = 1e-4;
 
-/// A timed batch is repeated until it has run this long (seconds; `--min-seconds`)...
+/// Each method is timed for at least this long (seconds per method; `--min-seconds`)...
 const MIN_BENCH_SECONDS: f64 = 1.0;
 
 /// ... and at least this many times.
@@ -76,7 +76,8 @@ pub struct CastArgs {
     /// Skip the grid sized by the report's rule (its build takes seconds on large scenes).
     #[arg(long)]
     pub no_report: bool,
-    /// Repeat each timed batch for at least this long (seconds; at least 5 batches).
+    /// Time each method for at least this long (seconds; at least 5 batches), the
+    /// methods of a ray set taking turns batch by batch.
     #[arg(long, value_name = "S", default_value_t = MIN_BENCH_SECONDS)]
     pub min_seconds: f64,
 }
@@ -122,31 +123,55 @@ fn timed<R>(f: impl FnOnce() -> R) -> (R, f64) {
     (r, start.elapsed().as_secs_f64())
 }
 
-/// Repeats `batch` (of `rays` rays; itself repeated to last at least
-/// [`MIN_BATCH_SECONDS`]) until `min_seconds` have passed and at least [`MIN_BATCHES`]
-/// ran; keeps the fastest.
-fn time_batch(rays: usize, min_seconds: f64, mut batch: impl FnMut() -> BatchOutcome) -> Timing {
+/// The number of repetitions of `batch` (of `rays` rays) that lasts at least
+/// [`MIN_BATCH_SECONDS`], after a warm-up run; with the outcome and the duration of one.
+fn calibrate(batch: &mut dyn FnMut() -> BatchOutcome) -> (usize, BatchOutcome, f64) {
     let _ = batch();
-    let (outcome, first) = timed(&mut batch);
+    let (outcome, first) = timed(&mut *batch);
     let reps = ((MIN_BATCH_SECONDS / first.max(1e-9)).ceil() as usize).clamp(1, 1 << 20);
+    (reps, outcome, first)
+}
+
+/// Times several methods on one ray set of `rays` rays in turn, one batch of each per
+/// round (each batch repeated to last at least [`MIN_BATCH_SECONDS`]), until the rounds
+/// have taken `min_seconds` per method and at least [`MIN_BATCHES`] ran; keeps each
+/// method's fastest batch. Taking turns exposes every method to the same changes of the
+/// machine's load, so their ratios are measured side by side.
+fn time_in_turn(rays: usize, min_seconds: f64, batches: &mut [Box<dyn FnMut() -> BatchOutcome + '_>]) -> Vec<Timing> {
+    let calibrated: Vec<(usize, BatchOutcome, f64)> = batches.iter_mut().map(|b| calibrate(b.as_mut())).collect();
+    let mut best: Vec<f64> = calibrated
+        .iter()
+        .map(|&(reps, _, first)| if reps == 1 { first } else { f64::INFINITY })
+        .collect();
     let start = Instant::now();
-    let mut best = if reps == 1 { first } else { f64::INFINITY };
-    let mut batches = 0;
-    while batches < MIN_BATCHES || start.elapsed().as_secs_f64() < min_seconds {
-        let ((), seconds) = timed(|| {
-            for _ in 0..reps {
-                std::hint::black_box(batch());
-            }
-        });
-        best = best.min(seconds);
-        batches += 1;
+    let mut rounds = 0;
+    while rounds < MIN_BATCHES || start.elapsed().as_secs_f64() < min_seconds * batches.len() as f64 {
+        for (i, b) in batches.iter_mut().enumerate() {
+            let ((), seconds) = timed(|| {
+                for _ in 0..calibrated[i].0 {
+                    std::hint::black_box(b());
+                }
+            });
+            best[i] = best[i].min(seconds);
+        }
+        rounds += 1;
     }
-    Timing {
-        rays: rays * reps,
-        seconds: best,
-        batches,
-        outcome,
-    }
+    calibrated
+        .into_iter()
+        .zip(best)
+        .map(|((reps, outcome, _), seconds)| Timing {
+            rays: rays * reps,
+            seconds,
+            batches: rounds,
+            outcome,
+        })
+        .collect()
+}
+
+/// [`time_in_turn`] for one method alone.
+fn time_batch(rays: usize, min_seconds: f64, batch: impl FnMut() -> BatchOutcome) -> Timing {
+    let mut one: [Box<dyn FnMut() -> BatchOutcome + '_>; 1] = [Box::new(batch)];
+    time_in_turn(rays, min_seconds, &mut one).remove(0)
 }
 
 fn run_cast(args: &CastArgs) -> Result<(), CliError> {
@@ -288,7 +313,7 @@ fn header(out: &mut String, args: &CastArgs, scene: &Scene, elements: &SceneElem
     };
     let _ = writeln!(
         out,
-        "eps {:e} ({source}); single-threaded; each rate is the best of several batches",
+        "eps {:e} ({source}); single-threaded; each rate is the best of several batches, the methods of a ray set timed in turn",
         elements.eps()
     );
 }
@@ -334,7 +359,8 @@ fn batch<'s, C: FatCaster<SceneElements<'s>>>(
     }
 }
 
-/// Times every method on one ray set `(name, rays, early exit)`.
+/// Times every method on one ray set `(name, rays, early exit)`: the light buffer (when
+/// given), the grids and the BVH in turn, then brute force on a sample.
 fn measure_set(
     out: &mut String,
     summary: &mut String,
@@ -344,53 +370,67 @@ fn measure_set(
     (bvh, buffer): (&BvhBaseline, Option<&LightBuffer>),
     min_seconds: f64,
 ) {
-    let light_rate = buffer.map(|b| measure_light(out, name, rays, early, elements, b, min_seconds));
-    let mut rows = Vec::new();
-    for &(label, grid) in grids {
-        let mut caster = GridCaster {
+    let mut light = buffer.map(|buffer| LightCaster {
+        buffer,
+        scratch: LightScratch::default(),
+    });
+    let mut grid_casters: Vec<GridCaster> = grids
+        .iter()
+        .map(|&(_, grid)| GridCaster {
             grid,
             scratch: CastScratch::new(),
-        };
-        let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
-        let s = caster.scratch.stats;
-        let per = |x: u64| x as f64 / s.rays as f64;
-        let _ = writeln!(
-            out,
-            "{label} {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} cells entered, {:.1} jumps over \
-             empty bricks, {:.1} occupied, {:.1} references, {:.1} probes, {:.2} hits, {:.2} reported; {} blocked",
-            t.rate(),
-            t.rays,
-            t.seconds,
-            t.batches,
-            per(s.cells),
-            per(s.skips),
-            per(s.occupied),
-            per(s.references),
-            per(s.probes),
-            per(s.hits),
-            per(s.reported),
-            t.outcome.blocked
-        );
-        rows.push(t);
-    }
-    let mut caster = BvhCaster {
+        })
+        .collect();
+    let mut bvh_caster = BvhCaster {
         bvh,
         scratch: BvhScratch::default(),
     };
-    let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
-    let s = caster.scratch.stats;
-    let _ = writeln!(
-        out,
-        "bvh {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} nodes, {:.1} probes; {} blocked",
-        t.rate(),
-        t.rays,
-        t.seconds,
-        t.batches,
-        s.nodes as f64 / s.rays as f64,
-        s.probes as f64 / s.rays as f64,
-        t.outcome.blocked
+    let mut timings = {
+        let mut batches: Vec<Box<dyn FnMut() -> BatchOutcome + '_>> = Vec::new();
+        if let Some(c) = light.as_mut() {
+            batches.push(Box::new(move || batch(&mut *c, elements, rays, early)));
+        }
+        for c in &mut grid_casters {
+            batches.push(Box::new(move || batch(&mut *c, elements, rays, early)));
+        }
+        batches.push(Box::new(|| batch(&mut bvh_caster, elements, rays, early)));
+        time_in_turn(rays.len(), min_seconds, &mut batches).into_iter()
+    };
+    let mut next = || timings.next().expect("one timing per method");
+    let light_rate = light.map(|c| light_row(out, name, &next(), &c.scratch.stats));
+    let mut rates = Vec::new();
+    for (&(label, _), c) in grids.iter().zip(&grid_casters) {
+        rates.push(grid_row(out, label, name, &next(), &c.scratch.stats));
+    }
+    let bvh_rate = bvh_row(out, name, &next(), &bvh_caster.scratch.stats);
+    let brute_rate = measure_brute(out, (name, rays, early), elements, (grids, bvh, buffer), min_seconds);
+    let mut line = format!(
+        "ratios {name}: grid/bvh {:.2}, grid/brute {:.0}",
+        rates[0] / bvh_rate,
+        rates[0] / brute_rate
     );
-    rows.push(t);
+    if rates.len() == 2 {
+        line += &format!(", grid/grid[report] {:.2}", rates[0] / rates[1]);
+    }
+    if let Some(rate) = light_rate {
+        line += &format!(
+            ", light-buffer/bvh {:.2}, light-buffer/grid {:.2}",
+            rate / bvh_rate,
+            rate / rates[0]
+        );
+    }
+    let _ = writeln!(summary, "{line}");
+}
+
+/// Brute force on a sample of the ray set, and the check that every structure agrees
+/// with it there; the rate.
+fn measure_brute(
+    out: &mut String,
+    (name, rays, early): (&str, &[HalfLine], bool),
+    elements: &SceneElements,
+    structures: (&[(&str, &Grid)], &BvhBaseline, Option<&LightBuffer>),
+    min_seconds: f64,
+) -> f64 {
     let count = epsvis::Bounder::count(elements).max(1);
     let sample = (BRUTE_PROBE_BUDGET / count).clamp(1, rays.len());
     let sampled: Vec<HalfLine> = rays
@@ -414,50 +454,51 @@ fn measure_set(
         brute.seconds,
         brute.batches
     );
-    agreement(
-        out,
-        name,
-        &sampled,
-        early,
-        elements,
-        (grids, bvh, buffer),
-        brute.outcome,
-    );
-    let bvh_rate = rows[rows.len() - 1].rate();
-    let mut line = format!(
-        "ratios {name}: grid/bvh {:.2}, grid/brute {:.0}",
-        rows[0].rate() / bvh_rate,
-        rows[0].rate() / brute.rate()
-    );
-    if rows.len() == 3 {
-        line += &format!(", grid/grid[report] {:.2}", rows[0].rate() / rows[1].rate());
-    }
-    if let Some(rate) = light_rate {
-        line += &format!(
-            ", light-buffer/bvh {:.2}, light-buffer/grid {:.2}",
-            rate / bvh_rate,
-            rate / rows[0].rate()
-        );
-    }
-    let _ = writeln!(summary, "{line}");
+    agreement(out, name, &sampled, early, elements, structures, brute.outcome);
+    brute.rate()
 }
 
-/// Times the light buffer on a ray set through its light; the rate.
-fn measure_light(
-    out: &mut String,
-    name: &str,
-    rays: &[HalfLine],
-    early: bool,
-    elements: &SceneElements,
-    buffer: &LightBuffer,
-    min_seconds: f64,
-) -> f64 {
-    let mut caster = LightCaster {
-        buffer,
-        scratch: LightScratch::default(),
-    };
-    let t = time_batch(rays.len(), min_seconds, || batch(&mut caster, elements, rays, early));
-    let s = caster.scratch.stats;
+/// The row of a grid; its rate.
+fn grid_row(out: &mut String, label: &str, name: &str, t: &Timing, s: &epsvis::CastStats) -> f64 {
+    let per = |x: u64| x as f64 / s.rays.max(1) as f64;
+    let _ = writeln!(
+        out,
+        "{label} {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} cells entered, {:.1} jumps over \
+         empty bricks, {:.1} occupied, {:.1} references, {:.1} probes, {:.2} hits, {:.2} reported; {} blocked",
+        t.rate(),
+        t.rays,
+        t.seconds,
+        t.batches,
+        per(s.cells),
+        per(s.skips),
+        per(s.occupied),
+        per(s.references),
+        per(s.probes),
+        per(s.hits),
+        per(s.reported),
+        t.outcome.blocked
+    );
+    t.rate()
+}
+
+/// The row of the BVH; its rate.
+fn bvh_row(out: &mut String, name: &str, t: &Timing, s: &epsvis::BvhStats) -> f64 {
+    let _ = writeln!(
+        out,
+        "bvh {name}: {:.0} rays/s ({} rays, {:.4} s, best of {}); per ray {:.1} nodes, {:.1} probes; {} blocked",
+        t.rate(),
+        t.rays,
+        t.seconds,
+        t.batches,
+        s.nodes as f64 / s.rays.max(1) as f64,
+        s.probes as f64 / s.rays.max(1) as f64,
+        t.outcome.blocked
+    );
+    t.rate()
+}
+
+/// The row of the light buffer; its rate.
+fn light_row(out: &mut String, name: &str, t: &Timing, s: &epsvis::LightCastStats) -> f64 {
     let per = |x: u64| x as f64 / s.rays.max(1) as f64;
     let _ = writeln!(
         out,

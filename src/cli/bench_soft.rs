@@ -1,4 +1,4 @@
-//! `epsvis bench soft SCENE.obj [--floor]`: the soft-shadow pipeline (report §6.4)
+//! `epsvis bench soft SCENE.obj [--floor] [--audit]`: the soft-shadow pipeline (report §6.4)
 //! timed per phase on one and two threads, lit by the scene's object `light` when it
 //! has one (the Cornell box's lamp), else by a square area light above the scene.
 
@@ -10,7 +10,7 @@ use super::bench_shadow::FLOOR_MARGIN_DIAGONALS;
 use super::{CliError, emit, positive_number};
 use epsvis::{
     AreaLight, FilteredKernel, GridHits, IMesh, LoadOptions, SQUARE_LIGHT_SIDE_DIAGONALS, Scene,
-    VERTEX_SAMPLES_PER_SIDE, check_soft_graph, soft_shadows, square_light_above, with_floor,
+    VERTEX_SAMPLES_PER_SIDE, audit_soft_shading, check_soft_graph, soft_shadows, square_light_above, with_floor,
 };
 
 /// The options of `bench soft`.
@@ -35,6 +35,10 @@ pub struct SoftArgs {
     /// vertices.
     #[arg(long)]
     pub grid_only: bool,
+    /// After the first two-thread run, shade every output triangle from its incenter
+    /// and report those shaded against their region (as `shadow --audit`; not timed).
+    #[arg(long)]
+    pub audit: bool,
 }
 
 /// Times and counts of one run.
@@ -43,13 +47,15 @@ struct Timing {
     phases: [Duration; 6],
     total: Duration,
     counts: [usize; 6],
+    /// The audit's line, when asked for.
+    audit: Option<String>,
 }
 
 fn time_run(
     scene: &Scene,
     light: &AreaLight,
     eps: f64,
-    (threads, grid_only): (usize, bool),
+    (threads, grid_only, audit): (usize, bool, bool),
 ) -> Result<Timing, CliError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -65,6 +71,15 @@ fn time_run(
         let setup = start.elapsed();
         let run = soft_shadows(&k, &hits, light, eps, &contacts, VERTEX_SAMPLES_PER_SIDE, &())
             .map_err(|e| CliError::Invalid(format!("the light cannot be sampled: {e:?}")))?;
+        let total = start.elapsed();
+        let audit = if audit {
+            let t = Instant::now();
+            let a = audit_soft_shading(&k, &hits, light, eps, &run)
+                .map_err(|e| CliError::Invalid(format!("the light cannot be sampled: {e:?}")))?;
+            Some(super::shadow::audit_line(&a, t.elapsed()))
+        } else {
+            None
+        };
         let t = run.stats.times;
         Ok(Timing {
             setup,
@@ -76,7 +91,7 @@ fn time_run(
                 run.meshing,
                 run.lighting,
             ],
-            total: start.elapsed(),
+            total,
             counts: [
                 run.graph.nodes.len(),
                 run.graph.arcs.len(),
@@ -85,6 +100,7 @@ fn time_run(
                 run.sampled_vertices,
                 run.trace_points_added,
             ],
+            audit,
         })
     })
 }
@@ -140,10 +156,17 @@ pub fn run(args: &SoftArgs) -> Result<(), CliError> {
         },
         args.repeat.max(1)
     );
+    let mut audit = None;
     for threads in [1, 2] {
         let mut best: Option<Timing> = None;
-        for _ in 0..args.repeat.max(1) {
-            let t = time_run(&scene, &light, eps, (threads, args.grid_only))?;
+        for i in 0..args.repeat.max(1) {
+            let mut t = time_run(
+                &scene,
+                &light,
+                eps,
+                (threads, args.grid_only, args.audit && threads == 2 && i == 0),
+            )?;
+            audit = audit.or(t.audit.take());
             if best.as_ref().is_none_or(|b| t.total < b.total) {
                 best = Some(t);
             }
@@ -152,5 +175,5 @@ pub fn run(args: &SoftArgs) -> Result<(), CliError> {
             row(&mut out, threads, &t);
         }
     }
-    emit(&out)
+    emit(&(out + audit.as_deref().unwrap_or("")))
 }

@@ -20,9 +20,10 @@
 //! references per occupied cell; past ~2·10⁵ elements it exceeds the report's own limit
 //! of 32 bits (4G cells). [`GridSizing::TargetPerCell`] instead picks the finest grid
 //! whose occupied cells still hold a target number of element references on average, and
-//! is the default: `k = 21` on the bunny (5.2 cells per face, 4.3 MB, 0.5 s, 58 and 213
-//! cells crossed per ray, of which the walk enters 9 and 28, jumping over the empty
-//! bricks), 2.6 times faster to cast through (both ray sets, `epsvis bench cast`).
+//! is the default: `k = 18` on the bunny (target 20: 2.8 cells per face, 9.2 MB with
+//! the boxes of the cell lists, 0.26 s; the walk enters 8 and 27 cells per ray, light to
+//! vertex and random, jumping over the empty bricks), several times faster to cast
+//! through than the report's grid (both ray sets, `epsvis bench cast`).
 
 use glam::DVec3;
 
@@ -52,8 +53,16 @@ pub const MEDIUM_LIMIT: usize = 1_000_000;
 /// 5 (`k` = 24) probes half as many elements and executes 12% fewer instructions per
 /// light-to-vertex ray, but is no faster (306k against 340k light-to-vertex and 95k
 /// against 153k random rays/s side by side, on a loaded machine) with three times the
-/// memory, so the target stays.
-pub const DEFAULT_TARGET_PER_CELL: f64 = 10.0;
+/// memory, so the target stayed. Once the cell lists carry their elements' quantized
+/// boxes and the gathering is branch-free (`cell_entry`), a coarser grid rejects most of
+/// its longer lists at the box test: on an idle machine, six runs of `bench cast` on the
+/// bunny alternating the targets gave random lines 1.44–1.71 times the BVH (median 1.52)
+/// at target 10 (`k` = 21) and 1.63–1.74 (median 1.68) at target 20 (`k` = 18), the
+/// light-to-vertex rays the same within noise (1.51–1.62 and 1.47–1.69), with 9.2 MB of
+/// grid instead of 16.1 and a build of 0.26 s instead of 0.40; targets 16 and 30 were
+/// between or below. With the methods timed in turn (three runs each) random lines gave
+/// 1.46–1.48 at 10 and 1.61–1.72 at 20. So the target is 20.
+pub const DEFAULT_TARGET_PER_CELL: f64 = 20.0;
 
 /// How the number of cells of a grid is chosen (report §7.1).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,7 +6,7 @@
 //!
 //! A cell code packs the quantized coordinates, `x | y << bx | z << (bx + by)`, in a
 //! `u64` (the report's 32-bit numbers, widened). Three indexes are provided and measured
-//! (`epsvis bench cast --index …`, bunny, default grid `k = 21`, light-to-vertex / random
+//! (`epsvis bench cast --index …`, bunny, the grid of `k = 21`, light-to-vertex / random
 //! rays per second: rank 368k / 114k, hash 323k / 82k, sorted 297k / 75k; the grid's
 //! brick field (`grid_skip`) already spares the index every cell of an empty 4×4×4 brick;
 //! measured before the walk jumped over empty bricks):

@@ -80,52 +80,11 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
     let lhits = LightHits::new(hits, support.clone());
 
     let start = Instant::now();
-    progress.phase("enumerate", light.len() as u64);
-    let per_vertex: Vec<(Vec<EdgeId>, Vec<SoftCandidate>)> = (0..light.len())
-        .into_par_iter()
-        .map(|i| {
-            progress.tick(1);
-            light_vertex_candidates(k, hits, light, i, eps)
-        })
-        .collect();
-    stats.silhouette_edges = per_vertex.iter().map(|(s, _)| s.len()).sum();
-    let mut candidates: Vec<SoftCandidate> = per_vertex.iter().flat_map(|(_, c)| c.clone()).collect();
-    stats.vertex_candidates = candidates.len();
-    let (ev, pseudo) = edge_candidates(k, hits, light, eps, &mut stats);
-    candidates.extend(ev);
-    candidates.extend(pseudo);
-    let (eseee, refused) = eseee_soft_candidates(k, hits, light, eps);
-    stats.eseee_candidates = eseee.len();
-    stats.eseee_refused_edges = refused;
-    candidates.extend(eseee);
+    let (per_vertex, candidates) = enumerate_candidates(k, hits, light, eps, progress, &mut stats);
     stats.times.enumeration = start.elapsed();
 
     let start = Instant::now();
-    progress.phase("cast", candidates.len() as u64);
-    let mut nodes: Vec<SoftNode> = candidates
-        .par_iter()
-        .filter_map(|c| {
-            progress.tick(1);
-            cast_soft_candidate(k, scene, &lhits, c, eps)
-        })
-        .collect();
-    let mut pseudo = quadric_pseudo_candidates(scene, light, &nodes, eps);
-    stats.quadric_pseudo_candidates = pseudo.len();
-    let cuts = two_plane_candidates(k, hits, light, &nodes, eps);
-    stats.two_plane_candidates = cuts.len();
-    pseudo.extend(cuts);
-    // A pseudo-ESL of a quadric swath in a face's plane and the cut of that plane's
-    // two-plane swath through the same two edges are one line: keep the first.
-    let mut seen = std::collections::BTreeSet::new();
-    pseudo.retain(|c| seen.insert((c.generators.clone(), c.plane_face)));
-    nodes.extend(
-        pseudo
-            .par_iter()
-            .filter_map(|c| cast_soft_candidate(k, scene, &lhits, c, eps))
-            .collect::<Vec<_>>(),
-    );
-    nodes.sort_by_cached_key(SoftNode::key);
-    nodes.dedup_by_key(|n| n.key());
+    let nodes = cast_candidates(k, (hits, &lhits), light, &candidates, eps, progress, &mut stats);
     stats.nodes = nodes.len();
     stats.times.casting = start.elapsed();
 
@@ -134,7 +93,7 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
     let vs: Vec<Vec<SoftArc>> = per_vertex
         .par_iter()
         .enumerate()
-        .map(|(i, (silhouettes, _))| {
+        .map(|(i, silhouettes)| {
             progress.tick(1);
             light_vertex_swaths(k, scene, &lhits, light, (i, silhouettes), &nodes, eps)
         })
@@ -157,6 +116,79 @@ pub fn soft_skeleton<K: Kernel + ?Sized>(
     stats.arcs = graph.arcs.len();
     stats.times.swaths = start.elapsed();
     (graph, stats)
+}
+
+/// The enumeration phase: the silhouette edges of each light vertex, and every
+/// candidate (VsV and VsEE of the light's vertices, EsVE, pseudo-ESLs, EsEEE).
+fn enumerate_candidates<K: Kernel + ?Sized>(
+    k: &K,
+    hits: &GridHits<'_, K>,
+    light: &AreaLight,
+    eps: f64,
+    progress: &dyn Progress,
+    stats: &mut SoftStats,
+) -> (Vec<Vec<EdgeId>>, Vec<SoftCandidate>) {
+    progress.phase("enumerate", light.len() as u64);
+    let per_vertex: Vec<(Vec<EdgeId>, Vec<SoftCandidate>)> = (0..light.len())
+        .into_par_iter()
+        .map(|i| {
+            progress.tick(1);
+            light_vertex_candidates(k, hits, light, i, eps)
+        })
+        .collect();
+    stats.silhouette_edges = per_vertex.iter().map(|(s, _)| s.len()).sum();
+    let (silhouettes, vertex_candidates): (Vec<_>, Vec<_>) = per_vertex.into_iter().unzip();
+    let mut candidates: Vec<SoftCandidate> = vertex_candidates.into_iter().flatten().collect();
+    stats.vertex_candidates = candidates.len();
+    let (ev, pseudo) = edge_candidates(k, hits, light, eps, stats);
+    candidates.extend(ev);
+    candidates.extend(pseudo);
+    let (eseee, refused) = eseee_soft_candidates(k, hits, light, eps);
+    stats.eseee_candidates = eseee.len();
+    stats.eseee_refused_edges = refused;
+    candidates.extend(eseee);
+    (silhouettes, candidates)
+}
+
+/// The casting phase: the candidates cast, then the pseudo-ESLs of the quadric swaths
+/// and the two-plane cuts found from the nodes, cast too; the nodes in key order, one
+/// per key.
+fn cast_candidates<K: Kernel + ?Sized>(
+    k: &K,
+    (hits, lhits): (&GridHits<'_, K>, &LightHits<'_, GridHits<'_, K>>),
+    light: &AreaLight,
+    candidates: &[SoftCandidate],
+    eps: f64,
+    progress: &dyn Progress,
+    stats: &mut SoftStats,
+) -> Vec<SoftNode> {
+    let scene = hits.scene();
+    progress.phase("cast", candidates.len() as u64);
+    let mut nodes: Vec<SoftNode> = candidates
+        .par_iter()
+        .filter_map(|c| {
+            progress.tick(1);
+            cast_soft_candidate(k, scene, lhits, c, eps)
+        })
+        .collect();
+    let mut pseudo = quadric_pseudo_candidates(scene, light, &nodes, eps);
+    stats.quadric_pseudo_candidates = pseudo.len();
+    let cuts = two_plane_candidates(k, hits, light, &nodes, eps);
+    stats.two_plane_candidates = cuts.len();
+    pseudo.extend(cuts);
+    // A pseudo-ESL of a quadric swath in a face's plane and the cut of that plane's
+    // two-plane swath through the same two edges are one line: keep the first.
+    let mut seen = std::collections::BTreeSet::new();
+    pseudo.retain(|c| seen.insert((c.generators.clone(), c.plane_face)));
+    nodes.extend(
+        pseudo
+            .par_iter()
+            .filter_map(|c| cast_soft_candidate(k, scene, lhits, c, eps))
+            .collect::<Vec<_>>(),
+    );
+    nodes.sort_by_cached_key(SoftNode::key);
+    nodes.dedup_by_key(|n| n.key());
+    nodes
 }
 
 /// The EsVE and pseudo-ESL candidates of the scene vertices in front of the light that
