@@ -180,22 +180,7 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     let elements = SceneElements::new(&scene, eps);
     let mut out = String::new();
     header(&mut out, args, &scene, &elements);
-    let index = args.index;
-    let target = GridSizing::TargetPerCell(args.target.unwrap_or(epsvis::DEFAULT_TARGET_PER_CELL));
-    let grid = Grid::build_with(&elements, &GridOptions { sizing: target, index });
-    grid_line(&mut out, "grid (default)", grid.stats());
-    let report = (!args.no_report).then(|| {
-        Grid::build_with(
-            &elements,
-            &GridOptions {
-                sizing: GridSizing::Report,
-                index,
-            },
-        )
-    });
-    if let Some(r) = &report {
-        grid_line(&mut out, "grid (report)", r.stats());
-    }
+    let (grid, report) = build_grids(&mut out, args, &elements);
     let mut grids = vec![("grid", &grid)];
     grids.extend(report.as_ref().map(|r| ("grid[report]", r)));
     let bvh = BvhBaseline::build(&elements);
@@ -207,29 +192,11 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
         bvh.memory_bytes() as f64 / 1e6
     );
     let light = light_above(&scene);
-    let buffer = LightBuffer::build_with_side(&elements, light, args.light_side.map(|n| n as usize));
-    let b = buffer.stats();
-    let _ = writeln!(
-        out,
-        "light buffer: {} x {} cells per cube face, {} occupied, {} references, {} wide, build {:.3} s, memory {:.1} MB",
-        b.side,
-        b.side,
-        b.occupied_cells,
-        b.references,
-        b.wide,
-        b.build_seconds,
-        b.memory_bytes as f64 / 1e6
-    );
+    let buffer = build_buffer(&mut out, args, &elements, light);
+    let (lo, hi) = scene.bbox();
     let sets = [
         ("light-to-vertex", light_to_vertex_rays(&scene, light), true),
-        (
-            "random",
-            {
-                let (lo, hi) = scene.bbox();
-                random_lines(lo, hi, args.rays, args.seed)
-            },
-            false,
-        ),
+        ("random", random_lines(lo, hi, args.rays, args.seed), false),
     ];
     let _ = writeln!(
         out,
@@ -253,6 +220,46 @@ fn run_cast(args: &CastArgs) -> Result<(), CliError> {
     out.push_str(&summary);
     measure_esl(&mut out, &scene, light, eps);
     emit(&out)
+}
+
+/// The grid of the default sizing (with `--target`) and, unless `--no-report`, the
+/// grid of the report's rule, each described in `out`.
+fn build_grids(out: &mut String, args: &CastArgs, elements: &SceneElements) -> (Grid, Option<Grid>) {
+    let index = args.index;
+    let target = GridSizing::TargetPerCell(args.target.unwrap_or(epsvis::DEFAULT_TARGET_PER_CELL));
+    let grid = Grid::build_with(elements, &GridOptions { sizing: target, index });
+    grid_line(out, "grid (default)", grid.stats());
+    let report = (!args.no_report).then(|| {
+        Grid::build_with(
+            elements,
+            &GridOptions {
+                sizing: GridSizing::Report,
+                index,
+            },
+        )
+    });
+    if let Some(r) = &report {
+        grid_line(out, "grid (report)", r.stats());
+    }
+    (grid, report)
+}
+
+/// The light buffer of `light` (side from `--light-side`), described in `out`.
+fn build_buffer(out: &mut String, args: &CastArgs, elements: &SceneElements, light: glam::DVec3) -> LightBuffer {
+    let buffer = LightBuffer::build_with_side(elements, light, args.light_side.map(|n| n as usize));
+    let b = buffer.stats();
+    let _ = writeln!(
+        out,
+        "light buffer: {} x {} cells per cube face, {} occupied, {} references, {} wide, build {:.3} s, memory {:.1} MB",
+        b.side,
+        b.side,
+        b.occupied_cells,
+        b.references,
+        b.wide,
+        b.build_seconds,
+        b.memory_bytes as f64 / 1e6
+    );
+    buffer
 }
 
 /// The whole ESL casting of §5.1 (ε-predicates with filtered exact signs, multiface,
