@@ -22,8 +22,9 @@
 //! whose occupied cells still hold a target number of element references on average, and
 //! is the default: `k = 18` on the bunny (target 20: 2.8 cells per face, 9.2 MB with
 //! the boxes of the cell lists, 0.26 s; the walk enters 8 and 27 cells per ray, light to
-//! vertex and random, jumping over the empty bricks), several times faster to cast
-//! through than the report's grid (both ray sets, `epsvis bench cast`).
+//! vertex and random, jumping over the empty bricks), 3.7 and 4.2 times faster to cast
+//! through than the report's grid (light-to-vertex and random rays, `epsvis bench
+//! cast`, timed in turn).
 
 use glam::DVec3;
 
