@@ -43,8 +43,7 @@ use glam::DVec3;
 
 mod common;
 
-/// The bunny's ε (1e-5 of its bounding-box diagonal, `Scene::default_eps`).
-const BUNNY_EPS: f64 = 2.5024663121209046e-6;
+use common::shadow::BUNNY_EPS;
 
 /// The light of both cuts.
 fn light() -> Light {

@@ -19,8 +19,7 @@ use glam::DVec3;
 
 mod common;
 
-/// The bunny's ε (1e-5 of its bounding-box diagonal, `Scene::default_eps`).
-const BUNNY_EPS: f64 = 2.5024663121209046e-6;
+use common::shadow::BUNNY_EPS;
 
 /// The bunny's square light (`square_light_above` at `SQUARE_LIGHT_SIDE_DIAGONALS`),
 /// written out: the cut's own box would give another.
